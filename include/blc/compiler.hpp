@@ -1,0 +1,75 @@
+// Compiling a GLSL procedural shader: front end, normalization to straight-line SSA.
+#pragma once
+
+#include "blc/diagnostic.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace blc {
+
+// The outcome of a compile; the numbers are the CLI's exit codes.
+enum class Status {
+    Ok = 0,
+    UsageOrIo = 1,    // unreadable input, bad arguments
+    GlslError = 2,    // the GLSL does not compile
+    Unsupported = 3,  // valid GLSL that blc cannot make straight-line
+    Internal = 4,     // a bug in blc
+};
+
+struct Define {
+    std::string name;
+    std::string value;  // empty: "#define NAME 1", as C compilers do for -DNAME
+};
+
+struct CompileOptions {
+    std::string entry = "shade";
+    std::vector<std::string> includeDirs;
+    std::vector<Define> defines;
+    // Unrolling loops may not make the entry function larger than this many instructions.
+    std::size_t maxUnrolledInstructions = 200000;
+    // When set, called after every normalization step with the step's name and the module as
+    // SPIR-V assembly.
+    std::function<void(std::string_view step, const std::string& assembly)> afterStep;
+};
+
+// The entry function's signature: components of the result and of each parameter (1 = float).
+struct EntrySignature {
+    std::string name;
+    unsigned resultComponents = 0;
+    std::vector<unsigned> parameterComponents;
+};
+
+struct ModuleStats {
+    std::size_t functions = 0;
+    std::size_t blocks = 0;           // in the entry function after normalization
+    std::size_t instructions = 0;     // in the entry function after normalization
+    std::map<std::string, std::size_t> opcodes;  // per opcode name ("OpFMul", "GLSL.std.450 Sin")
+};
+
+struct CompileResult {
+    Status status = Status::Internal;
+    std::vector<std::uint32_t> spirv;  // the normalized module, validated; empty on failure
+    EntrySignature entry;
+    ModuleStats stats;
+    std::vector<std::string> dependencies;  // every file read: the shader and its includes
+};
+
+// Compiles the GLSL file at `path` and normalizes the entry function to one basic block.
+CompileResult compileFile(const std::string& path, const CompileOptions& options,
+                          const DiagnosticConsumer& diagnostics);
+// The same for source text held in memory; `name` is used in diagnostics and for includes.
+CompileResult compileSource(std::string_view source, const std::string& name,
+                            const CompileOptions& options, const DiagnosticConsumer& diagnostics);
+
+// SPIR-V assembly of a module.
+std::string disassemble(const std::vector<std::uint32_t>& spirv);
+
+std::string_view version();
+
+}  // namespace blc

@@ -1,0 +1,36 @@
+# The runtime atomics are compiled into the library, so the installed compiler needs no data files.
+set(BLC_RUNTIME_FILE ${PROJECT_SOURCE_DIR}/runtime/bandlimit_atomics.glsl)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BLC_RUNTIME_FILE})
+file(READ ${BLC_RUNTIME_FILE} BLC_RUNTIME_SOURCE)
+configure_file(frontend/runtime_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp @ONLY)
+
+add_library(blc STATIC
+  api/compiler.cpp
+  api/diagnostic.cpp
+  ir/module.cpp
+  ir/reader.cpp
+  ir/writer.cpp
+  ir/builder.cpp
+  ir/def_use.cpp
+  ir/text.cpp
+  frontend/source_file.cpp
+  frontend/composer.cpp
+  frontend/glsl_compiler.cpp
+  frontend/entry_point.cpp
+  frontend/normalize/pipeline.cpp
+  frontend/normalize/optimizer_step.cpp
+  frontend/normalize/mark_loops_for_unroll.cpp
+  frontend/normalize/cfg.cpp
+  frontend/normalize/check_unsupported.cpp
+  frontend/normalize/check_loops.cpp
+  frontend/normalize/flatten_branches.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp
+)
+add_library(blc::blc ALIAS blc)
+target_include_directories(blc
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(blc PRIVATE BLC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(blc PRIVATE
+  glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
+  SPIRV-Tools-opt SPIRV-Tools-static)

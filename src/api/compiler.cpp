@@ -1,0 +1,107 @@
+// The public compile API: front end, normalization, validation, statistics.
+#include "blc/compiler.hpp"
+
+#include "frontend/composer.hpp"
+#include "frontend/glsl_compiler.hpp"
+#include "frontend/normalize/pipeline.hpp"
+#include "frontend/source_file.hpp"
+#include "ir/binary.hpp"
+#include "ir/text.hpp"
+
+#include <spirv-tools/libspirv.hpp>
+
+namespace blc {
+namespace {
+
+std::string opcodeName(const ir::Module& module, const ir::Instruction& inst) {
+    if (inst.opcode == spv::Op::OpExtInst) {
+        // Name GLSL.std.450 instructions by their number: "GLSL.std.450 13".
+        return "OpExtInst " + std::to_string(inst.operandWord(1));
+    }
+    (void)module;
+    return spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
+}
+
+ModuleStats statistics(const ir::Module& module) {
+    ModuleStats stats;
+    stats.functions = module.functions.size();
+    ir::Module& m = const_cast<ir::Module&>(module);
+    if (const ir::Function* entry = frontend::entryFunction(m)) {
+        stats.blocks = entry->blocks.size();
+        for (const ir::Block& b : entry->blocks)
+            for (const ir::Instruction& inst : b.body) {
+                ++stats.instructions;
+                ++stats.opcodes[opcodeName(module, inst)];
+            }
+    }
+    return stats;
+}
+
+}  // namespace
+
+CompileResult compileSource(std::string_view source, const std::string& name,
+                            const CompileOptions& options, const DiagnosticConsumer& diagnostics) {
+    CompileResult result;
+    result.dependencies.push_back(name);
+    const std::string text(source);
+    if (!frontend::checkIsText(text, name, diagnostics)) {
+        result.status = Status::GlslError;
+        return result;
+    }
+
+    frontend::ComposedSource composed;
+    if (!frontend::composeSource(text, name, options.defines, "", &composed, diagnostics)) {
+        result.status = Status::GlslError;
+        return result;
+    }
+    frontend::GlslInput input{composed.text, name, &options};
+    result.status = frontend::findEntry(input, &result.entry, &result.dependencies, diagnostics);
+    if (result.status != Status::Ok) return result;
+
+    const std::string wrapper = frontend::computeWrapper(result.entry);
+    frontend::composeSource(text, name, options.defines, wrapper, &composed, diagnostics);
+    input.text = composed.text;
+    std::vector<std::uint32_t> spirv;
+    result.status = frontend::generateSpirv(input, &spirv, diagnostics);
+    if (result.status != Status::Ok) return result;
+
+    ir::ReadResult read = ir::readModule(spirv);
+    if (!read.module) {
+        diagnostics({Severity::Error, "", 0, 0, "cannot read glslang's module: " + read.error});
+        result.status = Status::Internal;
+        return result;
+    }
+    if (options.afterStep) options.afterStep("glslang", ir::disassemble(spirv));
+    result.status = frontend::normalize(*read.module, options, diagnostics);
+    if (result.status != Status::Ok) return result;
+
+    std::vector<std::uint32_t> normalized = ir::writeModule(*read.module);
+    const std::string invalid = ir::validate(normalized);
+    if (!invalid.empty()) {
+        diagnostics({Severity::Error, "", 0, 0,
+                     "the normalized module does not validate: " + invalid});
+        result.status = Status::Internal;
+        return result;
+    }
+    result.stats = statistics(*read.module);
+    result.spirv = std::move(normalized);
+    return result;
+}
+
+CompileResult compileFile(const std::string& path, const CompileOptions& options,
+                          const DiagnosticConsumer& diagnostics) {
+    bool ioError = false;
+    std::optional<std::string> text = frontend::readSourceFile(path, diagnostics, &ioError);
+    if (!text) {
+        CompileResult result;
+        result.status = ioError ? Status::UsageOrIo : Status::GlslError;
+        return result;
+    }
+    return compileSource(*text, path, options, diagnostics);
+}
+
+std::string disassemble(const std::vector<std::uint32_t>& spirv) { return ir::disassemble(spirv); }
+
+std::string_view version() { return BLC_VERSION; }
+
+}  // namespace blc

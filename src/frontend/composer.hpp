@@ -1,0 +1,31 @@
+// Composes the one translation unit glslang sees: the user's shader, the runtime atomics and
+// a generated compute wrapper, joined with #line directives so that every diagnostic and every
+// OpLine still names the file and line it came from. (One string, because glslang 12 crashes
+// on debug info from several strings.)
+#pragma once
+
+#include "blc/compiler.hpp"
+
+#include <string>
+
+namespace blc::frontend {
+
+struct ComposedSource {
+    std::string text;
+    unsigned glslVersion = 450;
+};
+
+// The user's `#version` line decides the version (450 when absent); it is blanked in place so
+// line numbers do not move. Returns false after reporting a version blc cannot compile.
+bool composeSource(const std::string& userText, const std::string& userName,
+                   const std::vector<Define>& defines, const std::string& wrapper,
+                   ComposedSource* out, const DiagnosticConsumer& sink);
+
+// The compute shader main() that feeds the entry function from a storage buffer and stores its
+// result: binding 0 holds each invocation's parameters packed as floats, binding 1 the results.
+std::string computeWrapper(const EntrySignature& entry);
+
+// The file name under which the wrapper appears in diagnostics and line info.
+inline constexpr const char* kWrapperName = "<blc wrapper>";
+
+}  // namespace blc::frontend

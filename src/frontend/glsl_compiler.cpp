@@ -1,0 +1,182 @@
+#include "frontend/glsl_compiler.hpp"
+
+#include "frontend/entry_point.hpp"
+#include "frontend/source_file.hpp"
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <regex>
+#include <sstream>
+
+namespace blc::frontend {
+namespace {
+
+namespace fs = std::filesystem;
+
+void initializeGlslang() {
+    static std::once_flag once;
+    std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+// Resolves #include "x" next to the including file, then in the -I directories, and
+// #include <x> in the -I directories only; records every file it reads.
+class Includer : public glslang::TShader::Includer {
+public:
+    Includer(const std::vector<std::string>& dirs, std::vector<std::string>* dependencies)
+        : dirs_(dirs), dependencies_(dependencies) {}
+
+    IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
+        const fs::path beside = fs::path(includer).parent_path() / header;
+        if (IncludeResult* r = tryOpen(beside)) return r;
+        return includeSystem(header, includer, 0);
+    }
+
+    IncludeResult* includeSystem(const char* header, const char*, size_t) override {
+        for (const std::string& dir : dirs_)
+            if (IncludeResult* r = tryOpen(fs::path(dir) / header)) return r;
+        return nullptr;
+    }
+
+    void releaseInclude(IncludeResult* result) override {
+        if (result == nullptr) return;
+        delete static_cast<std::string*>(result->userData);
+        delete result;
+    }
+
+private:
+    IncludeResult* tryOpen(const fs::path& path) {
+        std::error_code ec;
+        if (!fs::is_regular_file(path, ec)) return nullptr;
+        std::ifstream in(path, std::ios::binary);
+        if (!in) return nullptr;
+        std::ostringstream text;
+        text << in.rdbuf();
+        auto* content = new std::string(text.str());
+        const std::string name = path.lexically_normal().string();
+        dependencies_->push_back(name);
+        return new IncludeResult(name, content->data(), content->size(), content);
+    }
+
+    const std::vector<std::string>& dirs_;
+    std::vector<std::string>* dependencies_;
+};
+
+// glslang's "not supported in this stage" for constructs blc refuses on purpose.
+const std::vector<std::pair<std::string, std::string>>& refusedConstructs() {
+    static const std::vector<std::pair<std::string, std::string>> table = {
+        {"discard",
+         "'discard' is not supported: the band-limited shader returns a value for every input; "
+         "return a value instead (e.g. 0.0, or a coverage mask in an extra channel)"},
+        {"demote",
+         "'demote' is not supported: the band-limited shader returns a value for every input; "
+         "return a value instead (e.g. 0.0, or a coverage mask in an extra channel)"},
+    };
+    return table;
+}
+
+// Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
+Status reportLog(const std::string& log, const std::string& userFile,
+                 const DiagnosticConsumer& sink) {
+    static const std::regex located(R"(^(ERROR|WARNING): (.+?):(\d+): (.*)$)");
+    static const std::regex unlocated(R"(^(ERROR|WARNING): (.*)$)");
+    static const std::regex summary(R"(^\d+ compilation errors?\.|^'' : compilation terminated)");
+    Status status = Status::Ok;
+    std::istringstream lines(log);
+    std::string line;
+    std::smatch m;
+    while (std::getline(lines, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        Diagnostic d;
+        if (std::regex_match(line, m, located)) {
+            d = {Severity::Error, m[2].str(), static_cast<unsigned>(std::stoul(m[3].str())), 0,
+                 m[4].str()};
+        } else if (std::regex_match(line, m, unlocated)) {
+            d = {Severity::Error, userFile, 0, 0, m[2].str()};
+        } else if (!line.empty() && line.front() == ' ' && status != Status::Ok) {
+            continue;  // continuation lines of a multi-line glslang message
+        } else {
+            continue;
+        }
+        if (std::regex_search(d.message, summary)) continue;
+        d.severity = m[1].str() == "ERROR" ? Severity::Error : Severity::Warning;
+        if (d.severity == Severity::Error) {
+            if (status == Status::Ok) status = Status::GlslError;
+            for (const auto& [token, text] : refusedConstructs())
+                if (d.message.rfind("'" + token + "' : not supported in this stage", 0) == 0) {
+                    d.message = text;
+                    status = Status::Unsupported;
+                }
+        }
+        sink(d);
+    }
+    return status;
+}
+
+std::unique_ptr<glslang::TShader> makeShader(const char** text) {
+    auto shader = std::make_unique<glslang::TShader>(EShLangCompute);
+    shader->setStrings(text, 1);
+    shader->setEnvInput(glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan, 100);
+    shader->setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_1);
+    shader->setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_3);
+    return shader;
+}
+
+constexpr auto kMessages =
+    static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | EShMsgDebugInfo);
+
+}  // namespace
+
+Status findEntry(const GlslInput& input, EntrySignature* entry,
+                 std::vector<std::string>* dependencies, const DiagnosticConsumer& sink) {
+    initializeGlslang();
+    const char* text = input.text.c_str();
+    auto shader = makeShader(&text);
+    Includer includer(input.options->includeDirs, dependencies);
+    const bool parsed = shader->parse(GetDefaultResources(), 450, false, kMessages, includer);
+    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sink);
+    if (!parsed) return logStatus == Status::Ok ? Status::GlslError : logStatus;
+    return analyzeEntry(*shader->getIntermediate(), input.options->entry, input.userFile, entry,
+                        sink);
+}
+
+Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
+                     const DiagnosticConsumer& sink) {
+    initializeGlslang();
+    const char* text = input.text.c_str();
+    auto shader = makeShader(&text);
+    std::vector<std::string> ignored;
+    Includer includer(input.options->includeDirs, &ignored);
+    // The first parse already reported the user's warnings: report errors only.
+    const DiagnosticConsumer errorsOnly = [&](const Diagnostic& d) {
+        if (d.severity == Severity::Error) sink(d);
+    };
+    if (!shader->parse(GetDefaultResources(), 450, false, kMessages, includer)) {
+        const Status s = reportLog(shader->getInfoLog(), input.userFile, errorsOnly);
+        return s == Status::Ok ? Status::GlslError : s;
+    }
+    glslang::TProgram program;
+    program.addShader(shader.get());
+    if (!program.link(kMessages)) {
+        const Status s = reportLog(program.getInfoLog(), input.userFile, errorsOnly);
+        return s == Status::Ok ? Status::GlslError : s;
+    }
+    glslang::SpvOptions options;
+    options.generateDebugInfo = true;
+    options.disableOptimizer = true;
+    spv::SpvBuildLogger logger;
+    glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), *spirv, &logger, &options);
+    const std::string messages = logger.getAllMessages();
+    if (messages.find("error") != std::string::npos) {
+        sink({Severity::Error, "", 0, 0, "glslang could not generate SPIR-V: " + messages});
+        return Status::Internal;
+    }
+    return Status::Ok;
+}
+
+}  // namespace blc::frontend

@@ -1,0 +1,27 @@
+// Driving glslang: parse, find the entry function, link, emit SPIR-V with OpLine.
+#pragma once
+
+#include "blc/compiler.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace blc::frontend {
+
+struct GlslInput {
+    std::string text;      // the composed translation unit
+    std::string userFile;  // the shader's own file, for messages that carry no position
+    const CompileOptions* options = nullptr;
+};
+
+// Parses without linking and checks the entry function of the contract (architecture.md):
+// its signature, and that no recursion is reachable from it.
+Status findEntry(const GlslInput& input, EntrySignature* entry,
+                 std::vector<std::string>* dependencies, const DiagnosticConsumer& sink);
+
+// Compiles the composed source (with its wrapper main) to a Vulkan 1.1 compute module.
+Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
+                     const DiagnosticConsumer& sink);
+
+}  // namespace blc::frontend

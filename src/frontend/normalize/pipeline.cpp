@@ -1,0 +1,86 @@
+#include "frontend/normalize/pipeline.hpp"
+
+#include "ir/binary.hpp"
+#include "ir/text.hpp"
+
+namespace blc::frontend {
+namespace {
+
+// Public spirv-opt passes where they do the job (toolchain.md), own steps where they do not.
+std::vector<std::unique_ptr<Step>> makeSteps() {
+    std::vector<std::unique_ptr<Step>> steps;
+    auto opt = [&](const char* flag) { steps.push_back(makeOptimizerStep(flag)); };
+    steps.push_back(makeCheckUnsupportedStep());
+    opt("--merge-return");  // early returns, so that every function can be inlined
+    opt("--inline-entry-points-exhaustive");
+    steps.push_back(makeCheckCallsInlinedStep());
+    opt("--eliminate-dead-functions");
+    opt("--private-to-local");
+    opt("--scalar-replacement=0");
+    opt("--convert-local-access-chains");
+    opt("--eliminate-local-single-block");
+    opt("--eliminate-local-single-store");
+    opt("--ssa-rewrite");
+    opt("--eliminate-dead-code-aggressive");  // ssa-rewrite leaves the stores it made dead
+    opt("--ccp");
+    steps.push_back(makeMarkLoopsForUnrollStep());
+    opt("--loop-unroll");
+    opt("--ccp");
+    opt("--eliminate-dead-branches");
+    opt("--eliminate-dead-code-aggressive");
+    steps.push_back(makeCheckLoopsUnrolledStep());
+    steps.push_back(makeFlattenBranchesStep());
+    // Unrolled loops leave local arrays indexed by constants: promote them now.
+    opt("--scalar-replacement=0");
+    opt("--eliminate-local-single-block");
+    opt("--ssa-rewrite");
+    opt("--ccp");
+    opt("--simplify-instructions");
+    opt("--eliminate-insert-extract");
+    opt("--eliminate-dead-code-aggressive");
+    opt("--redundancy-elimination");
+    opt("--eliminate-dead-code-aggressive");
+    return steps;
+}
+
+}  // namespace
+
+void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::string& message,
+              const NormalizeContext& context) {
+    Diagnostic d{Severity::Error, "", 0, 0, message};
+    if (loc.valid()) {
+        d.file = module.stringOf(loc.file);
+        d.line = loc.line;
+        d.column = loc.column;
+    }
+    context.sink(d);
+}
+
+ir::Function* entryFunction(ir::Module& module) {
+    const auto& entryPoints = module.section(ir::Section::EntryPoint);
+    if (entryPoints.empty()) return nullptr;
+    return module.findFunction(entryPoints.front().operandWord(1));
+}
+
+std::vector<std::string> normalizationSteps() {
+    std::vector<std::string> names;
+    for (const auto& step : makeSteps()) names.push_back(step->name());
+    return names;
+}
+
+Status normalize(ir::Module& module, const CompileOptions& options,
+                 const DiagnosticConsumer& sink) {
+    NormalizeContext context{options, sink, {}};
+    for (const auto& step : makeSteps()) {
+        const Status status = step->run(module, context);
+        if (status != Status::Ok) return status;
+        if (entryFunction(module) == nullptr) {
+            sink({Severity::Error, "", 0, 0, "step " + step->name() + " lost the entry point"});
+            return Status::Internal;
+        }
+        if (options.afterStep) options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
+    }
+    return Status::Ok;
+}
+
+}  // namespace blc::frontend

@@ -1,0 +1,41 @@
+// One normalization step: a named transform of the module, like a spirv-opt pass.
+#pragma once
+
+#include "blc/compiler.hpp"
+#include "ir/module.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace blc::frontend {
+
+struct NormalizeContext {
+    const CompileOptions& options;
+    const DiagnosticConsumer& sink;
+    std::vector<ir::SourceLoc> loops;      // loop headers seen before unrolling
+};
+
+// A step reports refusals itself (at their source line) and returns the status to stop with.
+class Step {
+public:
+    virtual ~Step() = default;
+    virtual std::string name() const = 0;
+    virtual Status run(ir::Module& module, NormalizeContext& context) = 0;
+};
+
+// Sends an error at an instruction's source position (OpLine), or at the user's file.
+void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::string& message,
+              const NormalizeContext& context);
+
+// The function the entry point names (the wrapper main, with the shader inlined into it).
+ir::Function* entryFunction(ir::Module& module);
+
+std::unique_ptr<Step> makeOptimizerStep(const std::string& flag);
+std::unique_ptr<Step> makeCheckUnsupportedStep();
+std::unique_ptr<Step> makeCheckCallsInlinedStep();
+std::unique_ptr<Step> makeMarkLoopsForUnrollStep();
+std::unique_ptr<Step> makeCheckLoopsUnrolledStep();
+std::unique_ptr<Step> makeFlattenBranchesStep();
+
+}  // namespace blc::frontend

@@ -1,0 +1,3 @@
+add_executable(blc_cli main.cpp command_line.cpp)
+set_target_properties(blc_cli PROPERTIES OUTPUT_NAME blc RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(blc_cli PRIVATE blc::blc)
