@@ -1,1 +1,56 @@
+find_package(Catch2 2 CONFIG REQUIRED)
+include(Catch)
 
+find_program(FILECHECK FileCheck PATHS /usr/lib/llvm-14/bin REQUIRED)
+find_program(CLANG_FORMAT clang-format)
+find_program(CLANG_TIDY clang-tidy)
+
+# Unit tests: the IR, the front end's pieces, normalization through the library API.
+add_executable(blc_unit_tests
+  unit/main.cpp
+  unit/ir_test.cpp
+  unit/corpus_test.cpp
+  unit/glslang_module.cpp)
+target_link_libraries(blc_unit_tests PRIVATE blc::blc Catch2::Catch2 SPIRV-Tools-static)
+target_include_directories(blc_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(blc_unit_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(blc_unit_tests)
+
+# Rejected corpus: each file states the exit code and the exact first diagnostic line.
+file(GLOB rejected CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/rejected/*.glsl)
+foreach(file ${rejected})
+  get_filename_component(name ${file} NAME_WE)
+  file(RELATIVE_PATH relative ${PROJECT_SOURCE_DIR} ${file})
+  add_test(NAME rejected.${name}
+    COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DSHADER=${relative}
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/rejected -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_rejected.cmake
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+
+# Textual IR tests: --print-after-all output checked by FileCheck against the file's CHECK lines.
+file(GLOB filechecks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/filecheck/*.glsl)
+foreach(file ${filechecks})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME filecheck.${name}
+    COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DFILECHECK=${FILECHECK} -DSHADER=${file}
+            -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/filecheck -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/filecheck.cmake)
+endforeach()
+add_test(NAME filecheck.lint
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/filecheck -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/lint_checks.cmake)
+
+# Command-line behaviour.
+include(cli/cli_tests.cmake)
+
+# Formatting and lint of the project's own sources.
+file(GLOB_RECURSE sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.hpp
+  ${PROJECT_SOURCE_DIR}/include/*.hpp ${PROJECT_SOURCE_DIR}/tools/*.cpp
+  ${PROJECT_SOURCE_DIR}/tools/*.hpp ${PROJECT_SOURCE_DIR}/tests/unit/*.cpp
+  ${PROJECT_SOURCE_DIR}/tests/unit/*.hpp)
+if(CLANG_FORMAT)
+  add_test(NAME lint.clang-format COMMAND ${CLANG_FORMAT} --dry-run -Werror ${sources})
+endif()
+if(CLANG_TIDY)
+  file(GLOB_RECURSE tidy_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+  add_test(NAME lint.clang-tidy COMMAND ${CLANG_TIDY} -p ${PROJECT_BINARY_DIR} --quiet ${tidy_sources})
+endif()

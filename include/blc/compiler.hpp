@@ -47,8 +47,8 @@ struct EntrySignature {
 
 struct ModuleStats {
     std::size_t functions = 0;
-    std::size_t blocks = 0;           // in the entry function after normalization
-    std::size_t instructions = 0;     // in the entry function after normalization
+    std::size_t blocks = 0;                      // in the entry function after normalization
+    std::size_t instructions = 0;                // in the entry function after normalization
     std::map<std::string, std::size_t> opcodes;  // per opcode name ("OpFMul", "GLSL.std.450 Sin")
 };
 

@@ -22,6 +22,17 @@ std::string opcodeName(const ir::Module& module, const ir::Instruction& inst) {
     return spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
 }
 
+// glslang embeds the whole composed unit (runtime and wrapper included) in OpSource; keep the
+// language and file, drop the text, so modules and dumps stay small.
+void dropEmbeddedSource(ir::Module& module) {
+    auto& debug = module.section(ir::Section::DebugSource);
+    std::erase_if(debug, [](const ir::Instruction& i) {
+        return i.opcode == spv::Op::OpSourceContinued;
+    });
+    for (ir::Instruction& inst : debug)
+        if (inst.opcode == spv::Op::OpSource && inst.operands.size() > 3) inst.operands.resize(3);
+}
+
 ModuleStats statistics(const ir::Module& module) {
     ModuleStats stats;
     stats.functions = module.functions.size();
@@ -40,7 +51,8 @@ ModuleStats statistics(const ir::Module& module) {
 }  // namespace
 
 CompileResult compileSource(std::string_view source, const std::string& name,
-                            const CompileOptions& options, const DiagnosticConsumer& diagnostics) {
+                            const CompileOptions& options, const DiagnosticConsumer& consumer) {
+    const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
     CompileResult result;
     result.dependencies.push_back(name);
     const std::string text(source);
@@ -71,15 +83,17 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         result.status = Status::Internal;
         return result;
     }
-    if (options.afterStep) options.afterStep("glslang", ir::disassemble(spirv));
+    dropEmbeddedSource(*read.module);
+    if (options.afterStep)
+        options.afterStep("glslang", ir::disassemble(ir::writeModule(*read.module)));
     result.status = frontend::normalize(*read.module, options, diagnostics);
     if (result.status != Status::Ok) return result;
 
     std::vector<std::uint32_t> normalized = ir::writeModule(*read.module);
     const std::string invalid = ir::validate(normalized);
     if (!invalid.empty()) {
-        diagnostics({Severity::Error, "", 0, 0,
-                     "the normalized module does not validate: " + invalid});
+        diagnostics(
+            {Severity::Error, "", 0, 0, "the normalized module does not validate: " + invalid});
         result.status = Status::Internal;
         return result;
     }
@@ -89,7 +103,8 @@ CompileResult compileSource(std::string_view source, const std::string& name,
 }
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options,
-                          const DiagnosticConsumer& diagnostics) {
+                          const DiagnosticConsumer& consumer) {
+    const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
     bool ioError = false;
     std::optional<std::string> text = frontend::readSourceFile(path, diagnostics, &ioError);
     if (!text) {

@@ -71,7 +71,8 @@ std::string computeWrapper(const EntrySignature& entry) {
     std::ostringstream w;
     w << "layout(local_size_x = 64) in;\n"
       << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"
-      << "layout(std430, set = 0, binding = 1) writeonly buffer BlcResults { float blc_results[]; };\n"
+      << "layout(std430, set = 0, binding = 1) writeonly buffer BlcResults { float blc_results[]; "
+         "};\n"
       << "void main() {\n"
       << "    uint blc_in = gl_GlobalInvocationID.x * " << inputStride << "u;\n";
     unsigned offset = 0;

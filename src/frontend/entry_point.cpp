@@ -37,6 +37,31 @@ private:
     std::string current_;
 };
 
+// The type as GLSL spells it ("vec3", "int", "out float"), without glslang's precision words.
+std::string glslSpelling(const glslang::TType& type) {
+    std::string name;
+    const glslang::TQualifier& q = type.getQualifier();
+    if (q.storage == glslang::EvqOut) name = "out ";
+    if (q.storage == glslang::EvqInOut) name = "inout ";
+    if (type.isStruct()) return name + "struct " + type.getTypeName().c_str();
+    const std::string basic = type.getBasicTypeString().c_str();
+    if (type.isMatrix()) {
+        name += (basic == "double" ? "dmat" : "mat") + std::to_string(type.getMatrixCols()) + "x" +
+                std::to_string(type.getMatrixRows());
+    } else if (type.isVector()) {
+        const std::string prefix = basic == "float"    ? ""
+                                   : basic == "double" ? "d"
+                                   : basic == "int"    ? "i"
+                                   : basic == "uint"   ? "u"
+                                   : basic == "bool"   ? "b"
+                                                       : basic + " ";
+        name += prefix + "vec" + std::to_string(type.getVectorSize());
+    } else {
+        name += basic;
+    }
+    return type.isArray() ? name + "[]" : name;
+}
+
 std::string plainName(const std::string& mangled) { return mangled.substr(0, mangled.find('(')); }
 
 Diagnostic at(const glslang::TSourceLoc& loc, std::string message) {
@@ -110,16 +135,15 @@ Status analyzeEntry(glslang::TIntermediate& ast, const std::string& entryName,
     const unsigned resultComponents = floatComponents(fn->getType());
     if (resultComponents == 0) {
         sink(at(fn->getLoc(), "entry function '" + entryName + "' returns '" +
-                                  std::string(fn->getType().getCompleteString().c_str()) +
+                                  glslSpelling(fn->getType()) +
                                   "'; it must return float, vec2, vec3 or vec4"));
         return Status::GlslError;
     }
     entry->name = entryName;
     entry->resultComponents = resultComponents;
     entry->parameterComponents.clear();
-    glslang::TIntermAggregate* params = fn->getSequence().empty()
-                                            ? nullptr
-                                            : fn->getSequence()[0]->getAsAggregate();
+    glslang::TIntermAggregate* params =
+        fn->getSequence().empty() ? nullptr : fn->getSequence()[0]->getAsAggregate();
     if (params != nullptr)
         for (TIntermNode* p : params->getSequence()) {
             glslang::TIntermSymbol* symbol = p->getAsSymbolNode();
@@ -127,12 +151,12 @@ Status analyzeEntry(glslang::TIntermediate& ast, const std::string& entryName,
             const glslang::TType& type = symbol->getType();
             const auto storage = type.getQualifier().storage;
             const unsigned components = floatComponents(type);
-            if (components == 0 || (storage != glslang::EvqIn && storage != glslang::EvqConstReadOnly &&
-                                    storage != glslang::EvqTemporary)) {
-                sink(at(symbol->getLoc(),
-                        "parameter '" + std::string(symbol->getName().c_str()) + "' of '" +
-                            entryName + "' is '" + type.getCompleteString().c_str() +
-                            "'; entry parameters must be float or vecN inputs"));
+            if (components == 0 ||
+                (storage != glslang::EvqIn && storage != glslang::EvqConstReadOnly &&
+                 storage != glslang::EvqTemporary)) {
+                sink(at(symbol->getLoc(), "parameter '" + std::string(symbol->getName().c_str()) +
+                                              "' of '" + entryName + "' is '" + glslSpelling(type) +
+                                              "'; entry parameters must be float or vecN inputs"));
                 return Status::GlslError;
             }
             entry->parameterComponents.push_back(components);

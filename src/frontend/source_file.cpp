@@ -12,8 +12,7 @@ std::optional<std::string> readSourceFile(const std::string& path, const Diagnos
     *ioError = true;
     std::ifstream in(path, std::ios::binary);
     if (!in) {
-        sink({Severity::Error, "", 0, 0,
-              "cannot read '" + path + "': " + std::strerror(errno)});
+        sink({Severity::Error, "", 0, 0, "cannot read '" + path + "': " + std::strerror(errno)});
         return std::nullopt;
     }
     std::ostringstream text;
@@ -38,8 +37,7 @@ bool checkIsText(const std::string& text, const std::string& name, const Diagnos
             char hex[8];
             std::snprintf(hex, sizeof hex, "0x%02x", byte);
             sink({Severity::Error, name, line, 0,
-                  std::string("not GLSL text: control byte ") + hex +
-                      " (is this a binary file?)"});
+                  std::string("not GLSL text: control byte ") + hex + " (is this a binary file?)"});
             return false;
         }
     }

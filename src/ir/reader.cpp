@@ -131,8 +131,8 @@ ReadResult readModule(const std::vector<std::uint32_t>& words) {
                                            onHeader, onInstruction, &diagnostic);
     ReadResult result;
     if (rc != SPV_SUCCESS) {
-        result.error = builder.error.empty() && diagnostic != nullptr ? diagnostic->error
-                                                                      : builder.error;
+        result.error =
+            builder.error.empty() && diagnostic != nullptr ? diagnostic->error : builder.error;
         if (result.error.empty()) result.error = "not a SPIR-V binary";
     } else {
         result.module = std::move(builder.module);

@@ -9,12 +9,12 @@ constexpr spv_target_env kEnv = SPV_ENV_VULKAN_1_1;
 
 // SpirvTools is neither copyable nor movable: each caller makes one and connects it here.
 void collectMessages(spvtools::SpirvTools& t, std::string* messages) {
-    t.SetMessageConsumer([messages](spv_message_level_t, const char*, const spv_position_t& pos,
-                                    const char* text) {
-        if (messages == nullptr) return;
-        if (!messages->empty()) *messages += '\n';
-        *messages += "word " + std::to_string(pos.index) + ": " + text;
-    });
+    t.SetMessageConsumer(
+        [messages](spv_message_level_t, const char*, const spv_position_t& pos, const char* text) {
+            if (messages == nullptr) return;
+            if (!messages->empty()) *messages += '\n';
+            *messages += "word " + std::to_string(pos.index) + ": " + text;
+        });
 }
 
 }  // namespace
@@ -24,9 +24,9 @@ std::string disassemble(const std::vector<std::uint32_t>& words) {
     std::string messages;
     spvtools::SpirvTools tools(kEnv);
     collectMessages(tools, &messages);
-    if (!tools.Disassemble(words, &text,
-                                      SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES |
-                                          SPV_BINARY_TO_TEXT_OPTION_INDENT))
+    if (!tools.Disassemble(
+            words, &text,
+            SPV_BINARY_TO_TEXT_OPTION_FRIENDLY_NAMES | SPV_BINARY_TO_TEXT_OPTION_INDENT))
         return "; cannot disassemble: " + messages + "\n";
     return text;
 }

@@ -23,8 +23,7 @@ public:
         if (inst.result != 0) words.push_back(inst.result);
         for (const Word& w : inst.operands) words.push_back(w.value);
         words[start] = opWord(inst.opcode, static_cast<std::uint32_t>(words.size() - start));
-        if (isBlockTerminator(inst.opcode) || inst.opcode == spv::Op::OpFunctionEnd)
-            current_ = {};
+        if (isBlockTerminator(inst.opcode) || inst.opcode == spv::Op::OpFunctionEnd) current_ = {};
     }
 
 private:

@@ -8,8 +8,8 @@ namespace {
 
 // Options that take a value, and flags; the table drives parsing and the hints.
 const std::vector<std::string> kValueOptions = {"-o", "-I", "-D", "--entry", "--max-unrolled"};
-const std::vector<std::string> kFlags = {"-S", "--print-after-all", "--stats", "--help", "-h",
-                                         "--version"};
+const std::vector<std::string> kFlags = {"-S", "--print-after-all", "--stats", "--help",
+                                         "-h", "--version"};
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -19,7 +19,8 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
         row[0] = i;
         for (std::size_t j = 1; j <= b.size(); ++j) {
             const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
             diagonal = above;
         }
     }
@@ -42,7 +43,8 @@ void unknownOption(const std::string& arg) {
                 best = candidate;
             }
         }
-    usageError("unknown option '" + arg + "'" + (best.empty() ? "" : "; did you mean '" + best + "'?"));
+    usageError("unknown option '" + arg + "'" +
+               (best.empty() ? "" : "; did you mean '" + best + "'?"));
 }
 
 }  // namespace
@@ -58,8 +60,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         return inv;
     }
     if (first != "compile") {
-        if (!first.empty() && first[0] == '-') unknownOption(first);
-        else usageError("unknown command '" + first + "'; the command is 'compile'");
+        if (!first.empty() && first[0] == '-')
+            unknownOption(first);
+        else
+            usageError("unknown command '" + first + "'; the command is 'compile'");
         return std::nullopt;
     }
     inv.command = Invocation::Command::Compile;

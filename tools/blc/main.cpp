@@ -3,11 +3,11 @@
 
 #include "blc/compiler.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 namespace {
 
@@ -19,6 +19,12 @@ bool writeOutput(const std::string& path, const std::string& bytes) {
         std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         return static_cast<bool>(std::cout.flush());
     }
+    std::error_code ec;
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+        std::ofstream out(path, std::ios::binary);  // a device such as /dev/null: no rename
+        return static_cast<bool>(
+            out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())));
+    }
     const std::string temporary = path + ".tmp" + std::to_string(::getpid());
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -28,7 +34,6 @@ bool writeOutput(const std::string& path, const std::string& bytes) {
             return false;
         }
     }
-    std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) std::filesystem::remove(temporary, ec);
     return !ec;

@@ -95,7 +95,8 @@ Cfg buildCfg(ir::Function& function,
             cfg.successors[i].push_back(j);
             cfg.predecessors[j].push_back(i);
         }
-    for (auto [from, to] : backEdgeIds) cfg.backEdges.push_back({cfg.index.at(from), cfg.index.at(to)});
+    for (auto [from, to] : backEdgeIds)
+        cfg.backEdges.push_back({cfg.index.at(from), cfg.index.at(to)});
     return cfg;
 }
 

@@ -77,6 +77,8 @@ public:
 
 }  // namespace
 
-std::unique_ptr<Step> makeCheckLoopsUnrolledStep() { return std::make_unique<CheckLoopsUnrolled>(); }
+std::unique_ptr<Step> makeCheckLoopsUnrolledStep() {
+    return std::make_unique<CheckLoopsUnrolled>();
+}
 
 }  // namespace blc::frontend

@@ -26,9 +26,9 @@ bool isAtomic(Op op) {
 // The variable a pointer is derived from through access chains, or nullptr.
 const ir::Instruction* rootVariable(const ir::DefUse& du, ir::Id pointer) {
     const ir::Instruction* def = du.def(pointer);
-    while (def != nullptr && (def->opcode == Op::OpAccessChain ||
-                              def->opcode == Op::OpInBoundsAccessChain ||
-                              def->opcode == Op::OpPtrAccessChain || def->opcode == Op::OpCopyObject))
+    while (def != nullptr &&
+           (def->opcode == Op::OpAccessChain || def->opcode == Op::OpInBoundsAccessChain ||
+            def->opcode == Op::OpPtrAccessChain || def->opcode == Op::OpCopyObject))
         def = du.def(def->operandWord(0));
     return def != nullptr && def->opcode == Op::OpVariable ? def : nullptr;
 }
@@ -53,14 +53,17 @@ public:
             for (const ir::Block& b : f.blocks)
                 for (const ir::Instruction& inst : b.body) {
                     if (inst.opcode == Op::OpControlBarrier || inst.opcode == Op::OpMemoryBarrier) {
-                        refuse(inst, "barriers are not supported: a band-limited shader is one "
-                                     "invocation's pure function; remove the barrier");
+                        refuse(inst,
+                               "barriers are not supported: a band-limited shader is one "
+                               "invocation's pure function; remove the barrier");
                     } else if (isAtomic(inst.opcode)) {
-                        refuse(inst, "atomic operations are not supported: a band-limited "
-                                     "shader may not write memory; compute the value instead");
+                        refuse(inst,
+                               "atomic operations are not supported: a band-limited "
+                               "shader may not write memory; compute the value instead");
                     } else if (inst.opcode == Op::OpImageWrite) {
-                        refuse(inst, "image writes are not supported: a band-limited shader "
-                                     "may only return its result");
+                        refuse(inst,
+                               "image writes are not supported: a band-limited shader "
+                               "may only return its result");
                     } else if (inst.opcode == Op::OpStore || inst.opcode == Op::OpCopyMemory) {
                         const ir::Instruction* var = rootVariable(du, inst.operandWord(0));
                         if (var == nullptr) continue;
@@ -68,11 +71,15 @@ public:
                         if (storage == spv::StorageClass::Function ||
                             storage == spv::StorageClass::Private || writesResult(module, du, var))
                             continue;
-                        const std::string name = module.nameOf(var->result);
-                        refuse(inst, "writes to memory are not supported (here: " +
-                                         (name.empty() ? std::string("a buffer") : "'" + name + "'") +
-                                         "); a band-limited shader may only return its result, "
-                                         "so return the value instead of storing it");
+                        std::string name = module.nameOf(var->result);
+                        if (name.empty())  // an anonymous block: name its block type
+                            if (const ir::Instruction* pointer = du.def(var->type))
+                                name = module.nameOf(pointer->operandWord(1));
+                        refuse(inst,
+                               "writes to memory are not supported (here: " +
+                                   (name.empty() ? std::string("a buffer") : "'" + name + "'") +
+                                   "); a band-limited shader may only return its result, "
+                                   "so return the value instead of storing it");
                     }
                 }
         return status;

@@ -160,7 +160,8 @@ private:
             if (a.constant == isAnd) return b;  // and(true, b) = b; or(false, b) = b
             return a;                           // and(false, b) = false; or(true, b) = true
         }
-        ir::Instruction inst = builder_.make(op, boolType(), {ir::id(a.value), ir::id(b.value)}, loc);
+        ir::Instruction inst =
+            builder_.make(op, boolType(), {ir::id(a.value), ir::id(b.value)}, loc);
         const Id result = inst.result;
         emit(std::move(inst));
         return Condition::of(result);
@@ -174,6 +175,7 @@ private:
         const Id result = inst.result;
         emit(std::move(inst));
         negated_[a.value] = result;
+        negationOf_[result] = a.value;
         return Condition::of(result);
     }
 
@@ -210,8 +212,10 @@ private:
         Condition anyCase = Condition::never();
         for (std::size_t i = 2; i + 1 < t.operands.size(); i += 2) {
             const Condition match = caseMatches(t, t.operandWord(i));
-            if (t.operandWord(i + 1) == target) result = logical(Op::OpLogicalOr, result, match, t.loc);
-            if (t.operandWord(1) == target) anyCase = logical(Op::OpLogicalOr, anyCase, match, t.loc);
+            if (t.operandWord(i + 1) == target)
+                result = logical(Op::OpLogicalOr, result, match, t.loc);
+            if (t.operandWord(1) == target)
+                anyCase = logical(Op::OpLogicalOr, anyCase, match, t.loc);
         }
         if (t.operandWord(1) == target)
             result = logical(Op::OpLogicalOr, result, negate(anyCase, t.loc), t.loc);
@@ -231,9 +235,10 @@ private:
             for (std::size_t p : cfg_.predecessors[x]) {
                 const Condition reach = relativeCondition(d, p);
                 const Condition edge = edgeCondition(p, x);
-                result = logical(Op::OpLogicalOr, result,
-                                 logical(Op::OpLogicalAnd, reach, edge, cfg_.blocks[p]->terminator().loc),
-                                 cfg_.blocks[p]->terminator().loc);
+                result = logical(
+                    Op::OpLogicalOr, result,
+                    logical(Op::OpLogicalAnd, reach, edge, cfg_.blocks[p]->terminator().loc),
+                    cfg_.blocks[p]->terminator().loc);
             }
         }
         memo[x] = result;
@@ -248,6 +253,10 @@ private:
             if (result != 0) substitute_[result] = chosen;
             return chosen;
         }
+        if (auto it = negationOf_.find(c.value); it != negationOf_.end()) {
+            c = Condition::of(it->second);  // select(!c, a, b) = select(c, b, a)
+            std::swap(a, b);
+        }
         const ir::Instruction* typeDef = builder_.findGlobal(type);
         auto finish = [&](ir::Instruction inst) {
             if (result != 0) inst.result = result;
@@ -258,11 +267,13 @@ private:
         if (typeDef != nullptr && typeDef->opcode == Op::OpTypeVector) {
             const std::uint32_t n = typeDef->operandWord(1);
             std::vector<ir::Word> parts(n, ir::id(c.value));
-            ir::Instruction splat = builder_.make(
-                Op::OpCompositeConstruct, builder_.typeVector(boolType(), n), std::move(parts), loc);
+            ir::Instruction splat =
+                builder_.make(Op::OpCompositeConstruct, builder_.typeVector(boolType(), n),
+                              std::move(parts), loc);
             const Id mask = splat.result;
             emit(std::move(splat));
-            return finish(builder_.make(Op::OpSelect, type, {ir::id(mask), ir::id(a), ir::id(b)}, loc));
+            return finish(
+                builder_.make(Op::OpSelect, type, {ir::id(mask), ir::id(a), ir::id(b)}, loc));
         }
         if (typeDef != nullptr &&
             (typeDef->opcode == Op::OpTypeStruct || typeDef->opcode == Op::OpTypeArray)) {
@@ -287,7 +298,8 @@ private:
             }
             return finish(builder_.make(Op::OpCompositeConstruct, type, std::move(members), loc));
         }
-        return finish(builder_.make(Op::OpSelect, type, {ir::id(c.value), ir::id(a), ir::id(b)}, loc));
+        return finish(
+            builder_.make(Op::OpSelect, type, {ir::id(c.value), ir::id(a), ir::id(b)}, loc));
     }
 
     void flattenPhi(std::size_t x, const ir::Instruction& phi) {
@@ -312,8 +324,8 @@ private:
         Id value = resolved(incoming.back().first);
         for (std::size_t i = incoming.size() - 1; i-- > 0;) {
             const auto [v, p] = incoming[i];
-            const Condition taken = logical(Op::OpLogicalAnd, relativeCondition(d, p),
-                                            edgeCondition(p, x), phi.loc);
+            const Condition taken =
+                logical(Op::OpLogicalAnd, relativeCondition(d, p), edgeCondition(p, x), phi.loc);
             value = select(phi.type, taken, resolved(v), value, phi.loc, i == 0 ? phi.result : 0);
         }
     }
@@ -326,7 +338,8 @@ private:
     std::vector<std::size_t> idom_;
     std::vector<std::size_t> ipdom_;
     std::vector<std::unordered_map<std::size_t, Condition>> relative_;
-    std::unordered_map<Id, Id> negated_;
+    std::unordered_map<Id, Id> negated_;     // condition -> its negation
+    std::unordered_map<Id, Id> negationOf_;  // negation -> the condition
     std::map<std::pair<Id, std::uint32_t>, Id> caseEquals_;
     std::unordered_map<Id, Id> substitute_;
     std::vector<ir::Instruction> out_;

@@ -26,6 +26,8 @@ public:
 
 }  // namespace
 
-std::unique_ptr<Step> makeMarkLoopsForUnrollStep() { return std::make_unique<MarkLoopsForUnroll>(); }
+std::unique_ptr<Step> makeMarkLoopsForUnrollStep() {
+    return std::make_unique<MarkLoopsForUnroll>();
+}
 
 }  // namespace blc::frontend

@@ -17,10 +17,10 @@ public:
     Status run(ir::Module& module, NormalizeContext& context) override {
         spvtools::Optimizer optimizer(SPV_ENV_VULKAN_1_1);
         std::string errors;
-        optimizer.SetMessageConsumer([&](spv_message_level_t level, const char*,
-                                         const spv_position_t&, const char* text) {
-            if (level <= SPV_MSG_ERROR) errors += std::string(text) + "\n";
-        });
+        optimizer.SetMessageConsumer(
+            [&](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
+                if (level <= SPV_MSG_ERROR) errors += std::string(text) + "\n";
+            });
         if (!optimizer.RegisterPassFromFlag(flag_)) {
             context.sink({Severity::Error, "", 0, 0, "unknown spirv-opt pass " + flag_});
             return Status::Internal;

@@ -10,34 +10,32 @@ namespace {
 std::vector<std::unique_ptr<Step>> makeSteps() {
     std::vector<std::unique_ptr<Step>> steps;
     auto opt = [&](const char* flag) { steps.push_back(makeOptimizerStep(flag)); };
+    // Locals to SSA values; run again after unrolling, which makes array indices constant.
+    auto promoteLocals = [&] {
+        opt("--scalar-replacement=0");
+        opt("--convert-local-access-chains");
+        opt("--eliminate-local-single-block");
+        opt("--eliminate-local-single-store");
+        opt("--ssa-rewrite");
+        opt("--eliminate-dead-code-aggressive");  // ssa-rewrite leaves the stores it made dead
+        opt("--ccp");
+    };
     steps.push_back(makeCheckUnsupportedStep());
     opt("--merge-return");  // early returns, so that every function can be inlined
     opt("--inline-entry-points-exhaustive");
     steps.push_back(makeCheckCallsInlinedStep());
     opt("--eliminate-dead-functions");
     opt("--private-to-local");
-    opt("--scalar-replacement=0");
-    opt("--convert-local-access-chains");
-    opt("--eliminate-local-single-block");
-    opt("--eliminate-local-single-store");
-    opt("--ssa-rewrite");
-    opt("--eliminate-dead-code-aggressive");  // ssa-rewrite leaves the stores it made dead
-    opt("--ccp");
+    promoteLocals();
     steps.push_back(makeMarkLoopsForUnrollStep());
     opt("--loop-unroll");
-    opt("--ccp");
+    opt("--ccp");  // the unrolled counters become constants, and so do array indices
+    promoteLocals();
     opt("--eliminate-dead-branches");
-    opt("--eliminate-dead-code-aggressive");
     steps.push_back(makeCheckLoopsUnrolledStep());
     steps.push_back(makeFlattenBranchesStep());
-    // Unrolled loops leave local arrays indexed by constants: promote them now.
-    opt("--scalar-replacement=0");
-    opt("--eliminate-local-single-block");
-    opt("--ssa-rewrite");
-    opt("--ccp");
     opt("--simplify-instructions");
     opt("--eliminate-insert-extract");
-    opt("--eliminate-dead-code-aggressive");
     opt("--redundancy-elimination");
     opt("--eliminate-dead-code-aggressive");
     return steps;
@@ -78,7 +76,8 @@ Status normalize(ir::Module& module, const CompileOptions& options,
             sink({Severity::Error, "", 0, 0, "step " + step->name() + " lost the entry point"});
             return Status::Internal;
         }
-        if (options.afterStep) options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
+        if (options.afterStep)
+            options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
     }
     return Status::Ok;
 }

@@ -13,7 +13,7 @@ namespace blc::frontend {
 struct NormalizeContext {
     const CompileOptions& options;
     const DiagnosticConsumer& sink;
-    std::vector<ir::SourceLoc> loops;      // loop headers seen before unrolling
+    std::vector<ir::SourceLoc> loops;  // loop headers seen before unrolling
 };
 
 // A step reports refusals itself (at their source line) and returns the status to stop with.

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs blc's build dependencies from Debian's archive (only those missing), then configures
+# and builds into build/. Safe to run again: fast when everything is present.
+# Extra CMake arguments: BLC_CMAKE_ARGS="-DBLC_WERROR=ON" ./setup.sh
+set -euo pipefail
+cd "$(dirname "$0")"
+
+packages=(
+  cmake ninja-build g++            # build
+  glslang-dev glslang-tools         # GLSL front end
+  spirv-tools spirv-headers         # optimizer passes, validator, headers
+  catch2 llvm-14-tools              # unit tests, FileCheck
+  clang-format clang-tidy           # formatting and lint checks (ctest runs them)
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  if [ "$(id -u)" -ne 0 ]; then sudo=sudo; fi
+  echo "setup: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# shellcheck disable=SC2086  # BLC_CMAKE_ARGS is a list of arguments
+cmake -S . -B build -G Ninja ${BLC_CMAKE_ARGS:-} > build.log 2>&1 || { cat build.log; exit 1; }
+cmake --build build

@@ -1,0 +1,18 @@
+# FileCheck silently ignores a directive without its colon ("CHECK foo"): refuse such lines, and
+# files without any directive.
+file(GLOB files ${DIR}/*.glsl)
+foreach(file ${files})
+  file(STRINGS ${file} lines)
+  set(count 0)
+  foreach(line IN LISTS lines)
+    if(line MATCHES "CHECK(-[A-Z]+)?[^-A-Z:]" AND NOT line MATCHES "CHECK(-[A-Z]+)?:")
+      message(FATAL_ERROR "${file}: directive without a colon: ${line}")
+    endif()
+    if(line MATCHES "CHECK(-[A-Z]+)?:")
+      math(EXPR count "${count} + 1")
+    endif()
+  endforeach()
+  if(count EQUAL 0)
+    message(FATAL_ERROR "${file} has no CHECK line")
+  endif()
+endforeach()

@@ -1,0 +1,5 @@
+#version 450
+// Includes a file with an error: the diagnostic must name the included file and its line.
+#include "broken.glsl"
+
+float shade(vec2 p) { return broken(p.x); }

@@ -1,0 +1,2 @@
+#version 450
+int shade(vec2 p) { return int(p.x); }

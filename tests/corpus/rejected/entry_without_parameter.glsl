@@ -1,0 +1,2 @@
+#version 450
+float shade() { return 1.0; }

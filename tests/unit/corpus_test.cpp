@@ -1,0 +1,106 @@
+// Normalization of the whole corpus through the public API: one block, valid, and the stated
+// entry signature; the normalized module round-trips through the IR.
+#include "glslang_module.hpp"
+
+#include "blc/compiler.hpp"
+#include "ir/binary.hpp"
+#include "ir/text.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <spirv-tools/libspirv.hpp>
+
+namespace {
+
+using namespace blc;
+
+CompileResult compileQuietly(const std::string& path, const CompileOptions& options = {}) {
+    std::string messages;
+    CompileResult r =
+        compileFile(path, options, [&](const Diagnostic& d) { messages += format(d) + "\n"; });
+    INFO(messages);
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("every corpus shader normalizes to one valid block", "[normalize]") {
+    const auto files = test::corpusFiles();
+    REQUIRE(files.size() >= 20);
+    for (const std::string& file : files) {
+        INFO(file);
+        const CompileResult r = compileQuietly(file);
+        REQUIRE(r.status == Status::Ok);
+        CHECK(r.stats.blocks == 1);
+
+        // Independently of the library's own check: validate, and look at every function.
+        spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_1);
+        CHECK(tools.Validate(r.spirv));
+        const ir::ReadResult read = ir::readModule(r.spirv);
+        REQUIRE(read.module.has_value());
+        REQUIRE(read.module->functions.size() == 1);
+        const ir::Function& main = read.module->functions[0];
+        REQUIRE(main.blocks.size() == 1);
+        for (const ir::Instruction& inst : main.blocks[0].body) {
+            CHECK(inst.opcode != spv::Op::OpPhi);
+            CHECK(inst.opcode != spv::Op::OpFunctionCall);
+            CHECK(inst.opcode != spv::Op::OpBranchConditional);
+            CHECK(inst.opcode != spv::Op::OpVariable);  // every local became an SSA value
+        }
+        CHECK(ir::writeModule(*read.module) == r.spirv);
+    }
+}
+
+TEST_CASE("the entry signature is read from the source", "[normalize]") {
+    const CompileResult vec3In2 = compileQuietly(test::sourcePath("shaders/default.glsl"));
+    REQUIRE(vec3In2.status == Status::Ok);
+    CHECK(vec3In2.entry.name == "shade");
+    CHECK(vec3In2.entry.resultComponents == 3);
+    CHECK(vec3In2.entry.parameterComponents == std::vector<unsigned>{2});
+
+    const CompileResult withTime =
+        compileQuietly(test::sourcePath("tests/corpus/normalize/29_second_time_parameter.glsl"));
+    REQUIRE(withTime.status == Status::Ok);
+    CHECK(withTime.entry.parameterComponents == std::vector<unsigned>{2, 1});
+}
+
+TEST_CASE("a diagnostic names the user's file and line, not the composed unit's", "[frontend]") {
+    std::vector<Diagnostic> diagnostics;
+    const std::string source = "#version 450\n\nfloat shade(vec2 p) {\n    return q.x;\n}\n";
+    const CompileResult r = compileSource(source, "mine.glsl", {},
+                                          [&](const Diagnostic& d) { diagnostics.push_back(d); });
+    CHECK(r.status == Status::GlslError);
+    REQUIRE_FALSE(diagnostics.empty());
+    CHECK(diagnostics[0].file == "mine.glsl");
+    CHECK(diagnostics[0].line == 4);
+    CHECK(diagnostics[0].message.find("'q'") != std::string::npos);
+}
+
+TEST_CASE("the unroll limit is enforced at the loop's line", "[normalize]") {
+    CompileOptions options;
+    options.maxUnrolledInstructions = 100;
+    std::vector<Diagnostic> diagnostics;
+    const CompileResult r =
+        compileFile(test::sourcePath("tests/corpus/normalize/14_loop_64_iterations.glsl"), options,
+                    [&](const Diagnostic& d) { diagnostics.push_back(d); });
+    CHECK(r.status == Status::Unsupported);
+    REQUIRE(diagnostics.size() == 1);
+    CHECK(diagnostics[0].message.find("more than the limit of 100") != std::string::npos);
+    CHECK(diagnostics[0].line > 0);
+    CHECK(r.spirv.empty());
+}
+
+TEST_CASE("the step callback sees every normalization step in order", "[normalize]") {
+    std::vector<std::string> steps;
+    CompileOptions options;
+    options.afterStep = [&](std::string_view step, const std::string& assembly) {
+        steps.emplace_back(step);
+        CHECK(assembly.find("OpEntryPoint") != std::string::npos);
+    };
+    const CompileResult r = compileFile(test::sourcePath("shaders/default.glsl"), options, {});
+    REQUIRE(r.status == Status::Ok);
+    REQUIRE(steps.size() > 10);
+    CHECK(steps.front() == "glslang");
+    CHECK(std::find(steps.begin(), steps.end(), "flatten-branches") != steps.end());
+    CHECK(std::find(steps.begin(), steps.end(), "loop-unroll") != steps.end());
+}
