@@ -26,9 +26,8 @@ std::string opcodeName(const ir::Module& module, const ir::Instruction& inst) {
 // language and file, drop the text, so modules and dumps stay small.
 void dropEmbeddedSource(ir::Module& module) {
     auto& debug = module.section(ir::Section::DebugSource);
-    std::erase_if(debug, [](const ir::Instruction& i) {
-        return i.opcode == spv::Op::OpSourceContinued;
-    });
+    std::erase_if(debug,
+                  [](const ir::Instruction& i) { return i.opcode == spv::Op::OpSourceContinued; });
     for (ir::Instruction& inst : debug)
         if (inst.opcode == spv::Op::OpSource && inst.operands.size() > 3) inst.operands.resize(3);
 }

@@ -10,7 +10,9 @@ float shade(vec2 p) {
 // CHECK-LABEL: ; ---- after glslang ----
 // CHECK: OpFunctionCall %float %shade_vf2_
 // CHECK-LABEL: ; ---- after inline-entry-points-exhaustive ----
+// CHECK: %main = OpFunction
 // CHECK-NOT: OpFunctionCall
+// CHECK: OpFunctionEnd
 // CHECK-LABEL: ; ---- after eliminate-dead-functions ----
 // CHECK: %main = OpFunction
 // CHECK-NOT: OpFunction %float
