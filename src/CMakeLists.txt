@@ -34,3 +34,17 @@ target_compile_definitions(blc PRIVATE BLC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(blc PRIVATE
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   SPIRV-Tools-opt SPIRV-Tools-static)
+
+# GLSL.std.450 instruction names, from SPIRV-Headers' grammar (for statistics and reports).
+find_file(BLC_GLSL_STD_450_GRAMMAR extinst.glsl.std.450.grammar.json PATHS /usr/include/spirv/unified1 REQUIRED)
+file(READ ${BLC_GLSL_STD_450_GRAMMAR} grammar_json)
+string(JSON count LENGTH "${grammar_json}" instructions)
+math(EXPR last "${count} - 1")
+set(BLC_GLSL_STD_450_NAMES "")
+foreach(i RANGE ${last})
+  string(JSON opname GET "${grammar_json}" instructions ${i} opname)
+  string(JSON opcode GET "${grammar_json}" instructions ${i} opcode)
+  string(APPEND BLC_GLSL_STD_450_NAMES "        case ${opcode}: return \"${opname}\";\n")
+endforeach()
+configure_file(ir/glsl_std_450_names.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/glsl_std_450_names.cpp @ONLY)
+target_sources(blc PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/glsl_std_450_names.cpp)

@@ -6,6 +6,7 @@
 #include "frontend/normalize/pipeline.hpp"
 #include "frontend/source_file.hpp"
 #include "ir/binary.hpp"
+#include "ir/glsl_std_450_names.hpp"
 #include "ir/text.hpp"
 
 #include <spirv-tools/libspirv.hpp>
@@ -13,13 +14,17 @@
 namespace blc {
 namespace {
 
+// "OpFMul", or "GLSL.std.450 Sin" for extended instructions.
 std::string opcodeName(const ir::Module& module, const ir::Instruction& inst) {
     if (inst.opcode == spv::Op::OpExtInst) {
-        // Name GLSL.std.450 instructions by their number: "GLSL.std.450 13".
-        return "OpExtInst " + std::to_string(inst.operandWord(1));
+        std::string set;
+        for (const ir::Instruction& import : module.section(ir::Section::ExtInstImport))
+            if (import.result == inst.operandWord(0)) set = ir::decodeString(import.operands);
+        const char* name =
+            set == "GLSL.std.450" ? ir::glslStd450Name(inst.operandWord(1)) : nullptr;
+        return set + " " + (name != nullptr ? name : std::to_string(inst.operandWord(1)));
     }
-    (void)module;
-    return spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
+    return std::string("Op") + spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
 }
 
 // glslang embeds the whole composed unit (runtime and wrapper included) in OpSource; keep the

@@ -4,6 +4,7 @@
 #include "ir/binary.hpp"
 #include "ir/builder.hpp"
 #include "ir/def_use.hpp"
+#include "ir/glsl_std_450_names.hpp"
 #include "ir/text.hpp"
 
 #include <catch2/catch.hpp>
@@ -140,4 +141,12 @@ TEST_CASE("literal strings pack as SPIR-V specifies", "[ir]") {
     CHECK(ir::decodeString(words) == "main");
     CHECK(ir::decodeString(ir::encodeString("abc")) == "abc");
     CHECK(ir::decodeString(ir::encodeString("")) == "");
+}
+
+TEST_CASE("GLSL.std.450 names come from the grammar", "[ir]") {
+    CHECK(std::string(ir::glslStd450Name(13)) == "Sin");  // numbers as GLSL.std.450.h defines them
+    CHECK(std::string(ir::glslStd450Name(50)) == "Fma");
+    CHECK(std::string(ir::glslStd450Name(1)) == "Round");
+    CHECK(ir::glslStd450Name(0) == nullptr);
+    CHECK(ir::glslStd450Name(100000) == nullptr);
 }
