@@ -98,10 +98,8 @@ Status reportLog(const std::string& log, const std::string& userFile,
                  m[4].str()};
         } else if (std::regex_match(line, m, unlocated)) {
             d = {Severity::Error, userFile, 0, 0, m[2].str()};
-        } else if (!line.empty() && line.front() == ' ' && status != Status::Ok) {
-            continue;  // continuation lines of a multi-line glslang message
         } else {
-            continue;
+            continue;  // summaries and continuation lines of multi-line messages
         }
         if (std::regex_search(d.message, summary)) continue;
         // "'' :  syntax error" has no token to name; glslang pads some messages with blanks.
