@@ -15,6 +15,7 @@ add_library(blc STATIC
   ir/text.cpp
   frontend/source_file.cpp
   frontend/composer.cpp
+  frontend/front_end.cpp
   frontend/glsl_compiler.cpp
   frontend/entry_point.cpp
   frontend/normalize/pipeline.cpp

@@ -1,8 +1,7 @@
 // The public compile API: front end, normalization, validation, statistics.
 #include "blc/compiler.hpp"
 
-#include "frontend/composer.hpp"
-#include "frontend/glsl_compiler.hpp"
+#include "frontend/front_end.hpp"
 #include "frontend/normalize/pipeline.hpp"
 #include "frontend/source_file.hpp"
 #include "ir/binary.hpp"
@@ -37,11 +36,10 @@ void dropEmbeddedSource(ir::Module& module) {
         if (inst.opcode == spv::Op::OpSource && inst.operands.size() > 3) inst.operands.resize(3);
 }
 
-ModuleStats statistics(const ir::Module& module) {
+ModuleStats statistics(ir::Module& module) {
     ModuleStats stats;
     stats.functions = module.functions.size();
-    ir::Module& m = const_cast<ir::Module&>(module);
-    if (const ir::Function* entry = frontend::entryFunction(m)) {
+    if (const ir::Function* entry = frontend::entryFunction(module)) {
         stats.blocks = entry->blocks.size();
         for (const ir::Block& b : entry->blocks)
             for (const ir::Instruction& inst : b.body) {
@@ -58,30 +56,13 @@ CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
     CompileResult result;
-    result.dependencies.push_back(name);
-    const std::string text(source);
-    if (!frontend::checkIsText(text, name, diagnostics)) {
-        result.status = Status::GlslError;
-        return result;
-    }
-
-    frontend::ComposedSource composed;
-    if (!frontend::composeSource(text, name, options.defines, "", &composed, diagnostics)) {
-        result.status = Status::GlslError;
-        return result;
-    }
-    frontend::GlslInput input{composed.text, name, &options};
-    result.status = frontend::findEntry(input, &result.entry, &result.dependencies, diagnostics);
+    frontend::FrontEndOutput glsl;
+    result.status = frontend::compileGlsl(std::string(source), name, options, &glsl, diagnostics);
+    result.entry = glsl.entry;
+    result.dependencies = glsl.dependencies;
     if (result.status != Status::Ok) return result;
 
-    const std::string wrapper = frontend::computeWrapper(result.entry);
-    frontend::composeSource(text, name, options.defines, wrapper, &composed, diagnostics);
-    input.text = composed.text;
-    std::vector<std::uint32_t> spirv;
-    result.status = frontend::generateSpirv(input, &spirv, diagnostics);
-    if (result.status != Status::Ok) return result;
-
-    ir::ReadResult read = ir::readModule(spirv);
+    ir::ReadResult read = ir::readModule(glsl.spirv);
     if (!read.module) {
         diagnostics({Severity::Error, "", 0, 0, "cannot read glslang's module: " + read.error});
         result.status = Status::Internal;
@@ -109,11 +90,10 @@ CompileResult compileSource(std::string_view source, const std::string& name,
 CompileResult compileFile(const std::string& path, const CompileOptions& options,
                           const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
-    bool ioError = false;
-    std::optional<std::string> text = frontend::readSourceFile(path, diagnostics, &ioError);
+    std::optional<std::string> text = frontend::readSourceFile(path, diagnostics);
     if (!text) {
         CompileResult result;
-        result.status = ioError ? Status::UsageOrIo : Status::GlslError;
+        result.status = Status::UsageOrIo;
         return result;
     }
     return compileSource(*text, path, options, diagnostics);

@@ -24,8 +24,8 @@ std::string glslType(unsigned components) {
 }  // namespace
 
 bool composeSource(const std::string& userText, const std::string& userName,
-                   const std::vector<Define>& defines, const std::string& wrapper,
-                   ComposedSource* out, const DiagnosticConsumer& sink) {
+                   const std::vector<Define>& defines, ComposedSource* out,
+                   const DiagnosticConsumer& sink) {
     static const std::regex versionLine(R"(^[ \t]*#[ \t]*version[ \t]+(\d+)[^\n]*)");
     std::string body = userText;
     std::smatch match;
@@ -60,9 +60,12 @@ bool composeSource(const std::string& userText, const std::string& userName,
     text << lineDirective(userName) << body;
     if (!body.empty() && body.back() != '\n') text << '\n';
     text << lineDirective(std::string(kRuntimeFileName)) << runtimeSource();
-    if (!wrapper.empty()) text << '\n' << lineDirective(kWrapperName) << wrapper;
     out->text = text.str();
     return true;
+}
+
+std::string withWrapper(const ComposedSource& composed, const std::string& wrapper) {
+    return composed.text + '\n' + lineDirective(kWrapperName) + wrapper;
 }
 
 std::string computeWrapper(const EntrySignature& entry) {

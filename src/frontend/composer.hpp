@@ -18,8 +18,11 @@ struct ComposedSource {
 // The user's `#version` line decides the version (450 when absent); it is blanked in place so
 // line numbers do not move. Returns false after reporting a version blc cannot compile.
 bool composeSource(const std::string& userText, const std::string& userName,
-                   const std::vector<Define>& defines, const std::string& wrapper,
-                   ComposedSource* out, const DiagnosticConsumer& sink);
+                   const std::vector<Define>& defines, ComposedSource* out,
+                   const DiagnosticConsumer& sink);
+
+// The composed unit followed by the wrapper main().
+std::string withWrapper(const ComposedSource& composed, const std::string& wrapper);
 
 // The compute shader main() that feeds the entry function from a storage buffer and stores its
 // result: binding 0 holds each invocation's parameters packed as floats, binding 1 the results.

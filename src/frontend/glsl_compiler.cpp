@@ -104,7 +104,8 @@ Status reportLog(const std::string& log, const std::string& userFile,
         if (std::regex_search(d.message, summary)) continue;
         // "'' :  syntax error" has no token to name; glslang pads some messages with blanks.
         if (d.message.rfind("'' : ", 0) == 0) d.message.erase(0, 5);
-        d.message = std::regex_replace(d.message, std::regex("^ +| +$"), "");
+        static const std::regex padding("^ +| +$");
+        d.message = std::regex_replace(d.message, padding, "");
         d.severity = m[1].str() == "ERROR" ? Severity::Error : Severity::Warning;
         if (d.severity == Severity::Error) {
             if (status == Status::Ok) status = Status::GlslError;

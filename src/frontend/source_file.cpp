@@ -7,9 +7,7 @@
 
 namespace blc::frontend {
 
-std::optional<std::string> readSourceFile(const std::string& path, const DiagnosticConsumer& sink,
-                                          bool* ioError) {
-    *ioError = true;
+std::optional<std::string> readSourceFile(const std::string& path, const DiagnosticConsumer& sink) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         sink({Severity::Error, "", 0, 0, "cannot read '" + path + "': " + std::strerror(errno)});
@@ -21,10 +19,7 @@ std::optional<std::string> readSourceFile(const std::string& path, const Diagnos
         sink({Severity::Error, "", 0, 0, "cannot read '" + path + "'"});
         return std::nullopt;
     }
-    *ioError = false;
-    std::string s = text.str();
-    if (!checkIsText(s, path, sink)) return std::nullopt;
-    return s;
+    return text.str();
 }
 
 bool checkIsText(const std::string& text, const std::string& name, const DiagnosticConsumer& sink) {

@@ -8,10 +8,8 @@
 
 namespace blc::frontend {
 
-// The file's text, or nothing after reporting why it cannot be used. `ioError` tells whether
-// the failure was reading the file (true) or its content (false).
-std::optional<std::string> readSourceFile(const std::string& path, const DiagnosticConsumer& sink,
-                                          bool* ioError);
+// The file's bytes, or nothing after reporting why it cannot be read.
+std::optional<std::string> readSourceFile(const std::string& path, const DiagnosticConsumer& sink);
 
 // Reports (at its line) a NUL byte or other control byte that no GLSL text contains.
 bool checkIsText(const std::string& text, const std::string& name, const DiagnosticConsumer& sink);

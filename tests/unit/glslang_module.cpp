@@ -1,7 +1,6 @@
 #include "glslang_module.hpp"
 
-#include "frontend/composer.hpp"
-#include "frontend/glsl_compiler.hpp"
+#include "frontend/front_end.hpp"
 #include "frontend/source_file.hpp"
 
 #include <algorithm>
@@ -26,23 +25,11 @@ std::vector<std::string> corpusFiles() {
 std::vector<std::uint32_t> glslangModule(const std::string& path) {
     std::string failure;
     const DiagnosticConsumer sink = [&](const Diagnostic& d) { failure += format(d) + "\n"; };
-    bool ioError = false;
-    const auto text = frontend::readSourceFile(path, sink, &ioError);
-    CompileOptions options;
-    frontend::ComposedSource composed;
-    EntrySignature entry;
-    std::vector<std::string> deps;
-    std::vector<std::uint32_t> words;
-    if (!text || !frontend::composeSource(*text, path, {}, "", &composed, sink))
+    const auto text = frontend::readSourceFile(path, sink);
+    frontend::FrontEndOutput out;
+    if (!text || frontend::compileGlsl(*text, path, {}, &out, sink) != Status::Ok)
         throw std::runtime_error(failure);
-    frontend::GlslInput input{composed.text, path, &options};
-    if (frontend::findEntry(input, &entry, &deps, sink) != Status::Ok)
-        throw std::runtime_error(failure);
-    frontend::composeSource(*text, path, {}, frontend::computeWrapper(entry), &composed, sink);
-    input.text = composed.text;
-    if (frontend::generateSpirv(input, &words, sink) != Status::Ok)
-        throw std::runtime_error(failure);
-    return words;
+    return out.spirv;
 }
 
 }  // namespace blc::test

@@ -33,9 +33,11 @@ const ir::Instruction* rootVariable(const ir::DefUse& du, ir::Id pointer) {
     return def != nullptr && def->opcode == Op::OpVariable ? def : nullptr;
 }
 
-bool writesResult(const ir::Module& module, const ir::DefUse& du, const ir::Instruction* var) {
-    const ir::Instruction* pointerType = du.def(var->type);
-    return pointerType != nullptr && module.nameOf(pointerType->operandWord(1)) == kResultBlock;
+// The OpName of the type a variable points to (a buffer's block type), or "".
+std::string pointeeName(const ir::Module& module, const ir::DefUse& du,
+                        const ir::Instruction& var) {
+    const ir::Instruction* pointerType = du.def(var.type);
+    return pointerType != nullptr ? module.nameOf(pointerType->operandWord(1)) : "";
 }
 
 class CheckUnsupported : public Step {
@@ -69,12 +71,12 @@ public:
                         if (var == nullptr) continue;
                         const auto storage = static_cast<spv::StorageClass>(var->operandWord(0));
                         if (storage == spv::StorageClass::Function ||
-                            storage == spv::StorageClass::Private || writesResult(module, du, var))
+                            storage == spv::StorageClass::Private)
                             continue;
+                        const std::string block = pointeeName(module, du, *var);
+                        if (block == kResultBlock) continue;
                         std::string name = module.nameOf(var->result);
-                        if (name.empty())  // an anonymous block: name its block type
-                            if (const ir::Instruction* pointer = du.def(var->type))
-                                name = module.nameOf(pointer->operandWord(1));
+                        if (name.empty()) name = block;  // an anonymous block instance
                         refuse(inst,
                                "writes to memory are not supported (here: " +
                                    (name.empty() ? std::string("a buffer") : "'" + name + "'") +

@@ -60,12 +60,6 @@ ir::Function* entryFunction(ir::Module& module) {
     return module.findFunction(entryPoints.front().operandWord(1));
 }
 
-std::vector<std::string> normalizationSteps() {
-    std::vector<std::string> names;
-    for (const auto& step : makeSteps()) names.push_back(step->name());
-    return names;
-}
-
 Status normalize(ir::Module& module, const CompileOptions& options,
                  const DiagnosticConsumer& sink) {
     NormalizeContext context{options, sink, {}};

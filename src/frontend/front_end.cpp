@@ -1,0 +1,22 @@
+#include "frontend/front_end.hpp"
+
+#include "frontend/composer.hpp"
+#include "frontend/glsl_compiler.hpp"
+#include "frontend/source_file.hpp"
+
+namespace blc::frontend {
+
+Status compileGlsl(const std::string& text, const std::string& name, const CompileOptions& options,
+                   FrontEndOutput* out, const DiagnosticConsumer& sink) {
+    out->dependencies = {name};
+    if (!checkIsText(text, name, sink)) return Status::GlslError;
+    ComposedSource composed;
+    if (!composeSource(text, name, options.defines, &composed, sink)) return Status::GlslError;
+    GlslInput input{composed.text, name, &options};
+    const Status found = findEntry(input, &out->entry, &out->dependencies, sink);
+    if (found != Status::Ok) return found;
+    input.text = withWrapper(composed, computeWrapper(out->entry));
+    return generateSpirv(input, &out->spirv, sink);
+}
+
+}  // namespace blc::frontend
