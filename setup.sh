@@ -6,9 +6,12 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 packages=(
-  cmake ninja-build g++            # build
+  cmake ninja-build g++ pkgconf    # build
   glslang-dev glslang-tools         # GLSL front end
   spirv-tools spirv-headers         # optimizer passes, validator, headers
+  libvulkan-dev mesa-vulkan-drivers # Vulkan loader and lavapipe, the CPU device
+  vulkan-validationlayers           # validation in the test suite
+  libopenimageio-dev libglm-dev     # images; double-precision references in tests
   catch2 llvm-14-tools              # unit tests, FileCheck
   clang-format clang-tidy           # formatting and lint checks (ctest runs them)
 )

@@ -2,7 +2,7 @@
 // The default demo: concentric rings over a checkerboard, seen at growing frequency. Its
 // fine rings alias badly when sampled once per pixel, which is what blc is for.
 
-const float kScale = 0.002;
+const float kScale = 0.008;
 
 float checker(vec2 q) {
     vec2 cell = floor(q);

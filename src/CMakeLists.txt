@@ -7,6 +7,7 @@ configure_file(frontend/runtime_source.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/runtim
 add_library(blc STATIC
   api/compiler.cpp
   api/diagnostic.cpp
+  api/evaluate.cpp
   ir/module.cpp
   ir/reader.cpp
   ir/writer.cpp
@@ -25,6 +26,11 @@ add_library(blc STATIC
   frontend/normalize/check_unsupported.cpp
   frontend/normalize/check_loops.cpp
   frontend/normalize/flatten_branches.cpp
+  eval/vulkan_device.cpp
+  eval/compute_dispatch.cpp
+  eval/gaussian_samples.cpp
+  image/image_file.cpp
+  image/image_difference.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp
 )
 add_library(blc::blc ALIAS blc)
@@ -34,7 +40,7 @@ target_include_directories(blc
 target_compile_definitions(blc PRIVATE BLC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(blc PRIVATE
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  SPIRV-Tools-opt SPIRV-Tools-static)
+  SPIRV-Tools-opt SPIRV-Tools-static Vulkan::Vulkan PkgConfig::OpenImageIO)
 
 # GLSL.std.450 instruction names, from SPIRV-Headers' grammar (for statistics and reports).
 find_file(BLC_GLSL_STD_450_GRAMMAR extinst.glsl.std.450.grammar.json PATHS /usr/include/spirv/unified1 REQUIRED)

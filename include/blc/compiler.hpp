@@ -20,6 +20,7 @@ enum class Status {
     GlslError = 2,    // the GLSL does not compile
     Unsupported = 3,  // valid GLSL that blc cannot make straight-line
     Internal = 4,     // a bug in blc
+    Device = 5,       // no usable Vulkan device, or the device failed
 };
 
 struct Define {
@@ -27,8 +28,22 @@ struct Define {
     std::string value;  // empty: "#define NAME 1", as C compilers do for -DNAME
 };
 
+// What the compute kernel around the entry function computes for each input point. Every kernel
+// reads binding 0 (per point: the mean of each parameter, then the variance of the first) and
+// writes binding 1.
+enum class Kernel {
+    Point,               // the entry function once, at the input's mean
+    SampleMean,          // the mean of N samples drawn around the mean: N is a push constant, the
+                         // standard normal offsets are in binding 2
+    SampleMeanAndError,  // the same, followed by the standard error of each result component
+};
+
 struct CompileOptions {
     std::string entry = "shade";
+    Kernel kernel = Kernel::Point;
+    // Normalize the entry function to one basic block. Sampled kernels are never normalized:
+    // their sample loop has a trip count known only when they run.
+    bool normalize = true;
     std::vector<std::string> includeDirs;
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.
@@ -54,11 +69,17 @@ struct ModuleStats {
 
 struct CompileResult {
     Status status = Status::Internal;
-    std::vector<std::uint32_t> spirv;  // the normalized module, validated; empty on failure
+    std::vector<std::uint32_t> spirv;  // the module, validated; empty on failure
     EntrySignature entry;
+    Kernel kernel = Kernel::Point;
     ModuleStats stats;
     std::vector<std::string> dependencies;  // every file read: the shader and its includes
 };
+
+// Floats per input point of a kernel: every parameter's mean, then the first one's variance.
+unsigned inputStride(const EntrySignature& entry);
+// Floats per result of a kernel: the result, followed by its standard error where there is one.
+unsigned resultStride(const EntrySignature& entry, Kernel kernel);
 
 // Compiles the GLSL file at `path` and normalizes the entry function to one basic block.
 CompileResult compileFile(const std::string& path, const CompileOptions& options,

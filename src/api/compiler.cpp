@@ -52,6 +52,16 @@ ModuleStats statistics(ir::Module& module) {
 
 }  // namespace
 
+unsigned inputStride(const EntrySignature& entry) {
+    unsigned stride = 0;
+    for (const unsigned c : entry.parameterComponents) stride += c;
+    return entry.parameterComponents.empty() ? 0 : stride + entry.parameterComponents[0];
+}
+
+unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
+    return entry.resultComponents * (kernel == Kernel::SampleMeanAndError ? 2 : 1);
+}
+
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
@@ -71,14 +81,16 @@ CompileResult compileSource(std::string_view source, const std::string& name,
     dropEmbeddedSource(*read.module);
     if (options.afterStep)
         options.afterStep("glslang", ir::disassemble(ir::writeModule(*read.module)));
-    result.status = frontend::normalize(*read.module, options, diagnostics);
-    if (result.status != Status::Ok) return result;
+    result.kernel = options.kernel;
+    if (options.normalize && options.kernel == Kernel::Point) {
+        result.status = frontend::normalize(*read.module, options, diagnostics);
+        if (result.status != Status::Ok) return result;
+    }
 
     std::vector<std::uint32_t> normalized = ir::writeModule(*read.module);
     const std::string invalid = ir::validate(normalized);
     if (!invalid.empty()) {
-        diagnostics(
-            {Severity::Error, "", 0, 0, "the normalized module does not validate: " + invalid});
+        diagnostics({Severity::Error, "", 0, 0, "the module does not validate: " + invalid});
         result.status = Status::Internal;
         return result;
     }

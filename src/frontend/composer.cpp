@@ -68,33 +68,74 @@ std::string withWrapper(const ComposedSource& composed, const std::string& wrapp
     return composed.text + '\n' + lineDirective(kWrapperName) + wrapper;
 }
 
-std::string computeWrapper(const EntrySignature& entry) {
-    unsigned inputStride = 0;
-    for (unsigned c : entry.parameterComponents) inputStride += c;
+std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
+    const std::vector<unsigned>& params = entry.parameterComponents;
+    const unsigned results = entry.resultComponents;
+    const std::string resultType = glslType(results);
+    const bool sampled = kernel != Kernel::Point;
     std::ostringstream w;
     w << "layout(local_size_x = 64) in;\n"
       << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"
       << "layout(std430, set = 0, binding = 1) writeonly buffer BlcResults { float blc_results[]; "
-         "};\n"
-      << "void main() {\n"
-      << "    uint blc_in = gl_GlobalInvocationID.x * " << inputStride << "u;\n";
-    unsigned offset = 0;
-    for (std::size_t p = 0; p < entry.parameterComponents.size(); ++p) {
-        const unsigned n = entry.parameterComponents[p];
-        w << "    " << glslType(n) << " blc_arg" << p << " = " << glslType(n) << '(';
+         "};\n";
+    if (sampled)
+        w << "layout(std430, set = 0, binding = 2) readonly buffer BlcOffsets { float "
+             "blc_offsets[]; };\n"
+          << "layout(push_constant) uniform BlcSampling { uint blc_samples; };\n";
+    w << "void main() {\n"
+      << "    uint blc_in = gl_GlobalInvocationID.x * " << inputStride(entry) << "u;\n";
+    // Reads `n` floats from `buffer` at `index + offset` as a float or vector.
+    auto load = [&](const char* buffer, const std::string& index, unsigned offset, unsigned n) {
+        std::string text = glslType(n) + '(';
         for (unsigned c = 0; c < n; ++c)
-            w << (c ? ", " : "") << "blc_inputs[blc_in + " << offset + c << "u]";
-        w << ");\n";
-        offset += n;
+            text += (c ? ", " : "") + std::string(buffer) + '[' + index + " + " +
+                    std::to_string(offset + c) + "u]";
+        return text + ')';
+    };
+    unsigned offset = 0;
+    for (std::size_t p = 0; p < params.size(); ++p) {
+        w << "    " << glslType(params[p]) << " blc_arg" << p << " = "
+          << load("blc_inputs", "blc_in", offset, params[p]) << ";\n";
+        offset += params[p];
     }
-    w << "    " << glslType(entry.resultComponents) << " blc_result = " << entry.name << '(';
-    for (std::size_t p = 0; p < entry.parameterComponents.size(); ++p)
-        w << (p ? ", " : "") << "blc_arg" << p;
-    w << ");\n"
-      << "    uint blc_out = gl_GlobalInvocationID.x * " << entry.resultComponents << "u;\n";
-    for (unsigned c = 0; c < entry.resultComponents; ++c)
-        w << "    blc_results[blc_out + " << c << "u] = blc_result"
-          << (entry.resultComponents == 1 ? "" : "[" + std::to_string(c) + "]") << ";\n";
+    auto call = [&](const std::string& first) {
+        std::string text = entry.name + '(';
+        for (std::size_t p = 0; p < params.size(); ++p)
+            text += (p ? ", " : "") + (p == 0 ? first : "blc_arg" + std::to_string(p));
+        return text + ')';
+    };
+    if (!sampled) {
+        w << "    " << resultType << " blc_result = " << call("blc_arg0") << ";\n";
+    } else {
+        // The mean by Welford's update, which also gives the sum of squared deviations.
+        const unsigned n = params.empty() ? 0 : params[0];
+        w << "    " << resultType << " blc_result = " << resultType << "(0.0);\n"
+          << "    " << resultType << " blc_squares = " << resultType << "(0.0);\n";
+        if (n > 0)
+            w << "    " << glslType(n) << " blc_sigma = sqrt("
+              << load("blc_inputs", "blc_in", offset, n) << ");\n";
+        w << "    for (uint blc_k = 0u; blc_k < blc_samples; ++blc_k) {\n";
+        if (n > 0)
+            w << "        " << glslType(n) << " blc_x = blc_arg0 + blc_sigma * "
+              << load("blc_offsets", "blc_k * " + std::to_string(n) + "u", 0, n) << ";\n";
+        w << "        " << resultType << " blc_value = " << call("blc_x") << ";\n"
+          << "        " << resultType << " blc_delta = blc_value - blc_result;\n"
+          << "        blc_result += blc_delta / float(blc_k + 1u);\n"
+          << "        blc_squares += blc_delta * (blc_value - blc_result);\n"
+          << "    }\n";
+        if (kernel == Kernel::SampleMeanAndError)
+            w << "    float blc_n = float(blc_samples);\n"
+              << "    " << resultType
+              << " blc_error = sqrt(blc_squares / (blc_n * max(blc_n - 1.0, 1.0)));\n";
+    }
+    w << "    uint blc_out = gl_GlobalInvocationID.x * " << resultStride(entry, kernel) << "u;\n";
+    auto store = [&](const char* value, unsigned first) {
+        for (unsigned c = 0; c < results; ++c)
+            w << "    blc_results[blc_out + " << first + c << "u] = " << value
+              << (results == 1 ? "" : "[" + std::to_string(c) + "]") << ";\n";
+    };
+    store("blc_result", 0);
+    if (kernel == Kernel::SampleMeanAndError) store("blc_error", results);
     w << "}\n";
     return w.str();
 }

@@ -24,9 +24,9 @@ bool composeSource(const std::string& userText, const std::string& userName,
 // The composed unit followed by the wrapper main().
 std::string withWrapper(const ComposedSource& composed, const std::string& wrapper);
 
-// The compute shader main() that feeds the entry function from a storage buffer and stores its
-// result: binding 0 holds each invocation's parameters packed as floats, binding 1 the results.
-std::string computeWrapper(const EntrySignature& entry);
+// The compute shader main() of `kernel` (see Kernel): it feeds the entry function from binding 0
+// and stores the results in binding 1, one input point per invocation.
+std::string computeWrapper(const EntrySignature& entry, Kernel kernel);
 
 // The file name under which the wrapper appears in diagnostics and line info.
 inline constexpr const char* kWrapperName = "<blc wrapper>";

@@ -15,7 +15,7 @@ Status compileGlsl(const std::string& text, const std::string& name, const Compi
     GlslInput input{composed.text, name, &options};
     const Status found = findEntry(input, &out->entry, &out->dependencies, sink);
     if (found != Status::Ok) return found;
-    input.text = withWrapper(composed, computeWrapper(out->entry));
+    input.text = withWrapper(composed, computeWrapper(out->entry, options.kernel));
     return generateSpirv(input, &out->spirv, sink);
 }
 

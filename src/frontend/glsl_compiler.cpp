@@ -28,11 +28,14 @@ void initializeGlslang() {
 // #include <x> in the -I directories only; records every file it reads.
 class Includer : public glslang::TShader::Includer {
 public:
-    Includer(const std::vector<std::string>& dirs, std::vector<std::string>* dependencies)
-        : dirs_(dirs), dependencies_(dependencies) {}
+    Includer(const std::string& userFile, const std::vector<std::string>& dirs,
+             std::vector<std::string>* dependencies)
+        : userFile_(userFile), dirs_(dirs), dependencies_(dependencies) {}
 
     IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
-        const fs::path beside = fs::path(includer).parent_path() / header;
+        // glslang names no includer for the top-level string, which is the user's file.
+        const fs::path from = *includer != '\0' ? fs::path(includer) : fs::path(userFile_);
+        const fs::path beside = from.parent_path() / header;
         if (IncludeResult* r = tryOpen(beside)) return r;
         return includeSystem(header, includer, 0);
     }
@@ -63,6 +66,7 @@ private:
         return new IncludeResult(name, content->data(), content->size(), content);
     }
 
+    const std::string& userFile_;
     const std::vector<std::string>& dirs_;
     std::vector<std::string>* dependencies_;
 };
@@ -139,7 +143,7 @@ Status findEntry(const GlslInput& input, EntrySignature* entry,
     initializeGlslang();
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
-    Includer includer(input.options->includeDirs, dependencies);
+    Includer includer(input.userFile, input.options->includeDirs, dependencies);
     const bool parsed = shader->parse(GetDefaultResources(), 450, false, kMessages, includer);
     const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sink);
     if (!parsed) return logStatus == Status::Ok ? Status::GlslError : logStatus;
@@ -153,7 +157,7 @@ Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
     std::vector<std::string> ignored;
-    Includer includer(input.options->includeDirs, &ignored);
+    Includer includer(input.userFile, input.options->includeDirs, &ignored);
     // The first parse already reported the user's warnings: report errors only.
     const DiagnosticConsumer errorsOnly = [&](const Diagnostic& d) {
         if (d.severity == Severity::Error) sink(d);

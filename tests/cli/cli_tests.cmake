@@ -22,9 +22,9 @@ blc_cli_test(version EXIT 0 ARGS --version STDOUT "^blc [0-9]+\\.[0-9]+\\.[0-9]+
 blc_cli_test(unknown_option EXIT 1 ARGS compile ${demo} --entyr=shade LINES 1
   STDERR "^blc: error: unknown option '--entyr=shade'; did you mean '--entry'\\? \\(see 'blc --help'\\)\n$")
 blc_cli_test(unknown_command EXIT 1 ARGS compiel ${demo} LINES 1 STDERR "^blc: error: unknown command 'compiel'")
-blc_cli_test(missing_input EXIT 1 ARGS compile LINES 1 STDERR "no input file")
+blc_cli_test(missing_input EXIT 1 ARGS compile LINES 1 STDERR "missing input files; usage: blc compile SHADER.glsl")
 blc_cli_test(missing_value EXIT 1 ARGS compile ${demo} -o LINES 1 STDERR "option '-o' needs a value")
-blc_cli_test(bad_max_unrolled EXIT 1 ARGS compile ${demo} --max-unrolled=many LINES 1 STDERR "needs a whole number")
+blc_cli_test(bad_max_unrolled EXIT 1 ARGS compile ${demo} --max-unrolled=many LINES 1 STDERR "option .--max-unrolled. needs a number from 1 to [0-9]+, not .many.")
 blc_cli_test(missing_file EXIT 1 ARGS compile no/such/file.glsl
   STDERR "^blc: error: cannot read 'no/such/file.glsl': No such file or directory\n1 error generated\\.\n$")
 blc_cli_test(stats EXIT 0 ARGS compile ${demo} STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nnormalized: 1 block,")

@@ -45,12 +45,30 @@ ir::Module readSmall() {
     return std::move(*read.module);
 }
 
+// `words` without the OpLines that another OpLine or OpNoLine follows at once: they locate no
+// instruction, so the IR does not keep them.
+std::vector<std::uint32_t> withoutSupersededLines(const std::vector<std::uint32_t>& words) {
+    constexpr std::size_t kHeaderWords = 5;
+    auto opcode = [&](std::size_t i) { return static_cast<spv::Op>(words[i] & 0xffff); };
+    std::vector<std::uint32_t> kept(words.begin(), words.begin() + kHeaderWords);
+    for (std::size_t i = kHeaderWords; i < words.size();) {
+        const std::size_t next = i + (words[i] >> 16);
+        const bool superseded =
+            opcode(i) == spv::Op::OpLine && next < words.size() &&
+            (opcode(next) == spv::Op::OpLine || opcode(next) == spv::Op::OpNoLine);
+        if (!superseded) kept.insert(kept.end(), words.begin() + i, words.begin() + next);
+        i = next;
+    }
+    return kept;
+}
+
 }  // namespace
 
 TEST_CASE("every corpus module round-trips word for word", "[ir]") {
     for (const std::string& file : test::corpusFiles()) {
         INFO(file);
-        const std::vector<std::uint32_t> original = test::glslangModule(file);
+        const std::vector<std::uint32_t> original =
+            withoutSupersededLines(test::glslangModule(file));
         const ir::ReadResult read = ir::readModule(original);
         REQUIRE(read.module.has_value());
         const std::vector<std::uint32_t> written = ir::writeModule(*read.module);

@@ -1,15 +1,48 @@
 #include "command_line.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <iostream>
+#include <map>
+#include <regex>
 
 namespace blc::cli {
 namespace {
 
-// Options that take a value, and flags; the table drives parsing and the hints.
-const std::vector<std::string> kValueOptions = {"-o", "-I", "-D", "--entry", "--max-unrolled"};
-const std::vector<std::string> kFlags = {"-S", "--print-after-all", "--stats", "--help",
-                                         "-h", "--version"};
+using Command = Invocation::Command;
+
+const std::map<std::string, Command> kCommands = {{"compile", Command::Compile},
+                                                  {"render", Command::Render},
+                                                  {"eval", Command::Eval},
+                                                  {"compare", Command::Compare}};
+
+// Every option, whether it takes a value, and the commands it applies to.
+struct OptionSpec {
+    std::string name;
+    bool takesValue;
+    std::vector<Command> commands;
+};
+const std::vector<Command> kShaderCommands = {Command::Compile, Command::Render, Command::Eval};
+const std::vector<Command> kEvalCommands = {Command::Render, Command::Eval};
+const std::vector<OptionSpec> kOptions = {
+    {"-o", true, {Command::Compile, Command::Render}},
+    {"-I", true, kShaderCommands},
+    {"-D", true, kShaderCommands},
+    {"--entry", true, kShaderCommands},
+    {"--max-unrolled", true, kShaderCommands},
+    {"-S", false, {Command::Compile}},
+    {"--print-after-all", false, {Command::Compile}},
+    {"--stats", false, {Command::Compile}},
+    {"--mode", true, kEvalCommands},
+    {"--spp", true, kEvalCommands},
+    {"--seed", true, kEvalCommands},
+    {"--sigma", true, {Command::Render}},
+    {"--size", true, {Command::Render}},
+    {"--time", false, {Command::Render}},
+    {"--device", true, kEvalCommands},
+    {"--heatmap", true, {Command::Compare}},
+    {"--heatmap-max", true, {Command::Compare}},
+};
 
 std::size_t editDistance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -31,20 +64,99 @@ void usageError(const std::string& message) {
     std::cerr << "blc: error: " << message << " (see 'blc --help')\n";
 }
 
-void unknownOption(const std::string& arg) {
-    const std::string name = arg.substr(0, arg.find('='));
+// The nearest known name within two edits, for a "did you mean" hint.
+std::string nearest(const std::string& name, const std::vector<std::string>& known) {
     std::string best;
-    std::size_t bestDistance = 3;  // suggest only near misses
-    for (const auto* list : {&kValueOptions, &kFlags})
-        for (const std::string& candidate : *list) {
-            const std::size_t d = editDistance(name, candidate);
-            if (d < bestDistance) {
-                bestDistance = d;
-                best = candidate;
-            }
+    std::size_t bestDistance = 3;
+    for (const std::string& candidate : known) {
+        const std::size_t d = editDistance(name, candidate);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = candidate;
         }
+    }
+    return best;
+}
+
+void unknownOption(const std::string& arg) {
+    std::vector<std::string> names = {"--help", "-h", "--version"};
+    for (const OptionSpec& o : kOptions) names.push_back(o.name);
+    const std::string best = nearest(arg.substr(0, arg.find('=')), names);
     usageError("unknown option '" + arg + "'" +
                (best.empty() ? "" : "; did you mean '" + best + "'?"));
+}
+
+template <typename T>
+bool parseNumber(const std::string& option, const std::string& text, T min, T max, T* out) {
+    T value{};
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+    if (text.empty() || ec != std::errc() || ptr != end || value < min || value > max) {
+        usageError("option '" + option + "' needs a number from " + std::to_string(min) + " to " +
+                   std::to_string(max) + ", not '" + text + "'");
+        return false;
+    }
+    *out = value;
+    return true;
+}
+
+// Applies one option and its value to `inv`; false after a usage error.
+bool apply(const std::string& name, const std::string& v, Invocation& inv) {
+    if (name == "-S")
+        inv.assembly = true;
+    else if (name == "--print-after-all")
+        inv.printAfterAll = true;
+    else if (name == "--stats")
+        inv.stats = true;
+    else if (name == "--time")
+        inv.time = true;
+    else if (name == "-o")
+        inv.output = v;
+    else if (name == "-I")
+        inv.options.includeDirs.push_back(v);
+    else if (name == "--entry")
+        inv.options.entry = v;
+    else if (name == "--device")
+        inv.device = v;
+    else if (name == "--heatmap")
+        inv.heatmap = v;
+    else if (name == "-D") {
+        const std::size_t eq = v.find('=');
+        Define d{v.substr(0, eq), eq == std::string::npos ? "" : v.substr(eq + 1)};
+        if (d.name.empty()) {
+            usageError("option '-D' needs a macro name");
+            return false;
+        }
+        inv.options.defines.push_back(d);
+    } else if (name == "--max-unrolled") {
+        return parseNumber<std::size_t>(name, v, 1, SIZE_MAX, &inv.options.maxUnrolledInstructions);
+    } else if (name == "--mode") {
+        const auto mode = modeFromName(v);
+        if (!mode) {
+            usageError("unknown mode '" + v +
+                       "'; the modes are original, supersample and groundtruth");
+            return false;
+        }
+        inv.mode = *mode;
+    } else if (name == "--spp") {
+        return parseNumber<unsigned>(name, v, 1, 1U << 20, &inv.samples);
+    } else if (name == "--seed") {
+        return parseNumber<std::uint64_t>(name, v, 0, UINT64_MAX, &inv.seed);
+    } else if (name == "--sigma") {
+        return parseNumber<float>(name, v, 0.0F, 1e6F, &inv.sigma);
+    } else if (name == "--heatmap-max") {
+        return parseNumber<double>(name, v, 1e-9, 1.0, &inv.heatmapScale);
+    } else if (name == "--size") {
+        static const std::regex size(R"((\d{1,5})x(\d{1,5}))");
+        std::smatch m;
+        if (!std::regex_match(v, m, size) || std::stoul(m[1]) == 0 || std::stoul(m[2]) == 0) {
+            usageError("option '--size' needs WIDTHxHEIGHT, such as 480x320, not '" + v + "'");
+            return false;
+        }
+        inv.width = static_cast<unsigned>(std::stoul(m[1]));
+        inv.height = static_cast<unsigned>(std::stoul(m[2]));
+    }
+    return true;
 }
 
 }  // namespace
@@ -52,91 +164,80 @@ void unknownOption(const std::string& arg) {
 std::optional<Invocation> parse(const std::vector<std::string>& args) {
     Invocation inv;
     if (args.empty()) return inv;
-    std::size_t i = 0;
     const std::string& first = args[0];
     if (first == "--help" || first == "-h" || first == "help") return inv;
     if (first == "--version") {
-        inv.command = Invocation::Command::Version;
+        inv.command = Command::Version;
         return inv;
     }
-    if (first != "compile") {
-        if (!first.empty() && first[0] == '-')
+    const auto command = kCommands.find(first);
+    if (command == kCommands.end()) {
+        if (!first.empty() && first[0] == '-') {
             unknownOption(first);
-        else
-            usageError("unknown command '" + first + "'; the command is 'compile'");
+        } else {
+            std::vector<std::string> names;
+            for (const auto& [name, c] : kCommands) names.push_back(name);
+            const std::string best = nearest(first, names);
+            usageError("unknown command '" + first + "'" +
+                       (best.empty() ? "; the commands are compile, render, eval and compare"
+                                     : "; did you mean '" + best + "'?"));
+        }
         return std::nullopt;
     }
-    inv.command = Invocation::Command::Compile;
-    for (i = 1; i < args.size(); ++i) {
+    inv.command = command->second;
+    for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
-        // A value attached (-DX=1, -Idir, --entry=name) or in the next argument.
-        auto value = [&](const std::string& option) -> std::optional<std::string> {
-            if (a.size() > option.size()) {
-                if (option.size() == 2) return a.substr(2);
-                return a.substr(option.size() + 1);
-            }
-            if (i + 1 >= args.size()) {
-                usageError("option '" + option + "' needs a value");
-                return std::nullopt;
-            }
-            return args[++i];
-        };
-        auto matches = [&](const std::string& option) {
-            if (a == option) return true;
-            if (option.size() == 2) return a.rfind(option, 0) == 0;
-            return a.rfind(option + "=", 0) == 0;
-        };
-        if (a == "-S") {
-            inv.assembly = true;
-        } else if (a == "--print-after-all") {
-            inv.printAfterAll = true;
-        } else if (a == "--stats") {
-            inv.stats = true;
-        } else if (a == "--help" || a == "-h") {
-            inv.command = Invocation::Command::Help;
+        if (a == "--help" || a == "-h") {
+            inv.command = Command::Help;
             return inv;
-        } else if (matches("-o")) {
-            auto v = value("-o");
-            if (!v) return std::nullopt;
-            inv.output = *v;
-        } else if (matches("-I")) {
-            auto v = value("-I");
-            if (!v) return std::nullopt;
-            inv.options.includeDirs.push_back(*v);
-        } else if (matches("-D")) {
-            auto v = value("-D");
-            if (!v) return std::nullopt;
-            const std::size_t eq = v->find('=');
-            Define d{v->substr(0, eq), eq == std::string::npos ? "" : v->substr(eq + 1)};
-            if (d.name.empty()) {
-                usageError("option '-D' needs a macro name");
-                return std::nullopt;
-            }
-            inv.options.defines.push_back(d);
-        } else if (matches("--entry")) {
-            auto v = value("--entry");
-            if (!v) return std::nullopt;
-            inv.options.entry = *v;
-        } else if (matches("--max-unrolled")) {
-            auto v = value("--max-unrolled");
-            if (!v) return std::nullopt;
-            if (v->empty() || v->find_first_not_of("0123456789") != std::string::npos) {
-                usageError("option '--max-unrolled' needs a whole number, not '" + *v + "'");
-                return std::nullopt;
-            }
-            inv.options.maxUnrolledInstructions = std::stoul(*v);
-        } else if (a.size() > 1 && a[0] == '-') {
+        }
+        if (a.size() < 2 || a[0] != '-') {
+            inv.inputs.push_back(a);
+            continue;
+        }
+        // A value attached (-DX=1, -Idir, --entry=name) or in the next argument.
+        const auto spec = std::find_if(kOptions.begin(), kOptions.end(), [&](const OptionSpec& o) {
+            if (a == o.name) return true;
+            if (!o.takesValue) return false;
+            return o.name.size() == 2 ? a.rfind(o.name, 0) == 0 : a.rfind(o.name + "=", 0) == 0;
+        });
+        if (spec == kOptions.end()) {
             unknownOption(a);
             return std::nullopt;
-        } else if (inv.input.empty()) {
-            inv.input = a;
-        } else {
-            usageError("more than one input file ('" + inv.input + "' and '" + a + "')");
+        }
+        if (std::find(spec->commands.begin(), spec->commands.end(), inv.command) ==
+            spec->commands.end()) {
+            usageError("option '" + spec->name + "' does not apply to '" + first + "'");
             return std::nullopt;
         }
+        std::string value;
+        if (spec->takesValue) {
+            if (a.size() > spec->name.size()) {
+                value = a.substr(spec->name.size() == 2 ? 2 : spec->name.size() + 1);
+            } else if (i + 1 < args.size()) {
+                value = args[++i];
+            } else {
+                usageError("option '" + spec->name + "' needs a value");
+                return std::nullopt;
+            }
+        }
+        if (!apply(spec->name, value, inv)) return std::nullopt;
     }
-    if (inv.input.empty()) {
-        usageError("no input file; usage: blc compile SHADER.glsl [-o OUT.spv]");
+    const std::size_t wanted = inv.command == Command::Compare ? 2 : 1;
+    if (inv.inputs.size() != wanted) {
+        const std::string usage = inv.command == Command::Compare
+                                      ? "blc compare A B [--heatmap OUT.png]"
+                                      : "blc " + first + " SHADER.glsl [options]";
+        usageError(std::string(inv.inputs.size() < wanted ? "missing" : "too many") +
+                   " input files; usage: " + usage);
+        return std::nullopt;
+    }
+    if (inv.command == Command::Render && inv.output.empty()) {
+        usageError("render needs an output image: -o OUT.png or -o OUT.exr");
+        return std::nullopt;
+    }
+    if (inv.samples != 0 && inv.mode == Mode::Original) {
+        usageError("option '--spp' needs --mode supersample or --mode groundtruth");
         return std::nullopt;
     }
     return inv;
@@ -146,27 +247,53 @@ std::string helpText() {
     return R"(blc - band-limiting shader compiler
 
 Usage:
-  blc compile SHADER.glsl [options]   compile and normalize a procedural shader
+  blc compile SHADER.glsl [options]         compile and normalize a procedural shader
+  blc render SHADER.glsl --mode M -o OUT    evaluate it over an image (.png 8-bit, .exr float)
+  blc eval SHADER.glsl --mode M < POINTS    evaluate it at input points read from stdin
+  blc compare A B [--heatmap OUT.png]       error metrics between two images
   blc --version | --help
 
 The shader is GLSL 450 defining an entry function, e.g. 'vec3 shade(vec2 p)'.
 
-Options of compile:
-  -o FILE             write the normalized SPIR-V module ('-' for stdout)
-  -S                  write SPIR-V assembly instead of a binary
+Options of compile, render and eval:
   -I DIR              add an include directory
   -DNAME[=VALUE]      define a macro (VALUE defaults to 1)
   --entry NAME        the entry function (default: shade)
   --max-unrolled N    limit on the instructions of the unrolled function (default: 200000)
+
+Options of compile:
+  -o FILE             write the normalized SPIR-V module ('-' for stdout)
+  -S                  write SPIR-V assembly instead of a binary
   --print-after-all   print the module after every normalization step to stderr
   --stats             print statistics of the normalized function (default without -o)
 
+Options of render and eval:
+  --mode M            original: the shader once at the input's mean
+                      supersample: the mean of N samples drawn from N(mean, variance)
+                      groundtruth: the same with many samples, and its standard error
+  --spp N             samples per point (supersample: 16, groundtruth: 1000)
+  --seed N            seed of the sample sequence (default: 1)
+  --device NAME       a Vulkan device whose name contains NAME (default: lavapipe)
+  -o OUT              (render) the image to write
+  --size WxH          (render) image size in pixels (default: 480x320)
+  --sigma S           (render) the pixel filter's standard deviation in pixels (default: 0.5)
+  --time              (render) print the median time of 7 warm dispatches
+
+Image inputs are p = (x + 0.5, y + 0.5) in pixels, row 0 at the top. eval reads one point per
+line: the means of the parameters' components, then the variances of the first parameter's,
+and prints the result's components (for groundtruth, then their standard errors).
+
+Options of compare:
+  --heatmap OUT.png   write the per-pixel error as a heat map
+  --heatmap-max E     the error shown as white (default: 0.25)
+
 Exit codes:
   0  success
-  1  usage or I/O error
+  1  usage or I/O error (including malformed input points and unreadable images)
   2  GLSL error (including a missing or mistyped entry function)
   3  unsupported construct (blc names it, with its line and the fix)
   4  internal error (a bug in blc)
+  5  no usable Vulkan device, or the device failed
 )";
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "blc/compiler.hpp"
+#include "blc/evaluate.hpp"
 
 #include <optional>
 #include <string>
@@ -11,13 +12,25 @@
 namespace blc::cli {
 
 struct Invocation {
-    enum class Command { Help, Version, Compile } command = Command::Help;
-    std::string input;
-    std::string output;  // "" none, "-" stdout
+    enum class Command { Help, Version, Compile, Render, Eval, Compare } command = Command::Help;
+    std::vector<std::string> inputs;  // the shader, or compare's two images
+    std::string output;               // "" none, "-" stdout
     bool assembly = false;
     bool printAfterAll = false;
     bool stats = false;
     CompileOptions options;
+    // render and eval
+    Mode mode = Mode::Original;
+    unsigned samples = 0;  // 0: the mode's default
+    std::uint64_t seed = 1;
+    float sigma = 0.5F;
+    unsigned width = 480;
+    unsigned height = 320;
+    bool time = false;
+    std::string device;
+    // compare
+    std::string heatmap;
+    double heatmapScale = 0.25;
 };
 
 // Parses argv; on a usage error prints one line to stderr and returns nothing.

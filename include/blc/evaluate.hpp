@@ -1,0 +1,77 @@
+// Evaluating compiled kernels on a Vulkan device (Mesa's lavapipe unless told otherwise): the
+// original shader, supersampling and Monte Carlo ground truth, with timing.
+#pragma once
+
+#include "blc/compiler.hpp"
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace blc {
+
+enum class Mode {
+    Original,     // the shader once, at the input's mean
+    Supersample,  // the average of N samples of the shader, inputs drawn from N(mean, variance)
+    GroundTruth,  // the same estimator with many samples, and its standard error
+};
+
+std::optional<Mode> modeFromName(std::string_view name);  // "original", "supersample", ...
+std::string_view modeName(Mode mode);
+Kernel kernelFor(Mode mode);
+unsigned defaultSamples(Mode mode);  // 16 for supersample, 1000 for ground truth
+
+struct EvaluatorOptions {
+    std::string device;  // a substring of the device's name; empty: lavapipe
+    // Enable the Vulkan validation layer; any message it gives fails the evaluation. Defaults
+    // to on when the environment variable BLC_VALIDATION is 1 (the test suite sets it).
+    bool validation = validationFromEnvironment();
+    static bool validationFromEnvironment();
+};
+
+struct EvalOptions {
+    unsigned samples = 0;    // per point, for sampled kernels
+    std::uint64_t seed = 1;  // of the sample sequence
+    unsigned timedRuns = 0;  // warm dispatches to time (0: none, else at least 7 are sensible)
+};
+
+struct Evaluation {
+    Status status = Status::Internal;
+    // Per point, resultStride(entry, kernel) floats: the result, then its standard error for
+    // ground truth.
+    std::vector<float> values;
+    std::vector<double> dispatchSeconds;  // each timed dispatch, in order
+    double medianSeconds = 0.0;           // their median
+};
+
+class Evaluator {
+public:
+    // Opens the device; returns nothing after one diagnostic that says what is missing.
+    static std::unique_ptr<Evaluator> open(const EvaluatorOptions& options,
+                                           const DiagnosticConsumer& diagnostics);
+    ~Evaluator();
+    Evaluator(const Evaluator&) = delete;
+    Evaluator& operator=(const Evaluator&) = delete;
+
+    const std::string& deviceName() const;
+
+    // Runs a compiled kernel over `inputs`: inputStride(entry) floats per point.
+    Evaluation evaluate(const CompileResult& kernel, std::span<const float> inputs,
+                        const EvalOptions& options, const DiagnosticConsumer& diagnostics);
+
+private:
+    struct Device;
+    explicit Evaluator(std::unique_ptr<Device> device);
+    std::unique_ptr<Device> device_;
+};
+
+// Whether the entry takes one vec2, the pixel position, as images need.
+bool takesPixelPosition(const EntrySignature& entry);
+// Inputs for an image: pixel (x, y) at p = (x + 0.5, y + 0.5), row 0 first, variance sigma² in
+// both components.
+std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma);
+
+}  // namespace blc

@@ -1,0 +1,7 @@
+#version 450
+// Benchmark scene (shaders/README.md): ground plane, circles (greyscale), parallax none.
+#define PARALLAX_NONE
+#include "plane/parallax.glsl"
+#include "plane/pattern_circles.glsl"
+
+float shade(vec2 p) { return circles(planeSurface(p)); }

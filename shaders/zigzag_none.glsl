@@ -1,0 +1,7 @@
+#version 450
+// Benchmark scene (shaders/README.md): ground plane, zigzag (RGB), parallax none.
+#define PARALLAX_NONE
+#include "plane/parallax.glsl"
+#include "plane/pattern_zigzag.glsl"
+
+vec3 shade(vec2 p) { return zigzag(planeSurface(p)); }

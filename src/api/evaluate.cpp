@@ -1,0 +1,150 @@
+// The public evaluation API over the Vulkan harness in src/eval/.
+#include "blc/evaluate.hpp"
+
+#include "eval/compute_dispatch.hpp"
+#include "eval/gaussian_samples.hpp"
+#include "eval/vulkan_device.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+namespace blc {
+
+struct Evaluator::Device {
+    std::unique_ptr<eval::VulkanDevice> vulkan;
+};
+
+std::optional<Mode> modeFromName(std::string_view name) {
+    for (const Mode m : {Mode::Original, Mode::Supersample, Mode::GroundTruth})
+        if (name == modeName(m)) return m;
+    return std::nullopt;
+}
+
+std::string_view modeName(Mode mode) {
+    switch (mode) {
+        case Mode::Original: return "original";
+        case Mode::Supersample: return "supersample";
+        case Mode::GroundTruth: return "groundtruth";
+    }
+    return "?";
+}
+
+Kernel kernelFor(Mode mode) {
+    switch (mode) {
+        case Mode::Original: return Kernel::Point;
+        case Mode::Supersample: return Kernel::SampleMean;
+        case Mode::GroundTruth: return Kernel::SampleMeanAndError;
+    }
+    return Kernel::Point;
+}
+
+unsigned defaultSamples(Mode mode) {
+    return mode == Mode::GroundTruth ? 1000 : mode == Mode::Supersample ? 16 : 1;
+}
+
+bool EvaluatorOptions::validationFromEnvironment() {
+    const char* value = std::getenv("BLC_VALIDATION");
+    return value != nullptr && std::strcmp(value, "1") == 0;
+}
+
+Evaluator::Evaluator(std::unique_ptr<Device> device) : device_(std::move(device)) {}
+Evaluator::~Evaluator() = default;
+
+std::unique_ptr<Evaluator> Evaluator::open(const EvaluatorOptions& options,
+                                           const DiagnosticConsumer& diagnostics) {
+    std::string error;
+    auto device = std::make_unique<Device>();
+    device->vulkan = eval::VulkanDevice::open({options.device, options.validation}, &error);
+    if (!device->vulkan) {
+        if (diagnostics) diagnostics({Severity::Error, "", 0, 0, error});
+        return nullptr;
+    }
+    return std::unique_ptr<Evaluator>(new Evaluator(std::move(device)));
+}
+
+const std::string& Evaluator::deviceName() const { return device_->vulkan->name(); }
+
+Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const float> inputs,
+                               const EvalOptions& options, const DiagnosticConsumer& consumer) {
+    const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
+    Evaluation result;
+    auto fail = [&](Status status, const std::string& message) {
+        diagnostics({Severity::Error, "", 0, 0, message});
+        result.status = status;
+        return result;
+    };
+    if (kernel.status != Status::Ok || kernel.spirv.empty())
+        return fail(Status::Internal, "evaluate() needs a successfully compiled kernel");
+    const unsigned stride = inputStride(kernel.entry);
+    if (stride > 0 && inputs.size() % stride != 0)
+        return fail(Status::Internal, "the inputs are not a whole number of points");
+    const std::size_t points = stride > 0 ? inputs.size() / stride : 1;
+    const bool sampled = kernel.kernel != Kernel::Point;
+    if (sampled && options.samples == 0)
+        return fail(Status::UsageOrIo, "a sampled kernel needs at least one sample per point");
+
+    // Padding the points to whole workgroups spares the kernel a bounds check.
+    const std::size_t padded =
+        (points + eval::kWorkgroupSize - 1) / eval::kWorkgroupSize * eval::kWorkgroupSize;
+    std::vector<float> paddedInputs(std::max<std::size_t>(padded * stride, 1), 0.0F);
+    std::copy(inputs.begin(), inputs.end(), paddedInputs.begin());
+    const unsigned dimensions =
+        kernel.entry.parameterComponents.empty() ? 0 : kernel.entry.parameterComponents[0];
+    std::vector<float> offsets;
+    if (sampled) {
+        offsets = eval::gaussianOffsets(options.samples, dimensions, options.seed);
+        if (offsets.empty()) offsets.push_back(0.0F);  // binding 2 exists even with nothing to move
+    }
+
+    const unsigned resultFloats = resultStride(kernel.entry, kernel.kernel);
+    eval::DispatchRequest request;
+    request.spirv = kernel.spirv;
+    request.inputs = paddedInputs;
+    request.resultFloats = padded * resultFloats;
+    request.offsets = offsets;
+    if (sampled) request.pushConstant = options.samples;
+    request.workgroups = static_cast<std::uint32_t>(padded / eval::kWorkgroupSize);
+    request.timedRuns = options.timedRuns;
+    eval::DispatchResult run;
+    std::string error;
+    const bool ran = eval::dispatch(*device_->vulkan, request, &run, &error);
+    const std::vector<std::string> messages = device_->vulkan->takeValidationMessages();
+    for (const std::string& m : messages)
+        diagnostics({Severity::Error, "", 0, 0, "Vulkan validation: " + m});
+    if (!ran) return fail(Status::Device, error);
+    if (!messages.empty()) {
+        result.status = Status::Internal;
+        return result;
+    }
+
+    run.results.resize(points * resultFloats);
+    result.values = std::move(run.results);
+    result.dispatchSeconds = run.seconds;
+    if (!run.seconds.empty()) {
+        std::vector<double> sorted = run.seconds;
+        std::sort(sorted.begin(), sorted.end());
+        const std::size_t n = sorted.size();
+        result.medianSeconds =
+            n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    }
+    result.status = Status::Ok;
+    return result;
+}
+
+bool takesPixelPosition(const EntrySignature& entry) {
+    return entry.parameterComponents.size() == 1 && entry.parameterComponents[0] == 2;
+}
+
+std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma) {
+    std::vector<float> inputs;
+    inputs.reserve(std::size_t{width} * height * 4);
+    const float variance = sigma * sigma;
+    for (unsigned y = 0; y < height; ++y)
+        for (unsigned x = 0; x < width; ++x)
+            inputs.insert(inputs.end(), {static_cast<float>(x) + 0.5F, static_cast<float>(y) + 0.5F,
+                                         variance, variance});
+    return inputs;
+}
+
+}  // namespace blc

@@ -1,0 +1,36 @@
+// One compute kernel run on a device: upload the storage buffers, dispatch once to warm up (the
+// driver may compile lazily), then time further dispatches with timestamp queries.
+#pragma once
+
+#include "eval/vulkan_device.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace blc::eval {
+
+inline constexpr std::uint32_t kWorkgroupSize = 64;  // local_size_x of every blc kernel
+
+struct DispatchRequest {
+    std::span<const std::uint32_t> spirv;
+    std::span<const float> inputs;   // binding 0
+    std::size_t resultFloats = 0;    // binding 1
+    std::span<const float> offsets;  // binding 2, when not empty
+    std::optional<std::uint32_t> pushConstant;
+    std::uint32_t workgroups = 0;
+    unsigned timedRuns = 0;  // dispatches timed after the warm-up one
+};
+
+struct DispatchResult {
+    std::vector<float> results;
+    std::vector<double> seconds;  // each timed dispatch
+};
+
+// Returns false after writing one sentence to *error.
+bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
+              std::string* error);
+
+}  // namespace blc::eval

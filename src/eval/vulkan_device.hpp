@@ -1,0 +1,58 @@
+// A headless Vulkan device for compute: instance, the chosen physical device, one compute queue,
+// and (when asked) the validation layer, whose messages are collected rather than printed.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace blc::eval {
+
+struct DeviceChoice {
+    // A substring of the device name to pick; empty: lavapipe, selected by its driver ID.
+    std::string name;
+    bool validation = false;
+};
+
+class VulkanDevice {
+public:
+    // Returns nothing after writing one clear sentence to *error.
+    static std::unique_ptr<VulkanDevice> open(const DeviceChoice& choice, std::string* error);
+    ~VulkanDevice();
+    VulkanDevice(const VulkanDevice&) = delete;
+    VulkanDevice& operator=(const VulkanDevice&) = delete;
+
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    std::uint32_t queueFamily() const { return family_; }
+    const std::string& name() const { return name_; }
+    const VkPhysicalDeviceLimits& limits() const { return limits_; }
+    bool hasTimestamps() const { return timestampBits_ > 0; }
+    // A memory type that is host visible and coherent among `typeBits`, or -1.
+    int hostVisibleMemoryType(std::uint32_t typeBits) const;
+
+    // The validation layer's warnings and errors since the last call.
+    std::vector<std::string> takeValidationMessages();
+
+private:
+    VulkanDevice() = default;
+    static VKAPI_ATTR VkBool32 VKAPI_CALL
+    onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT type,
+              const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    std::uint32_t family_ = 0;
+    std::uint32_t timestampBits_ = 0;
+    VkPhysicalDeviceLimits limits_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+    std::string name_;
+    std::vector<std::string> messages_;
+};
+
+}  // namespace blc::eval

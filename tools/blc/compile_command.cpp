@@ -1,0 +1,49 @@
+// blc compile: normalize a shader, write the module or print its statistics.
+#include "commands.hpp"
+#include "output_file.hpp"
+
+#include <iostream>
+
+namespace blc::cli {
+namespace {
+
+void printStats(const CompileResult& r) {
+    std::cout << "entry: " << r.entry.name << " (" << r.entry.parameterComponents.size()
+              << " parameter" << (r.entry.parameterComponents.size() == 1 ? "" : "s") << ", "
+              << r.entry.resultComponents << " result component"
+              << (r.entry.resultComponents == 1 ? "" : "s") << ")\n"
+              << "normalized: " << r.stats.blocks << " block, " << r.stats.instructions
+              << " instructions, " << r.stats.functions << " function"
+              << (r.stats.functions == 1 ? "" : "s") << " in the module\n";
+    for (const auto& [name, count] : r.stats.opcodes)
+        std::cout << "  " << name << ' ' << count << '\n';
+}
+
+}  // namespace
+
+Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    CompileOptions options = inv.options;
+    if (inv.printAfterAll)
+        options.afterStep = [](std::string_view step, const std::string& assembly) {
+            std::cerr << "; ---- after " << step << " ----\n" << assembly;
+        };
+    const CompileResult result = compileFile(inv.inputs[0], options, diagnostics);
+    if (result.status != Status::Ok) return result.status;
+    if (!inv.output.empty()) {
+        std::string bytes;
+        if (inv.assembly) {
+            bytes = disassemble(result.spirv);
+        } else {
+            bytes.assign(reinterpret_cast<const char*>(result.spirv.data()),
+                         result.spirv.size() * sizeof(std::uint32_t));
+        }
+        if (!writeOutput(inv.output, bytes)) {
+            diagnostics({Severity::Error, "", 0, 0, "cannot write '" + inv.output + "'"});
+            return Status::UsageOrIo;
+        }
+    }
+    if (inv.stats || inv.output.empty()) printStats(result);
+    return Status::Ok;
+}
+
+}  // namespace blc::cli

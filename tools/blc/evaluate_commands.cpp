@@ -1,0 +1,158 @@
+// blc render and blc eval: compile the shader for a mode and run it on the Vulkan device.
+#include "commands.hpp"
+
+#include "blc/image.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace blc::cli {
+namespace {
+
+struct Prepared {
+    CompileResult kernel;
+    std::unique_ptr<Evaluator> evaluator;
+};
+
+// Compiles the kernel of the invocation's mode and opens the device.
+Status prepare(const Invocation& inv, const DiagnosticConsumer& diagnostics, Prepared* out) {
+    CompileOptions options = inv.options;
+    options.kernel = kernelFor(inv.mode);
+    out->kernel = compileFile(inv.inputs[0], options, diagnostics);
+    if (out->kernel.status != Status::Ok) return out->kernel.status;
+    EvaluatorOptions device;
+    device.device = inv.device;
+    out->evaluator = Evaluator::open(device, diagnostics);
+    return out->evaluator ? Status::Ok : Status::Device;
+}
+
+EvalOptions evalOptions(const Invocation& inv) {
+    EvalOptions options;
+    options.samples = inv.samples != 0 ? inv.samples : defaultSamples(inv.mode);
+    options.seed = inv.seed;
+    options.timedRuns = inv.time ? 7 : 0;
+    return options;
+}
+
+std::string glslSignature(const EntrySignature& entry) {
+    auto type = [](unsigned n) {
+        return n == 1 ? std::string("float") : "vec" + std::to_string(n);
+    };
+    std::string text = type(entry.resultComponents) + ' ' + entry.name + '(';
+    for (std::size_t p = 0; p < entry.parameterComponents.size(); ++p)
+        text += (p ? ", " : "") + type(entry.parameterComponents[p]);
+    return text + ')';
+}
+
+// Points from `in`, one per line: the means, then the first parameter's variances. Blank lines
+// are skipped. Returns false after reporting every malformed line.
+bool readPoints(std::istream& in, const EntrySignature& entry, std::vector<float>* points,
+                const DiagnosticConsumer& diagnostics) {
+    const unsigned stride = inputStride(entry);
+    const unsigned variances = entry.parameterComponents.empty() ? 0 : entry.parameterComponents[0];
+    bool ok = true;
+    std::string line;
+    for (unsigned number = 1; std::getline(in, line); ++number) {
+        std::istringstream fields(line);
+        std::vector<float> values;
+        std::string field;
+        bool numeric = true;
+        while (fields >> field) {
+            char* end = nullptr;
+            const float v = std::strtof(field.c_str(), &end);
+            numeric = numeric && end == field.c_str() + field.size();
+            values.push_back(v);
+        }
+        if (values.empty()) continue;
+        std::string problem;
+        if (!numeric)
+            problem = "not a number in '" + line + "'";
+        else if (values.size() != stride)
+            problem = "expected " + std::to_string(stride) + " numbers (" +
+                      std::to_string(stride - variances) + " means, then " +
+                      std::to_string(variances) + " variances, for " + glslSignature(entry) +
+                      "), found " + std::to_string(values.size());
+        else if (std::any_of(values.end() - variances, values.end(), [](float v) { return v < 0; }))
+            problem = "a variance is negative";
+        if (!problem.empty()) {
+            diagnostics({Severity::Error, "<stdin>", number, 0, problem});
+            ok = false;
+            continue;
+        }
+        points->insert(points->end(), values.begin(), values.end());
+    }
+    return ok;
+}
+
+}  // namespace
+
+Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    Prepared prepared;
+    if (const Status s = prepare(inv, diagnostics, &prepared); s != Status::Ok) return s;
+    const EntrySignature& entry = prepared.kernel.entry;
+    if (!takesPixelPosition(entry)) {
+        diagnostics({Severity::Error, inv.inputs[0], 0, 0,
+                     "render needs an entry function of one vec2, the pixel position, such as "
+                     "'vec3 " +
+                         entry.name + "(vec2 p)'; this one is '" + glslSignature(entry) +
+                         "' (use eval for other inputs)"});
+        return Status::GlslError;
+    }
+    const std::vector<float> inputs = pixelInputs(inv.width, inv.height, inv.sigma);
+    const Evaluation run =
+        prepared.evaluator->evaluate(prepared.kernel, inputs, evalOptions(inv), diagnostics);
+    if (run.status != Status::Ok) return run.status;
+
+    // Two components become red and green; the others map onto channels as they are.
+    const unsigned components = entry.resultComponents;
+    const unsigned stride = resultStride(entry, prepared.kernel.kernel);
+    Image image{inv.width, inv.height, components == 2 ? 3U : components, {}};
+    const std::size_t pixels = std::size_t{inv.width} * inv.height;
+    image.pixels.reserve(pixels * image.channels);
+    double errorSum = 0.0;
+    double errorMax = 0.0;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        for (unsigned c = 0; c < components; ++c)
+            image.pixels.push_back(run.values[p * stride + c]);
+        if (components == 2) image.pixels.push_back(0.0F);
+        for (unsigned c = components; c < stride; ++c) {
+            errorSum += run.values[p * stride + c];
+            errorMax = std::max<double>(errorMax, run.values[p * stride + c]);
+        }
+    }
+    if (!writeImage(inv.output, image, diagnostics)) return Status::UsageOrIo;
+    if (inv.mode == Mode::GroundTruth)
+        std::printf("standard error: mean %.3g, max %.3g (per pixel and channel, %u samples)\n",
+                    errorSum / static_cast<double>(pixels * components), errorMax,
+                    evalOptions(inv).samples);
+    if (inv.time)
+        std::printf(
+            "time: %.3f ms per frame, %.2f ns per pixel (%s, median of %zu warm "
+            "dispatches on %s)\n",
+            run.medianSeconds * 1e3, run.medianSeconds * 1e9 / static_cast<double>(pixels),
+            std::string(modeName(inv.mode)).c_str(), run.dispatchSeconds.size(),
+            prepared.evaluator->deviceName().c_str());
+    return Status::Ok;
+}
+
+Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    Prepared prepared;
+    if (const Status s = prepare(inv, diagnostics, &prepared); s != Status::Ok) return s;
+    std::vector<float> points;
+    if (!readPoints(std::cin, prepared.kernel.entry, &points, diagnostics))
+        return Status::UsageOrIo;
+    const unsigned stride = resultStride(prepared.kernel.entry, prepared.kernel.kernel);
+    if (points.empty()) return Status::Ok;
+    const Evaluation run =
+        prepared.evaluator->evaluate(prepared.kernel, points, evalOptions(inv), diagnostics);
+    if (run.status != Status::Ok) return run.status;
+    for (std::size_t i = 0; i < run.values.size(); ++i)
+        std::printf("%.9g%c", static_cast<double>(run.values[i]),
+                    (i + 1) % stride == 0 ? '\n' : ' ');
+    return Status::Ok;
+}
+
+}  // namespace blc::cli

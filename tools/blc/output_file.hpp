@@ -1,0 +1,12 @@
+// Writing a command's output so that a failure leaves nothing half-written behind.
+#pragma once
+
+#include <string>
+
+namespace blc::cli {
+
+// Writes `bytes` to `path` through a temporary file renamed into place; "-" is stdout, and a
+// device such as /dev/null is written directly.
+bool writeOutput(const std::string& path, const std::string& bytes);
+
+}  // namespace blc::cli
