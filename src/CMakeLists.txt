@@ -19,6 +19,7 @@ add_library(blc STATIC
   frontend/front_end.cpp
   frontend/glsl_compiler.cpp
   frontend/entry_point.cpp
+  frontend/exact_arithmetic.cpp
   frontend/normalize/pipeline.cpp
   frontend/normalize/optimizer_step.cpp
   frontend/normalize/mark_loops_for_unroll.cpp

@@ -16,6 +16,17 @@ target_include_directories(blc_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(blc_unit_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(blc_unit_tests)
 
+# Numeric tests on lavapipe, with the Vulkan validation layer on: any message fails the test.
+add_executable(blc_numeric_tests
+  unit/main.cpp
+  unit/glslang_module.cpp
+  numeric/lavapipe.cpp
+  numeric/normalization_test.cpp)
+target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm)
+target_include_directories(blc_numeric_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_compile_definitions(blc_numeric_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(blc_numeric_tests PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")
+
 # Rejected corpus: each file states the exit code and the exact first diagnostic line.
 file(GLOB rejected CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/rejected/*.glsl)
 foreach(file ${rejected})

@@ -44,6 +44,10 @@ struct CompileOptions {
     // Normalize the entry function to one basic block. Sampled kernels are never normalized:
     // their sample loop has a trip count known only when they run.
     bool normalize = true;
+    // Decorate every float operation NoContraction, as GLSL's `precise` does: neither blc's
+    // passes nor the driver may then fuse or reorder it, so results are bitwise those of the
+    // source as written (at some cost in speed).
+    bool exactArithmetic = false;
     std::vector<std::string> includeDirs;
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.

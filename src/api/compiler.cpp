@@ -1,6 +1,7 @@
 // The public compile API: front end, normalization, validation, statistics.
 #include "blc/compiler.hpp"
 
+#include "frontend/exact_arithmetic.hpp"
 #include "frontend/front_end.hpp"
 #include "frontend/normalize/pipeline.hpp"
 #include "frontend/source_file.hpp"
@@ -79,6 +80,7 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         return result;
     }
     dropEmbeddedSource(*read.module);
+    if (options.exactArithmetic) frontend::forbidContraction(*read.module);
     if (options.afterStep)
         options.afterStep("glslang", ir::disassemble(ir::writeModule(*read.module)));
     result.kernel = options.kernel;

@@ -1,0 +1,53 @@
+#include "lavapipe.hpp"
+
+#include <catch2/catch.hpp>
+
+namespace blc::test {
+namespace {
+
+struct Collected {
+    std::string text;
+    DiagnosticConsumer consumer() {
+        return [this](const Diagnostic& d) { text += format(d) + "\n"; };
+    }
+};
+
+}  // namespace
+
+Evaluator& lavapipe() {
+    static const std::unique_ptr<Evaluator> evaluator = [] {
+        Collected messages;
+        auto e = Evaluator::open({}, messages.consumer());
+        if (!e) FAIL(messages.text);
+        return e;
+    }();
+    return *evaluator;
+}
+
+CompileResult compileOrFail(const std::string& path, const CompileOptions& options) {
+    Collected messages;
+    CompileResult result = compileFile(path, options, messages.consumer());
+    INFO(messages.text);
+    REQUIRE(result.status == Status::Ok);
+    return result;
+}
+
+CompileResult compileSourceOrFail(const std::string& source, const CompileOptions& options) {
+    Collected messages;
+    CompileResult result = compileSource(source, "test.glsl", options, messages.consumer());
+    INFO(source << "\n" << messages.text);
+    REQUIRE(result.status == Status::Ok);
+    return result;
+}
+
+std::vector<float> evaluateOrFail(const CompileResult& kernel, std::span<const float> inputs,
+                                  const EvalOptions& options) {
+    Collected messages;
+    Evaluation run = lavapipe().evaluate(kernel, inputs, options, messages.consumer());
+    INFO(messages.text);
+    REQUIRE(run.status == Status::Ok);
+    REQUIRE(messages.text.empty());
+    return std::move(run.values);
+}
+
+}  // namespace blc::test
