@@ -1,17 +1,26 @@
-# blc_cli_test(NAME EXIT CODE ARGS a b ... [STDOUT re] [STDERR re] [LINES n] [EXISTS file])
+# blc_cli_test(NAME EXIT CODE ARGS a b ... [STDIN file] [STDOUT re] [STDERR re] [LINES n]
+#              [EXISTS file [EXISTS_MATCH re]] [ABSENT file] [MAKES fixture] [NEEDS fixture])
+# Commands that run shaders do so with the Vulkan validation layer on.
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_out})
 function(blc_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;MAKES;NEEDS" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   set(defs -DBLC=$<TARGET_FILE:blc_cli> -DARGS=${args} -DEXIT=${T_EXIT})
-  foreach(key STDOUT STDERR LINES EXISTS EXISTS_MATCH)
+  foreach(key STDIN STDOUT STDERR LINES EXISTS EXISTS_MATCH ABSENT)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
     endif()
   endforeach()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")
+  if(DEFINED T_MAKES)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_MAKES})
+  endif()
+  if(DEFINED T_NEEDS)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${T_NEEDS})
+  endif()
 endfunction()
 
 set(demo shaders/default.glsl)
@@ -44,3 +53,58 @@ blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/use
   STDERR "^tests/corpus/include/lib/broken.glsl:4: error: ")
 blc_cli_test(print_after_all EXIT 0 ARGS compile ${demo} --print-after-all -o ${cli_out}/p.spv
   STDERR "; ---- after glslang ----.*; ---- after merge-return ----.*; ---- after flatten-branches ----")
+
+# render, eval and compare.
+set(points tests/cli/points)
+blc_cli_test(render_png EXIT 0 ARGS render ${demo} --mode original --size 48x32 -o ${cli_out}/original.png
+  EXISTS ${cli_out}/original.png MAKES images)
+blc_cli_test(render_groundtruth EXIT 0 ARGS render ${demo} --mode groundtruth --spp 64 --size 48x32
+  -o ${cli_out}/truth.exr EXISTS ${cli_out}/truth.exr MAKES images
+  STDOUT "^standard error: mean [0-9.e-]+, max [0-9.e-]+ \\(per pixel and channel, 64 samples\\)\n$")
+blc_cli_test(render_small EXIT 0 ARGS render ${demo} --mode supersample --spp 4 --size 24x16
+  -o ${cli_out}/small.png EXISTS ${cli_out}/small.png MAKES images)
+blc_cli_test(render_time EXIT 0 ARGS render ${demo} --mode supersample --spp 4 --size 32x16 --time -o ${cli_out}/t.png
+  STDOUT "^time: [0-9.]+ ms per frame, [0-9.]+ ns per pixel \\(supersample, median of 7 warm dispatches on llvmpipe")
+blc_cli_test(render_scene EXIT 0 ARGS render shaders/circles_ripples.glsl -DHEIGHT_SCALE=3.0 --mode original
+  --size 48x32 -o ${cli_out}/circles.png EXISTS ${cli_out}/circles.png)
+blc_cli_test(render_bad_size EXIT 1 ARGS render ${demo} --mode original --size 48x0 -o ${cli_out}/x.png
+  LINES 1 STDERR "option '--size' needs WIDTHxHEIGHT, such as 480x320, not '48x0'")
+blc_cli_test(render_bad_spp EXIT 1 ARGS render ${demo} --mode supersample --spp 0 -o ${cli_out}/x.png
+  LINES 1 STDERR "option '--spp' needs a number from 1 to 1048576, not '0'")
+blc_cli_test(render_spp_needs_sampling EXIT 1 ARGS render ${demo} --mode original --spp 4 -o ${cli_out}/x.png
+  LINES 1 STDERR "option '--spp' needs --mode supersample or --mode groundtruth")
+blc_cli_test(render_bad_mode EXIT 1 ARGS render ${demo} --mode fancy -o ${cli_out}/x.png
+  LINES 1 STDERR "unknown mode 'fancy'; the modes are original, supersample and groundtruth")
+blc_cli_test(render_needs_output EXIT 1 ARGS render ${demo} --mode original LINES 1 STDERR "render needs an output image")
+blc_cli_test(render_missing_file EXIT 1 ARGS render no/such.glsl --mode original -o ${cli_out}/x.png
+  STDERR "^blc: error: cannot read 'no/such.glsl': No such file or directory\n" ABSENT ${cli_out}/x.png)
+blc_cli_test(render_unknown_format EXIT 1 ARGS render ${demo} --mode original --size 8x8 -o ${cli_out}/x.xyz
+  STDERR "cannot write '${cli_out}/x.xyz': unknown image format \\(use .png or .exr\\)" ABSENT ${cli_out}/x.xyz)
+blc_cli_test(render_needs_vec2 EXIT 2 ARGS render tests/corpus/normalize/28_scalar_input.glsl --mode original -o ${cli_out}/x.png
+  STDERR "render needs an entry function of one vec2, the pixel position.*this one is 'float shade\\(float\\)'")
+blc_cli_test(render_no_such_device EXIT 5 ARGS render ${demo} --mode original --device "no such GPU" -o ${cli_out}/x.png
+  STDERR "^blc: error: no Vulkan device named 'no such GPU' found\n")
+blc_cli_test(compile_rejects_render_option EXIT 1 ARGS compile ${demo} --spp 4 LINES 1
+  STDERR "option '--spp' does not apply to 'compile'")
+
+blc_cli_test(eval_original EXIT 0 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/affine.txt
+  STDOUT "^5 2\n-1 -0.375\n0.5 0\n$")
+blc_cli_test(eval_groundtruth EXIT 0 ARGS eval ${points}/affine.glsl --mode groundtruth --spp 256 STDIN ${points}/affine.txt
+  STDOUT "^[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n0.5 0 0 0\n$")
+blc_cli_test(eval_float_input EXIT 0 ARGS eval tests/corpus/normalize/28_scalar_input.glsl --mode supersample STDIN ${points}/scalar.txt
+  STDOUT "^[0-9.e-]+\n[0-9.e-]+\n$")
+blc_cli_test(eval_malformed EXIT 1 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/malformed.txt
+  STDOUT "^$" STDERR "^<stdin>:2: error: expected 4 numbers \\(2 means, then 2 variances, for vec2 shade\\(vec2\\)\\), found 3\n<stdin>:3: error: not a number in '1 2 x 0'\n<stdin>:4: error: a variance is negative\n3 errors generated.\n$")
+
+blc_cli_test(compare_same EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/original.png NEEDS images
+  STDOUT "^rms 0.000000\nrms_8bit 0.000000\npsnr inf dB\nmax_abs 0.000000\n$")
+blc_cli_test(compare_heatmap EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/truth.exr --heatmap ${cli_out}/heat.png
+  NEEDS images EXISTS ${cli_out}/heat.png STDOUT "^rms 0.[0-9]+\nrms_8bit 0.[0-9]+\npsnr [0-9.]+ dB\nmax_abs 0.[0-9]+\n$")
+blc_cli_test(compare_shapes_differ EXIT 1 ARGS compare ${cli_out}/original.png ${cli_out}/small.png NEEDS images
+  STDERR "the images differ in shape: 48x32x3 and 24x16x3")
+blc_cli_test(compare_unreadable EXIT 1 ARGS compare no/such.png ${cli_out}/original.png NEEDS images
+  STDERR "^blc: error: cannot read image 'no/such.png': No such file or directory\n")
+blc_cli_test(compare_not_an_image EXIT 1 ARGS compare ${demo} ${cli_out}/original.png NEEDS images
+  STDERR "^blc: error: cannot read image 'shaders/default.glsl': ")
+blc_cli_test(compare_needs_two EXIT 1 ARGS compare ${cli_out}/original.png LINES 1
+  STDERR "missing input files; usage: blc compare A B")
