@@ -3,6 +3,7 @@
 #pragma once
 
 #include "blc/compiler.hpp"
+#include "blc/image.hpp"
 
 #include <memory>
 #include <optional>
@@ -73,5 +74,9 @@ bool takesPixelPosition(const EntrySignature& entry);
 // Inputs for an image: pixel (x, y) at p = (x + 0.5, y + 0.5), row 0 first, variance sigma² in
 // both components.
 std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma);
+// The values of an image evaluation as an image of the result's components, or of their
+// standard errors (ground truth only).
+Image resultImage(const std::vector<float>& values, const CompileResult& kernel, unsigned width,
+                  unsigned height, bool standardErrors = false);
 
 }  // namespace blc

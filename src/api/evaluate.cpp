@@ -148,3 +148,20 @@ std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma) {
 }
 
 }  // namespace blc
+
+namespace blc {
+
+Image resultImage(const std::vector<float>& values, const CompileResult& kernel, unsigned width,
+                  unsigned height, bool standardErrors) {
+    const unsigned components = kernel.entry.resultComponents;
+    const unsigned stride = resultStride(kernel.entry, kernel.kernel);
+    const unsigned first = standardErrors ? components : 0;
+    Image image{width, height, components, {}};
+    image.pixels.reserve(std::size_t{width} * height * components);
+    for (std::size_t p = 0; p < std::size_t{width} * height; ++p)
+        for (unsigned c = 0; c < components; ++c)
+            image.pixels.push_back(values.at(p * stride + first + c));
+    return image;
+}
+
+}  // namespace blc

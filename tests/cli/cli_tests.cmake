@@ -59,7 +59,7 @@ set(points tests/cli/points)
 blc_cli_test(render_png EXIT 0 ARGS render ${demo} --mode original --size 48x32 -o ${cli_out}/original.png
   EXISTS ${cli_out}/original.png MAKES images)
 blc_cli_test(render_groundtruth EXIT 0 ARGS render ${demo} --mode groundtruth --spp 64 --size 48x32
-  -o ${cli_out}/truth.exr EXISTS ${cli_out}/truth.exr MAKES images
+  -o ${cli_out}/truth.exr --error-image ${cli_out}/truth_error.exr EXISTS ${cli_out}/truth_error.exr MAKES images
   STDOUT "^standard error: mean [0-9.e-]+, max [0-9.e-]+ \\(per pixel and channel, 64 samples\\)\n$")
 blc_cli_test(render_small EXIT 0 ARGS render ${demo} --mode supersample --spp 4 --size 24x16
   -o ${cli_out}/small.png EXISTS ${cli_out}/small.png MAKES images)

@@ -1,5 +1,7 @@
 // The scenes are right: at a set of positions, `original` on lavapipe agrees with an independent
-// double-precision evaluation of the scene formulas (plane_scenes_reference.hpp).
+// double-precision evaluation of the scene formulas (plane_scenes_reference.hpp); and over the
+// whole image, the error of `original` against ground truth is the one the public
+// implementation of Yang & Barnes 2018 reaches on the same scenes.
 #include "glslang_module.hpp"
 #include "lavapipe.hpp"
 #include "plane_scenes_reference.hpp"
@@ -7,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <string>
 
 namespace {
@@ -94,4 +97,38 @@ TEST_CASE("the scenes agree with a double-precision reference", "[lavapipe]") {
                 // Most positions must be compared, or the test would prove little.
                 CHECK(compared >= points * 9 / 10);
             }
+}
+
+TEST_CASE("the scenes alias as much as the published ones", "[lavapipe]") {
+    // The "unfiltered" column of shaders/README.md: RMS error of one sample per pixel against
+    // 1000-sample ground truth, 8-bit protocol, H = 1, measured with Yang & Barnes' renderer.
+    const std::map<std::string, double> published = {
+        {"checkerboard_none", 0.163},     {"checkerboard_bumps", 0.161},
+        {"checkerboard_ripples", 0.194},  {"circles_none", 0.147},
+        {"circles_bumps", 0.149},         {"circles_ripples", 0.185},
+        {"color_circles_none", 0.067},    {"color_circles_bumps", 0.068},
+        {"color_circles_ripples", 0.095}, {"quadratic_sine_none", 0.128},
+        {"quadratic_sine_bumps", 0.143},  {"quadratic_sine_ripples", 0.183},
+        {"zigzag_none", 0.118},           {"zigzag_bumps", 0.119},
+        {"zigzag_ripples", 0.138}};
+    constexpr unsigned kWidth = 480;
+    constexpr unsigned kHeight = 320;
+    const std::vector<float> pixels = pixelInputs(kWidth, kHeight, 0.5F);
+    for (const auto& [name, expected] : published) {
+        INFO(name);
+        const std::string path = test::sourcePath("shaders/" + name + ".glsl");
+        CompileOptions options;
+        const CompileResult original = test::compileOrFail(path, options);
+        options.kernel = Kernel::SampleMeanAndError;
+        const CompileResult truth = test::compileOrFail(path, options);
+        const Image a =
+            resultImage(test::evaluateOrFail(original, pixels), original, kWidth, kHeight);
+        const Image b =
+            resultImage(test::evaluateOrFail(truth, pixels, {256, 1, 0}), truth, kWidth, kHeight);
+        const std::optional<ImageDifference> d = compareImages(a, b, {});
+        REQUIRE(d.has_value());
+        // The published figures are rounded to 3 decimals; 256 samples instead of 1000 add
+        // noise of about 0.01 per pixel, which raises an RMS of 0.1 by 0.0005.
+        CHECK(d->rms8Bit == Approx(expected).margin(0.003));
+    }
 }

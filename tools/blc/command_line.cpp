@@ -39,6 +39,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--sigma", true, {Command::Render}},
     {"--size", true, {Command::Render}},
     {"--time", false, {Command::Render}},
+    {"--error-image", true, {Command::Render}},
     {"--device", true, kEvalCommands},
     {"--heatmap", true, {Command::Compare}},
     {"--heatmap-max", true, {Command::Compare}},
@@ -120,6 +121,8 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.device = v;
     else if (name == "--heatmap")
         inv.heatmap = v;
+    else if (name == "--error-image")
+        inv.errorImage = v;
     else if (name == "-D") {
         const std::size_t eq = v.find('=');
         Define d{v.substr(0, eq), eq == std::string::npos ? "" : v.substr(eq + 1)};
@@ -155,6 +158,10 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         }
         inv.width = static_cast<unsigned>(std::stoul(m[1]));
         inv.height = static_cast<unsigned>(std::stoul(m[2]));
+    } else {
+        std::cerr << "blc: error: option '" << name
+                  << "' is known but not handled (internal error)\n";
+        return false;
     }
     return true;
 }
@@ -236,6 +243,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("render needs an output image: -o OUT.png or -o OUT.exr");
         return std::nullopt;
     }
+    if (!inv.errorImage.empty() && inv.mode != Mode::GroundTruth) {
+        usageError("option '--error-image' needs --mode groundtruth");
+        return std::nullopt;
+    }
     if (inv.samples != 0 && inv.mode == Mode::Original) {
         usageError("option '--spp' needs --mode supersample or --mode groundtruth");
         return std::nullopt;
@@ -278,6 +289,7 @@ Options of render and eval:
   --size WxH          (render) image size in pixels (default: 480x320)
   --sigma S           (render) the pixel filter's standard deviation in pixels (default: 0.5)
   --time              (render) print the median time of 7 warm dispatches
+  --error-image OUT   (render, groundtruth) write each pixel's standard error
 
 Image inputs are p = (x + 0.5, y + 0.5) in pixels, row 0 at the top. eval reads one point per
 line: the means of the parameters' components, then the variances of the first parameter's,

@@ -27,6 +27,7 @@ struct Invocation {
     unsigned width = 480;
     unsigned height = 320;
     bool time = false;
+    std::string errorImage;  // ground truth's standard errors
     std::string device;
     // compare
     std::string heatmap;

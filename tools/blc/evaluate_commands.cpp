@@ -87,6 +87,14 @@ bool readPoints(std::istream& in, const EntrySignature& entry, std::vector<float
     return ok;
 }
 
+// PNG and EXR readers take two channels for grey and alpha: red and green get a zero blue.
+Image withBlueChannel(const Image& image) {
+    Image rgb{image.width, image.height, 3, {}};
+    for (std::size_t i = 0; i < image.pixels.size(); i += 2)
+        rgb.pixels.insert(rgb.pixels.end(), {image.pixels[i], image.pixels[i + 1], 0.0F});
+    return rgb;
+}
+
 }  // namespace
 
 Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
@@ -106,33 +114,26 @@ Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
         prepared.evaluator->evaluate(prepared.kernel, inputs, evalOptions(inv), diagnostics);
     if (run.status != Status::Ok) return run.status;
 
-    // Two components become red and green; the others map onto channels as they are.
-    const unsigned components = entry.resultComponents;
-    const unsigned stride = resultStride(entry, prepared.kernel.kernel);
-    Image image{inv.width, inv.height, components == 2 ? 3U : components, {}};
-    const std::size_t pixels = std::size_t{inv.width} * inv.height;
-    image.pixels.reserve(pixels * image.channels);
-    double errorSum = 0.0;
-    double errorMax = 0.0;
-    for (std::size_t p = 0; p < pixels; ++p) {
-        for (unsigned c = 0; c < components; ++c)
-            image.pixels.push_back(run.values[p * stride + c]);
-        if (components == 2) image.pixels.push_back(0.0F);
-        for (unsigned c = components; c < stride; ++c) {
-            errorSum += run.values[p * stride + c];
-            errorMax = std::max<double>(errorMax, run.values[p * stride + c]);
-        }
-    }
+    Image image = resultImage(run.values, prepared.kernel, inv.width, inv.height);
+    if (entry.resultComponents == 2) image = withBlueChannel(image);
     if (!writeImage(inv.output, image, diagnostics)) return Status::UsageOrIo;
-    if (inv.mode == Mode::GroundTruth)
+    if (inv.mode == Mode::GroundTruth) {
+        const Image errors = resultImage(run.values, prepared.kernel, inv.width, inv.height, true);
+        if (!inv.errorImage.empty() && !writeImage(inv.errorImage, errors, diagnostics))
+            return Status::UsageOrIo;
+        double sum = 0.0;
+        for (const float e : errors.pixels) sum += e;
         std::printf("standard error: mean %.3g, max %.3g (per pixel and channel, %u samples)\n",
-                    errorSum / static_cast<double>(pixels * components), errorMax,
+                    sum / static_cast<double>(errors.pixels.size()),
+                    *std::max_element(errors.pixels.begin(), errors.pixels.end()),
                     evalOptions(inv).samples);
+    }
     if (inv.time)
         std::printf(
             "time: %.3f ms per frame, %.2f ns per pixel (%s, median of %zu warm "
             "dispatches on %s)\n",
-            run.medianSeconds * 1e3, run.medianSeconds * 1e9 / static_cast<double>(pixels),
+            run.medianSeconds * 1e3,
+            run.medianSeconds * 1e9 / (static_cast<double>(inv.width) * inv.height),
             std::string(modeName(inv.mode)).c_str(), run.dispatchSeconds.size(),
             prepared.evaluator->deviceName().c_str());
     return Status::Ok;
