@@ -30,6 +30,7 @@ add_library(blc STATIC
   eval/vulkan_device.cpp
   eval/compute_dispatch.cpp
   eval/gaussian_samples.cpp
+  eval/result_cache.cpp
   image/image_file.cpp
   image/image_difference.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp

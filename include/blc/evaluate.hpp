@@ -37,6 +37,10 @@ struct EvalOptions {
     unsigned samples = 0;    // per point, for sampled kernels
     std::uint64_t seed = 1;  // of the sample sequence
     unsigned timedRuns = 0;  // warm dispatches to time (0: none, else at least 7 are sensible)
+    // When set, results of sampled kernels are kept in this directory, keyed by a hash of the
+    // kernel's SPIR-V, the inputs, the samples, the seed and the device, and read back instead
+    // of computed again (unless timing is asked for).
+    std::string cacheDir;
 };
 
 struct Evaluation {
@@ -46,6 +50,7 @@ struct Evaluation {
     std::vector<float> values;
     std::vector<double> dispatchSeconds;  // each timed dispatch, in order
     double medianSeconds = 0.0;           // their median
+    bool fromCache = false;               // read from EvalOptions::cacheDir, not computed
 };
 
 class Evaluator {

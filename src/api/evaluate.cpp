@@ -3,9 +3,11 @@
 
 #include "eval/compute_dispatch.hpp"
 #include "eval/gaussian_samples.hpp"
+#include "eval/result_cache.hpp"
 #include "eval/vulkan_device.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdlib>
 #include <cstring>
 
@@ -84,6 +86,26 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     if (sampled && options.samples == 0)
         return fail(Status::UsageOrIo, "a sampled kernel needs at least one sample per point");
 
+    const unsigned resultFloats = resultStride(kernel.entry, kernel.kernel);
+    const bool cached = sampled && !options.cacheDir.empty();
+    std::string key;
+    if (cached) {
+        eval::ContentHash hash;
+        hash.addValues(std::span<const std::uint32_t>(kernel.spirv));
+        hash.addValues(inputs);
+        const std::array<std::uint64_t, 2> sampling = {options.samples, options.seed};
+        hash.addValues(std::span<const std::uint64_t>(sampling));
+        hash.addString(deviceName());
+        key = hash.hex();
+        if (options.timedRuns == 0)
+            if (auto values = eval::loadCached(options.cacheDir, key, points * resultFloats)) {
+                result.values = std::move(*values);
+                result.fromCache = true;
+                result.status = Status::Ok;
+                return result;
+            }
+    }
+
     // Padding the points to whole workgroups spares the kernel a bounds check.
     const std::size_t padded =
         (points + eval::kWorkgroupSize - 1) / eval::kWorkgroupSize * eval::kWorkgroupSize;
@@ -97,7 +119,6 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
         if (offsets.empty()) offsets.push_back(0.0F);  // binding 2 exists even with nothing to move
     }
 
-    const unsigned resultFloats = resultStride(kernel.entry, kernel.kernel);
     eval::DispatchRequest request;
     request.spirv = kernel.spirv;
     request.inputs = paddedInputs;
@@ -128,6 +149,9 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
         result.medianSeconds =
             n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
     }
+    if (cached && !eval::storeCached(options.cacheDir, key, result.values))
+        diagnostics({Severity::Warning, "", 0, 0,
+                     "cannot store results in the cache directory '" + options.cacheDir + "'"});
     result.status = Status::Ok;
     return result;
 }

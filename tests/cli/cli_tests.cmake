@@ -1,13 +1,14 @@
 # blc_cli_test(NAME EXIT CODE ARGS a b ... [STDIN file] [STDOUT re] [STDERR re] [LINES n]
-#              [EXISTS file [EXISTS_MATCH re]] [ABSENT file] [MAKES fixture] [NEEDS fixture])
+#              [EXISTS file [EXISTS_MATCH re]] [ABSENT file] [FRESH dir] [MAKES fixture]
+#              [NEEDS fixture])
 # Commands that run shaders do so with the Vulkan validation layer on.
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_out})
 function(blc_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;MAKES;NEEDS" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   set(defs -DBLC=$<TARGET_FILE:blc_cli> -DARGS=${args} -DEXIT=${T_EXIT})
-  foreach(key STDIN STDOUT STDERR LINES EXISTS EXISTS_MATCH ABSENT)
+  foreach(key STDIN STDOUT STDERR LINES EXISTS EXISTS_MATCH ABSENT FRESH)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
     endif()
@@ -108,3 +109,7 @@ blc_cli_test(compare_not_an_image EXIT 1 ARGS compare ${demo} ${cli_out}/origina
   STDERR "^blc: error: cannot read image 'shaders/default.glsl': ")
 blc_cli_test(compare_needs_two EXIT 1 ARGS compare ${cli_out}/original.png LINES 1
   STDERR "missing input files; usage: blc compare A B")
+blc_cli_test(render_cache_stores EXIT 0 ARGS render ${demo} --mode groundtruth --spp 16 --size 16x8 --cache ${cli_out}/cache
+  -o ${cli_out}/cached.png FRESH ${cli_out}/cache MAKES cache STDOUT "16 samples\\)\n$")
+blc_cli_test(render_cache_reads EXIT 0 ARGS render ${demo} --mode groundtruth --spp 16 --size 16x8 --cache ${cli_out}/cache
+  -o ${cli_out}/cached.png NEEDS cache STDOUT "16 samples, from the cache\\)\n$")

@@ -5,7 +5,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <numbers>
 
@@ -101,7 +104,8 @@ TEST_CASE("ground truth agrees with closed-form Gaussian convolutions", "[lavapi
         std::vector<std::vector<double>> means;
         std::vector<std::vector<double>> sigmas;
         const std::vector<float> inputs = inputsFor(form.dimensions, &means, &sigmas);
-        const std::vector<float> values = test::evaluateOrFail(kernel, inputs, {kSamples, 7, 0});
+        const std::vector<float> values =
+            test::evaluateOrFail(kernel, inputs, test::sampling(kSamples, 7));
         for (std::size_t i = 0; i < means.size(); ++i) {
             const double exact = form.exact(means[i].data(), sigmas[i].data());
             const double estimate = values[2 * i];
@@ -123,7 +127,8 @@ TEST_CASE("the standard error of ground truth shrinks as 1/sqrt(N)", "[lavapipe]
     std::vector<std::vector<double>> sigmas;
     const std::vector<float> inputs = inputsFor(1, &means, &sigmas);
     auto meanError = [&](unsigned samples) {
-        const std::vector<float> values = test::evaluateOrFail(kernel, inputs, {samples, 3, 0});
+        const std::vector<float> values =
+            test::evaluateOrFail(kernel, inputs, test::sampling(samples, 3));
         double sum = 0.0;
         for (std::size_t i = 0; i < means.size(); ++i) sum += values[2 * i + 1];
         return sum / static_cast<double>(means.size());
@@ -145,9 +150,32 @@ TEST_CASE("sampled kernels are reproducible and exact at zero variance", "[lavap
     const std::vector<float> atMeans = {0.3F, 1.7F, 0.0F, 0.0F, -2.5F, 40.0F, 0.0F, 0.0F};
     const std::vector<float> spread = {0.3F, 1.7F, 0.2F, 0.1F, -2.5F, 40.0F, 4.0F, 4.0F};
 
-    CHECK(test::evaluateOrFail(supersample, atMeans, {16, 1, 0}) ==
+    CHECK(test::evaluateOrFail(supersample, atMeans, test::sampling(16, 1)) ==
           test::evaluateOrFail(original, atMeans));
-    const std::vector<float> first = test::evaluateOrFail(supersample, spread, {16, 1, 0});
-    CHECK(test::evaluateOrFail(supersample, spread, {16, 1, 0}) == first);
-    CHECK(test::evaluateOrFail(supersample, spread, {16, 2, 0}) != first);
+    const std::vector<float> first =
+        test::evaluateOrFail(supersample, spread, test::sampling(16, 1));
+    CHECK(test::evaluateOrFail(supersample, spread, test::sampling(16, 1)) == first);
+    CHECK(test::evaluateOrFail(supersample, spread, test::sampling(16, 2)) != first);
+}
+
+TEST_CASE("sampled results are cached by content", "[lavapipe]") {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("blc_cache_test_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    const CompileResult kernel = test::compileSourceOrFail(closedForms()[0].glsl, groundTruth());
+    const std::vector<float> inputs = {0.25F, 0.5F, -1.0F, 2.0F};
+    auto run = [&](std::uint64_t seed) {
+        EvalOptions options = test::sampling(64, seed);
+        options.cacheDir = dir.string();
+        return test::lavapipe().evaluate(kernel, inputs, options, {});
+    };
+    const Evaluation computed = run(1);
+    const Evaluation reread = run(1);
+    const Evaluation otherSeed = run(2);
+    CHECK_FALSE(computed.fromCache);
+    CHECK(reread.fromCache);
+    CHECK(reread.values == computed.values);
+    CHECK_FALSE(otherSeed.fromCache);
+    CHECK(otherSeed.values != computed.values);
+    std::filesystem::remove_all(dir);
 }

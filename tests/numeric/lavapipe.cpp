@@ -40,6 +40,13 @@ CompileResult compileSourceOrFail(const std::string& source, const CompileOption
     return result;
 }
 
+EvalOptions sampling(unsigned samples, std::uint64_t seed) {
+    EvalOptions options;
+    options.samples = samples;
+    options.seed = seed;
+    return options;
+}
+
 std::vector<float> evaluateOrFail(const CompileResult& kernel, std::span<const float> inputs,
                                   const EvalOptions& options) {
     Collected messages;

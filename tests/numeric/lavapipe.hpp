@@ -16,6 +16,9 @@ Evaluator& lavapipe();
 CompileResult compileOrFail(const std::string& path, const CompileOptions& options);
 CompileResult compileSourceOrFail(const std::string& source, const CompileOptions& options);
 
+// Options for a sampled kernel.
+EvalOptions sampling(unsigned samples, std::uint64_t seed);
+
 // The kernel's values at `inputs` (see Evaluation::values).
 std::vector<float> evaluateOrFail(const CompileResult& kernel, std::span<const float> inputs,
                                   const EvalOptions& options = {});

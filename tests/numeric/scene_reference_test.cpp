@@ -123,8 +123,8 @@ TEST_CASE("the scenes alias as much as the published ones", "[lavapipe]") {
         const CompileResult truth = test::compileOrFail(path, options);
         const Image a =
             resultImage(test::evaluateOrFail(original, pixels), original, kWidth, kHeight);
-        const Image b =
-            resultImage(test::evaluateOrFail(truth, pixels, {256, 1, 0}), truth, kWidth, kHeight);
+        const Image b = resultImage(test::evaluateOrFail(truth, pixels, test::sampling(256, 1)),
+                                    truth, kWidth, kHeight);
         const std::optional<ImageDifference> d = compareImages(a, b, {});
         REQUIRE(d.has_value());
         // The published figures are rounded to 3 decimals; 256 samples instead of 1000 add

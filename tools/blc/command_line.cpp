@@ -41,6 +41,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--time", false, {Command::Render}},
     {"--error-image", true, {Command::Render}},
     {"--device", true, kEvalCommands},
+    {"--cache", true, kEvalCommands},
     {"--heatmap", true, {Command::Compare}},
     {"--heatmap-max", true, {Command::Compare}},
 };
@@ -123,6 +124,8 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.heatmap = v;
     else if (name == "--error-image")
         inv.errorImage = v;
+    else if (name == "--cache")
+        inv.cacheDir = v;
     else if (name == "-D") {
         const std::size_t eq = v.find('=');
         Define d{v.substr(0, eq), eq == std::string::npos ? "" : v.substr(eq + 1)};
@@ -285,6 +288,8 @@ Options of render and eval:
   --spp N             samples per point (supersample: 16, groundtruth: 1000)
   --seed N            seed of the sample sequence (default: 1)
   --device NAME       a Vulkan device whose name contains NAME (default: lavapipe)
+  --cache DIR         keep sampled results in DIR, keyed by a hash of the compiled kernel,
+                      the inputs, the samples, the seed and the device; reuse them when equal
   -o OUT              (render) the image to write
   --size WxH          (render) image size in pixels (default: 480x320)
   --sigma S           (render) the pixel filter's standard deviation in pixels (default: 0.5)

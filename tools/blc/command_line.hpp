@@ -29,6 +29,7 @@ struct Invocation {
     bool time = false;
     std::string errorImage;  // ground truth's standard errors
     std::string device;
+    std::string cacheDir;
     // compare
     std::string heatmap;
     double heatmapScale = 0.25;

@@ -34,6 +34,7 @@ EvalOptions evalOptions(const Invocation& inv) {
     options.samples = inv.samples != 0 ? inv.samples : defaultSamples(inv.mode);
     options.seed = inv.seed;
     options.timedRuns = inv.time ? 7 : 0;
+    options.cacheDir = inv.cacheDir;
     return options;
 }
 
@@ -123,10 +124,10 @@ Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
             return Status::UsageOrIo;
         double sum = 0.0;
         for (const float e : errors.pixels) sum += e;
-        std::printf("standard error: mean %.3g, max %.3g (per pixel and channel, %u samples)\n",
+        std::printf("standard error: mean %.3g, max %.3g (per pixel and channel, %u samples%s)\n",
                     sum / static_cast<double>(errors.pixels.size()),
                     *std::max_element(errors.pixels.begin(), errors.pixels.end()),
-                    evalOptions(inv).samples);
+                    evalOptions(inv).samples, run.fromCache ? ", from the cache" : "");
     }
     if (inv.time)
         std::printf(
