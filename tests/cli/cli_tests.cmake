@@ -113,3 +113,4 @@ blc_cli_test(render_cache_stores EXIT 0 ARGS render ${demo} --mode groundtruth -
   -o ${cli_out}/cached.png FRESH ${cli_out}/cache MAKES cache STDOUT "16 samples\\)\n$")
 blc_cli_test(render_cache_reads EXIT 0 ARGS render ${demo} --mode groundtruth --spp 16 --size 16x8 --cache ${cli_out}/cache
   -o ${cli_out}/cached.png NEEDS cache STDOUT "16 samples, from the cache\\)\n$")
+blc_cli_test(compile_exact EXIT 0 ARGS compile ${demo} --exact -S -o - STDOUT "OpDecorate %[0-9a-z_]+ NoContraction")

@@ -30,6 +30,7 @@ const std::vector<OptionSpec> kOptions = {
     {"-D", true, kShaderCommands},
     {"--entry", true, kShaderCommands},
     {"--max-unrolled", true, kShaderCommands},
+    {"--exact", false, kShaderCommands},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
@@ -110,6 +111,8 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.printAfterAll = true;
     else if (name == "--stats")
         inv.stats = true;
+    else if (name == "--exact")
+        inv.options.exactArithmetic = true;
     else if (name == "--time")
         inv.time = true;
     else if (name == "-o")
@@ -274,6 +277,8 @@ Options of compile, render and eval:
   -DNAME[=VALUE]      define a macro (VALUE defaults to 1)
   --entry NAME        the entry function (default: shade)
   --max-unrolled N    limit on the instructions of the unrolled function (default: 200000)
+  --exact             forbid fusing and reordering float operations (NoContraction on each,
+                      as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower
 
 Options of compile:
   -o FILE             write the normalized SPIR-V module ('-' for stdout)
