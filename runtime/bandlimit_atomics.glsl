@@ -1,9 +1,287 @@
-// blc runtime: closed-form Gaussian moments of the atomic functions, compiled with every
-// shader. Each function takes the mean m and variance v of its argument; `_mean` returns
-// E[f(X)] and `_m2` returns E[f(X)^2] for X ~ N(m, v) (rules.md §2). All names start with blc_.
-// This file grows with the rule table; for now it holds the trigonometric pair.
+// blc runtime: the moments of the atomic functions for a Gaussian argument X ~ N(m, v), in
+// GLSL, linked into band-limited shaders and inlined there. Each `blc_<f>_moments` returns
+// vec2(E[f(X)], Var[f(X)]). Every function returns f(m) and a variance of exactly 0 when v is 0,
+// so that a band-limited shader given zero variance computes the original shader. All names
+// start with blc_. The mathematics: rules.md in the design notes, sections 2 and 6.
 
-float blc_sin_mean(float m, float v) { return sin(m) * exp(-0.5 * v); }
-float blc_sin_m2(float m, float v) { return 0.5 - 0.5 * cos(2.0 * m) * exp(-2.0 * v); }
-float blc_cos_mean(float m, float v) { return cos(m) * exp(-0.5 * v); }
-float blc_cos_m2(float m, float v) { return 0.5 + 0.5 * cos(2.0 * m) * exp(-2.0 * v); }
+const float BLC_PI = 3.14159265358979;
+const float BLC_SQRT_HALF = 0.707106781186548;
+const float BLC_INV_SQRT_2PI = 0.398942280401433;
+const float BLC_SQRT_2_OVER_PI = 0.797884560802865;
+
+// erfc(x) for x >= 0 (Abramowitz & Stegun 7.1.26: absolute error below 1.5e-7).
+float blc_erfc_nonnegative(float x) {
+    float t = 1.0 / (1.0 + 0.3275911 * x);
+    float poly = t * (0.254829592 +
+                      t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
+    return poly * exp(-x * x);
+}
+
+// The standard normal distribution function, computed from the near tail for precision there.
+float blc_normal_cdf(float z) {
+    float tail = 0.5 * blc_erfc_nonnegative(abs(z) * BLC_SQRT_HALF);
+    return z < 0.0 ? tail : 1.0 - tail;
+}
+
+float blc_normal_pdf(float z) { return BLC_INV_SQRT_2PI * exp(-0.5 * z * z); }
+
+// P(D > 0) (strict) or P(D >= 0) for D ~ N(d, s^2); at s = 0 the comparison itself.
+float blc_probability_positive(float d, float s, bool strict) {
+    if (s <= 0.0) return (strict ? d > 0.0 : d >= 0.0) ? 1.0 : 0.0;
+    return blc_normal_cdf(d / s);
+}
+
+// A probability p as a Bernoulli value's moments.
+vec2 blc_bernoulli(float p) { return vec2(p, p * (1.0 - p)); }
+
+// select(c, a, b) with P(c) = p: the mixture of a and b.
+vec2 blc_mixture(float p, float ma, float va, float mb, float vb) {
+    if (p >= 1.0) return vec2(ma, va);
+    if (p <= 0.0) return vec2(mb, vb);
+    float mean = p * ma + (1.0 - p) * mb;
+    float second = p * (va + ma * ma) + (1.0 - p) * (vb + mb * mb);
+    return vec2(mean, max(second - mean * mean, 0.0));
+}
+
+// Moments from a mean and a second moment: the variance never negative, 0 when v is 0.
+vec2 blc_from_second_moment(float mean, float second, float v) {
+    return vec2(mean, v == 0.0 ? 0.0 : max(second - mean * mean, 0.0));
+}
+
+vec2 blc_sin_moments(float m, float v) {
+    if (v == 0.0) return vec2(sin(m), 0.0);
+    float mean = sin(m) * exp(-0.5 * v);
+    return blc_from_second_moment(mean, 0.5 - 0.5 * cos(2.0 * m) * exp(-2.0 * v), v);
+}
+
+vec2 blc_cos_moments(float m, float v) {
+    if (v == 0.0) return vec2(cos(m), 0.0);
+    float mean = cos(m) * exp(-0.5 * v);
+    return blc_from_second_moment(mean, 0.5 + 0.5 * cos(2.0 * m) * exp(-2.0 * v), v);
+}
+
+// Log-normal moments; the variance is computed as mean^2 (e^v - 1) to avoid cancellation.
+vec2 blc_exp_moments(float m, float v) {
+    if (v == 0.0) return vec2(exp(m), 0.0);
+    float mean = exp(m + 0.5 * v);
+    return vec2(mean, mean * mean * (exp(v) - 1.0));
+}
+
+vec2 blc_abs_moments(float m, float v) {
+    if (v == 0.0) return vec2(abs(m), 0.0);
+    float s = sqrt(v);
+    float mean = m * (1.0 - 2.0 * blc_normal_cdf(-m / s)) + s * BLC_SQRT_2_OVER_PI * exp(-0.5 * m * m / v);
+    return blc_from_second_moment(mean, m * m + v, v);
+}
+
+vec2 blc_sign_moments(float m, float v) {
+    if (v == 0.0) return vec2(sign(m), 0.0);
+    float mean = 2.0 * blc_normal_cdf(m / sqrt(v)) - 1.0;
+    return vec2(mean, max(1.0 - mean * mean, 0.0));
+}
+
+// The integral over [a, b) of p(x) times the N(m, s^2) density, for the polynomial
+// p(x) = c0 + c1 x + ... + c6 x^6. With x = m + s z it is the sum of p's coefficients in z times
+// the truncated moments I_n = int z^n phi(z) over [alpha, beta], by I_n = (n - 1) I_{n-2} +
+// alpha^{n-1} phi(alpha) - beta^{n-1} phi(beta). Infinite ends are allowed.
+float blc_polynomial_integral(float c[7], float m, float s, float a, float b) {
+    if (s <= 0.0) {
+        float p = c[6];
+        for (int i = 5; i >= 0; --i) p = p * m + c[i];
+        return (a <= m && m < b) ? p : 0.0;
+    }
+    // Beyond 40 standard deviations the density is 0 in float: clamping keeps 0 * inf away.
+    float alpha = clamp((a - m) / s, -40.0, 40.0);
+    float beta = clamp((b - m) / s, -40.0, 40.0);
+    float pa = blc_normal_pdf(alpha);
+    float pb = blc_normal_pdf(beta);
+    // Coefficients of p(m + s z) in z: d_n = s^n sum_i c_i binom(i, n) m^(i-n).
+    float d[7];
+    for (int n = 0; n < 7; ++n) {
+        float sum = 0.0;
+        float binomial = 1.0;  // binom(i, n), starting at i = n
+        float power = 1.0;     // m^(i - n)
+        for (int i = n; i < 7; ++i) {
+            sum += c[i] * binomial * power;
+            binomial = binomial * float(i + 1) / float(i + 1 - n);
+            power *= m;
+        }
+        d[n] = sum * pow(s, float(n));
+    }
+    float previous = blc_normal_cdf(beta) - blc_normal_cdf(alpha);  // I_0
+    float current = pa - pb;                                          // I_1
+    float total = d[0] * previous + d[1] * current;
+    float alphaPower = 1.0;  // alpha^(n-1), starting at n = 2
+    float betaPower = 1.0;
+    for (int n = 2; n < 7; ++n) {
+        alphaPower *= alpha;
+        betaPower *= beta;
+        float next = float(n - 1) * previous + alphaPower * pa - betaPower * pb;
+        total += d[n] * next;
+        previous = current;
+        current = next;
+    }
+    return total;
+}
+
+// clamp(X, lo, hi) exactly: the two ends' probabilities and the identity's clamped moments.
+vec2 blc_clamp_moments(float m, float v, float lo, float hi) {
+    if (v == 0.0) return vec2(clamp(m, lo, hi), 0.0);
+    float s = sqrt(v);
+    float below = blc_normal_cdf((lo - m) / s);
+    float above = 1.0 - blc_normal_cdf((hi - m) / s);
+    float identity[7] = float[7](0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    float square[7] = float[7](0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0);
+    float mean = lo * below + hi * above + blc_polynomial_integral(identity, m, s, lo, hi);
+    float second = lo * lo * below + hi * hi * above + blc_polynomial_integral(square, m, s, lo, hi);
+    return blc_from_second_moment(mean, second, v);
+}
+
+// smoothstep(e0, e1, X) exactly: the clamped cubic 3t^2 - 2t^3 of t = (X - e0) / (e1 - e0).
+vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
+    if (v == 0.0) return vec2(smoothstep(e0, e1, m), 0.0);
+    float scale = 1.0 / (e1 - e0);
+    float mt = (m - e0) * scale;
+    float st = sqrt(v) * abs(scale);
+    float above = 1.0 - blc_normal_cdf((1.0 - mt) / st);
+    float cubic[7] = float[7](0.0, 0.0, 3.0, -2.0, 0.0, 0.0, 0.0);
+    float sextic[7] = float[7](0.0, 0.0, 0.0, 0.0, 9.0, -12.0, 4.0);
+    float mean = above + blc_polynomial_integral(cubic, mt, st, 0.0, 1.0);
+    float second = above + blc_polynomial_integral(sextic, mt, st, 0.0, 1.0);
+    return blc_from_second_moment(mean, second, v);
+}
+
+// E[fract X], E[fract(X)^2] and the comb sum_k G(k) of the density at the integers, exactly up
+// to float rounding and truncation: for small s by the unit intervals within 8 s of m, else by
+// the Fourier series fract x = 1/2 - sum sin(2 pi k x) / (pi k), each harmonic damped by
+// exp(-2 pi^2 k^2 v).
+vec3 blc_fract_terms(float m, float v) {
+    float f = fract(m);  // fract(X) = fract(X - floor(m)): keeps the sums near 0
+    float s = sqrt(v);
+    if (s < 0.3) {
+        float mean = 0.0;
+        float second = 0.0;
+        float comb = 0.0;
+        float first = floor(f - 8.0 * s);
+        float last = floor(f + 8.0 * s);
+        for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 intervals
+            float k = first + float(i);
+            if (k > last) continue;
+            float linear[7] = float[7](-k, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+            float square[7] = float[7](k * k, -2.0 * k, 1.0, 0.0, 0.0, 0.0, 0.0);
+            mean += blc_polynomial_integral(linear, f, s, k, k + 1.0);
+            second += blc_polynomial_integral(square, f, s, k, k + 1.0);
+            if (s > 0.0) comb += blc_normal_pdf((k - f) / s) / s;
+        }
+        return vec3(mean, second, comb);
+    }
+    float mean = 0.5;
+    float second = 1.0 / 3.0;
+    float comb = 1.0;
+    for (int k = 1; k <= 5; ++k) {  // exp(-2 pi^2 k^2 v) < 1e-12 beyond k = 4 when s >= 0.3
+        float fk = float(k);
+        float damping = exp(-2.0 * BLC_PI * BLC_PI * fk * fk * v);
+        float phase = 2.0 * BLC_PI * fk * f;
+        mean -= sin(phase) * damping / (BLC_PI * fk);
+        second += (cos(phase) / (BLC_PI * BLC_PI * fk * fk) - sin(phase) / (BLC_PI * fk)) * damping;
+        comb += 2.0 * cos(phase) * damping;
+    }
+    return vec3(mean, second, comb);
+}
+
+vec2 blc_fract_moments(float m, float v) {
+    if (v == 0.0) return vec2(fract(m), 0.0);
+    vec3 t = blc_fract_terms(m, v);
+    return blc_from_second_moment(t.x, t.y, v);
+}
+
+// floor X = X - fract X; Cov(X, fract X) = v E[fract'(X)] = v (1 - sum_k G(k)) by Stein's lemma.
+vec2 blc_floor_moments(float m, float v) {
+    if (v == 0.0) return vec2(floor(m), 0.0);
+    vec3 t = blc_fract_terms(m, v);
+    float fractVariance = max(t.y - t.x * t.x, 0.0);
+    float covariance = v * (1.0 - t.z);
+    return vec2(m - t.x, max(v + fractVariance - 2.0 * covariance, 0.0));
+}
+
+// max(A, B) of independent Gaussians exactly (Clark 1961); min(a, b) = -max(-a, -b).
+vec2 blc_max_moments(float ma, float va, float mb, float vb) {
+    float s = sqrt(va + vb);
+    if (s == 0.0) return vec2(max(ma, mb), 0.0);
+    float alpha = (ma - mb) / s;
+    float pa = blc_normal_cdf(alpha);
+    float density = blc_normal_pdf(alpha);
+    float mean = ma * pa + mb * (1.0 - pa) + s * density;
+    float second = (ma * ma + va) * pa + (mb * mb + vb) * (1.0 - pa) + (ma + mb) * s * density;
+    return vec2(mean, max(second - mean * mean, 0.0));
+}
+
+// The box average of x^q over [m - r, m + r], 0 < r < m.
+float blc_box_power(float m, float r, float q) {
+    if (q == -1.0) return log((m + r) / (m - r)) / (2.0 * r);
+    return (pow(m + r, q + 1.0) - pow(m - r, q + 1.0)) / (2.0 * r * (q + 1.0));
+}
+
+// x^q for a constant q, by Yang & Barnes' box kernel of the same variance, narrowed to stay
+// clear of the singularity at 0: half-width sqrt(3 t), t = min(v, (d / 2)^2), d = |m| for q < 0,
+// max(m, 0) otherwise. Where the box is narrow against m, its second-order Taylor form avoids the
+// cancellation of the difference of powers.
+vec2 blc_power_moments(float m, float v, float q) {
+    if (v == 0.0) return vec2(pow(m, q), 0.0);
+    float d = q < 0.0 ? abs(m) : max(m, 0.0);
+    float t = min(v, 0.25 * d * d);
+    float r = sqrt(3.0 * t);
+    float mean;
+    float second;
+    if (r < 0.05 * d) {
+        mean = pow(m, q) + 0.5 * q * (q - 1.0) * pow(m, q - 2.0) * t;
+        second = pow(m, 2.0 * q) + q * (2.0 * q - 1.0) * pow(m, 2.0 * q - 2.0) * t;
+    } else if (r > 0.0) {
+        mean = blc_box_power(m, r, q);
+        second = blc_box_power(m, r, 2.0 * q);
+    } else {
+        return vec2(pow(m, q), 0.0);
+    }
+    return blc_from_second_moment(mean, second, v);
+}
+
+vec2 blc_sqrt_moments(float m, float v) {
+    return v == 0.0 ? vec2(sqrt(m), 0.0) : blc_power_moments(m, v, 0.5);
+}
+
+vec2 blc_inversesqrt_moments(float m, float v) {
+    return v == 0.0 ? vec2(inversesqrt(m), 0.0) : blc_power_moments(m, v, -0.5);
+}
+
+// log x by the same narrowed box: the antiderivatives x log x - x and x log^2 x - 2 x log x + 2x.
+vec2 blc_log_moments(float m, float v) {
+    if (v == 0.0) return vec2(log(m), 0.0);
+    float d = max(m, 0.0);
+    float t = min(v, 0.25 * d * d);
+    float r = sqrt(3.0 * t);
+    if (r <= 0.0) return vec2(log(m), 0.0);
+    float mean;
+    float second;
+    float lm = log(m);
+    if (r < 0.05 * d) {
+        mean = lm - 0.5 * t / (m * m);
+        second = lm * lm + t * (1.0 - lm) / (m * m);
+    } else {
+        float hi = m + r;
+        float lo = m - r;
+        float lhi = log(hi);
+        float llo = log(lo);
+        mean = (hi * lhi - lo * llo) / (2.0 * r) - 1.0;
+        second = (hi * (lhi * lhi - 2.0 * lhi + 2.0) - lo * (llo * llo - 2.0 * llo + 2.0)) / (2.0 * r);
+    }
+    return blc_from_second_moment(mean, second, v);
+}
+
+// atan2(y, x) by its second-order Taylor expansion about the means (approximate).
+vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
+    float angle = atan(my, mx);
+    float r2 = mx * mx + my * my;
+    if (vx + vy == 0.0 || r2 == 0.0) return vec2(angle, 0.0);
+    float r4 = r2 * r2;
+    return vec2(angle + mx * my * (vx - vy) / r4, (mx * mx * vy + my * my * vx) / r4);
+}

@@ -64,6 +64,10 @@ public:
 
     const std::string& deviceName() const;
 
+    // Closes the device; with validation, a message left (an object not destroyed, say) is an
+    // internal error.
+    Status close(const DiagnosticConsumer& diagnostics);
+
     // Runs a compiled kernel over `inputs`: inputStride(entry) floats per point.
     Evaluation evaluate(const CompileResult& kernel, std::span<const float> inputs,
                         const EvalOptions& options, const DiagnosticConsumer& diagnostics);

@@ -34,7 +34,8 @@ std::optional<ImageDifference> compareImages(const Image& a, const Image& b,
                                              const DiagnosticConsumer& diagnostics);
 
 // Per pixel, the RMS over channels of the clamped difference, mapped from [0, scale] onto a
-// black-red-yellow-white ramp (RGB).
+// black-red-yellow-white ramp (RGB). The images must have one shape (see compareImages); an empty
+// image comes back otherwise.
 Image errorHeatmap(const Image& a, const Image& b, double scale);
 
 }  // namespace blc

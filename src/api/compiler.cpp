@@ -54,9 +54,9 @@ ModuleStats statistics(ir::Module& module) {
 }  // namespace
 
 unsigned inputStride(const EntrySignature& entry) {
-    unsigned stride = 0;
+    unsigned stride = entry.parameterComponents.at(0);  // entries have at least one parameter
     for (const unsigned c : entry.parameterComponents) stride += c;
-    return entry.parameterComponents.empty() ? 0 : stride + entry.parameterComponents[0];
+    return stride;
 }
 
 unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
@@ -66,6 +66,16 @@ unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
+    if (options.kernel != Kernel::Point) {
+        // Sampled kernels are not normalized, but the shader must pass normalization's checks
+        // as for every other mode: compile the point kernel first.
+        CompileOptions point = options;
+        point.kernel = Kernel::Point;
+        point.normalize = true;
+        point.afterStep = nullptr;
+        CompileResult checked = compileSource(source, name, point, diagnostics);
+        if (checked.status != Status::Ok) return checked;
+    }
     CompileResult result;
     frontend::FrontEndOutput glsl;
     result.status = frontend::compileGlsl(std::string(source), name, options, &glsl, diagnostics);

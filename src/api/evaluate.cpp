@@ -67,6 +67,13 @@ std::unique_ptr<Evaluator> Evaluator::open(const EvaluatorOptions& options,
 
 const std::string& Evaluator::deviceName() const { return device_->vulkan->name(); }
 
+Status Evaluator::close(const DiagnosticConsumer& diagnostics) {
+    const std::vector<std::string> messages = device_->vulkan->close();
+    for (const std::string& m : messages)
+        if (diagnostics) diagnostics({Severity::Error, "", 0, 0, "Vulkan validation: " + m});
+    return messages.empty() ? Status::Ok : Status::Internal;
+}
+
 Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const float> inputs,
                                const EvalOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
@@ -79,9 +86,9 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     if (kernel.status != Status::Ok || kernel.spirv.empty())
         return fail(Status::Internal, "evaluate() needs a successfully compiled kernel");
     const unsigned stride = inputStride(kernel.entry);
-    if (stride > 0 && inputs.size() % stride != 0)
+    if (inputs.size() % stride != 0)
         return fail(Status::Internal, "the inputs are not a whole number of points");
-    const std::size_t points = stride > 0 ? inputs.size() / stride : 1;
+    const std::size_t points = inputs.size() / stride;
     const bool sampled = kernel.kernel != Kernel::Point;
     if (sampled && options.samples == 0)
         return fail(Status::UsageOrIo, "a sampled kernel needs at least one sample per point");
@@ -109,26 +116,27 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     // Padding the points to whole workgroups spares the kernel a bounds check.
     const std::size_t padded =
         (points + eval::kWorkgroupSize - 1) / eval::kWorkgroupSize * eval::kWorkgroupSize;
-    std::vector<float> paddedInputs(std::max<std::size_t>(padded * stride, 1), 0.0F);
+    std::vector<float> paddedInputs(padded * stride, 0.0F);
     std::copy(inputs.begin(), inputs.end(), paddedInputs.begin());
-    const unsigned dimensions =
-        kernel.entry.parameterComponents.empty() ? 0 : kernel.entry.parameterComponents[0];
+    // Ground truth estimates its standard error from 16 independently randomized batches.
+    const unsigned batches =
+        kernel.kernel == Kernel::SampleMeanAndError ? std::min(options.samples, 16U) : 1;
     std::vector<float> offsets;
-    if (sampled) {
-        offsets = eval::gaussianOffsets(options.samples, dimensions, options.seed);
-        if (offsets.empty()) offsets.push_back(0.0F);  // binding 2 exists even with nothing to move
-    }
+    if (sampled)
+        offsets = eval::gaussianOffsets(options.samples, kernel.entry.parameterComponents.at(0),
+                                        options.seed, batches);
 
     eval::DispatchRequest request;
     request.spirv = kernel.spirv;
     request.inputs = paddedInputs;
     request.resultFloats = padded * resultFloats;
     request.offsets = offsets;
-    if (sampled) request.pushConstant = options.samples;
+    if (sampled) request.pushConstants = {options.samples, batches};
     request.workgroups = static_cast<std::uint32_t>(padded / eval::kWorkgroupSize);
     request.timedRuns = options.timedRuns;
     eval::DispatchResult run;
     std::string error;
+    if (!eval::fitsDevice(*device_->vulkan, request, &error)) return fail(Status::UsageOrIo, error);
     const bool ran = eval::dispatch(*device_->vulkan, request, &run, &error);
     const std::vector<std::string> messages = device_->vulkan->takeValidationMessages();
     for (const std::string& m : messages)

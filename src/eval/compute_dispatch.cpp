@@ -1,5 +1,6 @@
 #include "eval/compute_dispatch.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace blc::eval {
@@ -70,7 +71,7 @@ bool createBuffer(VulkanDevice& device, Objects& objects, std::size_t floats, Bu
 }
 
 bool createPipeline(Objects& o, std::span<const std::uint32_t> spirv, std::uint32_t bindings,
-                    bool pushConstant) {
+                    std::uint32_t pushConstantBytes) {
     VkShaderModuleCreateInfo shaderInfo{};
     shaderInfo.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
     shaderInfo.codeSize = spirv.size() * sizeof(std::uint32_t);
@@ -91,12 +92,12 @@ bool createPipeline(Objects& o, std::span<const std::uint32_t> spirv, std::uint3
     if (vkCreateDescriptorSetLayout(o.device, &setInfo, nullptr, &o.setLayout) != VK_SUCCESS)
         return false;
 
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(std::uint32_t)};
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
     VkPipelineLayoutCreateInfo layoutInfo{};
     layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &o.setLayout;
-    layoutInfo.pushConstantRangeCount = pushConstant ? 1 : 0;
+    layoutInfo.pushConstantRangeCount = pushConstantBytes > 0 ? 1 : 0;
     layoutInfo.pPushConstantRanges = &range;
     if (vkCreatePipelineLayout(o.device, &layoutInfo, nullptr, &o.pipelineLayout) != VK_SUCCESS)
         return false;
@@ -145,6 +146,27 @@ bool bindBuffers(Objects& o, VkDescriptorSet* set) {
 
 }  // namespace
 
+bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std::string* error) {
+    const VkPhysicalDeviceLimits& limits = device.limits();
+    if (request.workgroups > limits.maxComputeWorkGroupCount[0]) {
+        *error =
+            "too many points for one dispatch: at most " +
+            std::to_string(std::uint64_t{limits.maxComputeWorkGroupCount[0]} * kWorkgroupSize) +
+            " on '" + device.name() + "'";
+        return false;
+    }
+    const std::size_t largest =
+        std::max({request.inputs.size(), request.resultFloats, request.offsets.size()}) *
+        sizeof(float);
+    if (largest > limits.maxStorageBufferRange) {
+        *error = "the inputs, results or samples take " + std::to_string(largest) +
+                 " bytes, more than the " + std::to_string(limits.maxStorageBufferRange) +
+                 " one storage buffer may hold on '" + device.name() + "'";
+        return false;
+    }
+    return true;
+}
+
 bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
               std::string* error) {
     Objects o(device.device());
@@ -152,13 +174,6 @@ bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResu
         *error = what + " failed on the Vulkan device '" + device.name() + "'";
         return false;
     };
-    if (request.workgroups > device.limits().maxComputeWorkGroupCount[0]) {
-        *error = "too many points for one dispatch: at most " +
-                 std::to_string(std::uint64_t{device.limits().maxComputeWorkGroupCount[0]} *
-                                kWorkgroupSize) +
-                 " on '" + device.name() + "'";
-        return false;
-    }
     const bool sampled = !request.offsets.empty();
     Buffer inputs;
     Buffer results;
@@ -170,7 +185,9 @@ bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResu
     std::memcpy(inputs.mapped, request.inputs.data(), request.inputs.size_bytes());
     if (sampled) std::memcpy(offsets.mapped, request.offsets.data(), request.offsets.size_bytes());
 
-    if (!createPipeline(o, request.spirv, sampled ? 3 : 2, request.pushConstant.has_value()))
+    const auto pushBytes =
+        static_cast<std::uint32_t>(request.pushConstants.size() * sizeof(std::uint32_t));
+    if (!createPipeline(o, request.spirv, sampled ? 3 : 2, pushBytes))
         return fail("creating the compute pipeline");
     VkDescriptorSet set = VK_NULL_HANDLE;
     if (!bindBuffers(o, &set)) return fail("binding the storage buffers");
@@ -213,9 +230,9 @@ bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResu
     vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, o.pipeline);
     vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, o.pipelineLayout, 0, 1, &set,
                             0, nullptr);
-    if (request.pushConstant)
-        vkCmdPushConstants(commands, o.pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                           sizeof(std::uint32_t), &*request.pushConstant);
+    if (pushBytes > 0)
+        vkCmdPushConstants(commands, o.pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes,
+                           request.pushConstants.data());
     vkCmdDispatch(commands, request.workgroups, 1, 1);
     if (timed) vkCmdWriteTimestamp(commands, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, o.queryPool, 1);
     VkMemoryBarrier toHost{};

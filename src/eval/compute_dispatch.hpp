@@ -5,7 +5,6 @@
 #include "eval/vulkan_device.hpp"
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -19,7 +18,7 @@ struct DispatchRequest {
     std::span<const float> inputs;   // binding 0
     std::size_t resultFloats = 0;    // binding 1
     std::span<const float> offsets;  // binding 2, when not empty
-    std::optional<std::uint32_t> pushConstant;
+    std::vector<std::uint32_t> pushConstants;
     std::uint32_t workgroups = 0;
     unsigned timedRuns = 0;  // dispatches timed after the warm-up one
 };
@@ -29,7 +28,12 @@ struct DispatchResult {
     std::vector<double> seconds;  // each timed dispatch
 };
 
-// Returns false after writing one sentence to *error.
+// Returns false after writing one sentence to *error. The caller keeps the request within the
+// device's limits (see fitsDevice).
+// Whether the workgroups and buffers of `request` are within the device's limits; if not, says
+// which limit in *error.
+bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std::string* error);
+
 bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
               std::string* error);
 

@@ -59,20 +59,28 @@ double inverseNormalCdf(double u) {
     return x - step / (1.0 + 0.5 * x * step);
 }
 
-std::vector<float> gaussianOffsets(unsigned count, unsigned dimensions, std::uint64_t seed) {
+std::vector<float> gaussianOffsets(unsigned count, unsigned dimensions, std::uint64_t seed,
+                                   unsigned batches) {
     static constexpr std::array<unsigned, 4> primes = {2, 3, 5, 7};
-    std::array<double, 4> shift{};
     std::uint64_t state = seed;
-    for (double& s : shift) s = static_cast<double>(splitMix64(state) >> 11) * 0x1.0p-53;
+    std::array<double, 4> shift{};
     std::vector<float> offsets;
     offsets.reserve(std::size_t{count} * dimensions);
-    for (unsigned i = 0; i < count; ++i)
+    std::uint64_t batch = UINT64_MAX;
+    std::uint64_t start = 0;
+    for (std::uint64_t i = 0; i < count; ++i) {
+        if (const std::uint64_t b = i * batches / count; b != batch) {
+            batch = b;
+            start = i;
+            for (double& s : shift) s = static_cast<double>(splitMix64(state) >> 11) * 0x1.0p-53;
+        }
         for (unsigned d = 0; d < dimensions; ++d) {
-            double u = radicalInverse(i + 1, primes[d]) + shift[d];
+            double u = radicalInverse(i - start + 1, primes[d]) + shift[d];
             u -= std::floor(u);
             u = std::clamp(u, 0x1.0p-53, 1.0 - 0x1.0p-53);  // keep both tails finite
             offsets.push_back(static_cast<float>(inverseNormalCdf(u)));
         }
+    }
     return offsets;
 }
 

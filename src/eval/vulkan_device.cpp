@@ -1,5 +1,7 @@
 #include "eval/vulkan_device.hpp"
 
+#include <sys/utsname.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -10,18 +12,23 @@ namespace {
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
 // Points the loader at lavapipe's manifest alone, unless the user chose drivers themselves, so
-// that no other driver is loaded (or can be picked) by accident.
-void preferLavapipeDriver() {
+// that no other driver is loaded (or can be picked) by accident. Returns whether it did; the
+// caller clears the variable again once the instance exists.
+bool preferLavapipeDriver() {
     if (std::getenv("VK_DRIVER_FILES") != nullptr || std::getenv("VK_ICD_FILENAMES") != nullptr)
-        return;
+        return false;
+    utsname machine{};
+    ::uname(&machine);
+    const std::string ownArchitecture = std::string("lvp_icd.") + machine.machine + ".json";
     for (const char* dir : {"/usr/share/vulkan/icd.d", "/etc/vulkan/icd.d"}) {
+        const std::filesystem::path manifest = std::filesystem::path(dir) / ownArchitecture;
         std::error_code ec;
-        for (const auto& entry : std::filesystem::directory_iterator(dir, ec))
-            if (entry.path().filename().string().rfind("lvp_icd.", 0) == 0) {
-                ::setenv("VK_DRIVER_FILES", entry.path().c_str(), 0);
-                return;
-            }
+        if (std::filesystem::is_regular_file(manifest, ec)) {
+            ::setenv("VK_DRIVER_FILES", manifest.c_str(), 0);
+            return true;
+        }
     }
+    return false;
 }
 
 bool hasLayer(const char* name) {
@@ -53,7 +60,7 @@ bool isLavapipe(VkPhysicalDevice device) {
 }  // namespace
 
 std::unique_ptr<VulkanDevice> VulkanDevice::open(const DeviceChoice& choice, std::string* error) {
-    if (choice.name.empty()) preferLavapipeDriver();
+    const bool pointed = choice.name.empty() && preferLavapipeDriver();
     std::unique_ptr<VulkanDevice> self(new VulkanDevice());
 
     VkApplicationInfo app{};
@@ -71,32 +78,36 @@ std::unique_ptr<VulkanDevice> VulkanDevice::open(const DeviceChoice& choice, std
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    // The messenger is also chained to the instance, for messages of its creation and end.
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{};
+    messengerInfo.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
+    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
+    messengerInfo.pfnUserCallback = &VulkanDevice::onMessage;
+    messengerInfo.pUserData = self.get();
     VkInstanceCreateInfo instanceInfo{};
     instanceInfo.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
+    instanceInfo.pNext = choice.validation ? &messengerInfo : nullptr;
     instanceInfo.pApplicationInfo = &app;
     instanceInfo.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
     instanceInfo.ppEnabledLayerNames = layers.data();
     instanceInfo.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
     instanceInfo.ppEnabledExtensionNames = extensions.data();
-    if (vkCreateInstance(&instanceInfo, nullptr, &self->instance_) != VK_SUCCESS) {
-        *error =
-            "cannot create a Vulkan instance: no Vulkan driver is installed "
-            "(Debian package mesa-vulkan-drivers provides lavapipe)";
+    const VkResult created = vkCreateInstance(&instanceInfo, nullptr, &self->instance_);
+    if (pointed) ::unsetenv("VK_DRIVER_FILES");
+    if (created != VK_SUCCESS) {
+        *error = "cannot create a Vulkan instance (VkResult " + std::to_string(created) +
+                 "): is a Vulkan driver installed? (Debian package mesa-vulkan-drivers provides "
+                 "lavapipe)";
         return nullptr;
     }
     if (choice.validation) {
-        VkDebugUtilsMessengerCreateInfoEXT info{};
-        info.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-        info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                               VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-        info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                           VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
-        info.pfnUserCallback = &VulkanDevice::onMessage;
-        info.pUserData = self.get();
         auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(self->instance_, "vkCreateDebugUtilsMessengerEXT"));
         if (create == nullptr ||
-            create(self->instance_, &info, nullptr, &self->messenger_) != VK_SUCCESS) {
+            create(self->instance_, &messengerInfo, nullptr, &self->messenger_) != VK_SUCCESS) {
             *error = "cannot install the validation message callback";
             return nullptr;
         }
@@ -160,7 +171,9 @@ std::unique_ptr<VulkanDevice> VulkanDevice::open(const DeviceChoice& choice, std
     return self;
 }
 
-VulkanDevice::~VulkanDevice() {
+VulkanDevice::~VulkanDevice() { close(); }
+
+std::vector<std::string> VulkanDevice::close() {
     if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
     if (messenger_ != VK_NULL_HANDLE) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
@@ -168,6 +181,10 @@ VulkanDevice::~VulkanDevice() {
         if (destroy != nullptr) destroy(instance_, messenger_, nullptr);
     }
     if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
+    device_ = VK_NULL_HANDLE;
+    messenger_ = VK_NULL_HANDLE;
+    instance_ = VK_NULL_HANDLE;
+    return takeValidationMessages();
 }
 
 int VulkanDevice::hostVisibleMemoryType(std::uint32_t typeBits) const {

@@ -35,6 +35,8 @@ public:
 
     // The validation layer's warnings and errors since the last call.
     std::vector<std::string> takeValidationMessages();
+    // Destroys the device and the instance; returns the messages left, leaks among them.
+    std::vector<std::string> close();
 
 private:
     VulkanDevice() = default;

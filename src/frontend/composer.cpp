@@ -81,7 +81,8 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
     if (sampled)
         w << "layout(std430, set = 0, binding = 2) readonly buffer BlcOffsets { float "
              "blc_offsets[]; };\n"
-          << "layout(push_constant) uniform BlcSampling { uint blc_samples; };\n";
+          << "layout(push_constant) uniform BlcSampling { uint blc_samples; uint blc_batches; "
+             "};\n";
     w << "void main() {\n"
       << "    uint blc_in = gl_GlobalInvocationID.x * " << inputStride(entry) << "u;\n";
     // Reads `n` floats from `buffer` at `index + offset` as a float or vector.
@@ -107,26 +108,44 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
     if (!sampled) {
         w << "    " << resultType << " blc_result = " << call("blc_arg0") << ";\n";
     } else {
-        // The mean by Welford's update, which also gives the sum of squared deviations.
-        const unsigned n = params.empty() ? 0 : params[0];
-        w << "    " << resultType << " blc_result = " << resultType << "(0.0);\n"
-          << "    " << resultType << " blc_squares = " << resultType << "(0.0);\n";
-        if (n > 0)
-            w << "    " << glslType(n) << " blc_sigma = sqrt("
-              << load("blc_inputs", "blc_in", offset, n) << ");\n";
-        w << "    for (uint blc_k = 0u; blc_k < blc_samples; ++blc_k) {\n";
-        if (n > 0)
-            w << "        " << glslType(n) << " blc_x = blc_arg0 + blc_sigma * "
-              << load("blc_offsets", "blc_k * " + std::to_string(n) + "u", 0, n) << ";\n";
-        w << "        " << resultType << " blc_value = " << call("blc_x") << ";\n"
-          << "        " << resultType << " blc_delta = blc_value - blc_result;\n"
-          << "        blc_result += blc_delta / float(blc_k + 1u);\n"
-          << "        blc_squares += blc_delta * (blc_value - blc_result);\n"
-          << "    }\n";
-        if (kernel == Kernel::SampleMeanAndError)
-            w << "    float blc_n = float(blc_samples);\n"
+        // The running mean of the samples; for the standard error, Welford's update over the
+        // means of the batches, each an independent randomization of the sample sequence.
+        const unsigned n = params[0];
+        const std::string zero = resultType + "(0.0)";
+        const bool error = kernel == Kernel::SampleMeanAndError;
+        w << "    " << resultType << " blc_result = " << zero << ";\n"
+          << "    " << glslType(n) << " blc_sigma = sqrt("
+          << load("blc_inputs", "blc_in", offset, n) << ");\n";
+        if (error)
+            w << "    " << resultType << " blc_batch_sum = " << zero << ";\n"
+              << "    " << resultType << " blc_batch_means = " << zero << ";\n"
+              << "    " << resultType << " blc_batch_squares = " << zero << ";\n"
+              << "    uint blc_batch_size = 0u;\n"
+              << "    uint blc_batches_done = 0u;\n";
+        w << "    for (uint blc_k = 0u; blc_k < blc_samples; ++blc_k) {\n"
+          << "        " << glslType(n) << " blc_x = blc_arg0 + blc_sigma * "
+          << load("blc_offsets", "blc_k * " + std::to_string(n) + "u", 0, n) << ";\n"
+          << "        " << resultType << " blc_value = " << call("blc_x") << ";\n"
+          << "        blc_result += (blc_value - blc_result) / float(blc_k + 1u);\n";
+        if (error)
+            w << "        blc_batch_sum += blc_value;\n"
+              << "        ++blc_batch_size;\n"
+              << "        if ((blc_k + 1u) * blc_batches / blc_samples != blc_k * blc_batches / "
+                 "blc_samples) {\n"
+              << "            " << resultType
+              << " blc_batch = blc_batch_sum / float(blc_batch_size);\n"
+              << "            ++blc_batches_done;\n"
+              << "            " << resultType << " blc_delta = blc_batch - blc_batch_means;\n"
+              << "            blc_batch_means += blc_delta / float(blc_batches_done);\n"
+              << "            blc_batch_squares += blc_delta * (blc_batch - blc_batch_means);\n"
+              << "            blc_batch_sum = " << zero << ";\n"
+              << "            blc_batch_size = 0u;\n"
+              << "        }\n";
+        w << "    }\n";
+        if (error)
+            w << "    float blc_b = float(blc_batches_done);\n"
               << "    " << resultType
-              << " blc_error = sqrt(blc_squares / (blc_n * max(blc_n - 1.0, 1.0)));\n";
+              << " blc_error = sqrt(blc_batch_squares / (blc_b * max(blc_b - 1.0, 1.0)));\n";
     }
     w << "    uint blc_out = gl_GlobalInvocationID.x * " << resultStride(entry, kernel) << "u;\n";
     auto store = [&](const char* value, unsigned first) {

@@ -162,13 +162,15 @@ Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
     const DiagnosticConsumer errorsOnly = [&](const Diagnostic& d) {
         if (d.severity == Severity::Error) sink(d);
     };
-    if (!shader->parse(GetDefaultResources(), 450, false, kMessages, includer)) {
+    const auto messages = static_cast<EShMessages>(
+        kMessages | (input.keepUncalled ? EShMsgKeepUncalled : EShMsgDefault));
+    if (!shader->parse(GetDefaultResources(), 450, false, messages, includer)) {
         const Status s = reportLog(shader->getInfoLog(), input.userFile, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::TProgram program;
     program.addShader(shader.get());
-    if (!program.link(kMessages)) {
+    if (!program.link(messages)) {
         const Status s = reportLog(program.getInfoLog(), input.userFile, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
@@ -177,9 +179,9 @@ Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
     options.disableOptimizer = true;
     spv::SpvBuildLogger logger;
     glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), *spirv, &logger, &options);
-    const std::string messages = logger.getAllMessages();
-    if (messages.find("error") != std::string::npos) {
-        sink({Severity::Error, "", 0, 0, "glslang could not generate SPIR-V: " + messages});
+    const std::string log = logger.getAllMessages();
+    if (log.find("error") != std::string::npos) {
+        sink({Severity::Error, "", 0, 0, "glslang could not generate SPIR-V: " + log});
         return Status::Internal;
     }
     return Status::Ok;

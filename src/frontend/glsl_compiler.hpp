@@ -13,6 +13,7 @@ struct GlslInput {
     std::string text;      // the composed translation unit
     std::string userFile;  // the shader's own file, for messages that carry no position
     const CompileOptions* options = nullptr;
+    bool keepUncalled = false;  // keep functions nothing calls (for the runtime library)
 };
 
 // Parses without linking and checks the entry function of the contract (architecture.md):

@@ -45,6 +45,8 @@ std::optional<ImageDifference> compareImages(const Image& a, const Image& b,
 }
 
 Image errorHeatmap(const Image& a, const Image& b, double scale) {
+    if (a.width != b.width || a.height != b.height || a.channels != b.channels || a.channels == 0)
+        return {};
     Image map{a.width, a.height, 3, {}};
     map.pixels.reserve(std::size_t{a.width} * a.height * 3);
     for (std::size_t p = 0; p < std::size_t{a.width} * a.height; ++p) {

@@ -22,9 +22,11 @@ bool writeImage(const std::string& path, const Image& image,
         return false;
     }
     const bool png = target.extension() == ".png";
-    const OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height),
-                               static_cast<int>(image.channels),
-                               png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height),
+                         static_cast<int>(image.channels),
+                         png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    // A fourth channel is data like the others: no premultiplication by it as alpha.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     const bool written = out->open(temporary.string(), spec) &&
                          out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) &&
                          out->close();
@@ -42,7 +44,9 @@ bool writeImage(const std::string& path, const Image& image,
 }
 
 std::optional<Image> readImage(const std::string& path, const DiagnosticConsumer& diagnostics) {
-    auto in = OIIO::ImageInput::open(path);
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) {
         std::string why = OIIO::geterror();
         if (!std::filesystem::exists(path)) why = "No such file or directory";

@@ -35,11 +35,11 @@ public:
     // The defining global instruction of an id, or nullptr.
     const Instruction* findGlobal(Id result) const;
 
-private:
     // Returns the result of an existing global instruction with the same opcode, type and
     // operands, or appends a new one.
     Id unique(spv::Op opcode, Id type, std::vector<Word> operands);
 
+private:
     Module& module_;
 };
 

@@ -1,11 +1,11 @@
 # blc_cli_test(NAME EXIT CODE ARGS a b ... [STDIN file] [STDOUT re] [STDERR re] [LINES n]
 #              [EXISTS file [EXISTS_MATCH re]] [ABSENT file] [FRESH dir] [MAKES fixture]
-#              [NEEDS fixture])
+#              [NEEDS fixture] [ENV VAR=value])
 # Commands that run shaders do so with the Vulkan validation layer on.
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_out})
 function(blc_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS;ENV" "ARGS" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   set(defs -DBLC=$<TARGET_FILE:blc_cli> -DARGS=${args} -DEXIT=${T_EXIT})
   foreach(key STDIN STDOUT STDERR LINES EXISTS EXISTS_MATCH ABSENT FRESH)
@@ -15,7 +15,7 @@ function(blc_cli_test name)
   endforeach()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")
+  set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "BLC_VALIDATION=1;${T_ENV}")
   if(DEFINED T_MAKES)
     set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${T_MAKES})
   endif()
@@ -85,17 +85,34 @@ blc_cli_test(render_needs_vec2 EXIT 2 ARGS render tests/corpus/normalize/28_scal
   STDERR "render needs an entry function of one vec2, the pixel position.*this one is 'float shade\\(float\\)'")
 blc_cli_test(render_no_such_device EXIT 5 ARGS render ${demo} --mode original --device "no such GPU" -o ${cli_out}/x.png
   STDERR "^blc: error: no Vulkan device named 'no such GPU' found\n")
+blc_cli_test(render_no_lavapipe EXIT 5 ARGS render ${demo} --mode original -o ${cli_out}/x.png
+  ENV VK_DRIVER_FILES=/nonexistent/lvp_icd.json ABSENT ${cli_out}/x.png
+  STDERR "^blc: error: cannot create a Vulkan instance \\(VkResult -9\\): is a Vulkan driver installed\\?")
+blc_cli_test(render_nan_sigma EXIT 1 ARGS render ${demo} --mode original --sigma nan -o ${cli_out}/x.png
+  LINES 1 STDERR "option '--sigma' needs a number from 0 to 1e\\+06, not 'nan'")
+blc_cli_test(render_too_large EXIT 1 ARGS render ${demo} --mode original --size 99999x99999 -o ${cli_out}/x.png
+  LINES 1 STDERR "option '--size' allows at most 4194304 pixels, not 99999x99999")
+blc_cli_test(render_error_image_unwritable EXIT 1 ARGS render ${demo} --mode groundtruth --spp 4 --size 8x8
+  -o ${cli_out}/kept_apart.png --error-image no/such/dir/e.exr ABSENT ${cli_out}/kept_apart.png
+  STDERR "cannot write 'no/such/dir/e.exr'")
+# A fourth channel is data, not alpha: PNG and EXR agree to 8-bit rounding.
+blc_cli_test(render_vec4_png EXIT 0 ARGS render tests/corpus/normalize/17_swizzle_read_write.glsl --mode original
+  --size 64x32 -o ${cli_out}/rgba.png EXISTS ${cli_out}/rgba.png MAKES rgba)
+blc_cli_test(render_vec4_exr EXIT 0 ARGS render tests/corpus/normalize/17_swizzle_read_write.glsl --mode original
+  --size 64x32 -o ${cli_out}/rgba.exr EXISTS ${cli_out}/rgba.exr MAKES rgba)
+blc_cli_test(compare_vec4 EXIT 0 ARGS compare ${cli_out}/rgba.png ${cli_out}/rgba.exr NEEDS rgba
+  STDOUT "^rms 0.00[01][0-9]+\nrms_8bit [0-9.]+\npsnr [0-9.]+ dB\nmax_abs 0.00[01]")
 blc_cli_test(compile_rejects_render_option EXIT 1 ARGS compile ${demo} --spp 4 LINES 1
   STDERR "option '--spp' does not apply to 'compile'")
 
 blc_cli_test(eval_original EXIT 0 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/affine.txt
   STDOUT "^5 2\n-1 -0.375\n0.5 0\n$")
 blc_cli_test(eval_groundtruth EXIT 0 ARGS eval ${points}/affine.glsl --mode groundtruth --spp 256 STDIN ${points}/affine.txt
-  STDOUT "^[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n0.5 0 0 0\n$")
+  STDOUT "^5 2 0 0\n[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n0.5 0 0 0\n$")
 blc_cli_test(eval_float_input EXIT 0 ARGS eval tests/corpus/normalize/28_scalar_input.glsl --mode supersample STDIN ${points}/scalar.txt
   STDOUT "^[0-9.e-]+\n[0-9.e-]+\n$")
 blc_cli_test(eval_malformed EXIT 1 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/malformed.txt
-  STDOUT "^$" STDERR "^<stdin>:2: error: expected 4 numbers \\(2 means, then 2 variances, for vec2 shade\\(vec2\\)\\), found 3\n<stdin>:3: error: not a number in '1 2 x 0'\n<stdin>:4: error: a variance is negative\n3 errors generated.\n$")
+  STDOUT "^$" STDERR "^<stdin>:2: error: expected 4 numbers \\(2 means, then 2 variances, for vec2 shade\\(vec2\\)\\), found 3\n<stdin>:3: error: not a number in '1 2 x 0'\n<stdin>:4: error: a variance is negative or not a number\n3 errors generated.\n$")
 
 blc_cli_test(compare_same EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/original.png NEEDS images
   STDOUT "^rms 0.000000\nrms_8bit 0.000000\npsnr inf dB\nmax_abs 0.000000\n$")

@@ -1,5 +1,9 @@
 # Runs blc with ARGS ('|'-separated) and checks its exit code and output against regexes.
 string(REPLACE "|" ";" args "${ARGS}")
+# Files the command must write are removed first, so that an earlier run cannot pass for it.
+if(DEFINED EXISTS)
+  file(REMOVE ${EXISTS})
+endif()
 if(DEFINED ABSENT)
   file(REMOVE ${ABSENT})
 endif()
@@ -37,7 +41,10 @@ if(DEFINED EXISTS AND DEFINED EXISTS_MATCH)
   endif()
 endif()
 if(DEFINED ABSENT)
-  file(GLOB leftovers ${ABSENT} ${ABSENT}.tmp*)
+  # Temporaries are OUT.tmpPID, or STEM.tmpPID.EXT for images (whose extension names the format).
+  get_filename_component(dir ${ABSENT} DIRECTORY)
+  get_filename_component(stem ${ABSENT} NAME_WE)
+  file(GLOB leftovers ${ABSENT} ${ABSENT}.tmp* ${dir}/${stem}.tmp*)
   if(leftovers)
     message(FATAL_ERROR "a failed command left ${leftovers} behind")
   endif()

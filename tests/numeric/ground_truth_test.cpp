@@ -1,6 +1,6 @@
 // Ground truth is right: on programs whose Gaussian convolution has a closed form, the
-// groundtruth kernel agrees with it within 4 of its own standard errors, the standard error
-// shrinks as 1/sqrt(N), and runs are reproducible.
+// groundtruth kernel agrees with it within 5 of its own standard errors, its error and standard
+// error shrink at least as 1/sqrt(N), and runs are reproducible.
 #include "lavapipe.hpp"
 
 #include <catch2/catch.hpp>
@@ -112,31 +112,48 @@ TEST_CASE("ground truth agrees with closed-form Gaussian convolutions", "[lavapi
             const double error = values[2 * i + 1];
             INFO("mean " << means[i][0] << ", sigma " << sigmas[i][0] << ": estimate " << estimate
                          << " +- " << error << ", exact " << exact);
-            // Beyond 4 standard errors: N samples cannot see probability below about 1/N (then
-            // all agree and the sample error is 0), which moves the mean by up to jump/N; and
-            // float rounding, a relative 1e-6 for the mean of 1000 floats.
+            // The standard error comes from 16 independent batches: beyond 5 of them, a
+            // t-distributed error with 15 degrees of freedom falls in 2e-4 of cases. Where all
+            // samples agree the standard error is 0, though N samples miss a probability p with
+            // chance exp(-N p), 0.7% for p = 5/N: allow a jump's worth of 5/N. Float rounding
+            // adds a relative 1e-6.
             CHECK(std::abs(estimate - exact) <=
-                  4.0 * error + form.jump / kSamples + 1e-5 * (1.0 + std::abs(exact)));
+                  5.0 * error + 5.0 * form.jump / kSamples + 1e-5 * (1.0 + std::abs(exact)));
         }
     }
 }
 
-TEST_CASE("the standard error of ground truth shrinks as 1/sqrt(N)", "[lavapipe]") {
-    const CompileResult kernel = test::compileSourceOrFail(closedForms()[0].glsl, groundTruth());
+TEST_CASE("the error of ground truth and its estimate shrink at least as 1/sqrt(N)", "[lavapipe]") {
+    const ClosedForm& form = closedForms()[0];
+    const CompileResult kernel = test::compileSourceOrFail(form.glsl, groundTruth());
     std::vector<std::vector<double>> means;
     std::vector<std::vector<double>> sigmas;
     const std::vector<float> inputs = inputsFor(1, &means, &sigmas);
-    auto meanError = [&](unsigned samples) {
+    // The RMS over the points of the actual error and of the reported standard error.
+    auto errors = [&](unsigned samples) {
         const std::vector<float> values =
             test::evaluateOrFail(kernel, inputs, test::sampling(samples, 3));
-        double sum = 0.0;
-        for (std::size_t i = 0; i < means.size(); ++i) sum += values[2 * i + 1];
-        return sum / static_cast<double>(means.size());
+        double actual = 0.0;
+        double reported = 0.0;
+        for (std::size_t i = 0; i < means.size(); ++i) {
+            const double e = values[2 * i] - form.exact(means[i].data(), sigmas[i].data());
+            actual += e * e;
+            reported += values[2 * i + 1] * values[2 * i + 1];
+        }
+        const auto n = static_cast<double>(means.size());
+        return std::pair(std::sqrt(actual / n), std::sqrt(reported / n));
     };
-    // 16 times the samples: a quarter of the error. The sample deviation behind each error has a
-    // relative spread of about 1/sqrt(2 * 100) = 7% at N = 100, less averaged over the points.
-    const double ratio = meanError(100) / meanError(1600);
-    CHECK(ratio == Approx(4.0).epsilon(0.15));
+    const auto [actual100, reported100] = errors(100);
+    const auto [actual1600, reported1600] = errors(1600);
+    INFO("N = 100: error " << actual100 << ", standard error " << reported100);
+    INFO("N = 1600: error " << actual1600 << ", standard error " << reported1600);
+    // 16 times the samples: a quarter of the error at least (a quasi-random sequence does
+    // better). The margin allows for the spread of a 16-batch estimate.
+    CHECK(actual1600 <= actual100 / 3.0);
+    CHECK(reported1600 <= reported100 / 3.0);
+    // The standard error is a noise floor in earnest: neither far below nor far above the error.
+    CHECK(actual1600 <= 3.0 * reported1600);
+    CHECK(actual1600 >= reported1600 / 3.0);
 }
 
 TEST_CASE("sampled kernels are reproducible and exact at zero variance", "[lavapipe]") {
@@ -164,18 +181,20 @@ TEST_CASE("sampled results are cached by content", "[lavapipe]") {
     std::filesystem::remove_all(dir);
     const CompileResult kernel = test::compileSourceOrFail(closedForms()[0].glsl, groundTruth());
     const std::vector<float> inputs = {0.25F, 0.5F, -1.0F, 2.0F};
-    auto run = [&](std::uint64_t seed) {
-        EvalOptions options = test::sampling(64, seed);
+    const std::vector<float> otherInputs = {0.25F, 0.5F, -1.0F, 2.5F};
+    auto run = [&](const std::vector<float>& points, unsigned samples, std::uint64_t seed) {
+        EvalOptions options = test::sampling(samples, seed);
         options.cacheDir = dir.string();
-        return test::lavapipe().evaluate(kernel, inputs, options, {});
+        return test::lavapipe().evaluate(kernel, points, options, {});
     };
-    const Evaluation computed = run(1);
-    const Evaluation reread = run(1);
-    const Evaluation otherSeed = run(2);
+    const Evaluation computed = run(inputs, 64, 1);
+    const Evaluation reread = run(inputs, 64, 1);
     CHECK_FALSE(computed.fromCache);
     CHECK(reread.fromCache);
     CHECK(reread.values == computed.values);
-    CHECK_FALSE(otherSeed.fromCache);
-    CHECK(otherSeed.values != computed.values);
+    // Any change of what decides the results is a different entry.
+    CHECK_FALSE(run(inputs, 64, 2).fromCache);
+    CHECK_FALSE(run(inputs, 65, 1).fromCache);
+    CHECK_FALSE(run(otherInputs, 64, 1).fromCache);
     std::filesystem::remove_all(dir);
 }

@@ -11,8 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 namespace {
 
@@ -48,18 +46,12 @@ std::vector<float> inputGrid(const EntrySignature& entry, bool pixels) {
     return inputs;
 }
 
-// lavapipe expands GLSL's mix() into arithmetic of its own, choosing the expansion by which
-// operands are constants, and NoContraction does not reach inside a built-in. Normalization makes
-// constants visible (a promoted local), so shaders that call mix() may differ by the expansion's
+// lavapipe expands GLSL.std.450 FMix into arithmetic of its own, choosing the expansion by which
+// operands are constants, and NoContraction does not reach inside it. Normalization makes
+// constants visible (a promoted local), so modules with FMix may differ by the expansion's
 // rounding: measured at most 2 ulp.
-std::uint64_t allowedUlps(const CompileResult& kernel) {
-    for (const std::string& file : kernel.dependencies) {
-        std::ifstream in(file);
-        const std::string text((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-        if (text.find("mix(") != std::string::npos) return 2;
-    }
-    return 0;
+std::uint64_t allowedUlps(const CompileResult& normalized) {
+    return normalized.stats.opcodes.count("GLSL.std.450 FMix") != 0 ? 2 : 0;
 }
 
 }  // namespace

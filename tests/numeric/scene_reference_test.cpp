@@ -35,7 +35,7 @@ const std::vector<std::pair<std::string, Parallax>> kParallax = {
 // Float carries about 7 digits: texture coordinates up to ~500 are off by ~1e-4, the lighting
 // by as much again after normalization, and Spec_50 multiplies an error of R.V by up to 50.
 // Measured: at most 3e-4 (ripples, H = 3), 5e-5 with H = 1.
-constexpr double kTolerance = 2e-3;
+constexpr double kTolerance = 5e-4;
 // Positions this close (in pixels) to an edge of the pattern may fall on either side of it in
 // float: ten times the ~2e-4 px that a 1e-4 error of u or v means in the rows tested. They are
 // not compared.

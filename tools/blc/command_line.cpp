@@ -2,14 +2,20 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <regex>
+#include <sstream>
+#include <type_traits>
 
 namespace blc::cli {
 namespace {
 
 using Command = Invocation::Command;
+
+// 4096 x 1024: the points of one dispatch on lavapipe (65535 workgroups of 64), in round numbers.
+constexpr std::size_t kMaxPixels = std::size_t{1} << 22;
 
 const std::map<std::string, Command> kCommands = {{"compile", Command::Compile},
                                                   {"render", Command::Render},
@@ -94,9 +100,16 @@ bool parseNumber(const std::string& option, const std::string& text, T min, T ma
     T value{};
     const char* end = text.data() + text.size();
     const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-    if (text.empty() || ec != std::errc() || ptr != end || value < min || value > max) {
-        usageError("option '" + option + "' needs a number from " + std::to_string(min) + " to " +
-                   std::to_string(max) + ", not '" + text + "'");
+    bool finite = true;
+    if constexpr (std::is_floating_point_v<T>) finite = std::isfinite(value);
+    if (text.empty() || ec != std::errc() || ptr != end || !finite || value < min || value > max) {
+        auto show = [](T bound) {
+            std::ostringstream out;
+            out << bound;
+            return out.str();
+        };
+        usageError("option '" + option + "' needs a number from " + show(min) + " to " + show(max) +
+                   ", not '" + text + "'");
         return false;
     }
     *out = value;
@@ -164,6 +177,11 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         }
         inv.width = static_cast<unsigned>(std::stoul(m[1]));
         inv.height = static_cast<unsigned>(std::stoul(m[2]));
+        if (std::size_t{inv.width} * inv.height > kMaxPixels) {
+            usageError("option '--size' allows at most " + std::to_string(kMaxPixels) +
+                       " pixels, not " + v);
+            return false;
+        }
     } else {
         std::cerr << "blc: error: option '" << name
                   << "' is known but not handled (internal error)\n";

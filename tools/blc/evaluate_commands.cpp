@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -76,8 +77,9 @@ bool readPoints(std::istream& in, const EntrySignature& entry, std::vector<float
                       std::to_string(stride - variances) + " means, then " +
                       std::to_string(variances) + " variances, for " + glslSignature(entry) +
                       "), found " + std::to_string(values.size());
-        else if (std::any_of(values.end() - variances, values.end(), [](float v) { return v < 0; }))
-            problem = "a variance is negative";
+        else if (std::any_of(values.end() - variances, values.end(),
+                             [](float v) { return !(v >= 0.0F); }))
+            problem = "a variance is negative or not a number";
         if (!problem.empty()) {
             diagnostics({Severity::Error, "<stdin>", number, 0, problem});
             ok = false;
@@ -96,11 +98,7 @@ Image withBlueChannel(const Image& image) {
     return rgb;
 }
 
-}  // namespace
-
-Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
-    Prepared prepared;
-    if (const Status s = prepare(inv, diagnostics, &prepared); s != Status::Ok) return s;
+Status render(const Invocation& inv, Prepared& prepared, const DiagnosticConsumer& diagnostics) {
     const EntrySignature& entry = prepared.kernel.entry;
     if (!takesPixelPosition(entry)) {
         diagnostics({Severity::Error, inv.inputs[0], 0, 0,
@@ -117,11 +115,19 @@ Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
 
     Image image = resultImage(run.values, prepared.kernel, inv.width, inv.height);
     if (entry.resultComponents == 2) image = withBlueChannel(image);
-    if (!writeImage(inv.output, image, diagnostics)) return Status::UsageOrIo;
+    Image errors;
     if (inv.mode == Mode::GroundTruth) {
-        const Image errors = resultImage(run.values, prepared.kernel, inv.width, inv.height, true);
-        if (!inv.errorImage.empty() && !writeImage(inv.errorImage, errors, diagnostics))
-            return Status::UsageOrIo;
+        errors = resultImage(run.values, prepared.kernel, inv.width, inv.height, true);
+        if (entry.resultComponents == 2) errors = withBlueChannel(errors);
+    }
+    // Both images or neither: the error image first, removed again if the image fails.
+    if (!inv.errorImage.empty() && !writeImage(inv.errorImage, errors, diagnostics))
+        return Status::UsageOrIo;
+    if (!writeImage(inv.output, image, diagnostics)) {
+        if (!inv.errorImage.empty()) std::filesystem::remove(inv.errorImage);
+        return Status::UsageOrIo;
+    }
+    if (inv.mode == Mode::GroundTruth) {
         double sum = 0.0;
         for (const float e : errors.pixels) sum += e;
         std::printf("standard error: mean %.3g, max %.3g (per pixel and channel, %u samples%s)\n",
@@ -140,9 +146,7 @@ Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     return Status::Ok;
 }
 
-Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
-    Prepared prepared;
-    if (const Status s = prepare(inv, diagnostics, &prepared); s != Status::Ok) return s;
+Status eval(const Invocation& inv, Prepared& prepared, const DiagnosticConsumer& diagnostics) {
     std::vector<float> points;
     if (!readPoints(std::cin, prepared.kernel.entry, &points, diagnostics))
         return Status::UsageOrIo;
@@ -155,6 +159,26 @@ Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
         std::printf("%.9g%c", static_cast<double>(run.values[i]),
                     (i + 1) % stride == 0 ? '\n' : ' ');
     return Status::Ok;
+}
+
+// Runs `command` between opening the device and closing it, which may still find a problem.
+template <typename Command>
+Status withDevice(const Invocation& inv, const DiagnosticConsumer& diagnostics, Command command) {
+    Prepared prepared;
+    if (const Status s = prepare(inv, diagnostics, &prepared); s != Status::Ok) return s;
+    const Status status = command(inv, prepared, diagnostics);
+    const Status closed = prepared.evaluator->close(diagnostics);
+    return status != Status::Ok ? status : closed;
+}
+
+}  // namespace
+
+Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    return withDevice(inv, diagnostics, render);
+}
+
+Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    return withDevice(inv, diagnostics, eval);
 }
 
 }  // namespace blc::cli
