@@ -34,6 +34,11 @@ float blc_probability_positive(float d, float s, bool strict) {
 // A probability p as a Bernoulli value's moments.
 vec2 blc_bernoulli(float p) { return vec2(p, p * (1.0 - p)); }
 
+// A comparison of normals: P(D > 0) or P(D >= 0) for D ~ N(d, s^2), as a Bernoulli value.
+vec2 blc_comparison_moments(float d, float s, bool strict) {
+    return blc_bernoulli(blc_probability_positive(d, s, strict));
+}
+
 // select(c, a, b) with P(c) = p: the mixture of a and b.
 vec2 blc_mixture(float p, float ma, float va, float mb, float vb) {
     if (p >= 1.0) return vec2(ma, va);
@@ -228,9 +233,16 @@ float blc_box_power(float m, float r, float q) {
 // cancellation of the difference of powers.
 vec2 blc_power_moments(float m, float v, float q) {
     if (v == 0.0) return vec2(pow(m, q), 0.0);
+    // An integer power of a negative mean, by symmetry: (-x)^q = (-1)^q x^q.
+    float sign = 1.0;
+    if (m < 0.0 && q == floor(q)) {
+        sign = mod(q, 2.0) == 0.0 ? 1.0 : -1.0;
+        m = -m;
+    }
     float d = q < 0.0 ? abs(m) : max(m, 0.0);
     float t = min(v, 0.25 * d * d);
-    float r = sqrt(3.0 * t);
+    // sqrt(3 t) <= 0.866 d, but not in float once t is denormal: keep the box off the pole.
+    float r = min(sqrt(3.0 * t), 0.8660254 * d);
     float mean;
     float second;
     if (r < 0.05 * d) {
@@ -240,9 +252,9 @@ vec2 blc_power_moments(float m, float v, float q) {
         mean = blc_box_power(m, r, q);
         second = blc_box_power(m, r, 2.0 * q);
     } else {
-        return vec2(pow(m, q), 0.0);
+        return vec2(sign * pow(m, q), 0.0);
     }
-    return blc_from_second_moment(mean, second, v);
+    return blc_from_second_moment(sign * mean, second, v);
 }
 
 vec2 blc_sqrt_moments(float m, float v) {
@@ -258,7 +270,8 @@ vec2 blc_log_moments(float m, float v) {
     if (v == 0.0) return vec2(log(m), 0.0);
     float d = max(m, 0.0);
     float t = min(v, 0.25 * d * d);
-    float r = sqrt(3.0 * t);
+    // sqrt(3 t) <= 0.866 d, but not in float once t is denormal: keep the box off the pole.
+    float r = min(sqrt(3.0 * t), 0.8660254 * d);
     if (r <= 0.0) return vec2(log(m), 0.0);
     float mean;
     float second;

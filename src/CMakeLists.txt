@@ -27,6 +27,11 @@ add_library(blc STATIC
   frontend/normalize/check_unsupported.cpp
   frontend/normalize/check_loops.cpp
   frontend/normalize/flatten_branches.cpp
+  analysis/dependence.cpp
+  rules/rule_table.cpp
+  codegen/emitter.cpp
+  codegen/runtime_library.cpp
+  codegen/bandlimit.cpp
   eval/vulkan_device.cpp
   eval/compute_dispatch.cpp
   eval/gaussian_samples.cpp

@@ -36,6 +36,8 @@ enum class Kernel {
     SampleMean,          // the mean of N samples drawn around the mean: N is a push constant, the
                          // standard normal offsets are in binding 2
     SampleMeanAndError,  // the same, followed by the standard error of each result component
+    Bandlimited,         // the band-limited variant: the mean of each result component, then its
+                         // variance, for an input Gaussian around the mean with the given variance
 };
 
 struct CompileOptions {
@@ -82,7 +84,8 @@ struct CompileResult {
 
 // Floats per input point of a kernel: every parameter's mean, then the first one's variance.
 unsigned inputStride(const EntrySignature& entry);
-// Floats per result of a kernel: the result, followed by its standard error where there is one.
+// Floats per result of a kernel: the result, followed by its standard error or variance where
+// the kernel has one.
 unsigned resultStride(const EntrySignature& entry, Kernel kernel);
 
 // Compiles the GLSL file at `path` and normalizes the entry function to one basic block.

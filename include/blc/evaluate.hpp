@@ -18,6 +18,7 @@ enum class Mode {
     Original,     // the shader once, at the input's mean
     Supersample,  // the average of N samples of the shader, inputs drawn from N(mean, variance)
     GroundTruth,  // the same estimator with many samples, and its standard error
+    Bandlimited,  // the band-limited variant: mean and variance propagated through the shader
 };
 
 std::optional<Mode> modeFromName(std::string_view name);  // "original", "supersample", ...
@@ -46,7 +47,7 @@ struct EvalOptions {
 struct Evaluation {
     Status status = Status::Internal;
     // Per point, resultStride(entry, kernel) floats: the result, then its standard error for
-    // ground truth.
+    // ground truth or its variance for the band-limited variant.
     std::vector<float> values;
     std::vector<double> dispatchSeconds;  // each timed dispatch, in order
     double medianSeconds = 0.0;           // their median
@@ -84,7 +85,7 @@ bool takesPixelPosition(const EntrySignature& entry);
 // both components.
 std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma);
 // The values of an image evaluation as an image of the result's components, or of their
-// standard errors (ground truth only).
+// standard errors (ground truth) or variances (band-limited).
 Image resultImage(const std::vector<float>& values, const CompileResult& kernel, unsigned width,
                   unsigned height, bool standardErrors = false);
 

@@ -1,6 +1,7 @@
 // The public compile API: front end, normalization, validation, statistics.
 #include "blc/compiler.hpp"
 
+#include "codegen/bandlimit.hpp"
 #include "frontend/exact_arithmetic.hpp"
 #include "frontend/front_end.hpp"
 #include "frontend/normalize/pipeline.hpp"
@@ -60,13 +61,14 @@ unsigned inputStride(const EntrySignature& entry) {
 }
 
 unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
-    return entry.resultComponents * (kernel == Kernel::SampleMeanAndError ? 2 : 1);
+    const bool twice = kernel == Kernel::SampleMeanAndError || kernel == Kernel::Bandlimited;
+    return entry.resultComponents * (twice ? 2 : 1);
 }
 
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
-    if (options.kernel != Kernel::Point) {
+    if (options.kernel == Kernel::SampleMean || options.kernel == Kernel::SampleMeanAndError) {
         // Sampled kernels are not normalized, but the shader must pass normalization's checks
         // as for every other mode: compile the point kernel first.
         CompileOptions point = options;
@@ -94,8 +96,13 @@ CompileResult compileSource(std::string_view source, const std::string& name,
     if (options.afterStep)
         options.afterStep("glslang", ir::disassemble(ir::writeModule(*read.module)));
     result.kernel = options.kernel;
-    if (options.normalize && options.kernel == Kernel::Point) {
+    const bool bandlimited = options.kernel == Kernel::Bandlimited;
+    if ((options.normalize && options.kernel == Kernel::Point) || bandlimited) {
         result.status = frontend::normalize(*read.module, options, diagnostics);
+        if (result.status != Status::Ok) return result;
+    }
+    if (bandlimited) {
+        result.status = codegen::bandlimit(*read.module, options, glsl.entry, diagnostics);
         if (result.status != Status::Ok) return result;
     }
 

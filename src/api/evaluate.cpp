@@ -18,7 +18,7 @@ struct Evaluator::Device {
 };
 
 std::optional<Mode> modeFromName(std::string_view name) {
-    for (const Mode m : {Mode::Original, Mode::Supersample, Mode::GroundTruth})
+    for (const Mode m : {Mode::Original, Mode::Supersample, Mode::GroundTruth, Mode::Bandlimited})
         if (name == modeName(m)) return m;
     return std::nullopt;
 }
@@ -28,6 +28,7 @@ std::string_view modeName(Mode mode) {
         case Mode::Original: return "original";
         case Mode::Supersample: return "supersample";
         case Mode::GroundTruth: return "groundtruth";
+        case Mode::Bandlimited: return "bandlimited";
     }
     return "?";
 }
@@ -37,6 +38,7 @@ Kernel kernelFor(Mode mode) {
         case Mode::Original: return Kernel::Point;
         case Mode::Supersample: return Kernel::SampleMean;
         case Mode::GroundTruth: return Kernel::SampleMeanAndError;
+        case Mode::Bandlimited: return Kernel::Bandlimited;
     }
     return Kernel::Point;
 }
@@ -89,7 +91,8 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     if (inputs.size() % stride != 0)
         return fail(Status::Internal, "the inputs are not a whole number of points");
     const std::size_t points = inputs.size() / stride;
-    const bool sampled = kernel.kernel != Kernel::Point;
+    const bool sampled =
+        kernel.kernel == Kernel::SampleMean || kernel.kernel == Kernel::SampleMeanAndError;
     if (sampled && options.samples == 0)
         return fail(Status::UsageOrIo, "a sampled kernel needs at least one sample per point");
 

@@ -72,12 +72,17 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
     const std::vector<unsigned>& params = entry.parameterComponents;
     const unsigned results = entry.resultComponents;
     const std::string resultType = glslType(results);
-    const bool sampled = kernel != Kernel::Point;
+    const bool sampled = kernel == Kernel::SampleMean || kernel == Kernel::SampleMeanAndError;
     std::ostringstream w;
     w << "layout(local_size_x = 64) in;\n"
       << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"
       << "layout(std430, set = 0, binding = 1) writeonly buffer BlcResults { float blc_results[]; "
          "};\n";
+    // The band-limited kernel reads the smoothed parameter through an alias of binding 0, which
+    // marks its loads for the transform.
+    if (kernel == Kernel::Bandlimited)
+        w << "layout(std430, set = 0, binding = 0) readonly buffer BlcSmoothed { float "
+             "blc_smoothed[]; };\n";
     if (sampled)
         w << "layout(std430, set = 0, binding = 2) readonly buffer BlcOffsets { float "
              "blc_offsets[]; };\n"
@@ -95,8 +100,10 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
     };
     unsigned offset = 0;
     for (std::size_t p = 0; p < params.size(); ++p) {
+        const char* buffer =
+            p == 0 && kernel == Kernel::Bandlimited ? "blc_smoothed" : "blc_inputs";
         w << "    " << glslType(params[p]) << " blc_arg" << p << " = "
-          << load("blc_inputs", "blc_in", offset, params[p]) << ";\n";
+          << load(buffer, "blc_in", offset, params[p]) << ";\n";
         offset += params[p];
     }
     auto call = [&](const std::string& first) {

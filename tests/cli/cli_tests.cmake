@@ -75,7 +75,7 @@ blc_cli_test(render_bad_spp EXIT 1 ARGS render ${demo} --mode supersample --spp 
 blc_cli_test(render_spp_needs_sampling EXIT 1 ARGS render ${demo} --mode original --spp 4 -o ${cli_out}/x.png
   LINES 1 STDERR "option '--spp' needs --mode supersample or --mode groundtruth")
 blc_cli_test(render_bad_mode EXIT 1 ARGS render ${demo} --mode fancy -o ${cli_out}/x.png
-  LINES 1 STDERR "unknown mode 'fancy'; the modes are original, supersample and groundtruth")
+  LINES 1 STDERR "unknown mode 'fancy'; the modes are original, supersample, groundtruth and bandlimited")
 blc_cli_test(render_needs_output EXIT 1 ARGS render ${demo} --mode original LINES 1 STDERR "render needs an output image")
 blc_cli_test(render_missing_file EXIT 1 ARGS render no/such.glsl --mode original -o ${cli_out}/x.png
   STDERR "^blc: error: cannot read 'no/such.glsl': No such file or directory\n" ABSENT ${cli_out}/x.png)

@@ -156,7 +156,7 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         const auto mode = modeFromName(v);
         if (!mode) {
             usageError("unknown mode '" + v +
-                       "'; the modes are original, supersample and groundtruth");
+                       "'; the modes are original, supersample, groundtruth and bandlimited");
             return false;
         }
         inv.mode = *mode;
@@ -271,7 +271,7 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--error-image' needs --mode groundtruth");
         return std::nullopt;
     }
-    if (inv.samples != 0 && inv.mode == Mode::Original) {
+    if (inv.samples != 0 && inv.mode != Mode::Supersample && inv.mode != Mode::GroundTruth) {
         usageError("option '--spp' needs --mode supersample or --mode groundtruth");
         return std::nullopt;
     }
@@ -308,6 +308,7 @@ Options of render and eval:
   --mode M            original: the shader once at the input's mean
                       supersample: the mean of N samples drawn from N(mean, variance)
                       groundtruth: the same with many samples, and its standard error
+                      bandlimited: the band-limited variant (mean and variance propagated)
   --spp N             samples per point (supersample: 16, groundtruth: 1000)
   --seed N            seed of the sample sequence (default: 1)
   --device NAME       a Vulkan device whose name contains NAME (default: lavapipe)

@@ -1,0 +1,211 @@
+// The mean/variance transform of the band-limited kernel's normalized main: every varying
+// instruction becomes the code of its rule (rules/rule_table.cpp); deterministic ones stay as
+// they are. The smoothed input is what main loads through the BlcSmoothed block (the kernel's
+// alias of binding 0); each such load gains the load of its variance, which sits inputStride -
+// means further on. Each result store gains the store of its variance, resultComponents further.
+#include "codegen/bandlimit.hpp"
+
+#include "analysis/dependence.hpp"
+#include "codegen/emitter.hpp"
+#include "codegen/runtime_library.hpp"
+#include "frontend/normalize/step.hpp"
+#include "ir/binary.hpp"
+#include "ir/glsl_std_450_names.hpp"
+#include "ir/text.hpp"
+#include "rules/rule_table.hpp"
+
+#include <spirv-tools/libspirv.hpp>
+
+#include <map>
+#include <set>
+
+namespace blc::codegen {
+namespace {
+
+using ir::Id;
+using spv::Op;
+
+// The variable of the storage block whose type is named `block`, or 0.
+Id blockVariable(const ir::Module& module, const std::string& block) {
+    Id structType = 0;
+    for (const ir::Instruction& n : module.section(ir::Section::DebugName))
+        if (n.opcode == Op::OpName && ir::decodeString(n.operands, 1) == block)
+            structType = n.operandWord(0);
+    for (const ir::Instruction& pointer : module.section(ir::Section::Global)) {
+        if (pointer.opcode != Op::OpTypePointer || pointer.operandWord(1) != structType) continue;
+        for (const ir::Instruction& v : module.section(ir::Section::Global))
+            if (v.opcode == Op::OpVariable && v.type == pointer.result) return v.result;
+    }
+    return 0;
+}
+
+std::string instructionName(const ir::Instruction& inst) {
+    if (inst.opcode == Op::OpExtInst) {
+        const char* name = ir::glslStd450Name(inst.operandWord(1));
+        return name != nullptr ? name : "an extended instruction";
+    }
+    return std::string("Op") + spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
+}
+
+class Transform {
+public:
+    Transform(ir::Module& module, const EntrySignature& entry, const DiagnosticConsumer& sink)
+        : module_(module), entry_(entry), sink_(sink) {}
+
+    Status run() {
+        ir::Function* main = frontend::entryFunction(module_);
+        const Id smoothed = blockVariable(module_, "BlcSmoothed");
+        results_ = blockVariable(module_, "BlcResults");
+        if (main == nullptr || main->blocks.size() != 1 || smoothed == 0 || results_ == 0) {
+            sink_({Severity::Error, "", 0, 0, "the band-limited kernel has an unexpected shape"});
+            return Status::Internal;
+        }
+        const ir::Module* library = runtimeLibrary(sink_);
+        if (library == nullptr) return Status::Internal;
+        RuntimeLinker linker(module_, *library);
+        Emitter e(module_, linker);
+        const std::unordered_set<Id> varying = analysis::varyingValues(*main, {smoothed});
+        meansPerPoint_ = 0;
+        for (const unsigned c : entry_.parameterComponents) meansPerPoint_ += c;
+
+        ir::Block& block = main->blocks[0];
+        for (const ir::Instruction& inst : block.body) {
+            e.setLocation(inst.loc);
+            if (inst.opcode == Op::OpAccessChain) chains_[inst.result] = &inst;
+            if (inst.opcode == Op::OpStore) {
+                store(e, inst);
+            } else if (varying.count(inst.result) == 0) {
+                e.keep(inst);
+            } else if (inst.opcode == Op::OpAccessChain) {
+                e.keep(inst);
+                variancePointers_[inst.result] = offsetChain(e, inst, meansPerPoint_);
+            } else if (inst.opcode == Op::OpLoad) {
+                e.keep(inst);
+                const Id var =
+                    e.op(Op::OpLoad, inst.type, {variancePointers_.at(inst.operandWord(0))});
+                moments_[inst.result] = {inst.result, var};
+            } else {
+                apply(e, inst);
+            }
+        }
+        if (!unsupported_.empty()) return Status::Unsupported;
+        std::vector<ir::Instruction> body = std::move(e.variables());
+        for (ir::Instruction& i : e.body()) body.push_back(std::move(i));
+        block.body = std::move(body);
+        return Status::Ok;
+    }
+
+private:
+    Moments momentsOf(Id value) const {
+        const auto m = moments_.find(value);
+        return m != moments_.end() ? m->second : Moments{value, 0};
+    }
+
+    // A copy of an access chain with its last index moved on by `offset` elements.
+    Id offsetChain(Emitter& e, const ir::Instruction& chain, unsigned offset) {
+        const Id index = chain.operands.back().value;
+        const Id indexType = e.typeOf(index);
+        const ir::Instruction* type = e.builder().findGlobal(indexType);
+        const bool isSigned = type != nullptr && type->operandWord(1) == 1;
+        const Id amount = isSigned ? e.builder().constantInt(static_cast<std::int32_t>(offset))
+                                   : e.builder().constantUInt(offset);
+        std::vector<ir::Word> operands = chain.operands;
+        operands.back().value = e.op(Op::OpIAdd, indexType, {index, amount});
+        return e.op(Op::OpAccessChain, chain.type, operands);
+    }
+
+    // A result store, and the store of its variance beside it.
+    void store(Emitter& e, const ir::Instruction& inst) {
+        const Moments value = momentsOf(inst.operandWord(1));
+        ir::Instruction mean = inst;
+        mean.operands[1].value = value.mean;
+        e.keep(mean);
+        const auto chain = chains_.find(inst.operandWord(0));
+        if (chain == chains_.end() || chain->second->operandWord(0) != results_) return;
+        const Id pointer = offsetChain(e, *chain->second, entry_.resultComponents);
+        e.op(Op::OpStore, 0, {pointer, e.materialize(value.var, e.typeOf(value.mean))});
+    }
+
+    void apply(Emitter& e, const ir::Instruction& inst) {
+        const rules::Rule* rule = rules::findRule(inst);
+        ir::Instruction remapped = inst;
+        std::vector<Moments> operands;
+        const std::size_t first = inst.opcode == Op::OpExtInst ? 2 : 0;
+        for (std::size_t i = 0; i < remapped.operands.size(); ++i) {
+            ir::Word& w = remapped.operands[i];
+            if (!w.isId || i < first) continue;
+            const Moments m = momentsOf(w.value);
+            operands.push_back(m);
+            w.value = m.mean;
+        }
+        std::string why;
+        std::optional<Moments> result;
+        if (rule != nullptr) result = rule->emit(e, remapped, operands, &why);
+        if (!result) {
+            report(inst, rule == nullptr ? "" : why);
+            e.keep(remapped);
+            result = Moments{inst.result, 0};
+        }
+        moments_[inst.result] = *result;
+    }
+
+    // Each unsupported instruction once per source line, with what the user can do.
+    void report(const ir::Instruction& inst, const std::string& why) {
+        const std::string what = why.empty() ? instructionName(inst) + " of a varying value" : why;
+        if (!unsupported_.insert({inst.loc.file, inst.loc.line, what}).second) return;
+        Diagnostic d{Severity::Error, "", 0, 0,
+                     "no band-limiting rule for " + what +
+                         "; compute it from deterministic values only, or band-limit a "
+                         "different input"};
+        if (inst.loc.valid()) {
+            d.file = module_.stringOf(inst.loc.file);
+            d.line = inst.loc.line;
+        }
+        sink_(d);
+    }
+
+    ir::Module& module_;
+    const EntrySignature& entry_;
+    const DiagnosticConsumer& sink_;
+    Id results_ = 0;
+    unsigned meansPerPoint_ = 0;
+    std::map<Id, Moments> moments_;
+    std::map<Id, const ir::Instruction*> chains_;
+    std::map<Id, Id> variancePointers_;
+    std::set<std::tuple<Id, unsigned, std::string>> unsupported_;
+};
+
+class BandlimitStep : public frontend::Step {
+public:
+    explicit BandlimitStep(const EntrySignature& entry) : entry_(entry) {}
+    std::string name() const override { return "bandlimit"; }
+    Status run(ir::Module& module, frontend::NormalizeContext& context) override {
+        return Transform(module, entry_, context.sink).run();
+    }
+
+private:
+    const EntrySignature& entry_;
+};
+
+}  // namespace
+
+Status bandlimit(ir::Module& module, const CompileOptions& options, const EntrySignature& entry,
+                 const DiagnosticConsumer& sink) {
+    std::vector<std::unique_ptr<frontend::Step>> steps;
+    steps.push_back(std::make_unique<BandlimitStep>(entry));
+    // The runtime's calls inlined, and their argument variables promoted again.
+    for (const char* flag : {"--inline-entry-points-exhaustive", "--eliminate-dead-functions",
+                             "--scalar-replacement=0", "--convert-local-access-chains",
+                             "--eliminate-local-single-block", "--eliminate-local-single-store",
+                             "--ssa-rewrite", "--eliminate-dead-code-aggressive"})
+        steps.push_back(frontend::makeOptimizerStep(flag));
+    frontend::NormalizeContext context{options, sink, {}};
+    for (const auto& step : steps) {
+        if (const Status s = step->run(module, context); s != Status::Ok) return s;
+        if (options.afterStep)
+            options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
+    }
+    return Status::Ok;
+}
+
+}  // namespace blc::codegen

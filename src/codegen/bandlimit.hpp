@@ -1,0 +1,14 @@
+// The band-limited variant: the normalized kernel of Kernel::Bandlimited rewritten into mean and
+// variance code, the runtime linked in and inlined.
+#pragma once
+
+#include "blc/compiler.hpp"
+#include "ir/module.hpp"
+
+namespace blc::codegen {
+
+// Returns Unsupported after listing every varying instruction without a rule, at its line.
+Status bandlimit(ir::Module& module, const CompileOptions& options, const EntrySignature& entry,
+                 const DiagnosticConsumer& sink);
+
+}  // namespace blc::codegen

@@ -1,0 +1,162 @@
+#include "codegen/emitter.hpp"
+
+#include <stdexcept>
+
+namespace blc::codegen {
+
+using ir::Id;
+using spv::Op;
+
+Emitter::Emitter(ir::Module& module, RuntimeLinker& runtime)
+    : module_(module), builder_(module), runtime_(runtime) {
+    for (const ir::Instruction& g : module.section(ir::Section::Global))
+        if (g.result != 0 && g.type != 0) types_[g.result] = g.type;
+    for (const ir::Instruction& import : module.section(ir::Section::ExtInstImport))
+        if (ir::decodeString(import.operands) == "GLSL.std.450") glsl_ = import.result;
+    if (glsl_ == 0) {
+        ir::Instruction import;
+        import.opcode = Op::OpExtInstImport;
+        import.result = module.freshId();
+        import.operands = ir::encodeString("GLSL.std.450");
+        glsl_ = import.result;
+        module.section(ir::Section::ExtInstImport).push_back(std::move(import));
+    }
+    for (const ir::Function& f : module.functions)
+        for (const ir::Block& b : f.blocks)
+            for (const ir::Instruction& i : b.body)
+                if (i.result != 0 && i.type != 0) types_[i.result] = i.type;
+}
+
+Id Emitter::typeOf(Id value) const {
+    const auto t = types_.find(value);
+    if (t != types_.end()) return t->second;
+    const ir::Instruction* global = builder_.findGlobal(value);  // a constant made since
+    if (global == nullptr || global->type == 0)
+        throw std::logic_error("no type for %" + std::to_string(value));
+    return global->type;
+}
+
+Id Emitter::floatType() { return builder_.typeFloat(32); }
+
+Id Emitter::floatVector(unsigned n) {
+    return n == 1 ? floatType() : builder_.typeVector(floatType(), n);
+}
+
+unsigned Emitter::components(Id type) const {
+    const ir::Instruction* t = builder_.findGlobal(type);
+    return t != nullptr && t->opcode == Op::OpTypeVector ? t->operandWord(1) : 1;
+}
+
+Id Emitter::componentType(Id type) const {
+    const ir::Instruction* t = builder_.findGlobal(type);
+    return t != nullptr && t->opcode == Op::OpTypeVector ? t->operandWord(0) : type;
+}
+
+bool Emitter::isBoolType(Id type) const {
+    const ir::Instruction* t = builder_.findGlobal(componentType(type));
+    return t != nullptr && t->opcode == Op::OpTypeBool;
+}
+
+Id Emitter::asFloat(Id type) { return floatVector(components(type)); }
+
+Id Emitter::op(Op opcode, Id type, const std::vector<ir::Word>& operands) {
+    ir::Instruction inst = builder_.make(opcode, type, operands, loc_);
+    const Id result = inst.result;
+    if (result != 0) types_[result] = type;
+    body_.push_back(std::move(inst));
+    return result;
+}
+
+Id Emitter::op(Op opcode, Id type, std::initializer_list<Id> operands) {
+    std::vector<ir::Word> words;
+    for (const Id o : operands) words.push_back(ir::id(o));
+    return op(opcode, type, words);
+}
+
+Id Emitter::ext(GLSLstd450 instruction, Id type, std::initializer_list<Id> operands) {
+    std::vector<ir::Word> words = {ir::id(glsl_), ir::literal(instruction)};
+    for (const Id o : operands) words.push_back(ir::id(o));
+    return op(Op::OpExtInst, type, words);
+}
+
+void Emitter::keep(const ir::Instruction& inst) { body_.push_back(inst); }
+
+Id Emitter::constant(Id type, float value) {
+    const Id scalar = builder_.constantFloat(value);
+    const unsigned n = components(type);
+    if (n == 1) return scalar;
+    return builder_.constantComposite(type, std::vector<Id>(n, scalar));
+}
+
+Id Emitter::add(Id a, Id b) {
+    if (a == 0) return b;
+    if (b == 0) return a;
+    return op(Op::OpFAdd, typeOf(a), {a, b});
+}
+
+Id Emitter::sub(Id a, Id b) {
+    if (b == 0) return a;
+    if (a == 0) return op(Op::OpFNegate, typeOf(b), {b});
+    return op(Op::OpFSub, typeOf(a), {a, b});
+}
+
+Id Emitter::mul(Id a, Id b) {
+    if (a == 0 || b == 0) return 0;
+    return op(Op::OpFMul, typeOf(a), {a, b});
+}
+
+Id Emitter::scale(Id a, float c) {
+    if (a == 0) return 0;
+    return op(Op::OpFMul, typeOf(a), {a, constant(typeOf(a), c)});
+}
+
+Id Emitter::materialize(Id value, Id type) { return value != 0 ? value : constant(type, 0.0F); }
+
+Id Emitter::extract(Id composite, unsigned index) {
+    const Id type = typeOf(composite);
+    if (components(type) == 1) return composite;
+    return op(Op::OpCompositeExtract, componentType(type),
+              std::vector<ir::Word>{ir::id(composite), ir::literal(index)});
+}
+
+Id Emitter::construct(Id type, const std::vector<Id>& parts) {
+    if (parts.size() == 1) return parts[0];
+    std::vector<ir::Word> words;
+    for (const Id p : parts) words.push_back(ir::id(p));
+    return op(Op::OpCompositeConstruct, type, words);
+}
+
+Id Emitter::callScalar(Id function, Id resultType, const std::vector<Id>& args) {
+    std::vector<ir::Word> operands = {ir::id(function)};
+    for (const Id a : args) {
+        const Id pointer = builder_.typePointer(spv::StorageClass::Function, typeOf(a));
+        ir::Instruction variable =
+            builder_.make(Op::OpVariable, pointer,
+                          {ir::literal(static_cast<std::uint32_t>(spv::StorageClass::Function))});
+        const Id v = variable.result;
+        variables_.push_back(std::move(variable));
+        op(Op::OpStore, 0, {v, a});
+        operands.push_back(ir::id(v));
+    }
+    return op(Op::OpFunctionCall, resultType, operands);
+}
+
+Moments Emitter::callPerComponent(const std::string& name, Id resultType,
+                                  const std::vector<Id>& args) {
+    const Id function = runtime_.function(name);
+    if (function == 0) throw std::logic_error("the runtime has no function " + name);
+    const unsigned n = components(resultType);
+    const Id pair = floatVector(2);
+    std::vector<Id> means;
+    std::vector<Id> vars;
+    for (unsigned c = 0; c < n; ++c) {
+        std::vector<Id> scalars;
+        for (const Id a : args) scalars.push_back(components(typeOf(a)) == 1 ? a : extract(a, c));
+        const Id result = callScalar(function, pair, scalars);
+        means.push_back(extract(result, 0));
+        vars.push_back(extract(result, 1));
+    }
+    return {construct(resultType, means), construct(resultType, vars)};
+}
+
+}  // namespace blc::codegen

@@ -1,0 +1,85 @@
+// Emits the instructions of a band-limited function: typed arithmetic in which a null id means
+// an exact zero (so deterministic operands cost nothing), constants, and calls into the runtime
+// library with glslang's calling convention (arguments through Function variables).
+#pragma once
+
+#include "codegen/runtime_library.hpp"
+#include "ir/builder.hpp"
+
+#include <spirv/unified1/GLSL.std.450.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace blc::codegen {
+
+// The mean and variance of a value. var == 0 means exactly zero: the value is deterministic.
+struct Moments {
+    ir::Id mean = 0;
+    ir::Id var = 0;
+    bool varying() const { return var != 0; }
+};
+
+class Emitter {
+public:
+    Emitter(ir::Module& module, RuntimeLinker& runtime);
+
+    ir::Builder& builder() { return builder_; }
+    std::vector<ir::Instruction>& body() { return body_; }
+    std::vector<ir::Instruction>& variables() { return variables_; }
+    void setLocation(const ir::SourceLoc& loc) { loc_ = loc; }
+
+    // Types.
+    ir::Id typeOf(ir::Id value) const;
+    void setType(ir::Id value, ir::Id type) { types_[value] = type; }
+    ir::Id floatType();
+    ir::Id floatVector(unsigned components);  // float for 1
+    unsigned components(ir::Id type) const;   // of a scalar or vector type
+    ir::Id componentType(ir::Id type) const;
+    bool isBoolType(ir::Id type) const;
+    // The float type with as many components as `type` (bool vectors become probabilities).
+    ir::Id asFloat(ir::Id type);
+
+    // Instructions, appended to the body with the current source location.
+    ir::Id op(spv::Op opcode, ir::Id type, const std::vector<ir::Word>& operands);
+    ir::Id op(spv::Op opcode, ir::Id type, std::initializer_list<ir::Id> operands);
+    ir::Id ext(GLSLstd450 instruction, ir::Id type, std::initializer_list<ir::Id> operands);
+    void keep(const ir::Instruction& inst);  // the original instruction, as it is
+
+    // Constants: a float splatted to `type`, and a bool.
+    ir::Id constant(ir::Id type, float value);
+    ir::Id constantBool(bool value) { return builder_.constantBool(value); }
+
+    // Arithmetic on values of one float type; 0 stands for an exact zero.
+    ir::Id add(ir::Id a, ir::Id b);
+    ir::Id sub(ir::Id a, ir::Id b);
+    ir::Id mul(ir::Id a, ir::Id b);
+    ir::Id square(ir::Id a) { return mul(a, a); }
+    ir::Id scale(ir::Id a, float c);
+    // A zero of `type` where `value` is 0 (for operands that need a real id).
+    ir::Id materialize(ir::Id value, ir::Id type);
+
+    ir::Id extract(ir::Id composite, unsigned index);
+    ir::Id construct(ir::Id type, const std::vector<ir::Id>& parts);
+
+    // Calls the scalar runtime function `name` (returning vec2(mean, variance)) once per
+    // component: `args` are per-component values (or scalars, passed to every call), of float
+    // or bool type. Returns the moments with `resultType`.
+    Moments callPerComponent(const std::string& name, ir::Id resultType,
+                             const std::vector<ir::Id>& args);
+
+private:
+    ir::Id callScalar(ir::Id function, ir::Id resultType, const std::vector<ir::Id>& args);
+
+    ir::Module& module_;
+    ir::Builder builder_;
+    RuntimeLinker& runtime_;
+    std::map<ir::Id, ir::Id> types_;
+    std::vector<ir::Instruction> body_;
+    std::vector<ir::Instruction> variables_;  // Function variables, placed first in the block
+    ir::SourceLoc loc_;
+    ir::Id glsl_ = 0;
+};
+
+}  // namespace blc::codegen

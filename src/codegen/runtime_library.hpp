@@ -1,0 +1,37 @@
+// The runtime atomics (runtime/bandlimit_atomics.glsl) as a library of SPIR-V functions:
+// compiled once, and linked function by function into a band-limited module, with their types
+// and constants merged into the module's own.
+#pragma once
+
+#include "blc/diagnostic.hpp"
+#include "ir/module.hpp"
+
+#include <map>
+#include <string>
+
+namespace blc::codegen {
+
+// The compiled runtime, or nullptr after a diagnostic (an error in the runtime is a bug of blc).
+const ir::Module* runtimeLibrary(const DiagnosticConsumer& sink);
+
+class RuntimeLinker {
+public:
+    RuntimeLinker(ir::Module& target, const ir::Module& library);
+
+    // The id in the target of the runtime function `name` (its GLSL name, e.g.
+    // "blc_sin_moments"), linked with everything it calls on first use; 0 if there is none.
+    ir::Id function(const std::string& name);
+
+private:
+    ir::Id global(ir::Id libraryId);
+    ir::Id link(const ir::Function& function);
+
+    ir::Module& target_;
+    const ir::Module& library_;
+    std::map<std::string, const ir::Function*> byName_;
+    std::map<ir::Id, const ir::Function*> byId_;
+    std::map<ir::Id, ir::Id> globals_;    // library id -> target id
+    std::map<ir::Id, ir::Id> functions_;  // library function id -> target function id
+};
+
+}  // namespace blc::codegen
