@@ -85,10 +85,18 @@ vec2 blc_sign_moments(float m, float v) {
     return vec2(mean, max(1.0 - mean * mean, 0.0));
 }
 
+// Phi(beta) - Phi(alpha), from the side of the tails so that no digits cancel there.
+float blc_normal_mass(float alpha, float beta) {
+    if (alpha > 0.0) return blc_normal_cdf(-alpha) - blc_normal_cdf(-beta);
+    return blc_normal_cdf(beta) - blc_normal_cdf(alpha);
+}
+
 // The integral over [a, b) of p(x) times the N(m, s^2) density, for the polynomial
-// p(x) = c0 + c1 x + ... + c6 x^6. With x = m + s z it is the sum of p's coefficients in z times
-// the truncated moments I_n = int z^n phi(z) over [alpha, beta], by I_n = (n - 1) I_{n-2} +
-// alpha^{n-1} phi(alpha) - beta^{n-1} phi(beta). Infinite ends are allowed.
+// p(x) = c0 + c1 x + ... + c6 x^6. Over an interval narrower than s the integrand is smooth
+// and 5-point Gauss-Legendre is exact to float precision. Otherwise, with x = m + s z, it is
+// the sum of p's coefficients in z times the truncated moments I_n = int z^n phi(z) over
+// [alpha, beta], by I_n = (n - 1) I_{n-2} + alpha^{n-1} phi(alpha) - beta^{n-1} phi(beta) (a
+// recursion that would cancel on narrow intervals). Infinite ends are allowed.
 float blc_polynomial_integral(float c[7], float m, float s, float a, float b) {
     if (s <= 0.0) {
         float p = c[6];
@@ -98,6 +106,21 @@ float blc_polynomial_integral(float c[7], float m, float s, float a, float b) {
     // Beyond 40 standard deviations the density is 0 in float: clamping keeps 0 * inf away.
     float alpha = clamp((a - m) / s, -40.0, 40.0);
     float beta = clamp((b - m) / s, -40.0, 40.0);
+    if (beta - alpha < 1.0) {
+        const float nodes[5] = float[5](-0.906179846, -0.538469310, 0.0, 0.538469310, 0.906179846);
+        const float weights[5] = float[5](0.236926885, 0.478628670, 0.568888889, 0.478628670, 0.236926885);
+        float half_width = 0.5 * (beta - alpha);
+        float centre = 0.5 * (alpha + beta);
+        float total = 0.0;
+        for (int k = 0; k < 5; ++k) {
+            float z = centre + half_width * nodes[k];
+            float x = m + s * z;
+            float p = c[6];
+            for (int i = 5; i >= 0; --i) p = p * x + c[i];
+            total += weights[k] * p * blc_normal_pdf(z);
+        }
+        return total * half_width;
+    }
     float pa = blc_normal_pdf(alpha);
     float pb = blc_normal_pdf(beta);
     // Coefficients of p(m + s z) in z: d_n = s^n sum_i c_i binom(i, n) m^(i-n).
@@ -113,8 +136,8 @@ float blc_polynomial_integral(float c[7], float m, float s, float a, float b) {
         }
         d[n] = sum * pow(s, float(n));
     }
-    float previous = blc_normal_cdf(beta) - blc_normal_cdf(alpha);  // I_0
-    float current = pa - pb;                                          // I_1
+    float previous = blc_normal_mass(alpha, beta);  // I_0
+    float current = pa - pb;                        // I_1
     float total = d[0] * previous + d[1] * current;
     float alphaPower = 1.0;  // alpha^(n-1), starting at n = 2
     float betaPower = 1.0;

@@ -216,9 +216,12 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, std:
     const Moments& c = ops[0];
     const Moments& a = ops[1];
     const Moments& b = ops[2];
-    if (e.isBoolType(inst.type)) {
-        *why = "a selection between varying booleans";
-        return std::nullopt;
+    if (e.isBoolType(inst.type)) {  // of probabilities: P(c) P(a) + (1 - P(c)) P(b)
+        const Id type = e.asFloat(inst.type);
+        const Id pa = probability(e, a, inst.type);
+        const Id pb = probability(e, b, inst.type);
+        if (!c.varying()) return bernoulli(e, e.op(Op::OpSelect, type, {c.mean, pa, pb}));
+        return bernoulli(e, e.ext(GLSLstd450FMix, type, {pb, pa, c.mean}));
     }
     if (!c.varying()) {
         e.keep(inst);
