@@ -266,18 +266,19 @@ vec2 blc_power_moments(float m, float v, float q) {
     float t = min(v, 0.25 * d * d);
     // sqrt(3 t) <= 0.866 d, but not in float once t is denormal: keep the box off the pole.
     float r = min(sqrt(3.0 * t), 0.8660254 * d);
-    float mean;
-    float second;
+    float base = pow(m, q);
+    if (r == 0.0) return vec2(sign * base, 0.0);  // at the pole: no room for a kernel
     if (r < 0.05 * d) {
-        mean = pow(m, q) + 0.5 * q * (q - 1.0) * pow(m, q - 2.0) * t;
-        second = pow(m, 2.0 * q) + q * (2.0 * q - 1.0) * pow(m, 2.0 * q - 2.0) * t;
-    } else if (r > 0.0) {
-        mean = blc_box_power(m, r, q);
-        second = blc_box_power(m, r, 2.0 * q);
-    } else {
-        return vec2(sign * pow(m, q), 0.0);
+        // Relative to m^q, so that nothing overflows near the pole: E = m^q (1 + e1),
+        // E[x^2q] = m^2q (1 + e2), Var = m^2q (e2 - 2 e1 - e1^2).
+        float relative = t / m / m;
+        float e1 = 0.5 * q * (q - 1.0) * relative;
+        float e2 = q * (2.0 * q - 1.0) * relative;
+        float spread = abs(base) * sqrt(max(e2 - 2.0 * e1 - e1 * e1, 0.0));
+        spread = min(spread, 1.8e19);  // the variance saturates at the largest float
+        return vec2(sign * base * (1.0 + e1), spread * spread);
     }
-    return blc_from_second_moment(sign * mean, second, v);
+    return blc_from_second_moment(sign * blc_box_power(m, r, q), blc_box_power(m, r, 2.0 * q), v);
 }
 
 vec2 blc_sqrt_moments(float m, float v) {
@@ -300,8 +301,9 @@ vec2 blc_log_moments(float m, float v) {
     float second;
     float lm = log(m);
     if (r < 0.05 * d) {
-        mean = lm - 0.5 * t / (m * m);
-        second = lm * lm + t * (1.0 - lm) / (m * m);
+        float relative = t / m / m;  // not t / (m * m), which underflows for tiny m
+        mean = lm - 0.5 * relative;
+        second = lm * lm + relative * (1.0 - lm);
     } else {
         float hi = m + r;
         float lo = m - r;

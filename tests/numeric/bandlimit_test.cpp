@@ -20,12 +20,13 @@ CompileOptions bandlimited() {
     return options;
 }
 
-// E[f(X)] and Var[f(X)] for X ~ N(m, s^2) by Simpson's rule over m +- 12 s, split at the points
-// where f jumps or kinks so that every piece is smooth.
+// E[f(X)] and Var[f(X)] for X ~ N(m, s^2) by Simpson's rule over m +- 12 s (cut at `lowest`,
+// the end of f's domain), split at the points where f jumps or kinks so that every piece is
+// smooth.
 std::pair<double, double> quadrature(
     const std::function<double(double)>& f, double m, double s,
-    const std::function<std::vector<double>(double, double)>& breaks) {
-    const double lo = m - 12.0 * s;
+    const std::function<std::vector<double>(double, double)>& breaks, double lowest = -INFINITY) {
+    const double lo = std::max(m - 12.0 * s, lowest);
     const double hi = m + 12.0 * s;
     std::vector<double> edges = {lo};
     for (const double b : breaks(lo, hi))
@@ -41,8 +42,7 @@ std::pair<double, double> quadrature(
         const double h = (b - a) / n;
         for (int i = 0; i <= n; ++i) {
             // Ends one ulp inside the piece, so that f takes its value on this side of a jump.
-            const double x =
-                std::clamp(a + i * h, std::nextafter(a, b), std::nextafter(b, a));
+            const double x = std::clamp(a + i * h, std::nextafter(a, b), std::nextafter(b, a));
             const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
             const double z = (x - m) / s;
             const double density = std::exp(-0.5 * z * z) / (s * std::sqrt(2.0 * std::numbers::pi));
@@ -167,5 +167,103 @@ TEST_CASE("zero variance gives the original shader", "[lavapipe]") {
                 CHECK(var == 0.0F);
             }
         CHECK(differing == 0);
+    }
+}
+
+TEST_CASE("approximate rules stay within their documented tolerance", "[lavapipe]") {
+    // The box kernel of x^q, log x (Yang & Barnes) and the independence of 1/b from a in a / b
+    // are approximations: where the mean is at least 6 standard deviations from the pole at 0,
+    // within 1% of the result's magnitude plus spread; the variance within 30% (a box has the
+    // Gaussian's variance but not its tails). The reference integrates from 5.9 standard deviations
+    // below the mean, short of the pole (a Gaussian through a pole has no moments; the mass cut is
+    // 2e-9).
+    struct Approximate {
+        const char* glsl;
+        std::function<double(double)> f;
+    };
+    const std::vector<Approximate> cases = {
+        {"return sqrt(x);", [](double x) { return std::sqrt(x); }},
+        {"return inversesqrt(x);", [](double x) { return 1.0 / std::sqrt(x); }},
+        {"return log(x);", [](double x) { return std::log(x); }},
+        {"return pow(x, 2.5);", [](double x) { return std::pow(x, 2.5); }},
+        {"return 1.0 / x;", [](double x) { return 1.0 / x; }},
+        {"return -2.0 / x;", [](double x) { return -2.0 / x; }},
+    };
+    for (const Approximate& c : cases) {
+        INFO(c.glsl);
+        const CompileResult kernel = test::compileSourceOrFail(
+            std::string("float shade(float x) { ") + c.glsl + " }", bandlimited());
+        std::vector<float> inputs;
+        std::vector<std::pair<double, double>> points;
+        for (const double m : {0.5, 1.0, 3.0, 20.0})
+            for (const double relative : {1e-3, 0.05, 1.0 / 6.0}) {  // sigma / m
+                const double v = (relative * m) * (relative * m);
+                inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
+                points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+            }
+        const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const auto [mean, variance] =
+                quadrature(c.f, m, std::sqrt(v), none, m - 5.9 * std::sqrt(v));
+            INFO("m = " << m << ", v = " << v << ": mean " << values[2 * i] << " vs " << mean
+                        << ", variance " << values[2 * i + 1] << " vs " << variance);
+            CHECK(std::abs(values[2 * i] - mean) <= 1e-2 * (std::abs(mean) + std::sqrt(variance)));
+            CHECK(std::abs(values[2 * i + 1] - variance) <=
+                  0.3 * variance + 1e-6 * (1.0 + mean * mean));
+        }
+    }
+}
+
+TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lavapipe]") {
+    // Each rule at means on and near its domain's boundaries and variances from 0 to 1e30,
+    // where the original function and the true moments are finite.
+    struct Sweep {
+        const char* glsl;
+        double lowest;       // the smallest mean inside the domain
+        double maxVariance;  // where the true moments stay finite in float
+        double highest = 1e30;
+    };
+    const std::vector<Sweep> sweeps = {
+        {"return sin(x);", -1e30, 1e30},
+        {"return cos(x);", -1e30, 1e30},
+        {"return exp(x);", -1e30, 40.0, 40.0},
+        {"return abs(x);", -1e30, 1e30},
+        {"return sign(x);", -1e30, 1e30},
+        {"return fract(x);", -1e30, 1e30},
+        {"return floor(x);", -1e30, 1e30},
+        {"return step(0.25, x);", -1e30, 1e30},
+        {"return clamp(x, -1.0, 1.0);", -1e30, 1e30},
+        {"return smoothstep(-1.0, 1.0, x);", -1e30, 1e30},
+        {"return max(x, 0.0);", -1e30, 1e30},
+        {"return x * x;", -1e30, 1e15},
+        {"return x < 0.5 ? 1.0 : 0.0;", -1e30, 1e30},
+        {"return sqrt(x);", 0.0, 1e30},
+        {"return inversesqrt(x);", 1e-30, 1e30},
+        {"return log(x);", 1e-30, 1e30},
+        {"return pow(x, 3.0);", 0.0, 1e10},
+        {"return 1.0 / x;", 1e-30, 1e30},
+        {"return atan(x, 1.0);", -1e30, 1e30},
+    };
+    const std::vector<double> means = {-1e4, -1.0,       -1e-6, 0.0,        1e-30, 1e-6,
+                                       0.5,  1.0 - 1e-6, 1.0,   1.0 + 1e-6, 1e4};
+    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1.0, 1e4, 1e12, 1e30};
+    for (const Sweep& sweep : sweeps) {
+        INFO(sweep.glsl);
+        const CompileResult kernel = test::compileSourceOrFail(
+            std::string("float shade(float x) { ") + sweep.glsl + " }", bandlimited());
+        std::vector<float> inputs;
+        for (const double m : means)
+            for (const double v : variances)
+                if (m >= sweep.lowest && m <= sweep.highest && v <= sweep.maxVariance)
+                    inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
+        const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+        for (std::size_t i = 0; i < inputs.size() / 2; ++i) {
+            INFO("m = " << inputs[2 * i] << ", v = " << inputs[2 * i + 1] << ": " << values[2 * i]
+                        << ", " << values[2 * i + 1]);
+            CHECK(std::isfinite(values[2 * i]));
+            CHECK(std::isfinite(values[2 * i + 1]));
+            CHECK(values[2 * i + 1] >= 0.0F);
+        }
     }
 }
