@@ -180,9 +180,10 @@ vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
 }
 
 // E[fract X], E[fract(X)^2] and the comb sum_k G(k) of the density at the integers, exactly up
-// to float rounding and truncation: for small s by the unit intervals within 8 s of m, else by
-// the Fourier series fract x = 1/2 - sum sin(2 pi k x) / (pi k), each harmonic damped by
-// exp(-2 pi^2 k^2 v).
+// to float rounding and truncation. For small s, over the unit intervals [k, k + 1) within 8 s
+// of m, by the partial moments M0, M1, M2 of each; else by the Fourier series
+// fract x = 1/2 - sum sin(2 pi k x) / (pi k), fract^2 x = 1/3 + sum cos(2 pi k x) / (pi k)^2 -
+// sin(2 pi k x) / (pi k), each harmonic damped by exp(-2 pi^2 k^2 v).
 vec3 blc_fract_terms(float m, float v) {
     float f = fract(m);  // fract(X) = fract(X - floor(m)): keeps the sums near 0
     float s = sqrt(v);
@@ -192,27 +193,55 @@ vec3 blc_fract_terms(float m, float v) {
         float comb = 0.0;
         float first = floor(f - 8.0 * s);
         float last = floor(f + 8.0 * s);
+        // The lower end of the current interval: z, its density, and its tail masses.
+        float z = (first - f) / s;
+        float density = blc_normal_pdf(z);
+        float below = blc_normal_cdf(z);
+        float above = blc_normal_cdf(-z);
         for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 intervals
             float k = first + float(i);
             if (k > last) continue;
-            float linear[7] = float[7](-k, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-            float square[7] = float[7](k * k, -2.0 * k, 1.0, 0.0, 0.0, 0.0, 0.0);
-            mean += blc_polynomial_integral(linear, f, s, k, k + 1.0);
-            second += blc_polynomial_integral(square, f, s, k, k + 1.0);
-            if (s > 0.0) comb += blc_normal_pdf((k - f) / s) / s;
+            float zNext = (k + 1.0 - f) / s;
+            float densityNext = blc_normal_pdf(zNext);
+            float belowNext = blc_normal_cdf(zNext);
+            float aboveNext = blc_normal_cdf(-zNext);
+            float m0 = z > 0.0 ? above - aboveNext : belowNext - below;  // from the near tail
+            float m1 = s * (density - densityNext);
+            float m2 = v * (m0 + z * density - zNext * densityNext);
+            float d = f - k;  // fract x - (x - m) = m - k on [k, k + 1)
+            mean += d * m0 + m1;
+            second += m2 + 2.0 * d * m1 + d * d * m0;
+            comb += density / s;
+            z = zNext;
+            density = densityNext;
+            below = belowNext;
+            above = aboveNext;
         }
         return vec3(mean, second, comb);
     }
+    // Harmonics by recurrence: sin and cos of k phase by the angle sum, the damping q^(k^2) by
+    // q^((k+1)^2) = q^(k^2) q^(2k+1).
+    float phase = 2.0 * BLC_PI * f;
+    float sin1 = sin(phase);
+    float cos1 = cos(phase);
+    float q = exp(-2.0 * BLC_PI * BLC_PI * v);
+    float sinK = sin1;
+    float cosK = cos1;
+    float damping = q;
+    float step = q * q * q;  // q^(2k+1) for k = 1
     float mean = 0.5;
     float second = 1.0 / 3.0;
     float comb = 1.0;
-    for (int k = 1; k <= 5; ++k) {  // exp(-2 pi^2 k^2 v) < 1e-12 beyond k = 4 when s >= 0.3
-        float fk = float(k);
-        float damping = exp(-2.0 * BLC_PI * BLC_PI * fk * fk * v);
-        float phase = 2.0 * BLC_PI * fk * f;
-        mean -= sin(phase) * damping / (BLC_PI * fk);
-        second += (cos(phase) / (BLC_PI * BLC_PI * fk * fk) - sin(phase) / (BLC_PI * fk)) * damping;
-        comb += 2.0 * cos(phase) * damping;
+    for (int k = 1; k <= 5; ++k) {  // q^(k^2) < 1e-12 beyond k = 4 when s >= 0.3
+        float pk = BLC_PI * float(k);
+        mean -= sinK * damping / pk;
+        second += (cosK / (pk * pk) - sinK / pk) * damping;
+        comb += 2.0 * cosK * damping;
+        float sinNext = sinK * cos1 + cosK * sin1;
+        cosK = cosK * cos1 - sinK * sin1;
+        sinK = sinNext;
+        damping *= step;
+        step *= q * q;
     }
     return vec3(mean, second, comb);
 }

@@ -193,11 +193,13 @@ Status bandlimit(ir::Module& module, const CompileOptions& options, const EntryS
                  const DiagnosticConsumer& sink) {
     std::vector<std::unique_ptr<frontend::Step>> steps;
     steps.push_back(std::make_unique<BandlimitStep>(entry));
-    // The runtime's calls inlined, and their argument variables promoted again.
-    for (const char* flag : {"--inline-entry-points-exhaustive", "--eliminate-dead-functions",
-                             "--scalar-replacement=0", "--convert-local-access-chains",
-                             "--eliminate-local-single-block", "--eliminate-local-single-store",
-                             "--ssa-rewrite", "--eliminate-dead-code-aggressive"})
+    // The runtime's calls inlined (merge-return first: the inliner takes functions with one
+    // return only), and their argument variables promoted again.
+    for (const char* flag :
+         {"--merge-return", "--inline-entry-points-exhaustive", "--eliminate-dead-functions",
+          "--scalar-replacement=0", "--convert-local-access-chains",
+          "--eliminate-local-single-block", "--eliminate-local-single-store", "--ssa-rewrite",
+          "--eliminate-dead-code-aggressive"})
         steps.push_back(frontend::makeOptimizerStep(flag));
     frontend::NormalizeContext context{options, sink, {}};
     for (const auto& step : steps) {

@@ -37,7 +37,15 @@ blc_cli_test(missing_value EXIT 1 ARGS compile ${demo} -o LINES 1 STDERR "option
 blc_cli_test(bad_max_unrolled EXIT 1 ARGS compile ${demo} --max-unrolled=many LINES 1 STDERR "option .--max-unrolled. needs a number from 1 to [0-9]+, not .many.")
 blc_cli_test(missing_file EXIT 1 ARGS compile no/such/file.glsl
   STDERR "^blc: error: cannot read 'no/such/file.glsl': No such file or directory\n1 error generated\\.\n$")
-blc_cli_test(stats EXIT 0 ARGS compile ${demo} STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nnormalized: 1 block,")
+blc_cli_test(stats EXIT 0 ARGS compile ${demo} --mode original
+  STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nnormalized: 1 block,")
+blc_cli_test(stats_bandlimited EXIT 0 ARGS compile ${demo}
+  STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nbandlimited: [0-9]+ blocks?, [0-9]+ instructions")
+blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/integer_hash.glsl -o ${cli_out}/hash.spv
+  ABSENT ${cli_out}/hash.spv
+  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: error: no band-limiting rule for OpConvertFToS of a varying value.*\n4 errors generated.\n$")
+blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --size 48x32
+  -o ${cli_out}/bandlimited.png EXISTS ${cli_out}/bandlimited.png)
 blc_cli_test(write_binary EXIT 0 ARGS compile ${demo} -o ${cli_out}/demo.spv EXISTS ${cli_out}/demo.spv)
 blc_cli_test(write_assembly EXIT 0 ARGS compile ${demo} -S -o ${cli_out}/demo.spvasm
   EXISTS ${cli_out}/demo.spvasm EXISTS_MATCH "OpEntryPoint GLCompute %main \"main\"")
@@ -45,11 +53,11 @@ blc_cli_test(assembly_to_stdout EXIT 0 ARGS compile ${demo} -S -o - STDOUT "OpFu
 blc_cli_test(entry_option EXIT 0 ARGS compile tests/corpus/include/other_entry.glsl --entry pattern
   STDOUT "entry: pattern")
 blc_cli_test(define_option EXIT 0 ARGS compile tests/corpus/include/needs_define.glsl -DBLC_TEST_SCALE=2.0
-  STDOUT "normalized: 1 block")
+  --mode original STDOUT "normalized: 1 block")
 blc_cli_test(define_missing EXIT 2 ARGS compile tests/corpus/include/needs_define.glsl
   STDERR "^tests/corpus/include/needs_define.glsl:5: error: 'BLC_TEST_SCALE' : undeclared identifier")
 blc_cli_test(include_dir EXIT 0 ARGS compile tests/corpus/include/uses_include.glsl -I ${inc}/lib
-  STDOUT "normalized: 1 block")
+  --mode original STDOUT "normalized: 1 block")
 blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/uses_broken_include.glsl -I${inc}/lib
   STDERR "^tests/corpus/include/lib/broken.glsl:4: error: ")
 blc_cli_test(print_after_all EXIT 0 ARGS compile ${demo} --print-after-all -o ${cli_out}/p.spv

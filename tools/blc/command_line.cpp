@@ -40,7 +40,7 @@ const std::vector<OptionSpec> kOptions = {
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
-    {"--mode", true, kEvalCommands},
+    {"--mode", true, kShaderCommands},
     {"--spp", true, kEvalCommands},
     {"--seed", true, kEvalCommands},
     {"--sigma", true, {Command::Render}},
@@ -216,6 +216,7 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         return std::nullopt;
     }
     inv.command = command->second;
+    if (inv.command == Command::Compile) inv.mode = Mode::Bandlimited;  // what blc is for
     for (std::size_t i = 1; i < args.size(); ++i) {
         const std::string& a = args[i];
         if (a == "--help" || a == "-h") {
@@ -282,7 +283,7 @@ std::string helpText() {
     return R"(blc - band-limiting shader compiler
 
 Usage:
-  blc compile SHADER.glsl [options]         compile and normalize a procedural shader
+  blc compile SHADER.glsl [options]         compile a procedural shader to its band-limited variant
   blc render SHADER.glsl --mode M -o OUT    evaluate it over an image (.png 8-bit, .exr float)
   blc eval SHADER.glsl --mode M < POINTS    evaluate it at input points read from stdin
   blc compare A B [--heatmap OUT.png]       error metrics between two images
@@ -299,10 +300,12 @@ Options of compile, render and eval:
                       as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower
 
 Options of compile:
-  -o FILE             write the normalized SPIR-V module ('-' for stdout)
+  --mode M            bandlimited (the default) or original (the normalized shader), or a
+                      sampled kernel (supersample, groundtruth)
+  -o FILE             write the SPIR-V module ('-' for stdout)
   -S                  write SPIR-V assembly instead of a binary
   --print-after-all   print the module after every normalization step to stderr
-  --stats             print statistics of the normalized function (default without -o)
+  --stats             print statistics of the module's main function (default without -o)
 
 Options of render and eval:
   --mode M            original: the shader once at the input's mean

@@ -7,12 +7,13 @@
 namespace blc::cli {
 namespace {
 
-void printStats(const CompileResult& r) {
+void printStats(const CompileResult& r, Mode mode) {
     std::cout << "entry: " << r.entry.name << " (" << r.entry.parameterComponents.size()
               << " parameter" << (r.entry.parameterComponents.size() == 1 ? "" : "s") << ", "
               << r.entry.resultComponents << " result component"
               << (r.entry.resultComponents == 1 ? "" : "s") << ")\n"
-              << "normalized: " << r.stats.blocks << " block, " << r.stats.instructions
+              << (mode == Mode::Original ? "normalized" : modeName(mode)) << ": " << r.stats.blocks
+              << (r.stats.blocks == 1 ? " block, " : " blocks, ") << r.stats.instructions
               << " instructions, " << r.stats.functions << " function"
               << (r.stats.functions == 1 ? "" : "s") << " in the module\n";
     for (const auto& [name, count] : r.stats.opcodes)
@@ -23,6 +24,7 @@ void printStats(const CompileResult& r) {
 
 Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     CompileOptions options = inv.options;
+    options.kernel = kernelFor(inv.mode);
     if (inv.printAfterAll)
         options.afterStep = [](std::string_view step, const std::string& assembly) {
             std::cerr << "; ---- after " << step << " ----\n" << assembly;
@@ -42,7 +44,7 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) 
             return Status::UsageOrIo;
         }
     }
-    if (inv.stats || inv.output.empty()) printStats(result);
+    if (inv.stats || inv.output.empty()) printStats(result, inv.mode);
     return Status::Ok;
 }
 

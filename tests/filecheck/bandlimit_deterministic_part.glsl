@@ -1,0 +1,21 @@
+// MODE: bandlimited
+#version 450
+// Only x is smoothed: the code of t stays as it is, with no variance code, and x * k + 1 (fused
+// to Fma) gains k^2 times the variance of x.
+float shade(float x, float t) {
+    float k = sin(t) * cos(t);
+    return x * k + 1.0;
+}
+// CHECK-LABEL: ; ---- after bandlimit ----
+// CHECK: [[X:%[0-9]+]] = OpLoad %float
+// CHECK: [[VX:%[0-9]+]] = OpLoad %float
+// CHECK: [[S:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Sin
+// CHECK: [[C:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Cos
+// CHECK: [[K:%[0-9]+]] = OpFMul %float [[S]] [[C]]
+// CHECK: [[MEAN:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Fma [[X]] [[K]] %float_1
+// CHECK: [[K2:%[0-9]+]] = OpFMul %float [[K]] [[K]]
+// CHECK: [[V:%[0-9]+]] = OpFMul %float [[K2]] [[VX]]
+// CHECK: OpStore %{{[0-9]+}} [[MEAN]]
+// CHECK: OpStore %{{[0-9]+}} [[V]]
+// CHECK-NOT: OpFunctionCall
+// CHECK-LABEL: ; ---- after eliminate-dead-code-aggressive ----
