@@ -32,7 +32,6 @@ public:
 
     // Types.
     ir::Id typeOf(ir::Id value) const;
-    void setType(ir::Id value, ir::Id type) { types_[value] = type; }
     ir::Id floatType();
     ir::Id floatVector(unsigned components);  // float for 1
     unsigned components(ir::Id type) const;   // of a scalar or vector type

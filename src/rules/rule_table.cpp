@@ -68,12 +68,6 @@ Moments bernoulli(Emitter& e, Id p) {
 // Arguments of an extended instruction start after the set and the instruction number.
 Id argument(const ir::Instruction& inst, std::size_t i) { return inst.operandWord(2 + i); }
 
-// A scalar runtime rule applied per component: f(m, v, extra...).
-Result perComponent(Emitter& e, const ir::Instruction& inst, const char* function,
-                    const std::vector<Id>& args) {
-    return e.callPerComponent(function, inst.type, args);
-}
-
 // ---- core arithmetic ------------------------------------------------------------------------
 
 Result negate(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
@@ -272,7 +266,7 @@ Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::st
 // f(m, v) from the runtime, per component.
 template <const char* kFunction>
 Result unary(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
-    return perComponent(e, inst, kFunction, {ops[0].mean, ops[0].var});
+    return e.callPerComponent(kFunction, inst.type, {ops[0].mean, ops[0].var});
 }
 constexpr char kSin[] = "blc_sin_moments";
 constexpr char kCos[] = "blc_cos_moments";
@@ -290,7 +284,8 @@ Result power(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::
         *why = "pow() with a varying exponent (write exp(y * log(x)) if x > 0)";
         return std::nullopt;
     }
-    return perComponent(e, inst, "blc_power_moments", {ops[0].mean, ops[0].var, ops[1].mean});
+    return e.callPerComponent("blc_power_moments", inst.type,
+                              {ops[0].mean, ops[0].var, ops[1].mean});
 }
 
 Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
@@ -318,8 +313,8 @@ Result clampRule(Emitter& e, const ir::Instruction& inst, const Operands& ops, s
         *why = "clamp() with varying bounds (write min(max(x, lo), hi))";
         return std::nullopt;
     }
-    return perComponent(e, inst, "blc_clamp_moments",
-                        {ops[0].mean, ops[0].var, ops[1].mean, ops[2].mean});
+    return e.callPerComponent("blc_clamp_moments", inst.type,
+                              {ops[0].mean, ops[0].var, ops[1].mean, ops[2].mean});
 }
 
 Result smoothstep(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string* why) {
@@ -327,8 +322,8 @@ Result smoothstep(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
         *why = "smoothstep() with varying edges";
         return std::nullopt;
     }
-    return perComponent(e, inst, "blc_smoothstep_moments",
-                        {ops[0].mean, ops[1].mean, ops[2].mean, ops[2].var});
+    return e.callPerComponent("blc_smoothstep_moments", inst.type,
+                              {ops[0].mean, ops[1].mean, ops[2].mean, ops[2].var});
 }
 
 // mix(a, b, t) = a + (b - a) t: the mean is mix of the means (t independent of a and b).
@@ -388,9 +383,9 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, s
 }
 
 Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
-    return perComponent(e, inst, "blc_atan2_moments",
-                        {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
-                         e.materialize(ops[1].var, inst.type)});
+    return e.callPerComponent("blc_atan2_moments", inst.type,
+                              {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
+                               e.materialize(ops[1].var, inst.type)});
 }
 
 // ---- the table ------------------------------------------------------------------------------
@@ -463,15 +458,6 @@ const Rule* findRule(const ir::Instruction& inst) {
     }
     const auto r = coreRules().find(inst.opcode);
     return r == coreRules().end() ? nullptr : &r->second;
-}
-
-std::vector<std::string> ruleNames() {
-    std::vector<std::string> names;
-    for (const auto& [op, rule] : coreRules())
-        names.push_back(std::string("Op") + spvOpcodeString(static_cast<std::uint32_t>(op)));
-    for (const auto& [number, rule] : glslRules())
-        names.push_back(std::string("GLSL.std.450 ") + ir::glslStd450Name(number));
-    return names;
 }
 
 }  // namespace blc::rules

@@ -33,7 +33,4 @@ struct Rule {
 // The rule for `inst`, or nullptr when there is none.
 const Rule* findRule(const ir::Instruction& inst);
 
-// Every opcode and GLSL.std.450 instruction the table has a rule for (for tests and reports).
-std::vector<std::string> ruleNames();
-
 }  // namespace blc::rules
