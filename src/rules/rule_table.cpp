@@ -206,7 +206,7 @@ Result composite(Emitter& e, const ir::Instruction& inst, const Operands& ops, s
 }
 
 // select(c, a, b): per component, with a varying condition, the mixture of a and b.
-Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string* why) {
+Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
     const Moments& c = ops[0];
     const Moments& a = ops[1];
     const Moments& b = ops[2];
