@@ -325,7 +325,8 @@ Options of render and eval:
 
 Image inputs are p = (x + 0.5, y + 0.5) in pixels, row 0 at the top. eval reads one point per
 line: the means of the parameters' components, then the variances of the first parameter's,
-and prints the result's components (for groundtruth, then their standard errors).
+and prints the result's components (then their standard errors for groundtruth, their
+variances for bandlimited).
 
 Options of compare:
   --heatmap OUT.png   write the per-pixel error as a heat map
