@@ -50,6 +50,10 @@ struct CompileOptions {
     // passes nor the driver may then fuse or reorder it, so results are bitwise those of the
     // source as written (at some cost in speed).
     bool exactArithmetic = false;
+    // Band-limiting: a varying instruction without a rule is evaluated at its operands' means,
+    // with a warning instead of an error; a float result keeps the variance of the Dorn rule's
+    // fallback, the square of its varying operands' mean standard deviation.
+    bool fallbackToMean = false;
     std::vector<std::string> includeDirs;
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.

@@ -49,8 +49,9 @@ std::string instructionName(const ir::Instruction& inst) {
 
 class Transform {
 public:
-    Transform(ir::Module& module, const EntrySignature& entry, const DiagnosticConsumer& sink)
-        : module_(module), entry_(entry), sink_(sink) {}
+    Transform(ir::Module& module, const EntrySignature& entry, bool fallbackToMean,
+              const DiagnosticConsumer& sink)
+        : module_(module), entry_(entry), fallbackToMean_(fallbackToMean), sink_(sink) {}
 
     Status run() {
         ir::Function* main = frontend::entryFunction(module_);
@@ -88,7 +89,7 @@ public:
                 apply(e, inst);
             }
         }
-        if (!unsupported_.empty()) return Status::Unsupported;
+        if (!unsupported_.empty() && !fallbackToMean_) return Status::Unsupported;
         std::vector<ir::Instruction> body = std::move(e.variables());
         for (ir::Instruction& i : e.body()) body.push_back(std::move(i));
         block.body = std::move(body);
@@ -144,19 +145,37 @@ private:
         if (!result) {
             report(inst, rule == nullptr ? "" : why);
             e.keep(remapped);
-            result = Moments{inst.result, 0};
+            result =
+                Moments{inst.result, fallbackToMean_ ? fallbackVariance(e, inst, operands) : 0};
         }
         moments_[inst.result] = *result;
+    }
+
+    // Dorn et al.'s rule for what has no other: the mean of the operands' standard deviations.
+    static Id fallbackVariance(Emitter& e, const ir::Instruction& inst,
+                               const std::vector<Moments>& operands) {
+        if (inst.type == 0 || e.isBoolType(inst.type) || e.asFloat(inst.type) != inst.type)
+            return 0;
+        Id sum = 0;
+        unsigned count = 0;
+        for (const Moments& m : operands)
+            if (m.varying() && e.typeOf(m.var) == inst.type) {
+                sum = e.add(sum, e.ext(GLSLstd450Sqrt, inst.type, {m.var}));
+                ++count;
+            }
+        if (count == 0) return 0;
+        return e.square(e.scale(sum, 1.0F / static_cast<float>(count)));
     }
 
     // Each unsupported instruction once per source line, with what the user can do.
     void report(const ir::Instruction& inst, const std::string& why) {
         const std::string what = why.empty() ? instructionName(inst) + " of a varying value" : why;
         if (!unsupported_.insert({inst.loc.file, inst.loc.line, what}).second) return;
-        Diagnostic d{Severity::Error, "", 0, 0,
+        Diagnostic d{fallbackToMean_ ? Severity::Warning : Severity::Error, "", 0, 0,
                      "no band-limiting rule for " + what +
-                         "; compute it from deterministic values only, or band-limit a "
-                         "different input"};
+                         (fallbackToMean_ ? "; evaluated at the mean (--fallback=mean)"
+                                          : "; compute it from deterministic values only, or "
+                                            "evaluate it at the mean with --fallback=mean")};
         if (inst.loc.valid()) {
             d.file = module_.stringOf(inst.loc.file);
             d.line = inst.loc.line;
@@ -166,6 +185,7 @@ private:
 
     ir::Module& module_;
     const EntrySignature& entry_;
+    const bool fallbackToMean_;
     const DiagnosticConsumer& sink_;
     Id results_ = 0;
     unsigned meansPerPoint_ = 0;
@@ -180,7 +200,7 @@ public:
     explicit BandlimitStep(const EntrySignature& entry) : entry_(entry) {}
     std::string name() const override { return "bandlimit"; }
     Status run(ir::Module& module, frontend::NormalizeContext& context) override {
-        return Transform(module, entry_, context.sink).run();
+        return Transform(module, entry_, context.options.fallbackToMean, context.sink).run();
     }
 
 private:

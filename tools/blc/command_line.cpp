@@ -37,6 +37,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--entry", true, kShaderCommands},
     {"--max-unrolled", true, kShaderCommands},
     {"--exact", false, kShaderCommands},
+    {"--fallback", true, kShaderCommands},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
@@ -126,7 +127,13 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.stats = true;
     else if (name == "--exact")
         inv.options.exactArithmetic = true;
-    else if (name == "--time")
+    else if (name == "--fallback") {
+        if (v != "mean") {
+            usageError("option '--fallback' takes 'mean', not '" + v + "'");
+            return false;
+        }
+        inv.options.fallbackToMean = true;
+    } else if (name == "--time")
         inv.time = true;
     else if (name == "-o")
         inv.output = v;
@@ -298,6 +305,8 @@ Options of compile, render and eval:
   --max-unrolled N    limit on the instructions of the unrolled function (default: 200000)
   --exact             forbid fusing and reordering float operations (NoContraction on each,
                       as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower
+  --fallback=mean     evaluate a varying instruction without a band-limiting rule at the mean
+                      (a warning, not an error)
 
 Options of compile:
   --mode M            bandlimited (the default) or original (the normalized shader), or a
