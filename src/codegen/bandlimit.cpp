@@ -18,6 +18,7 @@
 
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace blc::codegen {
 namespace {
@@ -200,7 +201,12 @@ public:
     explicit BandlimitStep(const EntrySignature& entry) : entry_(entry) {}
     std::string name() const override { return "bandlimit"; }
     Status run(ir::Module& module, frontend::NormalizeContext& context) override {
-        return Transform(module, entry_, context.options.fallbackToMean, context.sink).run();
+        try {
+            return Transform(module, entry_, context.options.fallbackToMean, context.sink).run();
+        } catch (const std::logic_error& bug) {  // the emitter's consistency checks
+            context.sink({Severity::Error, "", 0, 0, std::string("band-limiting: ") + bug.what()});
+            return Status::Internal;
+        }
     }
 
 private:

@@ -33,6 +33,7 @@ Id sumComponents(Emitter& e, Id value) {
 Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars) {
     Id total = 0;
     for (const Id v : vars) total = e.add(total, sumComponents(e, v));
+    if (total == 0) return rule;  // no operand varies: nothing to select
     const Id type = e.typeOf(original);
     const unsigned n = e.components(type);
     Id zero =
