@@ -40,6 +40,12 @@ enum class Kernel {
                          // variance, for an input Gaussian around the mean with the given variance
 };
 
+// Whether the kernel draws samples (SampleMean, SampleMeanAndError): it loops over them and reads
+// their offsets from binding 2.
+constexpr bool isSampled(Kernel kernel) {
+    return kernel == Kernel::SampleMean || kernel == Kernel::SampleMeanAndError;
+}
+
 struct CompileOptions {
     std::string entry = "shade";
     Kernel kernel = Kernel::Point;

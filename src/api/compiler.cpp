@@ -68,7 +68,7 @@ unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
-    if (options.kernel == Kernel::SampleMean || options.kernel == Kernel::SampleMeanAndError) {
+    if (isSampled(options.kernel)) {
         // Sampled kernels are not normalized, but the shader must pass normalization's checks
         // as for every other mode: compile the point kernel first.
         CompileOptions point = options;

@@ -17,6 +17,18 @@ struct Evaluator::Device {
     std::unique_ptr<eval::VulkanDevice> vulkan;
 };
 
+namespace {
+
+// Reports each validation message as an error; true when there were none.
+bool reportValidation(const std::vector<std::string>& messages,
+                      const DiagnosticConsumer& diagnostics) {
+    for (const std::string& m : messages)
+        if (diagnostics) diagnostics({Severity::Error, "", 0, 0, "Vulkan validation: " + m});
+    return messages.empty();
+}
+
+}  // namespace
+
 std::optional<Mode> modeFromName(std::string_view name) {
     for (const Mode m : {Mode::Original, Mode::Supersample, Mode::GroundTruth, Mode::Bandlimited})
         if (name == modeName(m)) return m;
@@ -70,10 +82,7 @@ std::unique_ptr<Evaluator> Evaluator::open(const EvaluatorOptions& options,
 const std::string& Evaluator::deviceName() const { return device_->vulkan->name(); }
 
 Status Evaluator::close(const DiagnosticConsumer& diagnostics) {
-    const std::vector<std::string> messages = device_->vulkan->close();
-    for (const std::string& m : messages)
-        if (diagnostics) diagnostics({Severity::Error, "", 0, 0, "Vulkan validation: " + m});
-    return messages.empty() ? Status::Ok : Status::Internal;
+    return reportValidation(device_->vulkan->close(), diagnostics) ? Status::Ok : Status::Internal;
 }
 
 Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const float> inputs,
@@ -91,8 +100,7 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     if (inputs.size() % stride != 0)
         return fail(Status::Internal, "the inputs are not a whole number of points");
     const std::size_t points = inputs.size() / stride;
-    const bool sampled =
-        kernel.kernel == Kernel::SampleMean || kernel.kernel == Kernel::SampleMeanAndError;
+    const bool sampled = isSampled(kernel.kernel);
     if (sampled && options.samples == 0)
         return fail(Status::UsageOrIo, "a sampled kernel needs at least one sample per point");
 
@@ -141,11 +149,9 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     std::string error;
     if (!eval::fitsDevice(*device_->vulkan, request, &error)) return fail(Status::UsageOrIo, error);
     const bool ran = eval::dispatch(*device_->vulkan, request, &run, &error);
-    const std::vector<std::string> messages = device_->vulkan->takeValidationMessages();
-    for (const std::string& m : messages)
-        diagnostics({Severity::Error, "", 0, 0, "Vulkan validation: " + m});
+    const bool valid = reportValidation(device_->vulkan->takeValidationMessages(), diagnostics);
     if (!ran) return fail(Status::Device, error);
-    if (!messages.empty()) {
+    if (!valid) {
         result.status = Status::Internal;
         return result;
     }
@@ -181,10 +187,6 @@ std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma) {
                                          variance, variance});
     return inputs;
 }
-
-}  // namespace blc
-
-namespace blc {
 
 Image resultImage(const std::vector<float>& values, const CompileResult& kernel, unsigned width,
                   unsigned height, bool standardErrors) {

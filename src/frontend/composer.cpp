@@ -72,7 +72,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
     const std::vector<unsigned>& params = entry.parameterComponents;
     const unsigned results = entry.resultComponents;
     const std::string resultType = glslType(results);
-    const bool sampled = kernel == Kernel::SampleMean || kernel == Kernel::SampleMeanAndError;
+    const bool sampled = isSampled(kernel);
     std::ostringstream w;
     w << "layout(local_size_x = 64) in;\n"
       << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"

@@ -118,20 +118,28 @@ Result modulo(Emitter& e, const ir::Instruction& inst, const Operands& ops, std:
     return exactAtZero(e, inst.result, rule, {ops[0].var});
 }
 
+// a . b for floats or vectors of one type; 0 when either is 0.
+Id dotOf(Emitter& e, Id a, Id b) {
+    if (a == 0 || b == 0) return 0;
+    return e.components(e.typeOf(a)) == 1 ? e.mul(a, b) : e.op(Op::OpDot, e.floatType(), {a, b});
+}
+
+// The moments of x . x for a varying x, given the dot product of its means: E = |m|^2 + sum v,
+// Var = sum 4 m^2 v + 2 v^2.
+Moments squaredLength(Emitter& e, const Moments& x, Id meansSquared) {
+    const Id var = e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), x.var),
+                         e.scale(dotOf(e, x.var, x.var), 2.0F));
+    return {e.add(meansSquared, sumComponents(e, x.var)), var};
+}
+
 Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
     e.keep(inst);
-    auto dotOf = [&](Id a, Id b) {
-        return a == 0 || b == 0 ? 0 : e.op(Op::OpDot, inst.type, {a, b});
-    };
     const Moments& a = ops[0];
     const Moments& b = ops[1];
-    if (inst.operandWord(0) == inst.operandWord(1)) {  // |x|^2
-        const Id var = e.add(dotOf(e.scale(e.square(a.mean), 4.0F), a.var),
-                             e.scale(dotOf(a.var, a.var), 2.0F));
-        return Moments{e.add(inst.result, sumComponents(e, a.var)), var};
-    }
-    const Id var = e.add(e.add(dotOf(e.square(a.mean), b.var), dotOf(e.square(b.mean), a.var)),
-                         dotOf(a.var, b.var));
+    if (inst.operandWord(0) == inst.operandWord(1)) return squaredLength(e, a, inst.result);
+    const Id var =
+        e.add(e.add(dotOf(e, e.square(a.mean), b.var), dotOf(e, e.square(b.mean), a.var)),
+              dotOf(e, a.var, b.var));
     return Moments{inst.result, var};
 }
 
@@ -343,22 +351,9 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::st
     return Moments{inst.result, var};
 }
 
-// |x| = sqrt(x . x), with the moments of x . x.
-Moments squaredLength(Emitter& e, const Moments& x) {
-    const Id type = e.typeOf(x.mean);
-    const Id f = e.floatType();
-    auto dotOf = [&](Id a, Id b) {
-        return e.components(type) == 1 ? e.mul(a, b) : e.op(Op::OpDot, f, {a, b});
-    };
-    const Id mean = e.add(dotOf(x.mean, x.mean), sumComponents(e, x.var));
-    const Id var =
-        e.add(dotOf(e.scale(e.square(x.mean), 4.0F), x.var), e.scale(dotOf(x.var, x.var), 2.0F));
-    return {mean, var};
-}
-
 Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
     e.keep(inst);
-    const Moments squared = squaredLength(e, ops[0]);
+    const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
     const Moments rule = e.callPerComponent(kSqrt, inst.type, {squared.mean, squared.var});
     return exactAtZero(e, inst.result, rule, {ops[0].var});
 }
@@ -366,7 +361,7 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, std:
 // x / |x| as x * |x|^-1, the two treated as independent (approximate).
 Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, std::string*) {
     e.keep(inst);
-    const Moments squared = squaredLength(e, ops[0]);
+    const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
     const Moments inverse =
         e.callPerComponent(kInverseSqrt, e.floatType(), {squared.mean, squared.var});
     const Moments& x = ops[0];

@@ -1,4 +1,5 @@
-// blc compile: normalize a shader, write the module or print its statistics.
+// blc compile: compile a shader for a mode (band-limited by default), write the module or
+// print its statistics.
 #include "commands.hpp"
 #include "output_file.hpp"
 

@@ -54,7 +54,7 @@ std::string glslSignature(const EntrySignature& entry) {
 bool readPoints(std::istream& in, const EntrySignature& entry, std::vector<float>* points,
                 const DiagnosticConsumer& diagnostics) {
     const unsigned stride = inputStride(entry);
-    const unsigned variances = entry.parameterComponents.empty() ? 0 : entry.parameterComponents[0];
+    const unsigned variances = entry.parameterComponents.at(0);
     bool ok = true;
     std::string line;
     for (unsigned number = 1; std::getline(in, line); ++number) {
