@@ -352,3 +352,99 @@ vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
     float r4 = r2 * r2;
     return vec2(angle + mx * my * (vx - vy) / r4, (mx * mx * vy + my * my * vx) / r4);
 }
+
+// ---- Yang & Barnes 2018 (the yb18 and dorn rule sets) ---------------------------------------
+
+// For y = X - floor(m), whose mean a = fract(m) is in [0, 1): E[fract y], E[fract^2 y] and
+// E[y fract y] under Yang & Barnes' tent kernel of half-width w = sqrt(6 v), which has the
+// Gaussian's variance. (Shifting by floor(m) keeps the antiderivatives small; fract repeats.)
+// A tent narrower than 1 spans at most one jump, at k = 0 or 1: there
+// fract(a + t) = a + t + c0 - [t >= k - a], with the tent's probability and first moment above
+// the jump in closed form. Wider tents go through the second antiderivatives: the average is
+// (G(a + w) - 2 G(a) + G(a - w)) / w^2. Beyond w = 1e3 the averages are their limits to float
+// precision (and the antiderivatives would overflow).
+vec3 blc_tent_fract_terms(float a, float v) {
+    float w = sqrt(6.0 * v);
+    if (w > 1e3) return vec3(0.5, 1.0 / 3.0, 0.5 * a);
+    if (w < 0.5) {
+        float k = a - w < 0.0 ? 0.0 : 1.0;
+        if (a - w >= 0.0 && a + w <= 1.0) return vec3(a, a * a + v, a * a + v);  // no jump
+        float d = k - a;
+        float c0 = d <= 0.0 ? 1.0 : 0.0;
+        float u = d / w;
+        float above = u >= 0.0 ? 0.5 * (1.0 - u) * (1.0 - u) : 1.0 - 0.5 * (1.0 + u) * (1.0 + u);
+        float firstAbove = w / 6.0 - d * d / (2.0 * w) + abs(d) * d * d / (3.0 * w * w);
+        float c = c0 - above;                       // E[c]
+        float c2 = c0 + above * (1.0 - 2.0 * c0);  // E[c^2]
+        float tc = -firstAbove;                     // E[t c]
+        return vec3(a + c, a * a + v + 2.0 * (a * c + tc) + c2, a * a + v + a * c + tc);
+    }
+    vec3 sum = vec3(0.0);
+    for (int i = -1; i <= 1; ++i) {
+        float y = a + float(i) * w;
+        float n = floor(y);
+        float f = y - n;
+        float whole = 0.5 * (n - 1.0) * n + f * n;  // the integral of floor from 0 to y
+        vec3 g = vec3(0.5 * whole + n / 6.0 + f * f * f / 6.0,
+                      whole / 3.0 + n / 12.0 + f * f * f * f / 12.0,
+                      n * n * n / 12.0 + f * (0.25 * n * (n - 1.0) + n / 3.0) + n * f * f * f / 6.0 +
+                          f * f * f * f / 12.0);
+        sum += (i == 0 ? -2.0 : 1.0) * g;
+    }
+    return sum / (w * w);
+}
+
+vec2 blc_yb18_fract_moments(float m, float v) {
+    if (v == 0.0) return vec2(fract(m), 0.0);
+    vec3 t = blc_tent_fract_terms(fract(m), v);
+    return blc_from_second_moment(t.x, t.y, v);
+}
+
+// floor X = floor(m) + y - fract y. Yang & Barnes' code takes E[y] for E[y^2] in the second
+// moment; here E[y^2] = a^2 + v.
+vec2 blc_yb18_floor_moments(float m, float v) {
+    if (v == 0.0) return vec2(floor(m), 0.0);
+    float a = fract(m);
+    vec3 t = blc_tent_fract_terms(a, v);
+    float mean = a - t.x;
+    float second = a * a + v - 2.0 * t.z + t.y;
+    return vec2(floor(m) + mean, max(second - mean * mean, 0.0));
+}
+
+// clamp(X, lo, hi) as min(max(X, lo), hi), each by Clark's formula, the intermediate treated as
+// Gaussian.
+vec2 blc_yb18_clamp_moments(float m, float v, float lo, float hi) {
+    if (v == 0.0) return vec2(clamp(m, lo, hi), 0.0);
+    vec2 low = blc_max_moments(m, v, lo, 0.0);
+    vec2 high = blc_max_moments(-low.x, low.y, -hi, 0.0);
+    return vec2(-high.x, high.y);
+}
+
+// smoothstep(e0, e1, X) as the cubic 3t^2 - 2t^3 of t = clamp((X - e0) / (e1 - e0), 0, 1), with
+// t treated as Gaussian: its raw moments up to the sixth.
+vec2 blc_yb18_smoothstep_moments(float e0, float e1, float m, float v) {
+    if (v == 0.0) return vec2(smoothstep(e0, e1, m), 0.0);
+    float scale = 1.0 / (e1 - e0);
+    vec2 t = blc_yb18_clamp_moments((m - e0) * scale, v * scale * scale, 0.0, 1.0);
+    float u = t.x;
+    float s = t.y;
+    float u2 = u * u;
+    float e2 = u2 + s;
+    float e3 = u * (u2 + 3.0 * s);
+    float e4 = u2 * u2 + 6.0 * u2 * s + 3.0 * s * s;
+    float e5 = u * (u2 * u2 + 10.0 * u2 * s + 15.0 * s * s);
+    float e6 = u2 * u2 * u2 + 15.0 * u2 * u2 * s + 45.0 * u2 * s * s + 15.0 * s * s * s;
+    return blc_from_second_moment(3.0 * e2 - 2.0 * e3, 9.0 * e4 - 12.0 * e5 + 4.0 * e6, v);
+}
+
+// select(c, a, b) as c a + (1 - c) b for a condition of probability p, by the product rule: the
+// condition a value of mean p and variance p (1 - p), independent of a and b, and the two
+// products independent of each other.
+vec2 blc_yb18_select_moments(float p, float ma, float va, float mb, float vb) {
+    if (p >= 1.0) return vec2(ma, va);
+    if (p <= 0.0) return vec2(mb, vb);
+    float q = 1.0 - p;
+    float c = p * q;  // the condition's variance
+    float mean = p * ma + q * mb;
+    return vec2(mean, p * p * va + (ma * ma + va) * c + q * q * vb + (mb * mb + vb) * c);
+}

@@ -29,6 +29,11 @@ add_library(blc STATIC
   frontend/normalize/flatten_branches.cpp
   analysis/dependence.cpp
   rules/rule_table.cpp
+  rules/rule_helpers.cpp
+  rules/blc_rules.cpp
+  rules/yb18_rules.cpp
+  rules/dorn_rules.cpp
+  rules/monte_carlo_rules.cpp
   codegen/emitter.cpp
   codegen/runtime_library.cpp
   codegen/bandlimit.cpp

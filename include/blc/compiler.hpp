@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,22 @@ constexpr bool isSampled(Kernel kernel) {
     return kernel == Kernel::SampleMean || kernel == Kernel::SampleMeanAndError;
 }
 
+// Which rules band-limiting applies (rules.md): every set shares the exact plumbing of §1.
+struct RuleSet {
+    enum class Kind {
+        Blc,         // the most accurate rule known for each instruction (the default)
+        Dorn,        // Dorn et al. 2015: standard deviations propagated, means of library calls
+        Yb18,        // Yang & Barnes 2018's adaptive Gaussian
+        MonteCarlo,  // each instruction averaged over `samples` draws of its operands
+    };
+    Kind kind = Kind::Blc;
+    unsigned samples = 0;  // MonteCarlo only
+};
+
+// "blc", "dorn", "yb18" or "mc:N" (N from 1 to 1024); nothing for any other name.
+std::optional<RuleSet> ruleSetFromName(std::string_view name);
+std::string ruleSetName(const RuleSet& rules);
+
 struct CompileOptions {
     std::string entry = "shade";
     Kernel kernel = Kernel::Point;
@@ -60,6 +77,7 @@ struct CompileOptions {
     // with a warning instead of an error; a float result keeps the variance of the Dorn rule's
     // fallback, the square of its varying operands' mean standard deviation.
     bool fallbackToMean = false;
+    RuleSet rules;
     std::vector<std::string> includeDirs;
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.

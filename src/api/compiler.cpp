@@ -54,6 +54,31 @@ ModuleStats statistics(ir::Module& module) {
 
 }  // namespace
 
+std::optional<RuleSet> ruleSetFromName(std::string_view name) {
+    using Kind = RuleSet::Kind;
+    if (name == "blc") return RuleSet{Kind::Blc, 0};
+    if (name == "dorn") return RuleSet{Kind::Dorn, 0};
+    if (name == "yb18") return RuleSet{Kind::Yb18, 0};
+    if (!name.starts_with("mc:") || name.size() == 3 || name.size() > 7) return std::nullopt;
+    unsigned samples = 0;
+    for (const char c : name.substr(3)) {
+        if (c < '0' || c > '9') return std::nullopt;
+        samples = samples * 10 + static_cast<unsigned>(c - '0');
+    }
+    if (samples < 1 || samples > 1024) return std::nullopt;
+    return RuleSet{Kind::MonteCarlo, samples};
+}
+
+std::string ruleSetName(const RuleSet& rules) {
+    switch (rules.kind) {
+        case RuleSet::Kind::Blc: return "blc";
+        case RuleSet::Kind::Dorn: return "dorn";
+        case RuleSet::Kind::Yb18: return "yb18";
+        case RuleSet::Kind::MonteCarlo: return "mc:" + std::to_string(rules.samples);
+    }
+    return "blc";
+}
+
 unsigned inputStride(const EntrySignature& entry) {
     unsigned stride = entry.parameterComponents.at(0);  // entries have at least one parameter
     for (const unsigned c : entry.parameterComponents) stride += c;

@@ -12,6 +12,7 @@
 #include "ir/binary.hpp"
 #include "ir/glsl_std_450_names.hpp"
 #include "ir/text.hpp"
+#include "rules/rule_helpers.hpp"
 #include "rules/rule_table.hpp"
 
 #include <spirv-tools/libspirv.hpp>
@@ -50,9 +51,13 @@ std::string instructionName(const ir::Instruction& inst) {
 
 class Transform {
 public:
-    Transform(ir::Module& module, const EntrySignature& entry, bool fallbackToMean,
+    Transform(ir::Module& module, const EntrySignature& entry, const CompileOptions& options,
               const DiagnosticConsumer& sink)
-        : module_(module), entry_(entry), fallbackToMean_(fallbackToMean), sink_(sink) {}
+        : module_(module),
+          entry_(entry),
+          fallbackToMean_(options.fallbackToMean),
+          rules_(options.rules),
+          sink_(sink) {}
 
     Status run() {
         ir::Function* main = frontend::entryFunction(module_);
@@ -129,7 +134,7 @@ private:
     }
 
     void apply(Emitter& e, const ir::Instruction& inst) {
-        const rules::Rule* rule = rules::findRule(inst);
+        const rules::Rule* rule = rules::findRule(rules_, inst);
         ir::Instruction remapped = inst;
         std::vector<Moments> operands;
         const std::size_t first = inst.opcode == Op::OpExtInst ? 2 : 0;
@@ -140,43 +145,35 @@ private:
             operands.push_back(m);
             w.value = m.mean;
         }
-        std::string why;
+        rules::RuleContext context{rules_.samples, {}};
         std::optional<Moments> result;
-        if (rule != nullptr) result = rule->emit(e, remapped, operands, &why);
+        if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
         if (!result) {
-            report(inst, rule == nullptr ? "" : why);
+            report(inst, rule == nullptr ? "" : context.why);
             e.keep(remapped);
             result =
-                Moments{inst.result, fallbackToMean_ ? fallbackVariance(e, inst, operands) : 0};
+                Moments{inst.result,
+                        fallbackToMean_ ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
         moments_[inst.result] = *result;
-    }
-
-    // Dorn et al.'s rule for what has no other: the mean of the operands' standard deviations.
-    static Id fallbackVariance(Emitter& e, const ir::Instruction& inst,
-                               const std::vector<Moments>& operands) {
-        if (inst.type == 0 || e.isBoolType(inst.type) || e.asFloat(inst.type) != inst.type)
-            return 0;
-        Id sum = 0;
-        unsigned count = 0;
-        for (const Moments& m : operands)
-            if (m.varying() && e.typeOf(m.var) == inst.type) {
-                sum = e.add(sum, e.ext(GLSLstd450Sqrt, inst.type, {m.var}));
-                ++count;
-            }
-        if (count == 0) return 0;
-        return e.square(e.scale(sum, 1.0F / static_cast<float>(count)));
     }
 
     // Each unsupported instruction once per source line, with what the user can do.
     void report(const ir::Instruction& inst, const std::string& why) {
         const std::string what = why.empty() ? instructionName(inst) + " of a varying value" : why;
         if (!unsupported_.insert({inst.loc.file, inst.loc.line, what}).second) return;
+        // A rule set other than blc may lack a rule that blc has.
+        const bool blcHasOne =
+            rules_.kind != RuleSet::Kind::Blc && rules::findRule(RuleSet{}, inst) != nullptr;
+        const std::string set =
+            rules_.kind == RuleSet::Kind::Blc ? "" : " in the " + ruleSetName(rules_) + " rules";
+        const std::string remedy =
+            fallbackToMean_ ? "; evaluated at the mean (--fallback=mean)"
+            : blcHasOne     ? "; use --rules blc, or evaluate it at the mean with --fallback=mean"
+                            : "; compute it from deterministic values only, or evaluate it at "
+                              "the mean with --fallback=mean";
         Diagnostic d{fallbackToMean_ ? Severity::Warning : Severity::Error, "", 0, 0,
-                     "no band-limiting rule for " + what +
-                         (fallbackToMean_ ? "; evaluated at the mean (--fallback=mean)"
-                                          : "; compute it from deterministic values only, or "
-                                            "evaluate it at the mean with --fallback=mean")};
+                     "no band-limiting rule" + set + " for " + what + remedy};
         if (inst.loc.valid()) {
             d.file = module_.stringOf(inst.loc.file);
             d.line = inst.loc.line;
@@ -187,6 +184,7 @@ private:
     ir::Module& module_;
     const EntrySignature& entry_;
     const bool fallbackToMean_;
+    const RuleSet rules_;
     const DiagnosticConsumer& sink_;
     Id results_ = 0;
     unsigned meansPerPoint_ = 0;
@@ -202,7 +200,7 @@ public:
     std::string name() const override { return "bandlimit"; }
     Status run(ir::Module& module, frontend::NormalizeContext& context) override {
         try {
-            return Transform(module, entry_, context.options.fallbackToMean, context.sink).run();
+            return Transform(module, entry_, context.options, context.sink).run();
         } catch (const std::logic_error& bug) {  // the emitter's consistency checks
             context.sink({Severity::Error, "", 0, 0, std::string("band-limiting: ") + bug.what()});
             return Status::Internal;

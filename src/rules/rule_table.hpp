@@ -1,9 +1,11 @@
-// The rule table: for every instruction that normalization can leave varying, the rule that
-// gives the mean and variance of its result from its operands' (rules.md). Keyed by opcode, and
-// by GLSL.std.450 instruction for OpExtInst. Instructions that only ever compute on deterministic
-// values (integer arithmetic, conversions, ...) have no rule: a varying one is reported.
+// The rule table: for every instruction that normalization can leave varying, the rule of each
+// rule set that gives the mean and variance of its result from its operands' (rules.md). Keyed by
+// opcode, and by GLSL.std.450 instruction for OpExtInst. Instructions that only ever compute on
+// deterministic values (integer arithmetic, conversions, ...) have no rule: a varying one is
+// reported.
 #pragma once
 
+#include "blc/compiler.hpp"
 #include "codegen/emitter.hpp"
 #include "ir/module.hpp"
 
@@ -16,12 +18,18 @@ namespace blc::rules {
 using codegen::Emitter;
 using codegen::Moments;
 
+struct RuleContext {
+    unsigned samples = 0;  // of the Monte Carlo rule
+    std::string why;       // set by a rule that does not apply to its operands
+};
+
 // Emits the rule's code. `inst` is the original instruction with its operands already replaced
 // by their means; `operands` holds the moments of its id operands in order (for OpExtInst, of
 // the instruction's arguments). Returns nothing when the rule does not apply to these operands
-// (a varying divisor of mod, say); `why` then says what.
+// (a varying divisor of mod, say); `context.why` then says what.
 using Handler = std::optional<Moments> (*)(Emitter& e, const ir::Instruction& inst,
-                                           const std::vector<Moments>& operands, std::string* why);
+                                           const std::vector<Moments>& operands,
+                                           RuleContext& context);
 
 struct Rule {
     const char* name;
@@ -30,7 +38,7 @@ struct Rule {
     Handler emit;
 };
 
-// The rule for `inst`, or nullptr when there is none.
-const Rule* findRule(const ir::Instruction& inst);
+// The rule of `set` for `inst`, or nullptr when the set has none.
+const Rule* findRule(const RuleSet& set, const ir::Instruction& inst);
 
 }  // namespace blc::rules

@@ -38,6 +38,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--max-unrolled", true, kShaderCommands},
     {"--exact", false, kShaderCommands},
     {"--fallback", true, kShaderCommands},
+    {"--rules", true, kShaderCommands},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
@@ -133,6 +134,14 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             return false;
         }
         inv.options.fallbackToMean = true;
+    } else if (name == "--rules") {
+        const std::optional<RuleSet> rules = ruleSetFromName(v);
+        if (!rules) {
+            usageError("option '--rules' takes blc, dorn, yb18 or mc:N (N from 1 to 1024), not '" +
+                       v + "'");
+            return false;
+        }
+        inv.options.rules = *rules;
     } else if (name == "--time")
         inv.time = true;
     else if (name == "-o")
@@ -279,6 +288,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--error-image' needs --mode groundtruth");
         return std::nullopt;
     }
+    if (inv.options.rules.kind != RuleSet::Kind::Blc && inv.mode != Mode::Bandlimited) {
+        usageError("option '--rules' needs --mode bandlimited");
+        return std::nullopt;
+    }
     if (inv.samples != 0 && inv.mode != Mode::Supersample && inv.mode != Mode::GroundTruth) {
         usageError("option '--spp' needs --mode supersample or --mode groundtruth");
         return std::nullopt;
@@ -307,6 +320,9 @@ Options of compile, render and eval:
                       as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower
   --fallback=mean     evaluate a varying instruction without a band-limiting rule at the mean
                       (a warning, not an error)
+  --rules SET         the band-limiting rules: blc (the default, the most accurate known),
+                      dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), or mc:N (each
+                      instruction averaged over N samples of its operands, N from 1 to 1024)
 
 Options of compile:
   --mode M            bandlimited (the default) or original (the normalized shader), or a

@@ -1,0 +1,236 @@
+// The dorn rule set: Dorn et al. 2015 as Yang & Barnes re-implemented it (rules.md §3). A
+// standard deviation s is propagated (the variance carried is s^2): s(a + b) = sa + sb,
+// s(c a) = |c| sa, s(a b) = sa sb, s(a / b) = sa / sb; a function of one argument passes s
+// through, and anything else takes the mean of its varying operands' s. Arithmetic is evaluated
+// on the means; library functions take their means from the closed forms of §2 fed with s.
+#include "rules/rule_helpers.hpp"
+#include "rules/rule_sets.hpp"
+
+namespace blc::rules {
+namespace {
+
+using spv::Op;
+using Result = std::optional<Moments>;
+using Operands = std::vector<Moments>;
+
+Id deviation(Emitter& e, Id var) {
+    return var == 0 ? 0 : e.ext(GLSLstd450Sqrt, e.typeOf(var), {var});
+}
+
+Id absolute(Emitter& e, Id value) { return e.ext(GLSLstd450FAbs, e.typeOf(value), {value}); }
+
+// s(a b) per component, for a and b of one type: sa sb where both vary, |c| s for a constant c.
+Id productDeviation(Emitter& e, const Moments& a, const Moments& b) {
+    if (a.varying() && b.varying()) return e.mul(deviation(e, a.var), deviation(e, b.var));
+    if (a.varying()) return e.mul(absolute(e, b.mean), deviation(e, a.var));
+    if (b.varying()) return e.mul(absolute(e, a.mean), deviation(e, b.var));
+    return 0;
+}
+
+Moments keptWithDeviation(Emitter& e, const ir::Instruction& inst, Id s) {
+    e.keep(inst);
+    return {inst.result, e.square(s)};
+}
+
+Result sum(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    if (!ops[0].varying() || !ops[1].varying()) {
+        e.keep(inst);
+        return Moments{inst.result, e.add(ops[0].var, ops[1].var)};
+    }
+    return keptWithDeviation(e, inst, e.add(deviation(e, ops[0].var), deviation(e, ops[1].var)));
+}
+
+Result product(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    return keptWithDeviation(e, inst, productDeviation(e, ops[0], ops[1]));
+}
+
+Result quotient(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    const Moments& a = ops[0];
+    const Moments& b = ops[1];
+    if (!b.varying()) {
+        e.keep(inst);
+        return Moments{inst.result, e.op(Op::OpFDiv, inst.type, {a.var, e.square(b.mean)})};
+    }
+    if (!a.varying()) {  // s(c / b) = 0 / sb
+        e.keep(inst);
+        return Moments{inst.result, 0};
+    }
+    e.keep(inst);
+    return Moments{inst.result, e.op(Op::OpFDiv, inst.type, {a.var, b.var})};
+}
+
+Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    return keptWithDeviation(e, inst, sumComponents(e, productDeviation(e, ops[0], ops[1])));
+}
+
+Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                         RuleContext&) {
+    const unsigned n = e.components(inst.type);
+    const Moments scalar{
+        e.construct(inst.type, std::vector<Id>(n, ops[1].mean)),
+        ops[1].var == 0 ? 0 : e.construct(inst.type, std::vector<Id>(n, ops[1].var))};
+    return keptWithDeviation(e, inst, productDeviation(e, ops[0], scalar));
+}
+
+// s(M x) = |M| s(x) for a deterministic M.
+Result matrixVector(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    const bool matrixFirst = inst.opcode == Op::OpMatrixTimesVector;
+    const Moments& matrix = ops[matrixFirst ? 0 : 1];
+    const Moments& vector = ops[matrixFirst ? 1 : 0];
+    if (matrix.varying()) {
+        c.why = "a product with a varying matrix";
+        return std::nullopt;
+    }
+    const Id matrixType = e.typeOf(matrix.mean);
+    const ir::Instruction* type = e.builder().findGlobal(matrixType);
+    std::vector<Id> columns;
+    for (unsigned k = 0; k < type->operandWord(1); ++k)
+        columns.push_back(
+            absolute(e, e.op(Op::OpCompositeExtract, type->operandWord(0),
+                             std::vector<ir::Word>{ir::id(matrix.mean), ir::literal(k)})));
+    const Id magnitudes = e.construct(matrixType, columns);
+    const Id s = deviation(e, vector.var);
+    const Id out = matrixFirst ? e.op(inst.opcode, inst.type, {magnitudes, s})
+                               : e.op(inst.opcode, inst.type, {s, magnitudes});
+    return keptWithDeviation(e, inst, out);
+}
+
+// A varying condition: the means mixed by its probability; s the mean of the branches'.
+Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    if (!ops[0].varying() || e.isBoolType(inst.type))
+        return blcRules().core.at(inst.opcode).emit(e, inst, ops, c);
+    const Moments mixture =
+        e.callPerComponent("blc_mixture", inst.type,
+                           {ops[0].mean, ops[1].mean, e.constant(inst.type, 0.0F), ops[2].mean,
+                            e.constant(inst.type, 0.0F)});
+    return Moments{mixture.mean, meanDeviationVariance(e, inst.type, {ops[1], ops[2]})};
+}
+
+Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    const Id spread = e.add(deviation(e, ops[0].var), deviation(e, ops[1].var));
+    return orderingProbability(e, inst, ops, spread);
+}
+
+Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    return keptWithDeviation(e, inst,
+                             e.add(productDeviation(e, ops[0], ops[1]), deviation(e, ops[2].var)));
+}
+
+// mix(a, b, t) = a (1 - t) + b t.
+Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    const Moments rest{e.sub(e.constant(inst.type, 1.0F), ops[2].mean), ops[2].var};
+    return keptWithDeviation(
+        e, inst, e.add(productDeviation(e, ops[0], rest), productDeviation(e, ops[1], ops[2])));
+}
+
+// The mean of the closed form kFunction(m, v), the variance passed through.
+template <const char* kFunction>
+Result passThrough(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    const Moments m = e.callPerComponent(kFunction, inst.type, {ops[0].mean, ops[0].var});
+    return Moments{m.mean, ops[0].var};
+}
+
+// min and max: the mean of Clark's formula.
+Result extremum(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    const Result r = blcRules().glsl.at(inst.operandWord(1)).emit(e, inst, ops, c);
+    return Moments{r->mean, meanDeviationVariance(e, inst.type, ops)};
+}
+
+// Evaluated at the means, the variance the mean of the operands' deviations.
+Result atMean(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    e.keep(inst);
+    return Moments{inst.result, meanDeviationVariance(e, inst.type, ops)};
+}
+
+Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    const unsigned n = e.components(e.typeOf(ops[0].mean));
+    const Id s = e.scale(sumComponents(e, deviation(e, ops[0].var)), 1.0F / static_cast<float>(n));
+    return keptWithDeviation(e, inst, s);
+}
+
+Result power(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    const Result r = blcRules().glsl.at(GLSLstd450Pow).emit(e, inst, ops, c);
+    if (!r) return r;
+    return Moments{r->mean, ops[0].var};
+}
+
+Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    const Id spread = e.add(deviation(e, ops[0].var), deviation(e, ops[1].var));
+    const Moments p = e.callPerComponent(
+        "blc_comparison_moments", inst.type,
+        {e.sub(ops[1].mean, ops[0].mean), e.materialize(spread, inst.type), e.constantBool(false)});
+    return Moments{p.mean, meanDeviationVariance(e, inst.type, ops)};
+}
+
+// The closed forms of the yb18 set, whose variances are replaced.
+template <std::uint32_t kInstruction>
+Result yb18Mean(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    const Result r = yb18Rules().glsl.at(kInstruction).emit(e, inst, ops, c);
+    if (!r) return r;
+    const Moments& x = kInstruction == GLSLstd450SmoothStep ? ops[2] : ops[0];
+    return Moments{r->mean, x.var};
+}
+
+Result modulo(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    const Result r = yb18Rules().core.at(Op::OpFMod).emit(e, inst, ops, c);
+    if (!r) return r;
+    return Moments{r->mean, ops[0].var};
+}
+
+constexpr char kSin[] = "blc_sin_moments";
+constexpr char kCos[] = "blc_cos_moments";
+constexpr char kExp[] = "blc_exp_moments";
+constexpr char kAbs[] = "blc_abs_moments";
+constexpr char kSign[] = "blc_sign_moments";
+constexpr char kSqrt[] = "blc_sqrt_moments";
+constexpr char kInverseSqrt[] = "blc_inversesqrt_moments";
+
+}  // namespace
+
+const RuleTables& dornRules() {
+    static const RuleTables tables = [] {
+        RuleTables t = blcRules();
+        auto arithmetic = [](Handler h) { return Rule{"standard deviations", false, 4, h}; };
+        auto library = [](Handler h) { return Rule{"closed-form mean", false, 20, h}; };
+        t.core[Op::OpFAdd] = arithmetic(sum);
+        t.core[Op::OpFSub] = arithmetic(sum);
+        t.core[Op::OpFMul] = arithmetic(product);
+        t.core[Op::OpFDiv] = arithmetic(quotient);
+        t.core[Op::OpFMod] = library(modulo);
+        t.core[Op::OpDot] = arithmetic(dot);
+        t.core[Op::OpVectorTimesScalar] = arithmetic(vectorTimesScalar);
+        t.core[Op::OpMatrixTimesVector] = arithmetic(matrixVector);
+        t.core[Op::OpVectorTimesMatrix] = arithmetic(matrixVector);
+        t.core[Op::OpSelect] = arithmetic(select);
+        for (const Op op :
+             {Op::OpFOrdLessThan, Op::OpFOrdGreaterThan, Op::OpFOrdLessThanEqual,
+              Op::OpFOrdGreaterThanEqual, Op::OpFUnordLessThan, Op::OpFUnordGreaterThan,
+              Op::OpFUnordLessThanEqual, Op::OpFUnordGreaterThanEqual})
+            t.core[op] = library(compare);
+        t.glsl[GLSLstd450Fma] = arithmetic(fma);
+        t.glsl[GLSLstd450FMix] = arithmetic(mix);
+        t.glsl[GLSLstd450Sin] = library(passThrough<kSin>);
+        t.glsl[GLSLstd450Cos] = library(passThrough<kCos>);
+        t.glsl[GLSLstd450Exp] = library(passThrough<kExp>);
+        t.glsl[GLSLstd450FAbs] = library(passThrough<kAbs>);
+        t.glsl[GLSLstd450FSign] = library(passThrough<kSign>);
+        t.glsl[GLSLstd450Sqrt] = library(passThrough<kSqrt>);
+        t.glsl[GLSLstd450InverseSqrt] = library(passThrough<kInverseSqrt>);
+        t.glsl[GLSLstd450Fract] = library(yb18Mean<GLSLstd450Fract>);
+        t.glsl[GLSLstd450Floor] = library(yb18Mean<GLSLstd450Floor>);
+        t.glsl[GLSLstd450FClamp] = library(yb18Mean<GLSLstd450FClamp>);
+        t.glsl[GLSLstd450SmoothStep] = library(yb18Mean<GLSLstd450SmoothStep>);
+        t.glsl[GLSLstd450Pow] = library(power);
+        t.glsl[GLSLstd450Step] = library(step);
+        t.glsl[GLSLstd450FMax] = library(extremum);
+        t.glsl[GLSLstd450FMin] = library(extremum);
+        t.glsl[GLSLstd450Log] = arithmetic(atMean);
+        t.glsl[GLSLstd450Atan2] = arithmetic(atMean);
+        t.glsl[GLSLstd450Length] = arithmetic(length);
+        t.glsl[GLSLstd450Normalize] = arithmetic(atMean);
+        return t;
+    }();
+    return tables;
+}
+
+}  // namespace blc::rules

@@ -1,0 +1,121 @@
+#include "rules/rule_helpers.hpp"
+
+namespace blc::rules {
+
+using spv::Op;
+
+Id sumComponents(Emitter& e, Id value) {
+    if (value == 0) return 0;
+    const Id type = e.typeOf(value);
+    if (e.components(type) == 1) return value;
+    return e.op(Op::OpDot, e.floatType(), {value, e.constant(type, 1.0F)});
+}
+
+Id dotOf(Emitter& e, Id a, Id b) {
+    if (a == 0 || b == 0) return 0;
+    return e.components(e.typeOf(a)) == 1 ? e.mul(a, b) : e.op(Op::OpDot, e.floatType(), {a, b});
+}
+
+Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars) {
+    Id total = 0;
+    for (const Id v : vars) total = e.add(total, sumComponents(e, v));
+    if (total == 0) return rule;  // no operand varies: nothing to select
+    const Id type = e.typeOf(original);
+    const unsigned n = e.components(type);
+    Id zero =
+        e.op(Op::OpFOrdEqual, e.builder().typeBool(), {total, e.constant(e.floatType(), 0.0F)});
+    if (n > 1)
+        zero = e.construct(e.builder().typeVector(e.builder().typeBool(), n),
+                           std::vector<Id>(n, zero));
+    return {e.op(Op::OpSelect, type, {zero, original, rule.mean}),
+            e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), rule.var})};
+}
+
+Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
+    if (same) {  // Var(X^2) = 4 m^2 v + 2 v^2
+        return e.add(e.mul(e.scale(e.square(a.mean), 4.0F), a.var), e.scale(e.square(a.var), 2.0F));
+    }
+    return e.add(e.add(e.mul(e.square(a.mean), b.var), e.mul(e.square(b.mean), a.var)),
+                 e.mul(a.var, b.var));
+}
+
+Id probability(Emitter& e, const Moments& b, Id boolType) {
+    if (b.varying()) return b.mean;
+    const Id type = e.asFloat(boolType);
+    return e.op(Op::OpSelect, type, {b.mean, e.constant(type, 1.0F), e.constant(type, 0.0F)});
+}
+
+Moments bernoulli(Emitter& e, Id p) {
+    const Id type = e.typeOf(p);
+    return {p, e.mul(p, e.sub(e.constant(type, 1.0F), p))};
+}
+
+Id meanDeviationVariance(Emitter& e, Id resultType, const std::vector<Moments>& operands) {
+    if (resultType == 0 || e.isBoolType(resultType) || e.asFloat(resultType) != resultType)
+        return 0;
+    Id sum = 0;
+    unsigned count = 0;
+    for (const Moments& m : operands)
+        if (m.varying() && e.typeOf(m.var) == resultType) {
+            sum = e.add(sum, e.ext(GLSLstd450Sqrt, resultType, {m.var}));
+            ++count;
+        }
+    if (count == 0) return 0;
+    return e.square(e.scale(sum, 1.0F / static_cast<float>(count)));
+}
+
+std::optional<Moments> moduloByFract(Emitter& e, const ir::Instruction& inst,
+                                     const std::vector<Moments>& operands, RuleContext& context,
+                                     const char* fractFunction) {
+    if (operands[1].varying()) {
+        context.why = "mod() with a varying divisor";
+        return std::nullopt;
+    }
+    e.keep(inst);
+    const Id y = operands[1].mean;
+    const Id t = e.op(Op::OpFDiv, inst.type, {operands[0].mean, y});
+    const Id tv = e.op(Op::OpFDiv, inst.type, {operands[0].var, e.square(y)});
+    const Moments f = e.callPerComponent(fractFunction, inst.type, {t, tv});
+    const Moments rule{e.mul(y, f.mean), e.mul(e.square(y), f.var)};
+    return exactAtZero(e, inst.result, rule, {operands[0].var});
+}
+
+std::optional<Moments> clampBy(Emitter& e, const ir::Instruction& inst,
+                               const std::vector<Moments>& operands, RuleContext& context,
+                               const char* function) {
+    if (operands[1].varying() || operands[2].varying()) {
+        context.why = "clamp() with varying bounds (write min(max(x, lo), hi))";
+        return std::nullopt;
+    }
+    return e.callPerComponent(
+        function, inst.type,
+        {operands[0].mean, operands[0].var, operands[1].mean, operands[2].mean});
+}
+
+std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
+                                    const std::vector<Moments>& operands, RuleContext& context,
+                                    const char* function) {
+    if (operands[0].varying() || operands[1].varying()) {
+        context.why = "smoothstep() with varying edges";
+        return std::nullopt;
+    }
+    return e.callPerComponent(
+        function, inst.type,
+        {operands[0].mean, operands[1].mean, operands[2].mean, operands[2].var});
+}
+
+Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
+                            const std::vector<Moments>& operands, Id spread) {
+    const Op op = inst.opcode;
+    const bool less = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
+                      op == Op::OpFOrdLessThanEqual || op == Op::OpFUnordLessThanEqual;
+    const bool strict = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
+                        op == Op::OpFOrdGreaterThan || op == Op::OpFUnordGreaterThan;
+    const Id a = operands[0].mean;
+    const Id b = operands[1].mean;
+    const Id d = less ? e.sub(b, a) : e.sub(a, b);
+    return e.callPerComponent("blc_comparison_moments", e.asFloat(inst.type),
+                              {d, spread, e.constantBool(strict)});
+}
+
+}  // namespace blc::rules

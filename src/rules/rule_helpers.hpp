@@ -1,0 +1,88 @@
+// Moment arithmetic shared by the rule sets: sums of components, products of independent
+// values, probabilities of booleans, and the guard that gives the original value back at zero
+// variance.
+#pragma once
+
+#include "codegen/emitter.hpp"
+#include "ir/module.hpp"
+#include "rules/rule_table.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace blc::rules {
+
+using codegen::Emitter;
+using codegen::Moments;
+using ir::Id;
+
+// The sum of a value's components (0 when it is 0).
+Id sumComponents(Emitter& e, Id value);
+
+// a . b for floats or vectors of one type; 0 when either is 0.
+Id dotOf(Emitter& e, Id a, Id b);
+
+// Where all of `vars` are zero, the original result and no variance; elsewhere the rule's.
+Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars);
+
+// Var(a b) of independent operands, and of a * a for the same operand.
+Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same);
+
+// A probability for a bool: its mean when it varies, else 1 or 0.
+Id probability(Emitter& e, const Moments& b, Id boolType);
+
+// The moments of a Bernoulli variable of probability p.
+Moments bernoulli(Emitter& e, Id p);
+
+// Arguments of an extended instruction start after the set and the instruction number.
+inline Id argument(const ir::Instruction& inst, std::size_t i) { return inst.operandWord(2 + i); }
+
+// The Dorn et al. rule for operations without one of their own: the square of the mean of the
+// varying float operands' standard deviations (0 when none varies or the result is no float).
+Id meanDeviationVariance(Emitter& e, Id resultType, const std::vector<Moments>& operands);
+
+// mod(x, y) = y fract(x / y) for a deterministic y, with `fractFunction` the runtime's moments of
+// fract; nothing for a varying y.
+std::optional<Moments> moduloByFract(Emitter& e, const ir::Instruction& inst,
+                                     const std::vector<Moments>& operands, RuleContext& context,
+                                     const char* fractFunction);
+// clamp(x, lo, hi) and smoothstep(e0, e1, x) for deterministic bounds, by the runtime's
+// `function` (arguments m, v, lo, hi and e0, e1, m, v); nothing for varying bounds.
+std::optional<Moments> clampBy(Emitter& e, const ir::Instruction& inst,
+                               const std::vector<Moments>& operands, RuleContext& context,
+                               const char* function);
+std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
+                                    const std::vector<Moments>& operands, RuleContext& context,
+                                    const char* function);
+
+// A comparison of operands a and b as a probability: P(a - b > 0) or the like for the difference
+// of normals, whose standard deviation is `spread`.
+Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
+                            const std::vector<Moments>& operands, Id spread);
+
+// f(m, v) of the runtime function kFunction, per component, for an instruction of one argument.
+template <const char* kFunction>
+std::optional<Moments> unary(Emitter& e, const ir::Instruction& inst,
+                             const std::vector<Moments>& operands, RuleContext&) {
+    return e.callPerComponent(kFunction, inst.type, {operands[0].mean, operands[0].var});
+}
+
+template <const char* kFract>
+std::optional<Moments> modulo(Emitter& e, const ir::Instruction& inst,
+                              const std::vector<Moments>& operands, RuleContext& context) {
+    return moduloByFract(e, inst, operands, context, kFract);
+}
+
+template <const char* kFunction>
+std::optional<Moments> clamp(Emitter& e, const ir::Instruction& inst,
+                             const std::vector<Moments>& operands, RuleContext& context) {
+    return clampBy(e, inst, operands, context, kFunction);
+}
+
+template <const char* kFunction>
+std::optional<Moments> smoothstep(Emitter& e, const ir::Instruction& inst,
+                                  const std::vector<Moments>& operands, RuleContext& context) {
+    return smoothstepBy(e, inst, operands, context, kFunction);
+}
+
+}  // namespace blc::rules

@@ -1,0 +1,54 @@
+// The yb18 rule set: Yang & Barnes 2018's adaptive Gaussian (rules.md §2), as the blc table with
+// these differences:
+// - fract, floor and mod through a tent kernel of the Gaussian's variance, not exactly;
+// - select(c, a, b) as c a + (1 - c) b by the product rule, not as a mixture;
+// - clamp as min(max()) and smoothstep as a cubic of that clamp, each intermediate taken as
+//   Gaussian;
+// - no rule for log or atan2, which the paper cannot smooth.
+// Where the paper's reference code is wrong, the paper's intent is implemented: min and max keep
+// Clark's sigma phi term, and the floor's second moment uses E[x^2] = m^2 + v.
+#include "rules/rule_helpers.hpp"
+#include "rules/rule_sets.hpp"
+
+namespace blc::rules {
+namespace {
+
+using spv::Op;
+using Result = std::optional<Moments>;
+using Operands = std::vector<Moments>;
+
+constexpr char kFract[] = "blc_yb18_fract_moments";
+constexpr char kFloor[] = "blc_yb18_floor_moments";
+constexpr char kClamp[] = "blc_yb18_clamp_moments";
+constexpr char kSmoothStep[] = "blc_yb18_smoothstep_moments";
+
+// c a + (1 - c) b with the condition a value of its own, independent of a and b.
+Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
+    const Moments& condition = ops[0];
+    if (!condition.varying() || e.isBoolType(inst.type))
+        return blcRules().core.at(inst.opcode).emit(e, inst, ops, c);
+    return e.callPerComponent("blc_yb18_select_moments", inst.type,
+                              {condition.mean, ops[1].mean, e.materialize(ops[1].var, inst.type),
+                               ops[2].mean, e.materialize(ops[2].var, inst.type)});
+}
+
+}  // namespace
+
+const RuleTables& yb18Rules() {
+    static const RuleTables tables = [] {
+        RuleTables t = blcRules();
+        t.core[Op::OpFMod] = {"tent kernel", false, 50, modulo<kFract>};
+        t.core[Op::OpSelect] = {"product rule", false, 10, select};
+        t.glsl[GLSLstd450Fract] = {"tent kernel", false, 40, unary<kFract>};
+        t.glsl[GLSLstd450Floor] = {"tent kernel", false, 40, unary<kFloor>};
+        t.glsl[GLSLstd450FClamp] = {"Clark's maximum twice", false, 60, clamp<kClamp>};
+        t.glsl[GLSLstd450SmoothStep] = {"Gaussian cubic of the clamp", false, 90,
+                                        smoothstep<kSmoothStep>};
+        t.glsl.erase(GLSLstd450Log);
+        t.glsl.erase(GLSLstd450Atan2);
+        return t;
+    }();
+    return tables;
+}
+
+}  // namespace blc::rules
