@@ -412,12 +412,15 @@ vec2 blc_yb18_floor_moments(float m, float v) {
 }
 
 // clamp(X, lo, hi) as min(max(X, lo), hi), each by Clark's formula, the intermediate treated as
-// Gaussian.
+// Gaussian (so the paper composes them).
 vec2 blc_yb18_clamp_moments(float m, float v, float lo, float hi) {
     if (v == 0.0) return vec2(clamp(m, lo, hi), 0.0);
     vec2 low = blc_max_moments(m, v, lo, 0.0);
     vec2 high = blc_max_moments(-low.x, low.y, -hi, 0.0);
-    return vec2(-high.x, high.y);
+    // Kept to what a value in [lo, hi] can have (the Gaussian intermediate can leave it, and
+    // overflows for huge v): a mean inside, a variance at most (mean - lo)(hi - mean).
+    float mean = clamp(-high.x, lo, hi);
+    return vec2(mean, min(high.y, (mean - lo) * (hi - mean)));
 }
 
 // smoothstep(e0, e1, X) as the cubic 3t^2 - 2t^3 of t = clamp((X - e0) / (e1 - e0), 0, 1), with

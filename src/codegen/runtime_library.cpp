@@ -49,7 +49,9 @@ RuntimeLinker::RuntimeLinker(ir::Module& target, const ir::Module& library)
         const auto function = byId_.find(name.operandWord(0));
         if (function == byId_.end()) continue;
         const std::string mangled = ir::decodeString(name.operands, 1);
-        byName_[mangled.substr(0, mangled.find('('))] = function->second;  // "f(f1;f1;" -> "f"
+        const std::string plain = mangled.substr(0, mangled.find('('));  // "f(f1;f1;" -> "f"
+        byName_[plain] = function->second;
+        names_[function->first] = plain;
     }
 }
 
@@ -125,6 +127,15 @@ ir::Id RuntimeLinker::link(const ir::Function& function) {
     }
     copy.end = remap(function.end);
     target_.functions.push_back(std::move(copy));
+    // Named without the parameter mangling, so that dumps read %blc_sin_moments.
+    if (const auto name = names_.find(function.def.result); name != names_.end()) {
+        ir::Instruction debugName;
+        debugName.opcode = spv::Op::OpName;
+        debugName.operands = ir::encodeString(name->second);
+        debugName.operands.insert(debugName.operands.begin(),
+                                  ir::id(functions_.at(function.def.result)));
+        target_.section(ir::Section::DebugName).push_back(std::move(debugName));
+    }
     return functions_.at(function.def.result);
 }
 

@@ -30,8 +30,9 @@ private:
     const ir::Module& library_;
     std::map<std::string, const ir::Function*> byName_;
     std::map<ir::Id, const ir::Function*> byId_;
-    std::map<ir::Id, ir::Id> globals_;    // library id -> target id
-    std::map<ir::Id, ir::Id> functions_;  // library function id -> target function id
+    std::map<ir::Id, std::string> names_;  // library function id -> its unmangled name
+    std::map<ir::Id, ir::Id> globals_;     // library id -> target id
+    std::map<ir::Id, ir::Id> functions_;   // library function id -> target function id
 };
 
 }  // namespace blc::codegen

@@ -55,8 +55,15 @@ Result quotient(Emitter& e, const ir::Instruction& inst, const Operands& ops, Ru
         e.keep(inst);
         return Moments{inst.result, 0};
     }
+    // sa / sb, which has no limit as sb goes to 0: there, b counts as the constant it is.
     e.keep(inst);
-    return Moments{inst.result, e.op(Op::OpFDiv, inst.type, {a.var, b.var})};
+    const Id byConstant = e.op(Op::OpFDiv, inst.type, {a.var, e.square(b.mean)});
+    const Id byDeviation = e.op(Op::OpFDiv, inst.type, {a.var, b.var});
+    const unsigned n = e.components(inst.type);
+    const Id boolType =
+        n == 1 ? e.builder().typeBool() : e.builder().typeVector(e.builder().typeBool(), n);
+    const Id certain = e.op(Op::OpFOrdEqual, boolType, {b.var, e.constant(inst.type, 0.0F)});
+    return Moments{inst.result, e.op(Op::OpSelect, inst.type, {certain, byConstant, byDeviation})};
 }
 
 Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 namespace blc::rules {
@@ -58,8 +59,6 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
     auto asNumber = [&](Id value) {
         return boolean ? e.op(Op::OpSelect, type, {value, one, zero}) : value;
     };
-    e.keep(inst);
-    const Id reference = asNumber(inst.result);  // at the means: the sums are taken about it
 
     // The varying operands: their positions in the instruction, and their standard deviations.
     struct Drawn {
@@ -84,12 +83,23 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
                          probability ? 0 : e.ext(GLSLstd450Sqrt, e.typeOf(m.mean), {m.var})});
     }
 
+    // The instruction at the means (bools: at p > 1/2): the sums are taken about it.
+    auto boolsLike = [&](Id floatType) {  // the bool type of as many components
+        const unsigned k = e.components(floatType);
+        return k == 1 ? e.builder().typeBool() : e.builder().typeVector(e.builder().typeBool(), k);
+    };
+    ir::Instruction atMeans = inst;
+    for (const Drawn& d : drawn)
+        if (d.probability)
+            atMeans.operands[d.word].value =
+                e.op(Op::OpFOrdGreaterThan, boolsLike(e.typeOf(d.moments->mean)),
+                     {d.moments->mean, e.constant(e.typeOf(d.moments->mean), 0.5F)});
+    e.keep(atMeans);
+    const Id reference = asNumber(inst.result);
+
     // Samples where the instruction is not finite (outside its domain: the Gaussian reaches
     // where the operand never goes) are left out, and the rest renormalized.
-    const Id boolType = e.isBoolType(inst.type) ? inst.type
-                        : e.components(type) == 1
-                            ? e.builder().typeBool()
-                            : e.builder().typeVector(e.builder().typeBool(), e.components(type));
+    const Id boolType = boolsLike(type);
     auto finite = [&](Id value) {
         return e.op(
             Op::OpLogicalNot, boolType,
@@ -103,7 +113,12 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
     for (unsigned i = 0; i < n; ++i) {
         std::vector<ir::Word> words = inst.operands;
         unsigned dimension = 0;
+        std::map<Id, Id> draws;  // an operand used twice (x * x) is drawn once
         for (const Drawn& d : drawn) {
+            if (const auto same = draws.find(d.moments->mean); same != draws.end()) {
+                words[d.word].value = same->second;
+                continue;
+            }
             const Id operandType = e.typeOf(d.moments->mean);
             const unsigned components = e.components(operandType);
             std::vector<Id> points;
@@ -122,6 +137,7 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
             } else {
                 words[d.word].value = e.add(d.moments->mean, e.mul(d.deviation, point));
             }
+            draws[d.moments->mean] = words[d.word].value;
         }
         const Id value = asNumber(e.op(inst.opcode, inst.type, words));
         const Id valid = finite(value);

@@ -1,6 +1,6 @@
 # Compiles SHADER with --print-after-all and runs FileCheck on what it prints (the module after
 # every step, each headed "; ---- after STEP ----"). The normalized original unless the shader
-# has a line "// MODE: bandlimited".
+# has a line "// MODE: bandlimited"; a line "// ARGS: ..." gives further options (--rules yb18).
 get_filename_component(name ${SHADER} NAME_WE)
 file(MAKE_DIRECTORY ${OUT_DIR})
 set(dump ${OUT_DIR}/${name}.txt)
@@ -9,7 +9,13 @@ set(mode original)
 if(mode_line)
   string(REGEX REPLACE "^// MODE: " "" mode "${mode_line}")
 endif()
-execute_process(COMMAND ${BLC} compile ${SHADER} --mode ${mode} --print-after-all -o ${OUT_DIR}/${name}.spv
+file(STRINGS ${SHADER} args_line REGEX "^// ARGS: ")
+set(args "")
+if(args_line)
+  string(REGEX REPLACE "^// ARGS: " "" args "${args_line}")
+  separate_arguments(args UNIX_COMMAND "${args}")
+endif()
+execute_process(COMMAND ${BLC} compile ${SHADER} --mode ${mode} ${args} --print-after-all -o ${OUT_DIR}/${name}.spv
   RESULT_VARIABLE rc ERROR_FILE ${dump} OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   file(READ ${dump} text)

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
 #include <numbers>
 
@@ -14,22 +15,23 @@ namespace {
 
 using namespace blc;
 
-CompileOptions bandlimited() {
+CompileOptions bandlimited(const char* rules = "blc") {
     CompileOptions options;
     options.kernel = Kernel::Bandlimited;
+    options.rules = *ruleSetFromName(rules);
     return options;
 }
 
-// E[f(X)] and Var[f(X)] for X ~ N(m, s^2) by Simpson's rule over m +- 12 s (cut at `lowest`,
-// the end of f's domain), split at the points where f jumps or kinks so that every piece is
-// smooth.
-std::pair<double, double> quadrature(
-    const std::function<double(double)>& f, double m, double s,
-    const std::function<std::vector<double>(double, double)>& breaks, double lowest = -INFINITY) {
-    const double lo = std::max(m - 12.0 * s, lowest);
-    const double hi = m + 12.0 * s;
+using Breaks = std::function<std::vector<double>(double, double)>;
+
+// E[f(X)] and Var[f(X)] for X of the given density over [lo, hi] by Simpson's rule, split at the
+// points where f or the density jumps or kinks so that every piece is smooth.
+std::pair<double, double> integrate(const std::function<double(double)>& f,
+                                    const std::function<double(double)>& density, double lo,
+                                    double hi, double scale, std::vector<double> points) {
     std::vector<double> edges = {lo};
-    for (const double b : breaks(lo, hi))
+    std::sort(points.begin(), points.end());
+    for (const double b : points)
         if (b > lo && b < hi) edges.push_back(b);
     edges.push_back(hi);
     double mean = 0.0;
@@ -37,21 +39,42 @@ std::pair<double, double> quadrature(
     for (std::size_t piece = 0; piece + 1 < edges.size(); ++piece) {
         const double a = edges[piece];
         const double b = edges[piece + 1];
-        // Enough steps for the Gaussian (s) and for oscillations of period ~1.
-        const int n = 2 * static_cast<int>(std::max(64.0, 40.0 * (b - a) * (1.0 / s + 1.0)) / 2);
+        // Enough steps for the density (of width `scale`) and for oscillations of period ~1.
+        const int n =
+            2 * static_cast<int>(std::max(64.0, 40.0 * (b - a) * (1.0 / scale + 1.0)) / 2);
         const double h = (b - a) / n;
         for (int i = 0; i <= n; ++i) {
             // Ends one ulp inside the piece, so that f takes its value on this side of a jump.
             const double x = std::clamp(a + i * h, std::nextafter(a, b), std::nextafter(b, a));
             const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
-            const double z = (x - m) / s;
-            const double density = std::exp(-0.5 * z * z) / (s * std::sqrt(2.0 * std::numbers::pi));
             const double fx = f(x);
-            mean += weight * h / 3.0 * fx * density;
-            second += weight * h / 3.0 * fx * fx * density;
+            mean += weight * h / 3.0 * fx * density(x);
+            second += weight * h / 3.0 * fx * fx * density(x);
         }
     }
     return {mean, std::max(second - mean * mean, 0.0)};
+}
+
+// For X ~ N(m, s^2), over m +- 12 s (cut at `lowest`, the end of f's domain).
+std::pair<double, double> quadrature(const std::function<double(double)>& f, double m, double s,
+                                     const Breaks& breaks, double lowest = -INFINITY) {
+    const double lo = std::max(m - 12.0 * s, lowest);
+    const double hi = m + 12.0 * s;
+    auto density = [&](double x) {
+        const double z = (x - m) / s;
+        return std::exp(-0.5 * z * z) / (s * std::sqrt(2.0 * std::numbers::pi));
+    };
+    return integrate(f, density, lo, hi, s, breaks(lo, hi));
+}
+
+// For X of Yang & Barnes' tent density of variance v around m: half-width w = sqrt(6 v).
+std::pair<double, double> tentQuadrature(const std::function<double(double)>& f, double m,
+                                         double v, const Breaks& breaks) {
+    const double w = std::sqrt(6.0 * v);
+    auto density = [&](double x) { return std::max(w - std::abs(x - m), 0.0) / (w * w); };
+    std::vector<double> points = breaks(m - w, m + w);
+    points.push_back(m);
+    return integrate(f, density, m - w, m + w, w, points);
 }
 
 std::vector<double> none(double, double) { return {}; }
@@ -60,14 +83,14 @@ std::vector<double> integers(double lo, double hi) {
     for (double k = std::ceil(lo); k <= hi; k += 1.0) points.push_back(k);
     return points;
 }
-std::function<std::vector<double>(double, double)> at(std::vector<double> points) {
+Breaks at(std::vector<double> points) {
     return [points](double, double) { return points; };
 }
 
 struct RuleCase {
     const char* glsl;  // the body of float shade(float x)
     std::function<double(double)> f;
-    std::function<std::vector<double>(double, double)> breaks;
+    Breaks breaks;
     double maxVariance;  // beyond it the moments overflow float, or quadrature is out of reach
 };
 
@@ -103,44 +126,103 @@ const std::vector<RuleCase>& exactCases() {
 const std::vector<double> kMeans = {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7};
 const std::vector<double> kVariances = {1e-12, 1e-6, 1e-2, 1.0, 1e2, 1e4};
 
-}  // namespace
 
-TEST_CASE("the exact rules agree with quadrature", "[lavapipe]") {
+// Evaluates `glsl` (the body of float shade(float x)) band-limited at (m, v) points; returns
+// (mean, variance) per point.
+std::vector<std::pair<float, float>> moments(const std::string& glsl, const char* rules,
+                                             const std::vector<std::pair<double, double>>& points) {
+    const CompileResult kernel = test::compileSourceOrFail(
+        "float shade(float x) { " + glsl + " }", bandlimited(rules));
+    std::vector<float> inputs;
+    for (const auto& [m, v] : points)
+        inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
+    const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+    std::vector<std::pair<float, float>> out;
+    for (std::size_t i = 0; i < points.size(); ++i) out.emplace_back(values[2 * i], values[2 * i + 1]);
+    return out;
+}
+
+// The grid of kMeans x kVariances up to `maxVariance`, each as a float would hold it.
+std::vector<std::pair<double, double>> grid(double maxVariance) {
+    std::vector<std::pair<double, double>> points;
+    for (const double m : kMeans)
+        for (const double v : kVariances)
+            if (v <= maxVariance) points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    return points;
+}
+
+// Float rounding of a rule's terms (their size is that of the second moment), and the erf
+// approximation's 1.5e-7 for the probabilities.
+void checkExact(const std::pair<float, float>& got, const std::pair<double, double>& expected) {
+    const auto [mean, variance] = expected;
+    INFO("mean " << got.first << " vs " << mean << ", variance " << got.second << " vs "
+                 << variance);
+    const double scale = 1.0 + std::sqrt(variance + mean * mean);
+    CHECK(std::abs(got.first - mean) <= 2e-5 * scale);
+    CHECK(std::abs(got.second - variance) <= 4e-5 * scale * scale);
+}
+
+void checkExactRules(const char* rules, const std::vector<std::string>& replaced) {
     for (const RuleCase& c : exactCases()) {
-        INFO(c.glsl);
-        const CompileResult kernel = test::compileSourceOrFail(
-            std::string("float shade(float x) { ") + c.glsl + " }", bandlimited());
-        std::vector<float> inputs;
-        std::vector<std::pair<double, double>> points;
-        for (const double m : kMeans)
-            for (const double v : kVariances)
-                if (v <= c.maxVariance) {
-                    inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
-                    points.emplace_back(static_cast<float>(m), static_cast<float>(v));
-                }
-        const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+        const std::string glsl = c.glsl;
+        if (std::any_of(replaced.begin(), replaced.end(),
+                        [&](const std::string& r) { return glsl.find(r) != std::string::npos; }))
+            continue;
+        INFO(rules << ": " << glsl);
+        const std::vector<std::pair<double, double>> points = grid(c.maxVariance);
+        const std::vector<std::pair<float, float>> values = moments(glsl, rules, points);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const auto [m, v] = points[i];
-            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
-            INFO("m = " << m << ", v = " << v << ": mean " << values[2 * i] << " vs " << mean
-                        << ", variance " << values[2 * i + 1] << " vs " << variance);
-            // Float rounding of the rule's terms (their size is that of the second moment), and
-            // the erf approximation's 1.5e-7 for the probabilities.
-            const double scale = 1.0 + std::sqrt(variance + mean * mean);
-            CHECK(std::abs(values[2 * i] - mean) <= 2e-5 * scale);
-            CHECK(std::abs(values[2 * i + 1] - variance) <= 4e-5 * scale * scale);
+            INFO("m = " << m << ", v = " << v);
+            checkExact(values[i], quadrature(c.f, m, std::sqrt(v), c.breaks));
         }
     }
 }
 
+}  // namespace
+
+TEST_CASE("the exact rules agree with quadrature", "[lavapipe]") { checkExactRules("blc", {}); }
+
+// yb18 shares blc's closed forms except where it has rules of its own.
+TEST_CASE("yb18's exact rules agree with quadrature", "[lavapipe]") {
+    checkExactRules("yb18", {"fract", "floor", "clamp", "smoothstep", "?"});
+}
+
+TEST_CASE("yb18's tent rules agree with tent quadrature", "[lavapipe]") {
+    // fract, floor and mod are exact for Yang & Barnes' tent density of the Gaussian's variance.
+    const std::vector<RuleCase> cases = {
+        {"return fract(x);", [](double x) { return x - std::floor(x); }, integers, 1e4},
+        {"return floor(x);", [](double x) { return std::floor(x); }, integers, 1e4},
+        {"return mod(x, 0.5);", [](double x) { return x - 0.5 * std::floor(x / 0.5); },
+         [](double lo, double hi) {
+             std::vector<double> halves = integers(2.0 * lo, 2.0 * hi);
+             for (double& h : halves) h *= 0.5;
+             return halves;
+         },
+         1e2},
+    };
+    for (const RuleCase& c : cases) {
+        INFO(c.glsl);
+        const std::vector<std::pair<double, double>> points = grid(c.maxVariance);
+        const std::vector<std::pair<float, float>> values = moments(c.glsl, "yb18", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            INFO("m = " << m << ", v = " << v);
+            checkExact(values[i], tentQuadrature(c.f, m, v, c.breaks));
+        }
+    }
+}
+
+namespace {
 // With exact arithmetic on both sides: otherwise lavapipe fuses a multiply into an add only where
 // the product has one use, and the variant's variance code uses the means a second time.
-TEST_CASE("zero variance gives the original shader", "[lavapipe]") {
+void checkZeroVariance(const char* rules) {
     for (const std::string& file : test::corpusFiles()) {
-        INFO(file);
+        INFO(rules << ": " << file);
         CompileOptions exact;
         exact.exactArithmetic = true;
-        CompileOptions exactVariant = bandlimited();
+        CompileOptions exactVariant = bandlimited(rules);
+        exactVariant.fallbackToMean = std::string(rules) != "blc";  // what a set lacks: at the mean
         exactVariant.exactArithmetic = true;
         const CompileResult original = test::compileOrFail(file, exact);
         const CompileResult variant = test::compileOrFail(file, exactVariant);
@@ -168,6 +250,19 @@ TEST_CASE("zero variance gives the original shader", "[lavapipe]") {
             }
         CHECK(differing == 0);
     }
+}
+
+}  // namespace
+
+TEST_CASE("zero variance gives the original shader", "[lavapipe]") { checkZeroVariance("blc"); }
+TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe]") {
+    checkZeroVariance("yb18");
+}
+TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe]") {
+    checkZeroVariance("dorn");
+}
+TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
+    checkZeroVariance("mc:2");
 }
 
 TEST_CASE("approximate rules stay within their documented tolerance", "[lavapipe]") {
@@ -215,7 +310,9 @@ TEST_CASE("approximate rules stay within their documented tolerance", "[lavapipe
     }
 }
 
-TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lavapipe]") {
+namespace {
+
+void checkExtremes(const char* rules) {
     // Each rule at means on and near its domain's boundaries and variances from 0 to 1e30,
     // where the original function and the true moments are finite.
     struct Sweep {
@@ -249,9 +346,11 @@ TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lav
                                        0.5,  1.0 - 1e-6, 1.0,   1.0 + 1e-6, 1e4};
     const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1.0, 1e4, 1e12, 1e30};
     for (const Sweep& sweep : sweeps) {
-        INFO(sweep.glsl);
+        INFO(rules << ": " << sweep.glsl);
+        CompileOptions options = bandlimited(rules);
+        options.fallbackToMean = true;  // log and atan2 under yb18
         const CompileResult kernel = test::compileSourceOrFail(
-            std::string("float shade(float x) { ") + sweep.glsl + " }", bandlimited());
+            std::string("float shade(float x) { ") + sweep.glsl + " }", options);
         std::vector<float> inputs;
         for (const double m : means)
             for (const double v : variances)
@@ -264,6 +363,135 @@ TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lav
             CHECK(std::isfinite(values[2 * i]));
             CHECK(std::isfinite(values[2 * i + 1]));
             CHECK(values[2 * i + 1] >= 0.0F);
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lavapipe]") {
+    checkExtremes("blc");
+}
+TEST_CASE("extreme inputs under yb18, dorn and mc:8", "[lavapipe]") {
+    for (const char* rules : {"yb18", "dorn", "mc:8"}) checkExtremes(rules);
+}
+
+TEST_CASE("yb18's composed rules stay within their documented tolerance", "[lavapipe]") {
+    // select as c a + (1 - c) b has the mixture's mean but the product rule's variance; clamp and
+    // smoothstep compose Clark's maximum with Gaussian intermediates, which holds while the
+    // input's spread is not much wider than the clamped interval (for v = 1e4 its mean leaves
+    // [lo, hi] far behind). Measured against Gaussian quadrature for v up to 1: the means within
+    // 0.1 of the output's range, the spreads (standard deviations) within 0.25 of it.
+    struct Composed {
+        const char* glsl;
+        std::function<double(double)> f;
+        Breaks breaks;
+        double range;
+    };
+    const std::vector<Composed> cases = {
+        {"return x < 0.7 ? 2.0 : -1.0;", [](double x) { return x < 0.7 ? 2.0 : -1.0; }, at({0.7}),
+         3.0},
+        {"return clamp(x, -0.5, 1.5);", [](double x) { return std::clamp(x, -0.5, 1.5); },
+         at({-0.5, 1.5}), 2.0},
+        {"return smoothstep(-1.0, 2.0, x);",
+         [](double x) {
+             const double t = std::clamp((x + 1.0) / 3.0, 0.0, 1.0);
+             return t * t * (3.0 - 2.0 * t);
+         },
+         at({-1.0, 2.0}), 1.0},
+    };
+    for (const Composed& c : cases) {
+        INFO(c.glsl);
+        const std::vector<std::pair<double, double>> points = grid(1.0);
+        const std::vector<std::pair<float, float>> values = moments(c.glsl, "yb18", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
+            INFO("m = " << m << ", v = " << v << ": mean " << values[i].first << " vs " << mean
+                        << ", variance " << values[i].second << " vs " << variance);
+            CHECK(std::abs(values[i].first - mean) <= 0.1 * c.range);
+            CHECK(std::abs(std::sqrt(values[i].second) - std::sqrt(variance)) <= 0.25 * c.range);
+        }
+    }
+}
+
+TEST_CASE("dorn propagates standard deviations as documented", "[lavapipe]") {
+    // Means of arithmetic at the means, of library functions by the closed forms (quadrature, and
+    // for fract the tent of Yang & Barnes); standard deviations add, multiply, or pass through.
+    struct Expected {
+        const char* glsl;
+        std::function<std::pair<double, double>(double, double)> moments;
+    };
+    auto gaussian = [](std::function<double(double)> f, Breaks breaks) {
+        return [f, breaks](double m, double v) {
+            return std::pair{quadrature(f, m, std::sqrt(v), breaks).first, v};
+        };
+    };
+    const std::vector<Expected> cases = {
+        {"return 3.0 * x - 1.0;", [](double m, double v) { return std::pair{3 * m - 1, 9 * v}; }},
+        {"return x * x;", [](double m, double v) { return std::pair{m * m, v * v}; }},
+        {"return x + sin(x);",
+         [](double m, double v) { return std::pair{m + std::sin(m) * std::exp(-v / 2), 4 * v}; }},
+        {"return sin(x);", gaussian([](double x) { return std::sin(x); }, none)},
+        {"return abs(x);", gaussian([](double x) { return std::abs(x); }, at({0.0}))},
+        {"return fract(x);",
+         [](double m, double v) {
+             return std::pair{
+                 tentQuadrature([](double x) { return x - std::floor(x); }, m, v, integers).first,
+                 v};
+         }},
+        {"return x < 0.7 ? 2.0 : -1.0;",
+         [](double m, double v) {
+             const double p = 0.5 * std::erfc((m - 0.7) / std::sqrt(2 * v));
+             return std::pair{2 * p - (1 - p), 0.0};
+         }},
+    };
+    const std::vector<std::pair<double, double>> points = grid(1e2);
+    for (const Expected& c : cases) {
+        INFO(c.glsl);
+        const std::vector<std::pair<float, float>> values = moments(c.glsl, "dorn", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            INFO("m = " << m << ", v = " << v);
+            checkExact(values[i], c.moments(m, v));
+        }
+    }
+}
+
+TEST_CASE("mc:N agrees with quadrature within its sampling error", "[lavapipe]") {
+    // N Latin-hypercube points err less than N independent ones; the bounds are four standard
+    // errors of independent sampling: for the mean 4 sd / sqrt N, for the variance
+    // 4 sd((f - E f)^2) / sqrt N plus the mean's error squared.
+    const unsigned n = 64;
+    const std::string rules = "mc:" + std::to_string(n);
+    const std::vector<RuleCase> cases = {
+        {"return sin(x);", [](double x) { return std::sin(x); }, none, 1e4},
+        {"return step(0.25, x);", [](double x) { return x < 0.25 ? 0.0 : 1.0; }, at({0.25}), 1e4},
+        {"return clamp(x, -0.5, 1.5);", [](double x) { return std::clamp(x, -0.5, 1.5); },
+         at({-0.5, 1.5}), 1e4},
+        {"return x * x;", [](double x) { return x * x; }, none, 1e4},
+        {"return exp(x);", [](double x) { return std::exp(x); }, none, 1.0},
+    };
+    for (const RuleCase& c : cases) {
+        INFO(c.glsl);
+        const std::vector<std::pair<double, double>> points = grid(c.maxVariance);
+        const std::vector<std::pair<float, float>> values = moments(c.glsl, rules.c_str(), points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
+            INFO("m = " << m << ", v = " << v << ": mean " << values[i].first << " vs " << mean
+                        << ", variance " << values[i].second << " vs " << variance);
+            const auto deviation = [&, mean = mean](double x) {
+                return (c.f(x) - mean) * (c.f(x) - mean);
+            };
+            const double spreadOfSquares =
+                std::sqrt(quadrature(deviation, m, std::sqrt(v), c.breaks).second);
+            const double meanError = 4.0 * std::sqrt(variance / n);
+            const double scale = 1.0 + std::sqrt(variance + mean * mean);
+            CHECK(std::abs(values[i].first - mean) <= meanError + 2e-5 * scale);
+            CHECK(std::abs(values[i].second - variance) <=
+                  4.0 * spreadOfSquares / std::sqrt(n) + meanError * meanError +
+                      4e-5 * scale * scale);
         }
     }
 }

@@ -1,0 +1,17 @@
+// MODE: bandlimited
+#version 450
+// A difference (fused into an Fma by normalization) adds variances and a constant factor scales them by its square; x * x of one
+// operand is recognised: E = m^2 + v. The mean of each is the original instruction, kept.
+vec2 shade(vec2 p) { return vec2(3.0 * p.x - p.y, p.x * p.x); }
+// CHECK-LABEL: ; ---- after bandlimit ----
+// CHECK-LABEL: ; ---- after eliminate-dead-code-aggressive ----
+// CHECK: %[[X:[0-9]+]] = OpLoad %float
+// CHECK: %[[VX:[0-9]+]] = OpLoad %float
+// CHECK: %[[Y:[0-9]+]] = OpLoad %float
+// CHECK: %[[VY:[0-9]+]] = OpLoad %float
+// CHECK: OpExtInst %float %{{[0-9]+}} Fma %float_3 %[[X]]
+// CHECK: %[[NINE:[0-9]+]] = OpFMul %float %float_3 %float_3
+// CHECK: %[[SCALED:[0-9]+]] = OpFMul %float %[[NINE]] %[[VX]]
+// CHECK: OpFAdd %float %[[SCALED]] %[[VY]]
+// CHECK: %[[SQUARE:[0-9]+]] = OpFMul %float %[[X]] %[[X]]
+// CHECK: OpFAdd %float %[[SQUARE]] %[[VX]]
