@@ -22,6 +22,7 @@ find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+find_package(SPIRV-Tools-link CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
 # OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not install with it;
 # its pkg-config file is sound.

@@ -37,6 +37,8 @@ add_library(blc STATIC
   codegen/emitter.cpp
   codegen/runtime_library.cpp
   codegen/bandlimit.cpp
+  codegen/kernel_layout.cpp
+  codegen/export_function.cpp
   eval/vulkan_device.cpp
   eval/compute_dispatch.cpp
   eval/gaussian_samples.cpp

@@ -24,8 +24,9 @@ add_executable(blc_numeric_tests
   numeric/normalization_test.cpp
   numeric/ground_truth_test.cpp
   numeric/scene_reference_test.cpp
-  numeric/bandlimit_test.cpp)
-target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm)
+  numeric/bandlimit_test.cpp
+  numeric/export_test.cpp)
+target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static)
 target_include_directories(blc_numeric_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(blc_numeric_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(blc_numeric_tests PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")

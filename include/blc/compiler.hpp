@@ -78,6 +78,14 @@ struct CompileOptions {
     // fallback, the square of its varying operands' mean standard deviation.
     bool fallbackToMean = false;
     RuleSet rules;
+    // Write the entry as a function to link into other modules, not as a compute kernel: an
+    // exported SPIR-V function (capability Linkage) NAME_bl(T mean, T variance, other
+    // parameters) returning the mean (Point: NAME(parameters) as normalized). Sampled kernels
+    // cannot be exported.
+    bool exportFunction = false;
+    // With exportFunction for Bandlimited: a last parameter `out R variance` takes the
+    // variance of the result.
+    bool outputVariance = false;
     std::vector<std::string> includeDirs;
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.

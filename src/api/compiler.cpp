@@ -2,6 +2,7 @@
 #include "blc/compiler.hpp"
 
 #include "codegen/bandlimit.hpp"
+#include "codegen/export_function.hpp"
 #include "frontend/exact_arithmetic.hpp"
 #include "frontend/front_end.hpp"
 #include "frontend/normalize/pipeline.hpp"
@@ -41,7 +42,9 @@ void dropEmbeddedSource(ir::Module& module) {
 ModuleStats statistics(ir::Module& module) {
     ModuleStats stats;
     stats.functions = module.functions.size();
-    if (const ir::Function* entry = frontend::entryFunction(module)) {
+    const ir::Function* entry = frontend::entryFunction(module);
+    if (entry == nullptr && module.functions.size() == 1) entry = &module.functions[0];  // exported
+    if (entry != nullptr) {
         stats.blocks = entry->blocks.size();
         for (const ir::Block& b : entry->blocks)
             for (const ir::Instruction& inst : b.body) {
@@ -93,6 +96,14 @@ unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
     const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
+    if (options.exportFunction && (isSampled(options.kernel) || !options.normalize)) {
+        diagnostics({Severity::Error, "", 0, 0,
+                     "only the original and the band-limited shader can be exported as a "
+                     "function; a sampled kernel is a compute shader only"});
+        CompileResult refused;
+        refused.status = Status::UsageOrIo;
+        return refused;
+    }
     if (isSampled(options.kernel)) {
         // Sampled kernels are not normalized, but the shader must pass normalization's checks
         // as for every other mode: compile the point kernel first.
@@ -130,9 +141,13 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         result.status = codegen::bandlimit(*read.module, options, glsl.entry, diagnostics);
         if (result.status != Status::Ok) return result;
     }
+    if (options.exportFunction) {
+        result.status = codegen::exportFunction(*read.module, options, glsl.entry, diagnostics);
+        if (result.status != Status::Ok) return result;
+    }
 
     std::vector<std::uint32_t> normalized = ir::writeModule(*read.module);
-    const std::string invalid = ir::validate(normalized);
+    const std::string invalid = ir::validate(normalized, options.exportFunction);
     if (!invalid.empty()) {
         diagnostics({Severity::Error, "", 0, 0, "the module does not validate: " + invalid});
         result.status = Status::Internal;

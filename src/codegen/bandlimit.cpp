@@ -7,6 +7,7 @@
 
 #include "analysis/dependence.hpp"
 #include "codegen/emitter.hpp"
+#include "codegen/kernel_layout.hpp"
 #include "codegen/runtime_library.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/binary.hpp"
@@ -26,20 +27,6 @@ namespace {
 
 using ir::Id;
 using spv::Op;
-
-// The variable of the storage block whose type is named `block`, or 0.
-Id blockVariable(const ir::Module& module, const std::string& block) {
-    Id structType = 0;
-    for (const ir::Instruction& n : module.section(ir::Section::DebugName))
-        if (n.opcode == Op::OpName && ir::decodeString(n.operands, 1) == block)
-            structType = n.operandWord(0);
-    for (const ir::Instruction& pointer : module.section(ir::Section::Global)) {
-        if (pointer.opcode != Op::OpTypePointer || pointer.operandWord(1) != structType) continue;
-        for (const ir::Instruction& v : module.section(ir::Section::Global))
-            if (v.opcode == Op::OpVariable && v.type == pointer.result) return v.result;
-    }
-    return 0;
-}
 
 std::string instructionName(const ir::Instruction& inst) {
     if (inst.opcode == Op::OpExtInst) {

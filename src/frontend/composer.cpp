@@ -68,11 +68,13 @@ std::string withWrapper(const ComposedSource& composed, const std::string& wrapp
     return composed.text + '\n' + lineDirective(kWrapperName) + wrapper;
 }
 
-std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
+std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool singlePoint) {
     const std::vector<unsigned>& params = entry.parameterComponents;
     const unsigned results = entry.resultComponents;
     const std::string resultType = glslType(results);
     const bool sampled = isSampled(kernel);
+    // The point's index; for a single point 0, so that every buffer index is a constant.
+    const std::string point = singlePoint ? "0u * " : "gl_GlobalInvocationID.x * ";
     std::ostringstream w;
     w << "layout(local_size_x = 64) in;\n"
       << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"
@@ -89,7 +91,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
           << "layout(push_constant) uniform BlcSampling { uint blc_samples; uint blc_batches; "
              "};\n";
     w << "void main() {\n"
-      << "    uint blc_in = gl_GlobalInvocationID.x * " << inputStride(entry) << "u;\n";
+      << "    uint blc_in = " << point << inputStride(entry) << "u;\n";
     // Reads `n` floats from `buffer` at `index + offset` as a float or vector.
     auto load = [&](const char* buffer, const std::string& index, unsigned offset, unsigned n) {
         std::string text = glslType(n) + '(';
@@ -154,7 +156,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel) {
               << "    " << resultType
               << " blc_error = sqrt(blc_batch_squares / (blc_b * max(blc_b - 1.0, 1.0)));\n";
     }
-    w << "    uint blc_out = gl_GlobalInvocationID.x * " << resultStride(entry, kernel) << "u;\n";
+    w << "    uint blc_out = " << point << resultStride(entry, kernel) << "u;\n";
     auto store = [&](const char* value, unsigned first) {
         for (unsigned c = 0; c < results; ++c)
             w << "    blc_results[blc_out + " << first + c << "u] = " << value

@@ -25,8 +25,9 @@ bool composeSource(const std::string& userText, const std::string& userName,
 std::string withWrapper(const ComposedSource& composed, const std::string& wrapper);
 
 // The compute shader main() of `kernel` (see Kernel): it feeds the entry function from binding 0
-// and stores the results in binding 1, one input point per invocation.
-std::string computeWrapper(const EntrySignature& entry, Kernel kernel);
+// and stores the results in binding 1, one input point per invocation; with `singlePoint`, every
+// invocation the first point (the form that exporting the entry as a function starts from).
+std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool singlePoint);
 
 // The file name under which the wrapper appears in diagnostics and line info.
 inline constexpr const char* kWrapperName = "<blc wrapper>";

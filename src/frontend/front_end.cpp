@@ -15,7 +15,8 @@ Status compileGlsl(const std::string& text, const std::string& name, const Compi
     GlslInput input{composed.text, name, &options};
     const Status found = findEntry(input, &out->entry, &out->dependencies, sink);
     if (found != Status::Ok) return found;
-    input.text = withWrapper(composed, computeWrapper(out->entry, options.kernel));
+    input.text =
+        withWrapper(composed, computeWrapper(out->entry, options.kernel, options.exportFunction));
     return generateSpirv(input, &out->spirv, sink);
 }
 

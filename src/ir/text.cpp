@@ -43,9 +43,9 @@ std::optional<std::vector<std::uint32_t>> assemble(const std::string& text, std:
     return words;
 }
 
-std::string validate(const std::vector<std::uint32_t>& words) {
+std::string validate(const std::vector<std::uint32_t>& words, bool library) {
     std::string messages;
-    spvtools::SpirvTools tools(kEnv);
+    spvtools::SpirvTools tools(library ? SPV_ENV_UNIVERSAL_1_3 : kEnv);
     collectMessages(tools, &messages);
     if (tools.Validate(words)) return "";
     return messages.empty() ? "invalid module" : messages;

@@ -51,7 +51,25 @@ blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.gls
   -o ${cli_out}/bandlimited.png EXISTS ${cli_out}/bandlimited.png)
 blc_cli_test(write_binary EXIT 0 ARGS compile ${demo} -o ${cli_out}/demo.spv EXISTS ${cli_out}/demo.spv)
 blc_cli_test(write_assembly EXIT 0 ARGS compile ${demo} -S -o ${cli_out}/demo.spvasm
-  EXISTS ${cli_out}/demo.spvasm EXISTS_MATCH "OpEntryPoint GLCompute %main \"main\"")
+  EXISTS ${cli_out}/demo.spvasm EXISTS_MATCH "OpDecorate %shade_bl LinkageAttributes \"shade_bl\" Export")
+blc_cli_test(export_signature EXIT 0 ARGS compile ${demo} -S -o -
+  STDOUT "%shade_bl = OpFunction %v3float None %[0-9]+\n( *OpNoLine\n)? *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpLabel")
+blc_cli_test(export_output_variance EXIT 0 ARGS compile ${demo} --output-variance -S -o -
+  STDOUT "OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %_ptr_Function_v3float\n")
+blc_cli_test(export_original EXIT 0 ARGS compile ${demo} --mode original -S -o -
+  STDOUT "OpDecorate %shade LinkageAttributes \"shade\" Export")
+blc_cli_test(write_kernel EXIT 0 ARGS compile ${demo} --kernel -S -o -
+  STDOUT "OpEntryPoint GLCompute %main \"main\"")
+blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel --output-variance LINES 1
+  STDERR "option '--output-variance' needs --mode bandlimited, and no --kernel")
+blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
+  STDERR "option '--rules' takes blc, dorn, yb18 or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
+blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
+  LINES 1 STDERR "option '--rules' needs --mode bandlimited")
+blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
+  STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for Log of a varying value; use --rules blc")
+blc_cli_test(render_rules EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --rules dorn
+  --size 48x32 -o ${cli_out}/dorn.png EXISTS ${cli_out}/dorn.png)
 blc_cli_test(assembly_to_stdout EXIT 0 ARGS compile ${demo} -S -o - STDOUT "OpFunctionEnd\n$")
 blc_cli_test(entry_option EXIT 0 ARGS compile tests/corpus/include/other_entry.glsl --entry pattern
   STDOUT "entry: pattern")

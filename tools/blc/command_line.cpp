@@ -42,6 +42,8 @@ const std::vector<OptionSpec> kOptions = {
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
+    {"--kernel", false, {Command::Compile}},
+    {"--output-variance", false, {Command::Compile}},
     {"--mode", true, kShaderCommands},
     {"--spp", true, kEvalCommands},
     {"--seed", true, kEvalCommands},
@@ -126,6 +128,10 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.printAfterAll = true;
     else if (name == "--stats")
         inv.stats = true;
+    else if (name == "--kernel")
+        inv.kernel = true;
+    else if (name == "--output-variance")
+        inv.options.outputVariance = true;
     else if (name == "--exact")
         inv.options.exactArithmetic = true;
     else if (name == "--fallback") {
@@ -288,6 +294,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--error-image' needs --mode groundtruth");
         return std::nullopt;
     }
+    if (inv.options.outputVariance && (inv.mode != Mode::Bandlimited || inv.kernel)) {
+        usageError("option '--output-variance' needs --mode bandlimited, and no --kernel");
+        return std::nullopt;
+    }
     if (inv.options.rules.kind != RuleSet::Kind::Blc && inv.mode != Mode::Bandlimited) {
         usageError("option '--rules' needs --mode bandlimited");
         return std::nullopt;
@@ -327,7 +337,13 @@ Options of compile, render and eval:
 Options of compile:
   --mode M            bandlimited (the default) or original (the normalized shader), or a
                       sampled kernel (supersample, groundtruth)
-  -o FILE             write the SPIR-V module ('-' for stdout)
+  -o FILE             write the SPIR-V module ('-' for stdout): a library exporting the
+                      band-limited entry as NAME_bl(mean, variance, other parameters) that
+                      returns the mean (original: NAME(parameters)), to link with spirv-link
+  --output-variance   NAME_bl takes a last parameter 'out R variance' for the variance
+  --kernel            write the compute kernel that render and eval run instead (binding 0:
+                      per point the parameters' means, then the first one's variance;
+                      binding 1: per point the result's mean, then its variance)
   -S                  write SPIR-V assembly instead of a binary
   --print-after-all   print the module after every normalization step to stderr
   --stats             print statistics of the module's main function (default without -o)

@@ -18,6 +18,7 @@ struct Invocation {
     bool assembly = false;
     bool printAfterAll = false;
     bool stats = false;
+    bool kernel = false;  // compile: the compute kernel, not the exported function
     CompileOptions options;
     // render and eval
     Mode mode = Mode::Original;

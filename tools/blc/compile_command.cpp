@@ -26,6 +26,7 @@ void printStats(const CompileResult& r, Mode mode) {
 Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     CompileOptions options = inv.options;
     options.kernel = kernelFor(inv.mode);
+    options.exportFunction = !inv.kernel && !isSampled(options.kernel);
     if (inv.printAfterAll)
         options.afterStep = [](std::string_view step, const std::string& assembly) {
             std::cerr << "; ---- after " << step << " ----\n" << assembly;
