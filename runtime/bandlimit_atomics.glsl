@@ -307,7 +307,10 @@ vec2 blc_power_moments(float m, float v, float q) {
         spread = min(spread, 1.8e19);  // the variance saturates at the largest float
         return vec2(sign * base * (1.0 + e1), spread * spread);
     }
-    return blc_from_second_moment(sign * blc_box_power(m, r, q), blc_box_power(m, r, 2.0 * q), v);
+    // Saturated at the largest float: the box's far end can overflow where m^q does not.
+    float mean = clamp(blc_box_power(m, r, q), 0.0, 3.4e38);
+    float second = min(blc_box_power(m, r, 2.0 * q), 3.4e38);
+    return blc_from_second_moment(sign * mean, second, v);
 }
 
 vec2 blc_sqrt_moments(float m, float v) {

@@ -30,8 +30,8 @@ struct Define {
 };
 
 // What the compute kernel around the entry function computes for each input point. Every kernel
-// reads binding 0 (per point: the mean of each parameter, then the variance of the first) and
-// writes binding 1.
+// reads binding 0 (per point: the mean of each parameter, then the variance of each smoothed
+// one) and writes binding 1.
 enum class Kernel {
     Point,               // the entry function once, at the input's mean
     SampleMean,          // the mean of N samples drawn around the mean: N is a push constant, the
@@ -86,6 +86,9 @@ struct CompileOptions {
     // With exportFunction for Bandlimited: a last parameter `out R variance` takes the
     // variance of the result.
     bool outputVariance = false;
+    // The parameters of the entry that are Gaussian (the others are deterministic), by name;
+    // empty: the first parameter.
+    std::vector<std::string> smooth;
     std::vector<std::string> includeDirs;
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.
@@ -100,7 +103,12 @@ struct EntrySignature {
     std::string name;
     unsigned resultComponents = 0;
     std::vector<unsigned> parameterComponents;
+    std::vector<std::string> parameterNames;
+    std::vector<std::size_t> smoothed = {0};  // the smoothed parameters, in parameter order
 };
+
+// Components of the smoothed parameters, together.
+unsigned smoothedComponents(const EntrySignature& entry);
 
 struct ModuleStats {
     std::size_t functions = 0;
@@ -118,7 +126,8 @@ struct CompileResult {
     std::vector<std::string> dependencies;  // every file read: the shader and its includes
 };
 
-// Floats per input point of a kernel: every parameter's mean, then the first one's variance.
+// Floats per input point of a kernel: every parameter's mean, then the variances of the
+// smoothed parameters.
 unsigned inputStride(const EntrySignature& entry);
 // Floats per result of a kernel: the result, followed by its standard error or variance where
 // the kernel has one.

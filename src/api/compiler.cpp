@@ -82,8 +82,14 @@ std::string ruleSetName(const RuleSet& rules) {
     return "blc";
 }
 
+unsigned smoothedComponents(const EntrySignature& entry) {
+    unsigned n = 0;
+    for (const std::size_t p : entry.smoothed) n += entry.parameterComponents.at(p);
+    return n;
+}
+
 unsigned inputStride(const EntrySignature& entry) {
-    unsigned stride = entry.parameterComponents.at(0);  // entries have at least one parameter
+    unsigned stride = smoothedComponents(entry);
     for (const unsigned c : entry.parameterComponents) stride += c;
     return stride;
 }
@@ -120,6 +126,14 @@ CompileResult compileSource(std::string_view source, const std::string& name,
     result.entry = glsl.entry;
     result.dependencies = glsl.dependencies;
     if (result.status != Status::Ok) return result;
+    if (isSampled(options.kernel) && smoothedComponents(glsl.entry) > 4) {
+        diagnostics({Severity::Error, name, 0, 0,
+                     "supersampling draws at most 4 smoothed components; this entry smooths " +
+                         std::to_string(smoothedComponents(glsl.entry)) +
+                         " (smooth fewer parameters with --smooth)"});
+        result.status = Status::Unsupported;
+        return result;
+    }
 
     ir::ReadResult read = ir::readModule(glsl.spirv);
     if (!read.module) {

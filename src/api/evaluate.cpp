@@ -134,7 +134,7 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
         kernel.kernel == Kernel::SampleMeanAndError ? std::min(options.samples, 16U) : 1;
     std::vector<float> offsets;
     if (sampled)
-        offsets = eval::gaussianOffsets(options.samples, kernel.entry.parameterComponents.at(0),
+        offsets = eval::gaussianOffsets(options.samples, smoothedComponents(kernel.entry),
                                         options.seed, batches);
 
     eval::DispatchRequest request;

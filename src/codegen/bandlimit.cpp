@@ -1,8 +1,8 @@
 // The mean/variance transform of the band-limited kernel's normalized main: every varying
 // instruction becomes the code of its rule (rules/rule_table.cpp); deterministic ones stay as
-// they are. The smoothed input is what main loads through the BlcSmoothed block (the kernel's
-// alias of binding 0); each such load gains the load of its variance, which sits inputStride -
-// means further on. Each result store gains the store of its variance, resultComponents further.
+// they are. The smoothed inputs are what main loads through the BlcSmoothedK blocks (the
+// kernel's aliases of binding 0); each such load gains the load of its variance, further on in
+// the point's inputs. Each result store gains the store of its variance, resultComponents further.
 #include "codegen/bandlimit.hpp"
 
 #include "analysis/dependence.hpp"
@@ -48,9 +48,8 @@ public:
 
     Status run() {
         ir::Function* main = frontend::entryFunction(module_);
-        const Id smoothed = blockVariable(module_, "BlcSmoothed");
         results_ = blockVariable(module_, "BlcResults");
-        if (main == nullptr || main->blocks.size() != 1 || smoothed == 0 || results_ == 0) {
+        if (main == nullptr || main->blocks.size() != 1 || results_ == 0) {
             sink_({Severity::Error, "", 0, 0, "the band-limited kernel has an unexpected shape"});
             return Status::Internal;
         }
@@ -58,9 +57,25 @@ public:
         if (library == nullptr) return Status::Internal;
         RuntimeLinker linker(module_, *library);
         Emitter e(module_, linker);
-        const std::unordered_set<Id> varying = analysis::varyingValues(*main, {smoothed});
-        meansPerPoint_ = 0;
-        for (const unsigned c : entry_.parameterComponents) meansPerPoint_ += c;
+        // The K-th smoothed parameter is read through BlcSmoothedK; its variance lies `delta`
+        // floats after its mean: past all means, then past the smoothed variances before it.
+        std::vector<unsigned> meanAt;
+        unsigned means = 0;
+        for (const unsigned c : entry_.parameterComponents) {
+            meanAt.push_back(means);
+            means += c;
+        }
+        std::set<Id> smoothed;
+        unsigned varianceAt = means;
+        for (std::size_t k = 0; k < entry_.smoothed.size(); ++k) {
+            const std::size_t p = entry_.smoothed[k];
+            if (const Id v = blockVariable(module_, "BlcSmoothed" + std::to_string(k))) {
+                smoothed.insert(v);
+                varianceDelta_[v] = varianceAt - meanAt[p];
+            }
+            varianceAt += entry_.parameterComponents[p];
+        }
+        const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
 
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) {
@@ -72,7 +87,8 @@ public:
                 e.keep(inst);
             } else if (inst.opcode == Op::OpAccessChain) {
                 e.keep(inst);
-                variancePointers_[inst.result] = offsetChain(e, inst, meansPerPoint_);
+                variancePointers_[inst.result] =
+                    offsetChain(e, inst, varianceDelta_.at(inst.operandWord(0)));
             } else if (inst.opcode == Op::OpLoad) {
                 e.keep(inst);
                 const Id var =
@@ -174,7 +190,7 @@ private:
     const RuleSet rules_;
     const DiagnosticConsumer& sink_;
     Id results_ = 0;
-    unsigned meansPerPoint_ = 0;
+    std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;
     std::map<Id, const ir::Instruction*> chains_;
     std::map<Id, Id> variancePointers_;

@@ -4,6 +4,7 @@
 #include "frontend/normalize/step.hpp"
 #include "ir/builder.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -23,13 +24,15 @@ public:
     void run() {
         ir::Function* main = frontend::entryFunction(module_);
         if (main == nullptr) throw std::logic_error("no entry point");
-        for (const char* block : {"BlcInputs", "BlcSmoothed"})
-            if (const Id v = blockVariable(module_, block)) inputs_.insert(v);
+        inputs_.insert(blockVariable(module_, "BlcInputs"));
+        for (std::size_t k = 0; k < entry_.smoothed.size(); ++k)
+            inputs_.insert(blockVariable(module_, "BlcSmoothed" + std::to_string(k)));
+        inputs_.erase(0);  // blocks that the shader does not read
         results_ = blockVariable(module_, "BlcResults");
         const bool bandlimited = options_.kernel == Kernel::Bandlimited;
 
-        // The parameters: each entry parameter's mean, the first one's variance after it, and
-        // the variance's out pointer last.
+        // The parameters: each entry parameter's mean, each smoothed one's variance after it,
+        // and the variance's out pointer last.
         const Id floatType = builder_.typeFloat(32);
         auto vectorOf = [&](unsigned n) {
             return n == 1 ? floatType : builder_.typeVector(floatType, n);
@@ -38,9 +41,11 @@ public:
         const Id resultType = vectorOf(m);
         std::vector<Id> parameterTypes;
         std::vector<unsigned> components;
+        std::vector<std::size_t> meanParameter;  // entry parameter -> function parameter
         for (std::size_t p = 0; p < entry_.parameterComponents.size(); ++p) {
+            meanParameter.push_back(components.size());
             components.push_back(entry_.parameterComponents[p]);
-            if (p == 0 && bandlimited) components.push_back(entry_.parameterComponents[0]);
+            if (bandlimited && smoothed(p)) components.push_back(entry_.parameterComponents[p]);
         }
         for (const unsigned n : components) parameterTypes.push_back(vectorOf(n));
         const bool outVariance = bandlimited && options_.outputVariance;
@@ -57,16 +62,15 @@ public:
             main->params.push_back(builder_.make(Op::OpFunctionParameter, t, {}));
 
         // The float at index k of binding 0 (the kernel's layout: the parameters' means, then
-        // the first one's variance), as a component of a parameter, extracted on entry.
+        // the smoothed ones' variances), as a component of a parameter, extracted on entry.
         std::vector<std::pair<std::size_t, unsigned>> slots;  // index -> (parameter, component)
-        const std::size_t meanParameters = entry_.parameterComponents.size();
-        for (std::size_t p = 0; p < meanParameters; ++p) {
-            const std::size_t param = p == 0 || !bandlimited ? p : p + 1;
+        for (std::size_t p = 0; p < entry_.parameterComponents.size(); ++p)
             for (unsigned c = 0; c < entry_.parameterComponents[p]; ++c)
-                slots.push_back({param, c});
-        }
+                slots.push_back({meanParameter[p], c});
         if (bandlimited)
-            for (unsigned c = 0; c < entry_.parameterComponents[0]; ++c) slots.push_back({1, c});
+            for (const std::size_t p : entry_.smoothed)
+                for (unsigned c = 0; c < entry_.parameterComponents[p]; ++c)
+                    slots.push_back({meanParameter[p] + 1, c});
         std::vector<ir::Instruction> prologue;
         std::map<std::size_t, Id> extracted;
         auto slotValue = [&](std::size_t index) {
@@ -144,6 +148,11 @@ public:
     }
 
 private:
+    bool smoothed(std::size_t p) const {
+        return std::find(entry_.smoothed.begin(), entry_.smoothed.end(), p) !=
+               entry_.smoothed.end();
+    }
+
     // The value of an index that folds to a constant (the single point's buffer index).
     std::size_t constantIndex(Id id) {
         if (const ir::Instruction* g = builder_.findGlobal(id)) {

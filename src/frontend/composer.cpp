@@ -2,6 +2,7 @@
 
 #include "frontend/runtime_source.hpp"
 
+#include <algorithm>
 #include <regex>
 #include <sstream>
 
@@ -80,11 +81,13 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
       << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"
       << "layout(std430, set = 0, binding = 1) writeonly buffer BlcResults { float blc_results[]; "
          "};\n";
-    // The band-limited kernel reads the smoothed parameter through an alias of binding 0, which
-    // marks its loads for the transform.
+    // The band-limited kernel reads each smoothed parameter through an alias of binding 0 of
+    // its own, BlcSmoothedK for the K-th, which marks its loads for the transform.
+    const std::vector<std::size_t>& smoothed = entry.smoothed;
     if (kernel == Kernel::Bandlimited)
-        w << "layout(std430, set = 0, binding = 0) readonly buffer BlcSmoothed { float "
-             "blc_smoothed[]; };\n";
+        for (std::size_t k = 0; k < smoothed.size(); ++k)
+            w << "layout(std430, set = 0, binding = 0) readonly buffer BlcSmoothed" << k
+              << " { float blc_smoothed" << k << "[]; };\n";
     if (sampled)
         w << "layout(std430, set = 0, binding = 2) readonly buffer BlcOffsets { float "
              "blc_offsets[]; };\n"
@@ -100,41 +103,69 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
                     std::to_string(offset + c) + "u]";
         return text + ')';
     };
+    // Where each parameter's mean is, and where each smoothed one's variance is.
+    std::vector<unsigned> meanAt;
     unsigned offset = 0;
-    for (std::size_t p = 0; p < params.size(); ++p) {
-        const char* buffer =
-            p == 0 && kernel == Kernel::Bandlimited ? "blc_smoothed" : "blc_inputs";
-        w << "    " << glslType(params[p]) << " blc_arg" << p << " = "
-          << load(buffer, "blc_in", offset, params[p]) << ";\n";
+    for (const unsigned n : params) {
+        meanAt.push_back(offset);
+        offset += n;
+    }
+    std::vector<unsigned> varianceAt;
+    for (const std::size_t p : smoothed) {
+        varianceAt.push_back(offset);
         offset += params[p];
     }
-    auto call = [&](const std::string& first) {
+    auto smoothedIndex = [&](std::size_t p) {
+        const auto k = std::find(smoothed.begin(), smoothed.end(), p);
+        return k == smoothed.end() ? -1 : static_cast<int>(k - smoothed.begin());
+    };
+    for (std::size_t p = 0; p < params.size(); ++p) {
+        const int k = smoothedIndex(p);
+        const std::string buffer = k >= 0 && kernel == Kernel::Bandlimited
+                                       ? "blc_smoothed" + std::to_string(k)
+                                       : std::string("blc_inputs");
+        w << "    " << glslType(params[p]) << " blc_arg" << p << " = "
+          << load(buffer.c_str(), "blc_in", meanAt[p], params[p]) << ";\n";
+    }
+    // The entry called with blc_x<p> for the smoothed parameters (`drawn`), blc_arg<p> otherwise.
+    auto call = [&](bool drawn) {
         std::string text = entry.name + '(';
         for (std::size_t p = 0; p < params.size(); ++p)
-            text += (p ? ", " : "") + (p == 0 ? first : "blc_arg" + std::to_string(p));
+            text += (p ? ", " : "") +
+                    std::string(drawn && smoothedIndex(p) >= 0 ? "blc_x" : "blc_arg") +
+                    std::to_string(p);
         return text + ')';
     };
     if (!sampled) {
-        w << "    " << resultType << " blc_result = " << call("blc_arg0") << ";\n";
+        w << "    " << resultType << " blc_result = " << call(false) << ";\n";
     } else {
         // The running mean of the samples; for the standard error, Welford's update over the
         // means of the batches, each an independent randomization of the sample sequence.
-        const unsigned n = params[0];
         const std::string zero = resultType + "(0.0)";
         const bool error = kernel == Kernel::SampleMeanAndError;
-        w << "    " << resultType << " blc_result = " << zero << ";\n"
-          << "    " << glslType(n) << " blc_sigma = sqrt("
-          << load("blc_inputs", "blc_in", offset, n) << ");\n";
+        w << "    " << resultType << " blc_result = " << zero << ";\n";
+        for (std::size_t k = 0; k < smoothed.size(); ++k) {
+            const std::size_t p = smoothed[k];
+            w << "    " << glslType(params[p]) << " blc_sigma" << p << " = sqrt("
+              << load("blc_inputs", "blc_in", varianceAt[k], params[p]) << ");\n";
+        }
         if (error)
             w << "    " << resultType << " blc_batch_sum = " << zero << ";\n"
               << "    " << resultType << " blc_batch_means = " << zero << ";\n"
               << "    " << resultType << " blc_batch_squares = " << zero << ";\n"
               << "    uint blc_batch_size = 0u;\n"
               << "    uint blc_batches_done = 0u;\n";
-        w << "    for (uint blc_k = 0u; blc_k < blc_samples; ++blc_k) {\n"
-          << "        " << glslType(n) << " blc_x = blc_arg0 + blc_sigma * "
-          << load("blc_offsets", "blc_k * " + std::to_string(n) + "u", 0, n) << ";\n"
-          << "        " << resultType << " blc_value = " << call("blc_x") << ";\n"
+        // Each sample's offsets: the smoothed parameters' components, one after the other.
+        const std::string sampleAt = "blc_k * " + std::to_string(smoothedComponents(entry)) + "u";
+        w << "    for (uint blc_k = 0u; blc_k < blc_samples; ++blc_k) {\n";
+        unsigned dimension = 0;
+        for (const std::size_t p : smoothed) {
+            w << "        " << glslType(params[p]) << " blc_x" << p << " = blc_arg" << p
+              << " + blc_sigma" << p << " * " << load("blc_offsets", sampleAt, dimension, params[p])
+              << ";\n";
+            dimension += params[p];
+        }
+        w << "        " << resultType << " blc_value = " << call(true) << ";\n"
           << "        blc_result += (blc_value - blc_result) / float(blc_k + 1u);\n";
         if (error)
             w << "        blc_batch_sum += blc_value;\n"

@@ -106,8 +106,8 @@ bool findRecursion(const std::map<std::string, FunctionNode>& functions, const s
 }  // namespace
 
 Status analyzeEntry(glslang::TIntermediate& ast, const std::string& entryName,
-                    const std::string& userFile, EntrySignature* entry,
-                    const DiagnosticConsumer& sink) {
+                    const std::string& userFile, const std::vector<std::string>& smooth,
+                    EntrySignature* entry, const DiagnosticConsumer& sink) {
     FunctionCollector collector;
     if (ast.getTreeRoot() != nullptr) ast.getTreeRoot()->traverse(&collector);
 
@@ -160,12 +160,31 @@ Status analyzeEntry(glslang::TIntermediate& ast, const std::string& entryName,
                 return Status::GlslError;
             }
             entry->parameterComponents.push_back(components);
+            entry->parameterNames.emplace_back(symbol->getName().c_str());
         }
     if (entry->parameterComponents.empty()) {
         sink(at(fn->getLoc(), "entry function '" + entryName +
                                   "' has no parameter; its first parameter is the input blc "
                                   "smooths, e.g. 'vec2 p'"));
         return Status::GlslError;
+    }
+
+    entry->smoothed = {0};
+    if (!smooth.empty()) {
+        entry->smoothed.clear();
+        for (std::size_t p = 0; p < entry->parameterNames.size(); ++p)
+            if (std::find(smooth.begin(), smooth.end(), entry->parameterNames[p]) != smooth.end())
+                entry->smoothed.push_back(p);
+        for (const std::string& name : smooth)
+            if (std::find(entry->parameterNames.begin(), entry->parameterNames.end(), name) ==
+                entry->parameterNames.end()) {
+                std::string names;
+                for (const std::string& n : entry->parameterNames)
+                    names += (names.empty() ? "" : ", ") + n;
+                sink(at(fn->getLoc(), "--smooth names '" + name + "', which is no parameter of '" +
+                                          entryName + "' (its parameters: " + names + ")"));
+                return Status::UsageOrIo;
+            }
     }
 
     std::vector<std::string> stack;

@@ -7,8 +7,9 @@
 
 namespace blc::frontend {
 
+// Also resolves the names of the smoothed parameters (`smooth`; empty: the first parameter).
 Status analyzeEntry(glslang::TIntermediate& ast, const std::string& entryName,
-                    const std::string& userFile, EntrySignature* entry,
-                    const DiagnosticConsumer& sink);
+                    const std::string& userFile, const std::vector<std::string>& smooth,
+                    EntrySignature* entry, const DiagnosticConsumer& sink);
 
 }  // namespace blc::frontend

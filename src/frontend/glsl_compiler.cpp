@@ -147,8 +147,8 @@ Status findEntry(const GlslInput& input, EntrySignature* entry,
     const bool parsed = shader->parse(GetDefaultResources(), 450, false, kMessages, includer);
     const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sink);
     if (!parsed) return logStatus == Status::Ok ? Status::GlslError : logStatus;
-    return analyzeEntry(*shader->getIntermediate(), input.options->entry, input.userFile, entry,
-                        sink);
+    return analyzeEntry(*shader->getIntermediate(), input.options->entry, input.userFile,
+                        input.options->smooth, entry, sink);
 }
 
 Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,

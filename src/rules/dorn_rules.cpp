@@ -27,9 +27,17 @@ Id productDeviation(Emitter& e, const Moments& a, const Moments& b) {
     return 0;
 }
 
+// s^2, kept below the largest float: s(a / b) = sa / sb grows without bound as sb shrinks, and an
+// infinite variance would turn the closed forms downstream into NaN.
+Id varianceOf(Emitter& e, Id s) {
+    if (s == 0) return 0;
+    const Id type = e.typeOf(s);
+    return e.ext(GLSLstd450FMin, type, {e.square(s), e.constant(type, 3.4e38F)});
+}
+
 Moments keptWithDeviation(Emitter& e, const ir::Instruction& inst, Id s) {
     e.keep(inst);
-    return {inst.result, e.square(s)};
+    return {inst.result, varianceOf(e, s)};
 }
 
 Result sum(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
@@ -58,7 +66,9 @@ Result quotient(Emitter& e, const ir::Instruction& inst, const Operands& ops, Ru
     // sa / sb, which has no limit as sb goes to 0: there, b counts as the constant it is.
     e.keep(inst);
     const Id byConstant = e.op(Op::OpFDiv, inst.type, {a.var, e.square(b.mean)});
-    const Id byDeviation = e.op(Op::OpFDiv, inst.type, {a.var, b.var});
+    const Id byDeviation =
+        e.ext(GLSLstd450FMin, inst.type,
+              {e.op(Op::OpFDiv, inst.type, {a.var, b.var}), e.constant(inst.type, 3.4e38F)});
     const unsigned n = e.components(inst.type);
     const Id boolType =
         n == 1 ? e.builder().typeBool() : e.builder().typeVector(e.builder().typeBool(), n);

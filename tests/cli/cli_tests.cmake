@@ -68,6 +68,10 @@ blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original -
   LINES 1 STDERR "option '--rules' needs --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
   STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for Log of a varying value; use --rules blc")
+blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,q LINES 2
+  STDERR "two_inputs.glsl:3:[0-9]+: error: --smooth names 'q', which is no parameter of 'shade' \\(its parameters: p, t\\)")
+blc_cli_test(smooth_export EXIT 0 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,t -S -o -
+  STDOUT "%shade_bl = OpFunction %float None %[0-9]+\n( *OpNoLine\n)? *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpLabel")
 blc_cli_test(render_rules EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --rules dorn
   --size 48x32 -o ${cli_out}/dorn.png EXISTS ${cli_out}/dorn.png)
 blc_cli_test(assembly_to_stdout EXIT 0 ARGS compile ${demo} -S -o - STDOUT "OpFunctionEnd\n$")
@@ -160,3 +164,5 @@ blc_cli_test(render_cache_stores EXIT 0 ARGS render ${demo} --mode groundtruth -
 blc_cli_test(render_cache_reads EXIT 0 ARGS render ${demo} --mode groundtruth --spp 16 --size 16x8 --cache ${cli_out}/cache
   -o ${cli_out}/cached.png NEEDS cache STDOUT "16 samples, from the cache\\)\n$")
 blc_cli_test(compile_exact EXIT 0 ARGS compile ${demo} --exact -S -o - STDOUT "OpDecorate %[0-9a-z_]+ NoContraction")
+blc_cli_test(smooth_eval EXIT 0 ARGS eval tests/corpus/bandlimit/two_inputs.glsl --mode bandlimited --smooth t
+  STDIN ${points}/two_inputs_smooth_t.txt STDOUT "^4.5 2.25\n$")

@@ -495,3 +495,41 @@ TEST_CASE("mc:N agrees with quadrature within its sampling error", "[lavapipe]")
         }
     }
 }
+
+TEST_CASE("smooth: every smoothed parameter varies, and only those", "[lavapipe]") {
+    // 2 sin(p.x) + cos(t): with p and t smoothed both terms are Gaussian closed forms; with t
+    // alone, p is deterministic. The band-limited variant is exact, and ground truth, which
+    // draws exactly the smoothed parameters, agrees within 5 of its standard errors.
+    const std::string source = "float shade(vec2 p, float t) { return 2.0 * sin(p.x) + cos(t); }";
+    const double px = 0.7;
+    const double t = -1.3;
+    const double vx = 0.3;
+    const double vt = 0.6;
+    for (const bool both : {true, false}) {
+        INFO((both ? "--smooth p,t" : "--smooth t"));
+        CompileOptions options = bandlimited();
+        options.smooth = both ? std::vector<std::string>{"p", "t"} : std::vector<std::string>{"t"};
+        std::vector<float> inputs = {static_cast<float>(px), 5.0F, static_cast<float>(t)};
+        if (both) inputs.insert(inputs.end(), {static_cast<float>(vx), 0.0F});
+        inputs.push_back(static_cast<float>(vt));
+        const double sinMean = both ? std::sin(px) * std::exp(-vx / 2) : std::sin(px);
+        const double sinSecond =
+            both ? 0.5 - 0.5 * std::cos(2 * px) * std::exp(-2 * vx) : std::sin(px) * std::sin(px);
+        const double cosMean = std::cos(t) * std::exp(-vt / 2);
+        const double cosSecond = 0.5 + 0.5 * std::cos(2 * t) * std::exp(-2 * vt);
+        const double mean = 2 * sinMean + cosMean;
+        const double variance =
+            4 * (sinSecond - sinMean * sinMean) + cosSecond - cosMean * cosMean;
+
+        const std::vector<float> variant =
+            test::evaluateOrFail(test::compileSourceOrFail(source, options), inputs);
+        checkExact({variant[0], variant[1]}, {mean, variance});
+
+        options.kernel = Kernel::SampleMeanAndError;
+        const std::vector<float> truth = test::evaluateOrFail(
+            test::compileSourceOrFail(source, options), inputs, test::sampling(4000, 1));
+        INFO("ground truth " << truth[0] << " +- " << truth[1] << " vs " << mean);
+        CHECK(std::abs(truth[0] - mean) <= 5.0 * truth[1] + 1e-6);
+        CHECK(truth[1] > 0.0F);
+    }
+}

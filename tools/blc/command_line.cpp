@@ -39,6 +39,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--exact", false, kShaderCommands},
     {"--fallback", true, kShaderCommands},
     {"--rules", true, kShaderCommands},
+    {"--smooth", true, kShaderCommands},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
@@ -140,6 +141,19 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             return false;
         }
         inv.options.fallbackToMean = true;
+    } else if (name == "--smooth") {
+        inv.options.smooth.clear();
+        std::size_t start = 0;
+        while (start <= v.size()) {
+            const std::size_t comma = std::min(v.find(',', start), v.size());
+            inv.options.smooth.push_back(v.substr(start, comma - start));
+            if (inv.options.smooth.back().empty()) {
+                usageError("option '--smooth' takes parameter names separated by commas, not '" +
+                           v + "'");
+                return false;
+            }
+            start = comma + 1;
+        }
     } else if (name == "--rules") {
         const std::optional<RuleSet> rules = ruleSetFromName(v);
         if (!rules) {
@@ -330,6 +344,8 @@ Options of compile, render and eval:
                       as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower
   --fallback=mean     evaluate a varying instruction without a band-limiting rule at the mean
                       (a warning, not an error)
+  --smooth NAME[,NAME]  the entry's parameters that are Gaussian (default: the first one); the
+                      others are deterministic
   --rules SET         the band-limiting rules: blc (the default, the most accurate known),
                       dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), or mc:N (each
                       instruction averaged over N samples of its operands, N from 1 to 1024)
@@ -338,11 +354,12 @@ Options of compile:
   --mode M            bandlimited (the default) or original (the normalized shader), or a
                       sampled kernel (supersample, groundtruth)
   -o FILE             write the SPIR-V module ('-' for stdout): a library exporting the
-                      band-limited entry as NAME_bl(mean, variance, other parameters) that
+                      band-limited entry as NAME_bl(mean, variance, other parameters; each
+                      smoothed parameter followed by its variance) that
                       returns the mean (original: NAME(parameters)), to link with spirv-link
   --output-variance   NAME_bl takes a last parameter 'out R variance' for the variance
   --kernel            write the compute kernel that render and eval run instead (binding 0:
-                      per point the parameters' means, then the first one's variance;
+                      per point the parameters' means, then the smoothed ones' variances;
                       binding 1: per point the result's mean, then its variance)
   -S                  write SPIR-V assembly instead of a binary
   --print-after-all   print the module after every normalization step to stderr
@@ -365,8 +382,8 @@ Options of render and eval:
   --error-image OUT   (render, groundtruth) write each pixel's standard error
 
 Image inputs are p = (x + 0.5, y + 0.5) in pixels, row 0 at the top. eval reads one point per
-line: the means of the parameters' components, then the variances of the first parameter's,
-and prints the result's components (then their standard errors for groundtruth, their
+line: the means of the parameters' components, then the variances of the smoothed parameters'
+components, and prints the result's components (then their standard errors for groundtruth, their
 variances for bandlimited).
 
 Options of compare:

@@ -49,12 +49,12 @@ std::string glslSignature(const EntrySignature& entry) {
     return text + ')';
 }
 
-// Points from `in`, one per line: the means, then the first parameter's variances. Blank lines
+// Points from `in`, one per line: the means, then the smoothed parameters' variances. Blank lines
 // are skipped. Returns false after reporting every malformed line.
 bool readPoints(std::istream& in, const EntrySignature& entry, std::vector<float>* points,
                 const DiagnosticConsumer& diagnostics) {
     const unsigned stride = inputStride(entry);
-    const unsigned variances = entry.parameterComponents.at(0);
+    const unsigned variances = smoothedComponents(entry);
     bool ok = true;
     std::string line;
     for (unsigned number = 1; std::getline(in, line); ++number) {
