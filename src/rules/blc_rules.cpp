@@ -90,27 +90,9 @@ Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands
 
 // M x and x M for a deterministic matrix: the variance goes through M with squared entries.
 Result matrixVector(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
-    const bool matrixFirst = inst.opcode == Op::OpMatrixTimesVector;
-    const Moments& matrix = ops[matrixFirst ? 0 : 1];
-    const Moments& vector = ops[matrixFirst ? 1 : 0];
-    if (matrix.varying()) {
-        c.why = "a product with a varying matrix";
-        return std::nullopt;
-    }
-    e.keep(inst);
-    const Id matrixType = e.typeOf(matrix.mean);
-    const ir::Instruction* type = e.builder().findGlobal(matrixType);
-    const Id columnType = type->operandWord(0);
-    std::vector<Id> columns;
-    for (unsigned c = 0; c < type->operandWord(1); ++c) {
-        const Id column = e.op(Op::OpCompositeExtract, columnType,
-                               std::vector<ir::Word>{ir::id(matrix.mean), ir::literal(c)});
-        columns.push_back(e.square(column));
-    }
-    const Id squared = e.construct(matrixType, columns);
-    const Id var = matrixFirst ? e.op(inst.opcode, inst.type, {squared, vector.var})
-                               : e.op(inst.opcode, inst.type, {vector.var, squared});
-    return Moments{inst.result, var};
+    return linearMap(
+        e, inst, ops, c, [&](Id column) { return e.square(column); },
+        [](const Moments& x) { return x.var; });
 }
 
 // ---- composites: the same operation on means and on variances --------------------------------

@@ -91,25 +91,11 @@ Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands
 
 // s(M x) = |M| s(x) for a deterministic M.
 Result matrixVector(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
-    const bool matrixFirst = inst.opcode == Op::OpMatrixTimesVector;
-    const Moments& matrix = ops[matrixFirst ? 0 : 1];
-    const Moments& vector = ops[matrixFirst ? 1 : 0];
-    if (matrix.varying()) {
-        c.why = "a product with a varying matrix";
-        return std::nullopt;
-    }
-    const Id matrixType = e.typeOf(matrix.mean);
-    const ir::Instruction* type = e.builder().findGlobal(matrixType);
-    std::vector<Id> columns;
-    for (unsigned k = 0; k < type->operandWord(1); ++k)
-        columns.push_back(
-            absolute(e, e.op(Op::OpCompositeExtract, type->operandWord(0),
-                             std::vector<ir::Word>{ir::id(matrix.mean), ir::literal(k)})));
-    const Id magnitudes = e.construct(matrixType, columns);
-    const Id s = deviation(e, vector.var);
-    const Id out = matrixFirst ? e.op(inst.opcode, inst.type, {magnitudes, s})
-                               : e.op(inst.opcode, inst.type, {s, magnitudes});
-    return keptWithDeviation(e, inst, out);
+    const std::optional<Moments> r = linearMap(
+        e, inst, ops, c, [&](Id column) { return absolute(e, column); },
+        [&](const Moments& x) { return deviation(e, x.var); });
+    if (!r) return r;
+    return Moments{r->mean, varianceOf(e, r->var)};
 }
 
 // A varying condition: the means mixed by its probability; s the mean of the branches'.

@@ -104,6 +104,30 @@ std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
         {operands[0].mean, operands[1].mean, operands[2].mean, operands[2].var});
 }
 
+std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
+                                 const std::vector<Moments>& operands, RuleContext& context,
+                                 const std::function<Id(Id)>& column,
+                                 const std::function<Id(const Moments&)>& vectorPart) {
+    const bool matrixFirst = inst.opcode == Op::OpMatrixTimesVector;
+    const Moments& matrix = operands[matrixFirst ? 0 : 1];
+    const Moments& vector = operands[matrixFirst ? 1 : 0];
+    if (matrix.varying()) {
+        context.why = "a product with a varying matrix";
+        return std::nullopt;
+    }
+    e.keep(inst);
+    const Id matrixType = e.typeOf(matrix.mean);
+    const ir::Instruction* type = e.builder().findGlobal(matrixType);
+    std::vector<Id> columns;
+    for (unsigned k = 0; k < type->operandWord(1); ++k)
+        columns.push_back(column(e.op(Op::OpCompositeExtract, type->operandWord(0),
+                                      std::vector<ir::Word>{ir::id(matrix.mean), ir::literal(k)})));
+    const Id mapped = e.construct(matrixType, columns);
+    const Id x = vectorPart(vector);
+    return Moments{inst.result, matrixFirst ? e.op(inst.opcode, inst.type, {mapped, x})
+                                            : e.op(inst.opcode, inst.type, {x, mapped})};
+}
+
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
                             const std::vector<Moments>& operands, Id spread) {
     const Op op = inst.opcode;

@@ -7,6 +7,7 @@
 #include "ir/module.hpp"
 #include "rules/rule_table.hpp"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -54,6 +55,14 @@ std::optional<Moments> clampBy(Emitter& e, const ir::Instruction& inst,
 std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
                                     const std::vector<Moments>& operands, RuleContext& context,
                                     const char* function);
+
+// M x or x M for a deterministic matrix M: the instruction kept for the mean, and for the
+// "variance" the same product of the matrix with each column c replaced by column(c) and the
+// vector's vectorPart(x). Nothing for a varying matrix.
+std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
+                                 const std::vector<Moments>& operands, RuleContext& context,
+                                 const std::function<Id(Id)>& column,
+                                 const std::function<Id(const Moments&)>& vectorPart);
 
 // A comparison of operands a and b as a probability: P(a - b > 0) or the like for the difference
 // of normals, whose standard deviation is `spread`.

@@ -166,3 +166,9 @@ blc_cli_test(render_cache_reads EXIT 0 ARGS render ${demo} --mode groundtruth --
 blc_cli_test(compile_exact EXIT 0 ARGS compile ${demo} --exact -S -o - STDOUT "OpDecorate %[0-9a-z_]+ NoContraction")
 blc_cli_test(smooth_eval EXIT 0 ARGS eval tests/corpus/bandlimit/two_inputs.glsl --mode bandlimited --smooth t
   STDIN ${points}/two_inputs_smooth_t.txt STDOUT "^4.5 2.25\n$")
+# M p: blc's variance through the squared entries (4 vx, vx + 9 vy); Dorn's deviations through
+# |M|: (2 sqrt(vx), sqrt(vx) + 3 sqrt(vy)), squared.
+blc_cli_test(linear_map_blc EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited
+  STDIN ${points}/linear_map.txt STDOUT "^2 4 2 2.75\n$")
+blc_cli_test(linear_map_dorn EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited --rules dorn
+  STDIN ${points}/linear_map.txt STDOUT "^2 4 1.9999998[0-9]* 4.871320[0-9]*\n$")
