@@ -246,15 +246,26 @@ vec3 blc_fract_terms(float m, float v) {
     return vec3(mean, second, comb);
 }
 
+// Whether X ~ N(m, v) stays in one unit interval [k, k + 1) but for a mass below 1e-15 (8
+// standard deviations): there floor X is the constant k and fract X = X - k, exactly in float.
+bool blc_within_one_interval(float m, float v) {
+    float s = sqrt(v);
+    return floor(m - 8.0 * s) == floor(m + 8.0 * s);
+}
+
 vec2 blc_fract_moments(float m, float v) {
     if (v == 0.0) return vec2(fract(m), 0.0);
+    if (blc_within_one_interval(m, v)) return vec2(fract(m), v);
     vec3 t = blc_fract_terms(m, v);
     return blc_from_second_moment(t.x, t.y, v);
 }
 
 // floor X = X - fract X; Cov(X, fract X) = v E[fract'(X)] = v (1 - sum_k G(k)) by Stein's lemma.
+// Within one interval the floor is exactly constant, with no variance: a value computed from it
+// (mod(floor(a) + floor(b), 2.0), say) is then exact too, where a rounding residue taken for a
+// variance would put a Gaussian across the next jump.
 vec2 blc_floor_moments(float m, float v) {
-    if (v == 0.0) return vec2(floor(m), 0.0);
+    if (v == 0.0 || blc_within_one_interval(m, v)) return vec2(floor(m), 0.0);
     vec3 t = blc_fract_terms(m, v);
     float fractVariance = max(t.y - t.x * t.x, 0.0);
     float covariance = v * (1.0 - t.z);

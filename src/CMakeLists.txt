@@ -43,6 +43,9 @@ add_library(blc STATIC
   eval/compute_dispatch.cpp
   eval/gaussian_samples.cpp
   eval/result_cache.cpp
+  bench/tradeoff.cpp
+  bench/report.cpp
+  bench/svg_plot.cpp
   image/image_file.cpp
   image/image_difference.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp

@@ -20,7 +20,8 @@ constexpr std::size_t kMaxPixels = std::size_t{1} << 22;
 const std::map<std::string, Command> kCommands = {{"compile", Command::Compile},
                                                   {"render", Command::Render},
                                                   {"eval", Command::Eval},
-                                                  {"compare", Command::Compare}};
+                                                  {"compare", Command::Compare},
+                                                  {"bench", Command::Bench}};
 
 // Every option, whether it takes a value, and the commands it applies to.
 struct OptionSpec {
@@ -28,32 +29,36 @@ struct OptionSpec {
     bool takesValue;
     std::vector<Command> commands;
 };
-const std::vector<Command> kShaderCommands = {Command::Compile, Command::Render, Command::Eval};
+const std::vector<Command> kShaderCommands = {Command::Compile, Command::Render, Command::Eval,
+                                              Command::Bench};
 const std::vector<Command> kEvalCommands = {Command::Render, Command::Eval};
+const std::vector<Command> kImageCommands = {Command::Render, Command::Bench};
 const std::vector<OptionSpec> kOptions = {
-    {"-o", true, {Command::Compile, Command::Render}},
+    {"-o", true, {Command::Compile, Command::Render, Command::Bench}},
     {"-I", true, kShaderCommands},
     {"-D", true, kShaderCommands},
     {"--entry", true, kShaderCommands},
     {"--max-unrolled", true, kShaderCommands},
     {"--exact", false, kShaderCommands},
     {"--fallback", true, kShaderCommands},
-    {"--rules", true, kShaderCommands},
-    {"--smooth", true, kShaderCommands},
+    {"--methods", true, {Command::Bench}},
+    {"--gt-spp", true, {Command::Bench}},
+    {"--rules", true, {Command::Compile, Command::Render, Command::Eval}},
+    {"--smooth", true, {Command::Compile, Command::Render, Command::Eval}},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
     {"--kernel", false, {Command::Compile}},
     {"--output-variance", false, {Command::Compile}},
-    {"--mode", true, kShaderCommands},
+    {"--mode", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--spp", true, kEvalCommands},
     {"--seed", true, kEvalCommands},
-    {"--sigma", true, {Command::Render}},
-    {"--size", true, {Command::Render}},
+    {"--sigma", true, kImageCommands},
+    {"--size", true, kImageCommands},
     {"--time", false, {Command::Render}},
     {"--error-image", true, {Command::Render}},
-    {"--device", true, kEvalCommands},
-    {"--cache", true, kEvalCommands},
+    {"--device", true, {Command::Render, Command::Eval, Command::Bench}},
+    {"--cache", true, {Command::Render, Command::Eval, Command::Bench}},
     {"--heatmap", true, {Command::Compare}},
     {"--heatmap-max", true, {Command::Compare}},
 };
@@ -154,6 +159,24 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             }
             start = comma + 1;
         }
+    } else if (name == "--methods") {
+        inv.methods.clear();
+        std::size_t start = 0;
+        while (start <= v.size()) {
+            const std::size_t comma = std::min(v.find(',', start), v.size());
+            const std::optional<RuleSet> rules = ruleSetFromName(v.substr(start, comma - start));
+            if (!rules) {
+                usageError(
+                    "option '--methods' takes rule sets (blc, dorn, yb18, mc:N) separated "
+                    "by commas, not '" +
+                    v + "'");
+                return false;
+            }
+            inv.methods.push_back(*rules);
+            start = comma + 1;
+        }
+    } else if (name == "--gt-spp") {
+        return parseNumber<unsigned>(name, v, 16, 1U << 20, &inv.samples);
     } else if (name == "--rules") {
         const std::optional<RuleSet> rules = ruleSetFromName(v);
         if (!rules) {
@@ -292,12 +315,17 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         if (!apply(spec->name, value, inv)) return std::nullopt;
     }
     const std::size_t wanted = inv.command == Command::Compare ? 2 : 1;
-    if (inv.inputs.size() != wanted) {
+    const bool many = inv.command == Command::Bench && inv.inputs.size() >= 1;
+    if (inv.inputs.size() != wanted && !many) {
         const std::string usage = inv.command == Command::Compare
                                       ? "blc compare A B [--heatmap OUT.png]"
                                       : "blc " + first + " SHADER.glsl [options]";
         usageError(std::string(inv.inputs.size() < wanted ? "missing" : "too many") +
                    " input files; usage: " + usage);
+        return std::nullopt;
+    }
+    if (inv.command == Command::Bench && inv.output.empty()) {
+        usageError("bench needs a directory for its report: -o DIR");
         return std::nullopt;
     }
     if (inv.command == Command::Render && inv.output.empty()) {
@@ -316,7 +344,8 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--rules' needs --mode bandlimited");
         return std::nullopt;
     }
-    if (inv.samples != 0 && inv.mode != Mode::Supersample && inv.mode != Mode::GroundTruth) {
+    if (inv.samples != 0 && inv.command != Command::Bench && inv.mode != Mode::Supersample &&
+        inv.mode != Mode::GroundTruth) {
         usageError("option '--spp' needs --mode supersample or --mode groundtruth");
         return std::nullopt;
     }

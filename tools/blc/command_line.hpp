@@ -12,7 +12,15 @@
 namespace blc::cli {
 
 struct Invocation {
-    enum class Command { Help, Version, Compile, Render, Eval, Compare } command = Command::Help;
+    enum class Command {
+        Help,
+        Version,
+        Compile,
+        Render,
+        Eval,
+        Compare,
+        Bench
+    } command = Command::Help;
     std::vector<std::string> inputs;  // the shader, or compare's two images
     std::string output;               // "" none, "-" stdout
     bool assembly = false;
@@ -31,6 +39,8 @@ struct Invocation {
     std::string errorImage;  // ground truth's standard errors
     std::string device;
     std::string cacheDir;
+    // bench: the band-limited variants to measure; `samples` is ground truth's
+    std::vector<RuleSet> methods = {RuleSet{}};
     // compare
     std::string heatmap;
     double heatmapScale = 0.25;

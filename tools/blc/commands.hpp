@@ -9,5 +9,6 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runCompare(const Invocation& inv, const DiagnosticConsumer& diagnostics);
+Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 
 }  // namespace blc::cli

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
         case Command::Render: return reporter.finish(blc::cli::runRender(*inv, diagnostics));
         case Command::Eval: return reporter.finish(blc::cli::runEval(*inv, diagnostics));
         case Command::Compare: return reporter.finish(blc::cli::runCompare(*inv, diagnostics));
+        case Command::Bench: return reporter.finish(blc::cli::runBench(*inv, diagnostics));
     }
     return reporter.finish(blc::Status::Internal);
 }

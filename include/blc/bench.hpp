@@ -1,0 +1,96 @@
+// Measuring the speed/accuracy trade (blc bench): the comparisons a user of a band-limited
+// variant asks for against supersampling's measured error-versus-time curve (the error
+// supersampling reaches in the same time, the samples and time it needs for the same error, the
+// Pareto front of all methods), what is measured per scene and method, and the report files
+// written from it: results.csv, results.md and index.html with an SVG plot per scene.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace blc::bench {
+
+// One point of supersampling's curve: samples per pixel (the original shader counts as 1), time
+// relative to the original, error against ground truth.
+struct CurvePoint {
+    double spp = 1;
+    double time = 1;
+    double error = 0;
+};
+
+struct EqualTime {
+    std::size_t point = 0;    // the curve point whose time is closest (in ratio) to the variant's
+    double errorRatio = 0.0;  // its error over the variant's: above 1, the variant wins
+};
+// `curve` sorted by spp, not empty.
+EqualTime equalTime(const std::vector<CurvePoint>& curve, double time, double error);
+
+struct EqualError {
+    // Whether supersampling reaches the error within the measured curve; if not, `spp` and
+    // `time` are the curve's last point, which is still worse (a bound: "more than").
+    bool reached = false;
+    // Whether even the fewest samples measured do at least as well (the variant is no better
+    // than the first point).
+    bool belowCurve = false;
+    double spp = 0.0;      // interpolated linearly in (log spp, log error) between measured points
+    double time = 0.0;     // interpolated linearly in (log spp, log time) at that spp
+    double speedup = 0.0;  // time / the variant's time
+};
+EqualError equalError(const std::vector<CurvePoint>& curve, double error, double variantTime);
+
+// Indices of the (time, error) points that no other point beats in both (ties keep both).
+std::vector<std::size_t> paretoFront(const std::vector<std::pair<double, double>>& points);
+
+struct MethodResult {
+    std::string method;  // "original", "ss4", a rule set ("blc", "mc:16")
+    unsigned spp = 0;    // samples per pixel for the original (1) and supersampling, else 0
+    double rms = 0.0;
+    double rms8 = 0.0;  // the error the comparisons use
+    double psnr = 0.0;
+    double frameSeconds = 0.0;
+    double timeRatio = 0.0;  // frame time over the original's, from the same run
+    double compileSeconds = 0.0;
+    std::string image;    // relative to the report directory
+    std::string heatmap;  // relative to the report directory
+    bool pareto = false;
+    bool supersampling() const { return spp != 0; }
+};
+
+// A band-limited variant against supersampling.
+struct VariantComparison {
+    std::size_t method = 0;  // index into SceneResult::methods
+    EqualTime equalTime;     // its `point` is an index into the supersampling curve
+    EqualError equalError;
+};
+
+struct SceneResult {
+    std::string name;
+    std::string groundTruthImage;
+    double groundTruthError = 0.0;  // the mean standard error of ground truth per pixel
+    std::vector<MethodResult> methods;
+    std::vector<std::size_t> curve;  // the supersampling methods, by spp (original first)
+    std::vector<VariantComparison> variants;
+};
+
+struct BenchSettings {
+    unsigned width = 0;
+    unsigned height = 0;
+    double sigma = 0.0;
+    unsigned groundTruthSamples = 0;
+    std::string device;
+};
+
+// Fills the Pareto marks, the curve and the comparisons of each variant.
+void compare(SceneResult& scene);
+
+// Each file's text.
+std::string csvReport(const std::vector<SceneResult>& scenes);
+std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings);
+std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings);
+
+// The error-versus-time plot of one scene as an SVG element: supersampling as a curve, the
+// variants as points.
+std::string errorTimePlot(const SceneResult& scene);
+
+}  // namespace blc::bench
