@@ -80,6 +80,13 @@ private:
 };
 
 // Whether the entry takes one vec2, the pixel position, as images need.
+// The key under which EvalOptions::cacheDir keeps a result: a hash of the kernel's SPIR-V (so of
+// the shader, its includes, its defines and the mode and rules it was compiled for), the inputs
+// (image size and sigma), the samples and seed, the device's name and blc's version.
+std::string cacheKey(const CompileResult& kernel, std::span<const float> inputs,
+                     const EvalOptions& options, const std::string& device,
+                     std::string_view blcVersion = version());
+
 bool takesPixelPosition(const EntrySignature& entry);
 // Inputs for an image: pixel (x, y) at p = (x + 0.5, y + 0.5), row 0 first, variance sigma² in
 // both components.

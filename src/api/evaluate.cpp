@@ -108,13 +108,7 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     const bool cached = sampled && !options.cacheDir.empty();
     std::string key;
     if (cached) {
-        eval::ContentHash hash;
-        hash.addValues(std::span<const std::uint32_t>(kernel.spirv));
-        hash.addValues(inputs);
-        const std::array<std::uint64_t, 2> sampling = {options.samples, options.seed};
-        hash.addValues(std::span<const std::uint64_t>(sampling));
-        hash.addString(deviceName());
-        key = hash.hex();
+        key = cacheKey(kernel, inputs, options, deviceName());
         if (options.timedRuns == 0)
             if (auto values = eval::loadCached(options.cacheDir, key, points * resultFloats)) {
                 result.values = std::move(*values);
@@ -171,6 +165,19 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
                      "cannot store results in the cache directory '" + options.cacheDir + "'"});
     result.status = Status::Ok;
     return result;
+}
+
+std::string cacheKey(const CompileResult& kernel, std::span<const float> inputs,
+                     const EvalOptions& options, const std::string& device,
+                     std::string_view blcVersion) {
+    eval::ContentHash hash;
+    hash.addValues(std::span<const std::uint32_t>(kernel.spirv));
+    hash.addValues(inputs);
+    const std::array<std::uint64_t, 2> sampling = {options.samples, options.seed};
+    hash.addValues(std::span<const std::uint64_t>(sampling));
+    hash.addString(device);
+    hash.addString(std::string(blcVersion));
+    return hash.hex();
 }
 
 bool takesPixelPosition(const EntrySignature& entry) {

@@ -172,3 +172,11 @@ blc_cli_test(linear_map_blc EXIT 0 ARGS eval ${points}/linear_map.glsl --mode ba
   STDIN ${points}/linear_map.txt STDOUT "^2 4 2 2.75\n$")
 blc_cli_test(linear_map_dorn EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited --rules dorn
   STDIN ${points}/linear_map.txt STDOUT "^2 4 1.9999998[0-9]* 4.871320[0-9]*\n$")
+add_test(NAME cli.bench_smoke
+  COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
+  STDERR "bench needs a directory for its report: -o DIR")
+blc_cli_test(bench_methods_unknown EXIT 1 ARGS bench shaders/default.glsl --methods blc,foo -o ${cli_out}/b
+  LINES 1 STDERR "option '--methods' takes rule sets")
