@@ -148,7 +148,8 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
             << format("%.2fx", median(s.speedups)) << " | " << s.onFront << " of " << s.scenes
             << " |\n";
     out << "\n| scene | variant | error | time | supersampling at equal time | its error | "
-           "spp for equal error | speed-up |\n|---|---|---|---|---|---|---|---|\n";
+           "spp for equal error | speed-up | ground truth's standard error |\n"
+           "|---|---|---|---|---|---|---|---|---|\n";
     for (const SceneResult& scene : scenes)
         for (const VariantComparison& v : scene.variants) {
             const MethodResult& m = scene.methods[v.method];
@@ -156,7 +157,8 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
             out << "| " << scene.name << " | " << m.method << " | " << format("%.4f", m.rms8)
                 << " | " << format("%.1fx", m.timeRatio) << " | " << ss.method << " | "
                 << format("%.4f", ss.rms8) << " | " << equalErrorText(v.equalError) << " | "
-                << speedupText(v.equalError) << " |\n";
+                << speedupText(v.equalError) << " | " << format("%.4f", scene.groundTruthError)
+                << " |\n";
         }
     out << "\n| scene | method | rms_8bit | rms | PSNR | time | ms per frame | compile ms | "
            "Pareto |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -176,7 +178,8 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
         << "<style>body{font-family:sans-serif;margin:2em;max-width:80em}"
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
            "padding:2px 8px;text-align:right}th{background:#eee}figure{display:inline-block;"
-           "margin:4px;text-align:center}figure img{display:block;image-rendering:pixelated}"
+           "margin:4px;text-align:center}figure "
+           "img{display:block;width:320px;image-rendering:pixelated}"
            "figcaption{font-size:small}</style></head><body>\n"
         << "<h1>blc bench</h1>\n<p>" << escapeHtml(settings.device) << ", " << settings.width
         << " &times; " << settings.height << " pixels, &sigma; = " << settings.sigma
@@ -200,7 +203,8 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
             figure(m.image,
                    m.method + ": " + format("%.4f", m.rms8) + ", " + format("%.1fx", m.timeRatio));
         }
-        figure(scene.groundTruthImage, "ground truth");
+        figure(scene.groundTruthImage,
+               "ground truth (standard error " + format("%.4f", scene.groundTruthError) + ")");
         out << "</div>\n<div>";
         for (const std::size_t i : shown)
             figure(scene.methods[i].heatmap, scene.methods[i].method + " error (white = 0.25)");

@@ -15,8 +15,8 @@ using namespace blc;
 namespace {
 
 // A shader that includes pattern.glsl from `dir`, compiled for `kernel`.
-CompileResult compileWith(const std::filesystem::path& dir, const std::string& body,
-                          Kernel kernel, const std::string& rules = "blc",
+CompileResult compileWith(const std::filesystem::path& dir, const std::string& body, Kernel kernel,
+                          const std::string& rules = "blc",
                           const std::vector<Define>& defines = {}) {
     CompileOptions options;
     options.kernel = kernel;
@@ -52,8 +52,8 @@ TEST_CASE("the cache key changes with every input of a result", "[cache]") {
         INFO(other);
         CHECK(keys.insert(other).second);
     };
-    differs(cacheKey(compileWith(dir, "return vec3(pattern(p) * 0.5);",
-                                 Kernel::SampleMeanAndError, "blc", scale),
+    differs(cacheKey(compileWith(dir, "return vec3(pattern(p) * 0.5);", Kernel::SampleMeanAndError,
+                                 "blc", scale),
                      inputs, options, "lavapipe"));
     differs(cacheKey(compileWith(dir, body, Kernel::SampleMeanAndError, "blc", {{"SCALE", "0.2"}}),
                      inputs, options, "lavapipe"));

@@ -28,7 +28,7 @@ double secondsSince(Clock::time_point start) {
 // "scene k of n, method (ETA)" on one line of a terminal; nothing when stderr is not one.
 class Progress {
 public:
-    Progress(std::size_t steps) : steps_(steps), terminal_(isatty(fileno(stderr)) != 0) {}
+    explicit Progress(std::size_t steps) : steps_(steps), terminal_(isatty(fileno(stderr)) != 0) {}
     void step(const std::string& scene, std::size_t index, std::size_t scenes,
               const std::string& what) {
         if (!terminal_) return;
@@ -154,6 +154,11 @@ public:
         for (bench::MethodResult& m : out->methods)
             m.timeRatio = m.frameSeconds / out->methods.front().frameSeconds;
         bench::compare(*out);
+        if (!writeOutput((dir / "plot.svg").string(), bench::errorTimePlot(*out) + "\n")) {
+            diagnostics_(
+                {Severity::Error, "", 0, 0, "cannot write " + (dir / "plot.svg").string()});
+            return Status::UsageOrIo;
+        }
         return Status::Ok;
     }
 

@@ -269,7 +269,7 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
             for (const auto& [name, c] : kCommands) names.push_back(name);
             const std::string best = nearest(first, names);
             usageError("unknown command '" + first + "'" +
-                       (best.empty() ? "; the commands are compile, render, eval and compare"
+                       (best.empty() ? "; the commands are compile, render, eval, compare and bench"
                                      : "; did you mean '" + best + "'?"));
         }
         return std::nullopt;
@@ -315,7 +315,7 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         if (!apply(spec->name, value, inv)) return std::nullopt;
     }
     const std::size_t wanted = inv.command == Command::Compare ? 2 : 1;
-    const bool many = inv.command == Command::Bench && inv.inputs.size() >= 1;
+    const bool many = inv.command == Command::Bench && !inv.inputs.empty();
     if (inv.inputs.size() != wanted && !many) {
         const std::string usage = inv.command == Command::Compare
                                       ? "blc compare A B [--heatmap OUT.png]"
@@ -360,6 +360,7 @@ Usage:
   blc render SHADER.glsl --mode M -o OUT    evaluate it over an image (.png 8-bit, .exr float)
   blc eval SHADER.glsl --mode M < POINTS    evaluate it at input points read from stdin
   blc compare A B [--heatmap OUT.png]       error metrics between two images
+  blc bench SHADER.glsl... -o DIR           measure every method against ground truth: a report
   blc --version | --help
 
 The shader is GLSL 450 defining an entry function, e.g. 'vec3 shade(vec2 p)'.
@@ -414,6 +415,14 @@ Image inputs are p = (x + 0.5, y + 0.5) in pixels, row 0 at the top. eval reads 
 line: the means of the parameters' components, then the variances of the smoothed parameters'
 components, and prints the result's components (then their standard errors for groundtruth, their
 variances for bandlimited).
+
+Options of bench (and -I, -D, --entry, --exact, --fallback of compile):
+  -o DIR              the report: index.html, results.md, results.csv, the images
+  --methods LIST      the band-limited rule sets to measure, comma-separated (default: blc);
+                      the original and supersampling at 2 to 64 samples are always measured
+  --gt-spp N          ground truth's samples per pixel (default: 1000)
+  --size WxH, --sigma S, --device NAME   as for render
+  --cache DIR         where ground truth is cached (default: DIR/cache)
 
 Options of compare:
   --heatmap OUT.png   write the per-pixel error as a heat map

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Regenerates the published benchmark: blc bench on the 15 scenes at the protocol of
+# shaders/README.md (480 x 320, sigma 0.5 px, 1000-sample ground truth), with every rule set.
+# The report goes to bench/report/ (its results.md and results.csv are kept in the repository,
+# its images are not); ground truth is cached in bench/report/cache between runs. Extra options
+# (-DHEIGHT_SCALE=3, --methods blc) are passed on.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scenes=()
+for pattern in checkerboard circles color_circles quadratic_sine zigzag; do
+  for parallax in none bumps ripples; do scenes+=("shaders/${pattern}_${parallax}.glsl"); done
+done
+./build/blc bench "${scenes[@]}" --methods blc,yb18,dorn,mc:16 -o bench/report "$@"
