@@ -28,6 +28,7 @@ add_library(blc STATIC
   frontend/normalize/check_loops.cpp
   frontend/normalize/flatten_branches.cpp
   analysis/dependence.cpp
+  analysis/ranges.cpp
   rules/rule_table.cpp
   rules/rule_helpers.cpp
   rules/blc_rules.cpp

@@ -117,6 +117,19 @@ struct ModuleStats {
     std::map<std::string, std::size_t> opcodes;  // per opcode name ("OpFMul", "GLSL.std.450 Sin")
 };
 
+// What band-limiting did with one varying instruction.
+struct RuleChoice {
+    std::string file;
+    unsigned line = 0;        // 0: no line known
+    std::string instruction;  // "OpFMul", "Sin"
+    std::string range;        // the value's interval, "[0, 1]", "(-inf, inf)"
+    std::string domain;       // the argument's range within the instruction's domain, if it has
+                              // one; "none: ..." when the two do not meet
+    std::string rule;         // the rule's name; empty: none (an error or --fallback=mean)
+    bool exact = false;
+    unsigned cost = 0;  // rough instructions per component beyond the original
+};
+
 struct CompileResult {
     Status status = Status::Internal;
     std::vector<std::uint32_t> spirv;  // the module, validated; empty on failure
@@ -124,6 +137,7 @@ struct CompileResult {
     Kernel kernel = Kernel::Point;
     ModuleStats stats;
     std::vector<std::string> dependencies;  // every file read: the shader and its includes
+    std::vector<RuleChoice> rules;          // Bandlimited: per varying instruction, in order
 };
 
 // Floats per input point of a kernel: every parameter's mean, then the variances of the

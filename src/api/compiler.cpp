@@ -152,7 +152,8 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         if (result.status != Status::Ok) return result;
     }
     if (bandlimited) {
-        result.status = codegen::bandlimit(*read.module, options, glsl.entry, diagnostics);
+        result.status =
+            codegen::bandlimit(*read.module, options, glsl.entry, diagnostics, &result.rules);
         if (result.status != Status::Ok) return result;
     }
     if (options.exportFunction) {

@@ -1,11 +1,12 @@
 // The mean/variance transform of the band-limited kernel's normalized main: every varying
-// instruction becomes the code of its rule (rules/rule_table.cpp); deterministic ones stay as
-// they are. The smoothed inputs are what main loads through the BlcSmoothedK blocks (the
+// instruction becomes the code of its rule in the chosen set (src/rules/); deterministic ones stay
+// as they are. The smoothed inputs are what main loads through the BlcSmoothedK blocks (the
 // kernel's aliases of binding 0); each such load gains the load of its variance, further on in
 // the point's inputs. Each result store gains the store of its variance, resultComponents further.
 #include "codegen/bandlimit.hpp"
 
 #include "analysis/dependence.hpp"
+#include "analysis/ranges.hpp"
 #include "codegen/emitter.hpp"
 #include "codegen/kernel_layout.hpp"
 #include "codegen/runtime_library.hpp"
@@ -18,6 +19,7 @@
 
 #include <spirv-tools/libspirv.hpp>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -39,12 +41,13 @@ std::string instructionName(const ir::Instruction& inst) {
 class Transform {
 public:
     Transform(ir::Module& module, const EntrySignature& entry, const CompileOptions& options,
-              const DiagnosticConsumer& sink)
+              const DiagnosticConsumer& sink, std::vector<RuleChoice>* choices)
         : module_(module),
           entry_(entry),
           fallbackToMean_(options.fallbackToMean),
           rules_(options.rules),
-          sink_(sink) {}
+          sink_(sink),
+          choices_(choices) {}
 
     Status run() {
         ir::Function* main = frontend::entryFunction(module_);
@@ -76,6 +79,7 @@ public:
             varianceAt += entry_.parameterComponents[p];
         }
         const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
+        ranges_ = analysis::valueRanges(module_, *main);
 
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) {
@@ -151,6 +155,7 @@ private:
         rules::RuleContext context{rules_.samples, {}};
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
+        record(inst, result ? rule : nullptr);
         if (!result) {
             report(inst, rule == nullptr ? "" : context.why);
             e.keep(remapped);
@@ -159,6 +164,35 @@ private:
                         fallbackToMean_ ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
         moments_[inst.result] = *result;
+    }
+
+    void record(const ir::Instruction& inst, const rules::Rule* rule) {
+        if (choices_ == nullptr) return;
+        RuleChoice c;
+        if (inst.loc.valid()) {
+            c.file = module_.stringOf(inst.loc.file);
+            c.line = inst.loc.line;
+        }
+        c.instruction = instructionName(inst);
+        const auto range = ranges_.find(inst.result);
+        c.range = analysis::describe(range == ranges_.end() ? analysis::Range{} : range->second);
+        analysis::Interval domain;
+        if (analysis::argumentDomain(inst, &domain)) {
+            const auto argument = ranges_.find(inst.operandWord(2));
+            analysis::Range within =
+                argument == ranges_.end() ? analysis::Range{domain} : argument->second;
+            for (analysis::Interval& i : within) i = analysis::intersect(i, domain);
+            const bool empty = std::any_of(within.begin(), within.end(),
+                                           [](const analysis::Interval& i) { return i.empty(); });
+            c.domain = empty ? "none: the argument is never in " + analysis::describe({domain})
+                             : analysis::describe(within);
+        }
+        if (rule != nullptr) {
+            c.rule = rule->name;
+            c.exact = rule->exact;
+            c.cost = rule->cost;
+        }
+        choices_->push_back(std::move(c));
     }
 
     // Each unsupported instruction once per source line, with what the user can do.
@@ -189,6 +223,8 @@ private:
     const bool fallbackToMean_;
     const RuleSet rules_;
     const DiagnosticConsumer& sink_;
+    std::vector<RuleChoice>* choices_;
+    std::unordered_map<Id, analysis::Range> ranges_;
     Id results_ = 0;
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;
@@ -199,11 +235,12 @@ private:
 
 class BandlimitStep : public frontend::Step {
 public:
-    explicit BandlimitStep(const EntrySignature& entry) : entry_(entry) {}
+    BandlimitStep(const EntrySignature& entry, std::vector<RuleChoice>* choices)
+        : entry_(entry), choices_(choices) {}
     std::string name() const override { return "bandlimit"; }
     Status run(ir::Module& module, frontend::NormalizeContext& context) override {
         try {
-            return Transform(module, entry_, context.options, context.sink).run();
+            return Transform(module, entry_, context.options, context.sink, choices_).run();
         } catch (const std::logic_error& bug) {  // the emitter's consistency checks
             context.sink({Severity::Error, "", 0, 0, std::string("band-limiting: ") + bug.what()});
             return Status::Internal;
@@ -212,14 +249,15 @@ public:
 
 private:
     const EntrySignature& entry_;
+    std::vector<RuleChoice>* choices_;
 };
 
 }  // namespace
 
 Status bandlimit(ir::Module& module, const CompileOptions& options, const EntrySignature& entry,
-                 const DiagnosticConsumer& sink) {
+                 const DiagnosticConsumer& sink, std::vector<RuleChoice>* choices) {
     std::vector<std::unique_ptr<frontend::Step>> steps;
-    steps.push_back(std::make_unique<BandlimitStep>(entry));
+    steps.push_back(std::make_unique<BandlimitStep>(entry, choices));
     // The runtime's calls inlined (merge-return first: the inliner takes functions with one
     // return only), and their argument variables promoted again.
     for (const char* flag :

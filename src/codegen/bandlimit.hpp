@@ -8,7 +8,8 @@
 namespace blc::codegen {
 
 // Returns Unsupported after listing every varying instruction without a rule, at its line.
+// `choices` receives what was done with each varying instruction.
 Status bandlimit(ir::Module& module, const CompileOptions& options, const EntrySignature& entry,
-                 const DiagnosticConsumer& sink);
+                 const DiagnosticConsumer& sink, std::vector<RuleChoice>* choices);
 
 }  // namespace blc::codegen

@@ -49,6 +49,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
     {"--kernel", false, {Command::Compile}},
+    {"--report", false, {Command::Compile}},
     {"--output-variance", false, {Command::Compile}},
     {"--mode", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--spp", true, kEvalCommands},
@@ -136,6 +137,8 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.stats = true;
     else if (name == "--kernel")
         inv.kernel = true;
+    else if (name == "--report")
+        inv.report = true;
     else if (name == "--output-variance")
         inv.options.outputVariance = true;
     else if (name == "--exact")
@@ -336,6 +339,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--error-image' needs --mode groundtruth");
         return std::nullopt;
     }
+    if (inv.report && inv.mode != Mode::Bandlimited) {
+        usageError("option '--report' needs --mode bandlimited");
+        return std::nullopt;
+    }
     if (inv.options.outputVariance && (inv.mode != Mode::Bandlimited || inv.kernel)) {
         usageError("option '--output-variance' needs --mode bandlimited, and no --kernel");
         return std::nullopt;
@@ -394,6 +401,8 @@ Options of compile:
   -S                  write SPIR-V assembly instead of a binary
   --print-after-all   print the module after every normalization step to stderr
   --stats             print statistics of the module's main function (default without -o)
+  --report            print, per varying instruction, its line, its value's interval (and its
+                      argument's within the instruction's domain), the rule chosen and its cost
 
 Options of render and eval:
   --mode M            original: the shader once at the input's mean

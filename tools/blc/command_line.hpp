@@ -27,6 +27,7 @@ struct Invocation {
     bool printAfterAll = false;
     bool stats = false;
     bool kernel = false;  // compile: the compute kernel, not the exported function
+    bool report = false;  // compile: the rule chosen for each varying instruction
     CompileOptions options;
     // render and eval
     Mode mode = Mode::Original;

@@ -21,6 +21,22 @@ void printStats(const CompileResult& r, Mode mode) {
         std::cout << "  " << name << ' ' << count << '\n';
 }
 
+// One line per varying instruction: where, what, its interval, the rule.
+void printReport(const CompileResult& r, const RuleSet& rules) {
+    std::cout << "rules (" << ruleSetName(rules) << ") for " << r.rules.size()
+              << " varying instruction" << (r.rules.size() == 1 ? "" : "s") << ":\n";
+    for (const RuleChoice& c : r.rules) {
+        std::cout << "  " << (c.line == 0 ? "(no line)" : c.file + ':' + std::to_string(c.line))
+                  << ": " << c.instruction << "  range " << c.range;
+        if (!c.domain.empty()) std::cout << "  argument within the domain " << c.domain;
+        if (c.rule.empty())
+            std::cout << "  no rule\n";
+        else
+            std::cout << "  rule '" << c.rule << "' (" << (c.exact ? "exact" : "approximate")
+                      << ", cost " << c.cost << ")\n";
+    }
+}
+
 }  // namespace
 
 Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
@@ -46,7 +62,8 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) 
             return Status::UsageOrIo;
         }
     }
-    if (inv.stats || inv.output.empty()) printStats(result, inv.mode);
+    if (inv.report) printReport(result, options.rules);
+    if (inv.stats || (inv.output.empty() && !inv.report)) printStats(result, inv.mode);
     return Status::Ok;
 }
 

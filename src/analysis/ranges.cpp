@@ -1,0 +1,385 @@
+#include "analysis/ranges.hpp"
+
+#include <spirv/unified1/GLSL.std.450.h>
+
+#include <algorithm>
+#include <cstring>
+#include <numbers>
+
+namespace blc::analysis {
+namespace {
+
+using ir::Id;
+using spv::Op;
+
+constexpr Interval kAll{};
+
+Interval point(double x) { return {x, x}; }
+Interval hull(Interval a, Interval b) { return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)}; }
+
+// Widened by float rounding and the device's approximations of transcendental functions: a
+// relative 1e-6. An end at 0 stays: rounding is monotone and 0 a float, so a value whose exact
+// result is not negative does not round below 0.
+Interval rounded(Interval a) {
+    if (a.empty()) return a;
+    auto out = [](double x, double sign) {
+        return std::isfinite(x) ? x + sign * std::abs(x) * 1e-6 : x;
+    };
+    return {out(a.lo, -1.0), out(a.hi, 1.0)};
+}
+
+// Products of ends, with 0 * inf taken as 0 (the finite side decides).
+double product(double a, double b) { return a == 0.0 || b == 0.0 ? 0.0 : a * b; }
+
+Interval add(Interval a, Interval b) { return {a.lo + b.lo, a.hi + b.hi}; }
+Interval negate(Interval a) { return {-a.hi, -a.lo}; }
+Interval multiply(Interval a, Interval b) {
+    const double p[] = {product(a.lo, b.lo), product(a.lo, b.hi), product(a.hi, b.lo),
+                        product(a.hi, b.hi)};
+    return {*std::min_element(p, p + 4), *std::max_element(p, p + 4)};
+}
+Interval square(Interval a) {
+    if (a.lo >= 0.0) return {a.lo * a.lo, a.hi * a.hi};
+    if (a.hi <= 0.0) return {a.hi * a.hi, a.lo * a.lo};
+    return {0.0, std::max(a.lo * a.lo, a.hi * a.hi)};
+}
+Interval reciprocal(Interval a) {
+    if (a.lo > 0.0 || a.hi < 0.0) return {1.0 / a.hi, 1.0 / a.lo};
+    return kAll;
+}
+Interval absolute(Interval a) {
+    if (a.lo >= 0.0) return a;
+    if (a.hi <= 0.0) return negate(a);
+    return {0.0, std::max(-a.lo, a.hi)};
+}
+// An increasing function applied to the ends.
+template <typename F>
+Interval increasing(Interval a, F f) {
+    return {f(a.lo), f(a.hi)};
+}
+
+class Analysis {
+public:
+    explicit Analysis(const ir::Module& module) {
+        for (const ir::Instruction& g : module.section(ir::Section::Global)) {
+            if (g.result == 0) continue;
+            globals_[g.result] = &g;
+            types_[g.result] = g.type;
+            const Range r = constantRange(g);
+            if (!r.empty()) ranges_[g.result] = r;
+        }
+    }
+
+    std::unordered_map<Id, Range> run(const ir::Function& function) {
+        for (const ir::Block& block : function.blocks)
+            for (const ir::Instruction& inst : block.body)
+                if (inst.result != 0 && inst.type != 0) {
+                    types_[inst.result] = inst.type;
+                    Range r = rangeOf(inst);
+                    for (Interval& i : r) i = rounded(i);
+                    ranges_[inst.result] = r;
+                }
+        return ranges_;
+    }
+
+private:
+    unsigned components(Id type) const {
+        const auto t = globals_.find(type);
+        if (t == globals_.end()) return 1;
+        return t->second->opcode == Op::OpTypeVector ? t->second->operandWord(1) : 1;
+    }
+    bool isFloat(Id type) const {
+        const auto t = globals_.find(type);
+        if (t == globals_.end()) return false;
+        if (t->second->opcode == Op::OpTypeVector) return isFloat(t->second->operandWord(0));
+        return t->second->opcode == Op::OpTypeFloat;
+    }
+
+    Range constantRange(const ir::Instruction& g) const {
+        switch (g.opcode) {
+            case Op::OpConstantTrue: return {point(1.0)};
+            case Op::OpConstantFalse: return {point(0.0)};
+            case Op::OpConstantNull: return Range(components(g.type), point(0.0));
+            case Op::OpConstant: {
+                const auto t = globals_.find(g.type);
+                if (t == globals_.end()) return {};
+                if (t->second->opcode == Op::OpTypeFloat && t->second->operandWord(0) == 32) {
+                    const std::uint32_t bits = g.operandWord(0);
+                    float f = 0.0F;
+                    std::memcpy(&f, &bits, sizeof f);
+                    return {point(f)};
+                }
+                if (t->second->opcode == Op::OpTypeInt && t->second->operandWord(0) == 32)
+                    return {
+                        point(t->second->operandWord(1) == 1
+                                  ? static_cast<double>(static_cast<std::int32_t>(g.operandWord(0)))
+                                  : static_cast<double>(g.operandWord(0)))};
+                return {};
+            }
+            case Op::OpConstantComposite: {
+                Range r;
+                for (const ir::Word& w : g.operands) {
+                    const auto part = ranges_.find(w.value);
+                    if (part == ranges_.end()) return {};
+                    r.insert(r.end(), part->second.begin(), part->second.end());
+                }
+                return r;
+            }
+            default: return {};
+        }
+    }
+
+    Range of(Id id, unsigned n) const {
+        const auto r = ranges_.find(id);
+        if (r != ranges_.end() && !r->second.empty()) return r->second;
+        return Range(n, kAll);
+    }
+
+    // Component c of an operand, a scalar standing for every component.
+    static Interval at(const Range& r, unsigned c) { return r.size() == 1 ? r[0] : r.at(c); }
+
+    template <typename F>
+    Range perComponent(unsigned n, F f) const {
+        Range r;
+        for (unsigned c = 0; c < n; ++c) r.push_back(f(c));
+        return r;
+    }
+
+    Range rangeOf(const ir::Instruction& inst) const {
+        const unsigned n = components(inst.type);
+        auto operand = [&](std::size_t i) { return of(inst.operandWord(i), n); };
+        if (!isFloat(inst.type) && inst.opcode != Op::OpSelect &&
+            inst.opcode != Op::OpCompositeExtract && inst.opcode != Op::OpCompositeConstruct)
+            return Range(n, kAll);
+        switch (inst.opcode) {
+            case Op::OpFNegate: {
+                const Range a = operand(0);
+                return perComponent(n, [&](unsigned c) { return negate(at(a, c)); });
+            }
+            case Op::OpFAdd:
+            case Op::OpFSub: {
+                const Range a = operand(0);
+                const Range b = operand(1);
+                const bool sub = inst.opcode == Op::OpFSub;
+                return perComponent(n, [&](unsigned c) {
+                    return add(at(a, c), sub ? negate(at(b, c)) : at(b, c));
+                });
+            }
+            case Op::OpFMul:
+            case Op::OpVectorTimesScalar: {
+                const Range a = operand(0);
+                const Range b = of(inst.operandWord(1), 1);
+                const bool same = inst.operandWord(0) == inst.operandWord(1);
+                return perComponent(n, [&](unsigned c) {
+                    return same ? square(at(a, c)) : multiply(at(a, c), at(b, c));
+                });
+            }
+            case Op::OpFDiv: {
+                const Range a = operand(0);
+                const Range b = operand(1);
+                return perComponent(
+                    n, [&](unsigned c) { return multiply(at(a, c), reciprocal(at(b, c))); });
+            }
+            case Op::OpDot: {
+                const unsigned k = components(typeOf(inst.operandWord(0)));
+                const Range a = of(inst.operandWord(0), k);
+                const Range b = of(inst.operandWord(1), k);
+                const bool same = inst.operandWord(0) == inst.operandWord(1);
+                Interval sum = point(0.0);
+                for (unsigned c = 0; c < k; ++c)
+                    sum = add(sum, same ? square(at(a, c)) : multiply(at(a, c), at(b, c)));
+                return {sum};
+            }
+            case Op::OpSelect: {
+                const Range a = operand(1);
+                const Range b = operand(2);
+                return perComponent(n, [&](unsigned c) { return hull(at(a, c), at(b, c)); });
+            }
+            case Op::OpCompositeConstruct: {
+                Range r;
+                for (const ir::Word& w : inst.operands) {
+                    const Range part = of(w.value, 1);
+                    r.insert(r.end(), part.begin(), part.end());
+                }
+                return r.size() == n ? r : Range(n, kAll);
+            }
+            case Op::OpCompositeExtract: {
+                const Range whole = of(inst.operandWord(0), 0);
+                const std::size_t c = inst.operandWord(1);
+                return inst.operands.size() == 2 && c < whole.size() ? Range{whole[c]}
+                                                                     : Range(n, kAll);
+            }
+            case Op::OpVectorShuffle: {
+                const Range a = of(inst.operandWord(0), 0);
+                const Range b = of(inst.operandWord(1), 0);
+                Range r;
+                for (std::size_t i = 2; i < inst.operands.size(); ++i) {
+                    const std::size_t c = inst.operandWord(i);
+                    if (c < a.size())
+                        r.push_back(a[c]);
+                    else if (c - a.size() < b.size())
+                        r.push_back(b[c - a.size()]);
+                    else
+                        r.push_back(kAll);
+                }
+                return r.size() == n ? r : Range(n, kAll);
+            }
+            case Op::OpFMod: {
+                const Range b = operand(1);
+                return perComponent(n, [&](unsigned c) {
+                    const Interval d = at(b, c);
+                    if (d.lo > 0.0) return Interval{0.0, d.hi};  // mod's result has y's sign
+                    if (d.hi < 0.0) return Interval{d.lo, 0.0};
+                    return kAll;
+                });
+            }
+            case Op::OpExtInst: return glslRange(inst, n);
+            default: return Range(n, kAll);
+        }
+    }
+
+    Id typeOf(Id value) const {
+        const auto t = types_.find(value);
+        return t == types_.end() ? 0 : t->second;
+    }
+
+    Range glslRange(const ir::Instruction& inst, unsigned n) const {
+        auto argument = [&](std::size_t i) { return of(inst.operandWord(2 + i), n); };
+        auto each = [&](auto f) {
+            const Range a = argument(0);
+            return perComponent(n, [&](unsigned c) { return f(at(a, c)); });
+        };
+        switch (inst.operandWord(1)) {
+            case GLSLstd450Sin:
+            case GLSLstd450Cos: return Range(n, {-1.0, 1.0});
+            case GLSLstd450Exp:
+                return each(
+                    [](Interval a) { return increasing(a, [](double x) { return std::exp(x); }); });
+            case GLSLstd450Exp2:
+                return each([](Interval a) {
+                    return increasing(a, [](double x) { return std::exp2(x); });
+                });
+            case GLSLstd450Log:
+            case GLSLstd450Log2:
+                return each([](Interval a) {
+                    return a.lo > 0.0 ? increasing(a, [](double x) { return std::log(x); })
+                                      : Interval{-INFINITY, a.hi > 0.0 ? std::log(a.hi) : INFINITY};
+                });
+            case GLSLstd450Sqrt:
+                return each([](Interval a) {
+                    return Interval{std::sqrt(std::max(a.lo, 0.0)), std::sqrt(std::max(a.hi, 0.0))};
+                });
+            case GLSLstd450InverseSqrt:
+                return each([](Interval a) {
+                    return a.lo > 0.0
+                               ? Interval{1.0 / std::sqrt(a.hi), 1.0 / std::sqrt(a.lo)}
+                               : Interval{a.hi > 0.0 ? 1.0 / std::sqrt(a.hi) : 0.0, INFINITY};
+                });
+            case GLSLstd450FAbs: return each(absolute);
+            case GLSLstd450FSign: return Range(n, {-1.0, 1.0});
+            case GLSLstd450Floor:
+                return each([](Interval a) {
+                    return increasing(a, [](double x) { return std::floor(x); });
+                });
+            case GLSLstd450Fract:
+                return each([](Interval a) {
+                    // Within one unit interval fract is x - k; else all of [0, 1] (1 by rounding).
+                    const double k = std::floor(a.lo);
+                    if (std::isfinite(k) && a.hi < k + 1.0) return Interval{a.lo - k, a.hi - k};
+                    return Interval{0.0, 1.0};
+                });
+            case GLSLstd450Step:
+            case GLSLstd450SmoothStep: return Range(n, {0.0, 1.0});
+            case GLSLstd450FMin:
+            case GLSLstd450FMax: {
+                const Range a = argument(0);
+                const Range b = argument(1);
+                const bool min = inst.operandWord(1) == GLSLstd450FMin;
+                return perComponent(n, [&](unsigned c) {
+                    const Interval x = at(a, c);
+                    const Interval y = at(b, c);
+                    return min ? Interval{std::min(x.lo, y.lo), std::min(x.hi, y.hi)}
+                               : Interval{std::max(x.lo, y.lo), std::max(x.hi, y.hi)};
+                });
+            }
+            case GLSLstd450FClamp: {
+                const Range x = argument(0);
+                const Range lo = argument(1);
+                const Range hi = argument(2);
+                return perComponent(n, [&](unsigned c) {
+                    const Interval l = at(lo, c);
+                    const Interval h = at(hi, c);
+                    const Interval v = at(x, c);
+                    return Interval{std::min(std::max(v.lo, l.lo), h.lo),
+                                    std::min(std::max(v.hi, l.hi), h.hi)};
+                });
+            }
+            case GLSLstd450FMix: {
+                const Range a = argument(0);
+                const Range b = argument(1);
+                const Range t = argument(2);
+                return perComponent(n, [&](unsigned c) {
+                    const Interval w = at(t, c);
+                    if (w.lo >= 0.0 && w.hi <= 1.0) return hull(at(a, c), at(b, c));
+                    return add(at(a, c), multiply(add(at(b, c), negate(at(a, c))), w));
+                });
+            }
+            case GLSLstd450Fma: {
+                const Range a = argument(0);
+                const Range b = argument(1);
+                const Range d = argument(2);
+                const bool same = inst.operandWord(2) == inst.operandWord(3);
+                return perComponent(n, [&](unsigned c) {
+                    return add(same ? square(at(a, c)) : multiply(at(a, c), at(b, c)), at(d, c));
+                });
+            }
+            case GLSLstd450Length: return {{0.0, INFINITY}};
+            case GLSLstd450Normalize: return Range(n, {-1.0, 1.0});
+            case GLSLstd450Atan2:
+            case GLSLstd450Atan: return Range(n, {-std::numbers::pi, std::numbers::pi});
+            default: return Range(n, kAll);
+        }
+    }
+
+    std::unordered_map<Id, const ir::Instruction*> globals_;
+    std::unordered_map<Id, Id> types_;  // of every value
+    std::unordered_map<Id, Range> ranges_;
+};
+
+}  // namespace
+
+std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
+                                              const ir::Function& function) {
+    return Analysis(module).run(function);
+}
+
+bool argumentDomain(const ir::Instruction& inst, Interval* domain) {
+    if (inst.opcode != spv::Op::OpExtInst) return false;
+    switch (inst.operandWord(1)) {
+        case GLSLstd450Sqrt:
+        case GLSLstd450InverseSqrt:
+        case GLSLstd450Log:
+        case GLSLstd450Log2:
+        case GLSLstd450Pow: *domain = {0.0, INFINITY}; return true;
+        case GLSLstd450Asin:
+        case GLSLstd450Acos: *domain = {-1.0, 1.0}; return true;
+        default: return false;
+    }
+}
+
+std::string describe(const Range& range) {
+    if (range.empty()) return "(-inf, inf)";
+    Interval h = range[0];
+    for (const Interval& i : range) h = hull(h, i);
+    if (h.empty()) return "empty";
+    auto end = [](double x) {
+        if (std::isinf(x)) return std::string(x < 0 ? "-inf" : "inf");
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", x);
+        return std::string(text);
+    };
+    return std::string(std::isinf(h.lo) ? "(" : "[") + end(h.lo) + ", " + end(h.hi) +
+           (std::isinf(h.hi) ? ")" : "]");
+}
+
+}  // namespace blc::analysis

@@ -1,0 +1,42 @@
+// Range analysis (rules.md §5): an interval for every component of every value of the
+// straight-line entry function, from each instruction's range table and its operands'
+// intervals (ends may be infinite). Sound: a value computed in float lies in its interval (the
+// ends are widened by float rounding). Consumers' domains (sqrt, log and inversesqrt need
+// [0, inf), pow's base [0, inf), asin and acos [-1, 1]) are reported beside, for the rules that
+// treat a Gaussian as living on the domain.
+#pragma once
+
+#include "ir/module.hpp"
+
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace blc::analysis {
+
+struct Interval {
+    double lo = -INFINITY;
+    double hi = INFINITY;
+    bool contains(double x) const { return x >= lo && x <= hi; }
+    bool empty() const { return lo > hi; }
+};
+
+inline Interval intersect(Interval a, Interval b) {
+    return {a.lo > b.lo ? a.lo : b.lo, a.hi < b.hi ? a.hi : b.hi};
+}
+
+// Per component (one for a scalar).
+using Range = std::vector<Interval>;
+
+// The ranges of the results of `function`'s instructions; loads of inputs are unbounded.
+std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
+                                              const ir::Function& function);
+
+// The domain an instruction needs of its argument (GLSL.std.450 Sqrt: [0, inf)), if any.
+bool argumentDomain(const ir::Instruction& inst, Interval* domain);
+
+// "[0, 1]", "(-inf, inf)", "[0, 0.5]" for a range: the hull over components when they differ.
+std::string describe(const Range& range);
+
+}  // namespace blc::analysis

@@ -1,0 +1,145 @@
+// The range analysis is sound: every corpus shader and scene, run on lavapipe with every float
+// value of its normalized entry stored, never gives a value outside its interval. The kernel is
+// instrumented here: each float instruction's components go to the results buffer in place of
+// the shader's result.
+#include "analysis/ranges.hpp"
+#include "frontend/normalize/step.hpp"
+#include "glslang_module.hpp"
+#include "ir/binary.hpp"
+#include "ir/builder.hpp"
+#include "ir/text.hpp"
+#include "lavapipe.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+namespace {
+
+using namespace blc;
+using ir::Id;
+using spv::Op;
+
+struct Probe {
+    Id value;
+    unsigned component;
+    analysis::Interval interval;
+};
+
+// The kernel with every float component of main stored, per point, in the results buffer.
+CompileResult instrument(const CompileResult& kernel, std::vector<Probe>* probes) {
+    ir::ReadResult read = ir::readModule(kernel.spirv);
+    REQUIRE(read.module);
+    ir::Module& module = *read.module;
+    ir::Function* main = frontend::entryFunction(module);
+    REQUIRE(main != nullptr);
+    REQUIRE(main->blocks.size() == 1);
+    const std::unordered_map<Id, analysis::Range> ranges = analysis::valueRanges(module, *main);
+    ir::Builder b(module);
+    const Id floatType = b.typeFloat(32);
+    const Id uintType = b.typeInt(32, false);
+    auto isFloat = [&](Id type) {
+        if (type == floatType) return 1U;
+        const ir::Instruction* t = b.findGlobal(type);
+        return t != nullptr && t->opcode == Op::OpTypeVector && t->operandWord(0) == floatType
+                   ? t->operandWord(1)
+                   : 0U;
+    };
+    std::vector<ir::Instruction>& body = main->blocks[0].body;
+    // The results buffer and the invocation index, from the shader's own result stores.
+    Id results = 0;
+    Id pointerType = 0;
+    Id invocation = 0;
+    for (const ir::Instruction& inst : body) {
+        if (inst.opcode == Op::OpLoad && invocation == 0 && inst.type == uintType)
+            invocation = inst.result;  // gl_GlobalInvocationID.x, the first uint main loads
+        if (inst.opcode == Op::OpAccessChain && inst.type != 0) {
+            const ir::Instruction* v = b.findGlobal(inst.operandWord(0));
+            if (v != nullptr && v->opcode == Op::OpVariable && results == 0 &&
+                std::any_of(body.begin(), body.end(), [&](const ir::Instruction& s) {
+                    return s.opcode == Op::OpStore && s.operandWord(0) == inst.result;
+                })) {
+                results = inst.operandWord(0);
+                pointerType = inst.type;
+            }
+        }
+    }
+    REQUIRE(results != 0);
+    REQUIRE(invocation != 0);
+    std::vector<ir::Instruction> instrumented;
+    std::vector<std::pair<Id, unsigned>> stored;
+    for (ir::Instruction& inst : body) {
+        if (inst.opcode == Op::OpStore) continue;  // the shader's result: probed below instead
+        if (inst.opcode == Op::OpReturn) break;
+        instrumented.push_back(inst);
+        const unsigned n = inst.result != 0 ? isFloat(inst.type) : 0;
+        for (unsigned c = 0; c < n; ++c) stored.emplace_back(inst.result, c);
+    }
+    const unsigned count = static_cast<unsigned>(stored.size());
+    instrumented.push_back(b.make(Op::OpIMul, uintType,
+                                  {ir::id(invocation), ir::id(b.constantUInt(count))}));
+    const Id base = instrumented.back().result;
+    for (unsigned j = 0; j < count; ++j) {
+        const auto [value, c] = stored[j];
+        Id component = value;
+        const ir::Instruction* def = nullptr;
+        for (const ir::Instruction& i : instrumented)
+            if (i.result == value) def = &i;
+        if (isFloat(def->type) > 1) {
+            instrumented.push_back(
+                b.make(Op::OpCompositeExtract, floatType, {ir::id(value), ir::literal(c)}));
+            component = instrumented.back().result;
+        }
+        instrumented.push_back(
+            b.make(Op::OpIAdd, uintType, {ir::id(base), ir::id(b.constantUInt(j))}));
+        const Id index = instrumented.back().result;
+        instrumented.push_back(b.make(Op::OpAccessChain, pointerType,
+                                      {ir::id(results), ir::id(b.constantInt(0)), ir::id(index)}));
+        const Id pointer = instrumented.back().result;
+        instrumented.push_back(b.make(Op::OpStore, 0, {ir::id(pointer), ir::id(component)}));
+        const auto r = ranges.find(value);
+        REQUIRE(r != ranges.end());
+        probes->push_back({value, c, r->second.size() == 1 ? r->second[0] : r->second.at(c)});
+    }
+    instrumented.push_back(b.make(Op::OpReturn, 0, {}));
+    body = std::move(instrumented);
+    CompileResult out = kernel;
+    out.spirv = ir::writeModule(module);
+    INFO(ir::validate(out.spirv));
+    REQUIRE(ir::validate(out.spirv).empty());
+    out.entry.resultComponents = count;
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("every value lies in its interval", "[lavapipe]") {
+    for (const std::string& file : test::corpusFiles()) {
+        INFO(file);
+        const CompileResult kernel = test::compileOrFail(file, CompileOptions{});
+        std::vector<Probe> probes;
+        const CompileResult probed = instrument(kernel, &probes);
+        std::vector<float> inputs;
+        const std::size_t points = 256;
+        for (unsigned i = 0; i < points; ++i) {
+            for (unsigned p = 0; p < kernel.entry.parameterComponents.size(); ++p)
+                for (unsigned c = 0; c < kernel.entry.parameterComponents[p]; ++c)
+                    inputs.push_back(static_cast<float>(
+                        std::fmod((i + 0.5) * (0.6180339887 + 0.1 * (c + p)), 1.0) * 480.0 -
+                        (i % 7 == 0 ? 240.0 : 0.0)));
+            for (unsigned c = 0; c < smoothedComponents(kernel.entry); ++c) inputs.push_back(0.0F);
+        }
+        const std::vector<float> values = test::evaluateOrFail(probed, inputs);
+        std::size_t outside = 0;
+        for (std::size_t point = 0; point < points; ++point)
+            for (std::size_t j = 0; j < probes.size(); ++j) {
+                const float v = values[point * probes.size() + j];
+                if (std::isnan(v) || probes[j].interval.contains(v)) continue;
+                if (outside++ < 5)
+                    UNSCOPED_INFO("%" << probes[j].value << "[" << probes[j].component << "] = " << v
+                                      << " outside [" << probes[j].interval.lo << ", "
+                                      << probes[j].interval.hi << "]");
+            }
+        CHECK(outside == 0);
+    }
+}
