@@ -465,3 +465,42 @@ vec2 blc_yb18_select_moments(float p, float ma, float va, float mb, float vb) {
     float mean = p * ma + q * mb;
     return vec2(mean, p * p * va + (ma * ma + va) * c + q * q * vb + (mb * mb + vb) * c);
 }
+
+// ---- derived from the above -------------------------------------------------------------------
+
+// ceil X = -floor(-X).
+vec2 blc_ceil_moments(float m, float v) {
+    if (v == 0.0) return vec2(ceil(m), 0.0);
+    vec2 f = blc_floor_moments(-m, v);
+    return vec2(-f.x, f.y);
+}
+
+// round X = floor(X + 1/2) but at the ties, which have no mass.
+vec2 blc_round_moments(float m, float v) {
+    return v == 0.0 ? vec2(round(m), 0.0) : blc_floor_moments(m + 0.5, v);
+}
+
+vec2 blc_roundeven_moments(float m, float v) {
+    return v == 0.0 ? vec2(roundEven(m), 0.0) : blc_floor_moments(m + 0.5, v);
+}
+
+// exp2 X = exp(X ln 2), log2 X = log X / ln 2.
+vec2 blc_exp2_moments(float m, float v) {
+    const float ln2 = 0.693147180559945;
+    return v == 0.0 ? vec2(exp2(m), 0.0) : blc_exp_moments(m * ln2, v * ln2 * ln2);
+}
+
+vec2 blc_log2_moments(float m, float v) {
+    const float ln2 = 0.693147180559945;
+    if (v == 0.0) return vec2(log2(m), 0.0);
+    vec2 l = blc_log_moments(m, v);
+    return vec2(l.x / ln2, l.y / (ln2 * ln2));
+}
+
+// atan X by its second-order Taylor expansion about the mean (approximate): atan' = 1 / (1 + m^2),
+// atan'' = -2 m / (1 + m^2)^2.
+vec2 blc_atan_moments(float m, float v) {
+    if (v == 0.0) return vec2(atan(m), 0.0);
+    float d = 1.0 / (1.0 + m * m);
+    return vec2(atan(m) - (m * d) * (v * d), v * d * d);  // no inf * 0 for huge m
+}

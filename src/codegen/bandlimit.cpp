@@ -197,7 +197,11 @@ private:
 
     // Each unsupported instruction once per source line, with what the user can do.
     void report(const ir::Instruction& inst, const std::string& why) {
-        const std::string what = why.empty() ? instructionName(inst) + " of a varying value" : why;
+        const char* mark = rules::deterministicOnly(inst);
+        const std::string marked =
+            mark != nullptr ? std::string(" (") + mark + ": deterministic only)" : "";
+        const std::string what =
+            !why.empty() ? why : instructionName(inst) + " of a varying value" + marked;
         if (!unsupported_.insert({inst.loc.file, inst.loc.line, what}).second) return;
         // A rule set other than blc may lack a rule that blc has.
         const bool blcHasOne =

@@ -161,7 +161,22 @@ Result logical(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     const Id pb = probability(e, ops[1], inst.type);
     const Id both = e.mul(pa, pb);  // independent conditions
     if (inst.opcode == Op::OpLogicalAnd) return bernoulli(e, both);
-    return bernoulli(e, e.sub(e.add(pa, pb), both));
+    if (inst.opcode == Op::OpLogicalOr) return bernoulli(e, e.sub(e.add(pa, pb), both));
+    // Equal: both or neither.
+    const Id equal = e.add(both, e.mul(e.sub(one, pa), e.sub(one, pb)));
+    return bernoulli(e, inst.opcode == Op::OpLogicalEqual ? equal : e.sub(one, equal));
+}
+
+// a == b of a varying difference of normals has probability 0 (a != b: 1), the comparison
+// itself where nothing varies.
+Result equality(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    e.keep(inst);
+    const Id type = e.asFloat(inst.type);
+    const bool equal = inst.opcode == Op::OpFOrdEqual || inst.opcode == Op::OpFUnordEqual;
+    const Id original =
+        e.op(Op::OpSelect, type, {inst.result, e.constant(type, 1.0F), e.constant(type, 0.0F)});
+    const Moments rule{e.constant(type, equal ? 0.0F : 1.0F), 0};
+    return exactAtZero(e, original, rule, {ops[0].var, ops[1].var});
 }
 
 // ---- GLSL.std.450 ---------------------------------------------------------------------------
@@ -184,6 +199,20 @@ constexpr char kSqrt[] = "blc_sqrt_moments";
 constexpr char kInverseSqrt[] = "blc_inversesqrt_moments";
 constexpr char kLog[] = "blc_log_moments";
 constexpr char kClamp[] = "blc_clamp_moments";
+constexpr char kCeil[] = "blc_ceil_moments";
+constexpr char kRound[] = "blc_round_moments";
+constexpr char kRoundEven[] = "blc_roundeven_moments";
+constexpr char kExp2[] = "blc_exp2_moments";
+constexpr char kLog2[] = "blc_log2_moments";
+constexpr char kAtan[] = "blc_atan_moments";
+
+// degrees and radians: a constant factor.
+Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    e.keep(inst);
+    const double factor = inst.operandWord(1) == GLSLstd450Degrees ? 180.0 / 3.14159265358979
+                                                                   : 3.14159265358979 / 180.0;
+    return Moments{inst.result, e.scale(ops[0].var, static_cast<float>(factor * factor))};
+}
 constexpr char kSmoothStep[] = "blc_smoothstep_moments";
 
 Result power(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
@@ -204,7 +233,7 @@ Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCo
 }
 
 Result maximum(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
-    const bool min = inst.operandWord(1) == GLSLstd450FMin;
+    const bool min = inst.operandWord(1) == GLSLstd450FMin || inst.operandWord(1) == GLSLstd450NMin;
     auto mean = [&](const Moments& m) {
         return min ? e.op(Op::OpFNegate, inst.type, {m.mean}) : m.mean;
     };
@@ -285,6 +314,7 @@ const RuleTables& blcRules() {
             {Op::OpCompositeExtract, {"per component", true, 1, composite}},
             {Op::OpCompositeInsert, {"per component", true, 1, composite}},
             {Op::OpVectorShuffle, {"per component", true, 1, composite}},
+            {Op::OpCopyObject, {"per component", true, 1, composite}},
             {Op::OpSelect, {"mixture", true, 8, select}},
             {Op::OpFOrdLessThan, {"probability", true, 20, compare}},
             {Op::OpFOrdGreaterThan, {"probability", true, 20, compare}},
@@ -297,6 +327,12 @@ const RuleTables& blcRules() {
             {Op::OpLogicalAnd, {"independent conjunction", false, 3, logical}},
             {Op::OpLogicalOr, {"independent disjunction", false, 4, logical}},
             {Op::OpLogicalNot, {"complement", true, 2, logical}},
+            {Op::OpLogicalEqual, {"independent equality", false, 6, logical}},
+            {Op::OpLogicalNotEqual, {"independent equality", false, 6, logical}},
+            {Op::OpFOrdEqual, {"probability 0", true, 4, equality}},
+            {Op::OpFUnordEqual, {"probability 0", true, 4, equality}},
+            {Op::OpFOrdNotEqual, {"probability 1", true, 4, equality}},
+            {Op::OpFUnordNotEqual, {"probability 1", true, 4, equality}},
         },
         {
             {GLSLstd450Fma, {"product and sum", true, 6, fma}},
@@ -307,6 +343,14 @@ const RuleTables& blcRules() {
             {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
             {GLSLstd450Fract, {"erf sum or Fourier series", true, 120, unary<kFract>}},
             {GLSLstd450Floor, {"erf sum or Fourier series", true, 120, unary<kFloor>}},
+            {GLSLstd450Ceil, {"floor of the negation", true, 120, unary<kCeil>}},
+            {GLSLstd450Round, {"floor of x + 1/2", true, 120, unary<kRound>}},
+            {GLSLstd450RoundEven, {"floor of x + 1/2", true, 120, unary<kRoundEven>}},
+            {GLSLstd450Exp2, {"log-normal", true, 8, unary<kExp2>}},
+            {GLSLstd450Log2, {"box kernel", false, 20, unary<kLog2>}},
+            {GLSLstd450Degrees, {"constant factor", true, 2, scaled}},
+            {GLSLstd450Radians, {"constant factor", true, 2, scaled}},
+            {GLSLstd450Atan, {"second-order Taylor", false, 12, unary<kAtan>}},
             {GLSLstd450Sqrt, {"box kernel", false, 20, unary<kSqrt>}},
             {GLSLstd450InverseSqrt, {"box kernel", false, 20, unary<kInverseSqrt>}},
             {GLSLstd450Log, {"box kernel", false, 20, unary<kLog>}},
@@ -314,6 +358,9 @@ const RuleTables& blcRules() {
             {GLSLstd450Step, {"normal probability", true, 20, step}},
             {GLSLstd450FMax, {"Clark's maximum", true, 30, maximum}},
             {GLSLstd450FMin, {"Clark's maximum", true, 30, maximum}},
+            {GLSLstd450NMax, {"Clark's maximum", true, 30, maximum}},
+            {GLSLstd450NMin, {"Clark's maximum", true, 30, maximum}},
+            {GLSLstd450NClamp, {"clamped moments", true, 60, clamp<kClamp>}},
             {GLSLstd450FClamp, {"clamped moments", true, 60, clamp<kClamp>}},
             {GLSLstd450SmoothStep,
              {"clamped polynomial moments", true, 80, smoothstep<kSmoothStep>}},

@@ -27,8 +27,9 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
     if (n > 1)
         zero = e.construct(e.builder().typeVector(e.builder().typeBool(), n),
                            std::vector<Id>(n, zero));
-    return {e.op(Op::OpSelect, type, {zero, original, rule.mean}),
-            e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), rule.var})};
+    return {
+        e.op(Op::OpSelect, type, {zero, original, e.materialize(rule.mean, type)}),
+        e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), e.materialize(rule.var, type)})};
 }
 
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {

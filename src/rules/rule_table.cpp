@@ -1,6 +1,10 @@
 // Finding the rule of a rule set for an instruction.
 #include "rules/rule_sets.hpp"
 
+#include <spirv/unified1/GLSL.std.450.h>
+
+#include <map>
+
 namespace blc::rules {
 
 const Rule* RuleTables::find(const ir::Instruction& inst) const {
@@ -20,6 +24,119 @@ const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
         case RuleSet::Kind::MonteCarlo: return monteCarloRules().find(inst);
     }
     return nullptr;
+}
+
+const char* deterministicOnly(const ir::Instruction& inst) {
+    using spv::Op;
+    static const char* const kInteger = "integer and bit operations, conversions";
+    static const char* const kMatrix = "products of matrices";
+    static const char* const kClassify = "classifying a float (NaN, infinity)";
+    static const std::map<Op, const char*> core = {
+        {Op::OpConvertFToU, kInteger},
+        {Op::OpConvertFToS, kInteger},
+        {Op::OpConvertSToF, kInteger},
+        {Op::OpConvertUToF, kInteger},
+        {Op::OpUConvert, kInteger},
+        {Op::OpSConvert, kInteger},
+        {Op::OpFConvert, kInteger},
+        {Op::OpQuantizeToF16, kInteger},
+        {Op::OpBitcast, kInteger},
+        {Op::OpSNegate, kInteger},
+        {Op::OpIAdd, kInteger},
+        {Op::OpISub, kInteger},
+        {Op::OpIMul, kInteger},
+        {Op::OpUDiv, kInteger},
+        {Op::OpSDiv, kInteger},
+        {Op::OpUMod, kInteger},
+        {Op::OpSRem, kInteger},
+        {Op::OpSMod, kInteger},
+        {Op::OpShiftRightLogical, kInteger},
+        {Op::OpShiftRightArithmetic, kInteger},
+        {Op::OpShiftLeftLogical, kInteger},
+        {Op::OpBitwiseOr, kInteger},
+        {Op::OpBitwiseXor, kInteger},
+        {Op::OpBitwiseAnd, kInteger},
+        {Op::OpNot, kInteger},
+        {Op::OpBitFieldInsert, kInteger},
+        {Op::OpBitFieldSExtract, kInteger},
+        {Op::OpBitFieldUExtract, kInteger},
+        {Op::OpBitReverse, kInteger},
+        {Op::OpBitCount, kInteger},
+        {Op::OpIEqual, kInteger},
+        {Op::OpINotEqual, kInteger},
+        {Op::OpUGreaterThan, kInteger},
+        {Op::OpSGreaterThan, kInteger},
+        {Op::OpUGreaterThanEqual, kInteger},
+        {Op::OpSGreaterThanEqual, kInteger},
+        {Op::OpULessThan, kInteger},
+        {Op::OpSLessThan, kInteger},
+        {Op::OpULessThanEqual, kInteger},
+        {Op::OpSLessThanEqual, kInteger},
+        {Op::OpFRem, "the remainder of a truncated quotient (write mod() for a periodic value)"},
+        {Op::OpTranspose, kMatrix},
+        {Op::OpMatrixTimesScalar, kMatrix},
+        {Op::OpMatrixTimesMatrix, kMatrix},
+        {Op::OpOuterProduct, kMatrix},
+        {Op::OpIsFinite, kClassify},
+        {Op::OpIsNormal, kClassify},
+        {Op::OpSignBitSet, kClassify},
+        {Op::OpLessOrGreater, kClassify},
+        {Op::OpOrdered, kClassify},
+        {Op::OpUnordered, kClassify},
+        {Op::OpVectorExtractDynamic, "indexing with a computed index"},
+        {Op::OpVectorInsertDynamic, "indexing with a computed index"},
+        {Op::OpConvertPtrToU, kInteger},
+        {Op::OpConvertUToPtr, kInteger},
+        {Op::OpSatConvertSToU, kInteger},
+        {Op::OpSatConvertUToS, kInteger},
+        {Op::OpPtrCastToGeneric, kInteger},
+        {Op::OpGenericCastToPtr, kInteger},
+        {Op::OpGenericCastToPtrExplicit, kInteger},
+        {Op::OpIAddCarry, kInteger},
+        {Op::OpISubBorrow, kInteger},
+        {Op::OpUMulExtended, kInteger},
+        {Op::OpSMulExtended, kInteger},
+        {Op::OpIsNan, kClassify},
+        {Op::OpIsInf, kClassify},
+        {Op::OpAny, "reducing a bool vector"},
+        {Op::OpAll, "reducing a bool vector"},
+    };
+    static const char* const kTrig =
+        "trigonometric and hyperbolic functions besides sin, cos, atan";
+    static const char* const kParts = "splitting a float into parts";
+    static const char* const kGeometry = "geometry with two varying vectors";
+    static const char* const kPacking = "packing, integer and interpolation functions";
+    static const std::map<std::uint32_t, const char*> glsl = {
+        {GLSLstd450Trunc, "truncation (write floor() or ceil() for a known sign)"},
+        {GLSLstd450Tan, kTrig},
+        {GLSLstd450Asin, kTrig},
+        {GLSLstd450Acos, kTrig},
+        {GLSLstd450Sinh, kTrig},
+        {GLSLstd450Cosh, kTrig},
+        {GLSLstd450Tanh, kTrig},
+        {GLSLstd450Asinh, kTrig},
+        {GLSLstd450Acosh, kTrig},
+        {GLSLstd450Atanh, kTrig},
+        {GLSLstd450Modf, kParts},
+        {GLSLstd450ModfStruct, kParts},
+        {GLSLstd450Frexp, kParts},
+        {GLSLstd450FrexpStruct, kParts},
+        {GLSLstd450Ldexp, kParts},
+        {GLSLstd450Cross, kGeometry},
+        {GLSLstd450Distance, kGeometry},
+        {GLSLstd450Reflect, kGeometry},
+        {GLSLstd450Refract, kGeometry},
+        {GLSLstd450FaceForward, kGeometry},
+        {GLSLstd450Determinant, kMatrix},
+        {GLSLstd450MatrixInverse, kMatrix},
+    };
+    if (inst.opcode == Op::OpExtInst) {
+        const auto g = glsl.find(inst.operandWord(1));
+        if (g != glsl.end()) return g->second;
+        return blcRules().find(inst) != nullptr ? nullptr : kPacking;  // no float functions
+    }
+    const auto c = core.find(inst.opcode);
+    return c == core.end() ? nullptr : c->second;
 }
 
 }  // namespace blc::rules

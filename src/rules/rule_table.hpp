@@ -41,4 +41,9 @@ struct Rule {
 // The rule of `set` for `inst`, or nullptr when the set has none.
 const Rule* findRule(const RuleSet& set, const ir::Instruction& inst);
 
+// For an instruction that no set smooths, why (it is marked "deterministic only": its operands
+// must not vary); nullptr for the others. Every instruction that normalization can leave in the
+// entry has a blc rule or this mark.
+const char* deterministicOnly(const ir::Instruction& inst);
+
 }  // namespace blc::rules

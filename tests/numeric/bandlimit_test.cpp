@@ -119,6 +119,17 @@ const std::vector<RuleCase>& exactCases() {
         {"return min(x, 0.3);", [](double x) { return std::min(x, 0.3); }, at({0.3}), 1e4},
         {"return x * x;", [](double x) { return x * x; }, none, 1e4},
         {"return 3.0 * x - 1.0;", [](double x) { return 3.0 * x - 1.0; }, none, 1e4},
+        {"return ceil(x);", [](double x) { return std::ceil(x); }, integers, 1e2},
+        {"return round(x);", [](double x) { return std::round(x); },
+         [](double lo, double hi) {
+             std::vector<double> halves = integers(lo + 0.5, hi + 0.5);
+             for (double& h : halves) h -= 0.5;
+             return halves;
+         },
+         1e2},
+        {"return exp2(x);", [](double x) { return std::exp2(x); }, none, 4.0},
+        {"return degrees(x);", [](double x) { return x * 180.0 / std::numbers::pi; }, none, 1e4},
+        {"return x == 0.3 ? 1.0 : 0.0;", [](double) { return 0.0; }, none, 1e4},
     };
     return cases;
 }
@@ -283,6 +294,8 @@ TEST_CASE("approximate rules stay within their documented tolerance", "[lavapipe
         {"return pow(x, 2.5);", [](double x) { return std::pow(x, 2.5); }},
         {"return 1.0 / x;", [](double x) { return 1.0 / x; }},
         {"return -2.0 / x;", [](double x) { return -2.0 / x; }},
+        {"return log2(x);", [](double x) { return std::log2(x); }},
+        {"return atan(x);", [](double x) { return std::atan(x); }},
     };
     for (const Approximate& c : cases) {
         INFO(c.glsl);
@@ -341,6 +354,11 @@ void checkExtremes(const char* rules) {
         {"return pow(x, 3.0);", 0.0, 1e10},
         {"return 1.0 / x;", 1e-30, 1e30},
         {"return atan(x, 1.0);", -1e30, 1e30},
+        {"return atan(x);", -1e30, 1e30},
+        {"return ceil(x);", -1e30, 1e30},
+        {"return round(x);", -1e30, 1e30},
+        {"return exp2(x);", -1e30, 40.0, 40.0},
+        {"return log2(x);", 1e-30, 1e30},
     };
     const std::vector<double> means = {-1e4, -1.0,       -1e-6, 0.0,        1e-30, 1e-6,
                                        0.5,  1.0 - 1e-6, 1.0,   1.0 + 1e-6, 1e4};
