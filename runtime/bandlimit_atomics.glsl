@@ -66,10 +66,12 @@ vec2 blc_cos_moments(float m, float v) {
 }
 
 // Log-normal moments; the variance is computed as mean^2 (e^v - 1) to avoid cancellation.
+// Saturated at the largest float, where a huge v would overflow (0 * inf is kept from the
+// variance of a vanishing mean).
 vec2 blc_exp_moments(float m, float v) {
     if (v == 0.0) return vec2(exp(m), 0.0);
-    float mean = exp(m + 0.5 * v);
-    return vec2(mean, mean * mean * (exp(v) - 1.0));
+    float mean = min(exp(m + 0.5 * v), 3.4e38);
+    return vec2(mean, mean == 0.0 ? 0.0 : min(mean * mean * (exp(v) - 1.0), 3.4e38));
 }
 
 vec2 blc_abs_moments(float m, float v) {
@@ -503,4 +505,54 @@ vec2 blc_atan_moments(float m, float v) {
     if (v == 0.0) return vec2(atan(m), 0.0);
     float d = 1.0 / (1.0 + m * m);
     return vec2(atan(m) - (m * d) * (v * d), v * d * d);  // no inf * 0 for huge m
+}
+
+// ---- Li et al. 2020: the clamped domain (the li20 set, and blc's exp) -------------------------
+
+// The renormalised box kernel of Li et al. on [m - y.x, m + y.y] within the value's range
+// [a, b]: mass 1, mean m, variance y.x y.y / 3 = v, density y.y / (y.x (y.x + y.y)) left of m
+// and y.x / (y.y (y.x + y.y)) right. Far from the bounds it is the plain box of half-width
+// sqrt(3 v); a side nearer a bound is cut at it and the other widened; where both bounds are
+// that near the variance cannot be kept, and the box spans [a, b]. A side of length 0 (m on a
+// bound that the other side also nearly reaches) leaves no box: the value is then the point m.
+vec2 blc_box_extent(float m, float v, float a, float b) {
+    float s = sqrt(3.0 * v);
+    float left = m - a;
+    float right = b - m;
+    if (left < s && right < s) return vec2(max(left, 0.0), max(right, 0.0));
+    float near = clamp(min(left, right), 1e-6 * s, s);  // a box must have two sides
+    float far = min(3.0 * v / near, max(left, right));
+    return left < right ? vec2(near, far) : vec2(far, near);
+}
+
+// The box average of f from its antiderivative F at m - y.x, m, m + y.y.
+float blc_box_average(float lower, float middle, float upper, vec2 y) {
+    float total = y.x + y.y;
+    return y.y / (y.x * total) * (middle - lower) + y.x / (y.y * total) * (upper - middle);
+}
+
+// exp X for X in [a, b] (an end may be infinite), through the renormalised box. Saturates at
+// the largest float.
+vec2 blc_clamped_exp_moments(float m, float v, float a, float b) {
+    if (v == 0.0) return vec2(exp(m), 0.0);
+    m = clamp(m, a, b);  // the value never leaves its range
+    vec2 y = blc_box_extent(m, v, a, b);
+    if (y.x == 0.0 || y.y == 0.0) return vec2(exp(m), 0.0);
+    float mean = blc_box_average(exp(m - y.x), exp(m), exp(m + y.y), y);
+    float second = 0.5 * blc_box_average(exp(2.0 * (m - y.x)), exp(2.0 * m), exp(2.0 * (m + y.y)), y);
+    return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
+}
+
+// sin X for X in [a, b], through the renormalised box.
+vec2 blc_clamped_sin_moments(float m, float v, float a, float b) {
+    if (v == 0.0) return vec2(sin(m), 0.0);
+    m = clamp(m, a, b);
+    vec2 y = blc_box_extent(m, v, a, b);
+    if (y.x == 0.0 || y.y == 0.0) return vec2(sin(m), 0.0);
+    float lo = m - y.x;
+    float hi = m + y.y;
+    float mean = blc_box_average(-cos(lo), -cos(m), -cos(hi), y);
+    // sin^2 t = (1 - cos 2t) / 2, and cos 2t has the antiderivative sin(2t) / 2.
+    float second = 0.5 - 0.25 * blc_box_average(sin(2.0 * lo), sin(2.0 * m), sin(2.0 * hi), y);
+    return blc_from_second_moment(mean, second, v);
 }

@@ -34,6 +34,7 @@ add_library(blc STATIC
   rules/blc_rules.cpp
   rules/yb18_rules.cpp
   rules/dorn_rules.cpp
+  rules/li20_rules.cpp
   rules/monte_carlo_rules.cpp
   codegen/emitter.cpp
   codegen/runtime_library.cpp

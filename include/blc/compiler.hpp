@@ -53,13 +53,14 @@ struct RuleSet {
         Blc,         // the most accurate rule known for each instruction (the default)
         Dorn,        // Dorn et al. 2015: standard deviations propagated, means of library calls
         Yb18,        // Yang & Barnes 2018's adaptive Gaussian
+        Li20,        // Li et al. 2020's clamped domain (so far: the renormalised box)
         MonteCarlo,  // each instruction averaged over `samples` draws of its operands
     };
     Kind kind = Kind::Blc;
     unsigned samples = 0;  // MonteCarlo only
 };
 
-// "blc", "dorn", "yb18" or "mc:N" (N from 1 to 1024); nothing for any other name.
+// "blc", "dorn", "yb18", "li20" or "mc:N" (N from 1 to 1024); nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 

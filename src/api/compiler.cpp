@@ -62,6 +62,7 @@ std::optional<RuleSet> ruleSetFromName(std::string_view name) {
     if (name == "blc") return RuleSet{Kind::Blc, 0};
     if (name == "dorn") return RuleSet{Kind::Dorn, 0};
     if (name == "yb18") return RuleSet{Kind::Yb18, 0};
+    if (name == "li20") return RuleSet{Kind::Li20, 0};
     if (!name.starts_with("mc:") || name.size() == 3 || name.size() > 7) return std::nullopt;
     unsigned samples = 0;
     for (const char c : name.substr(3)) {
@@ -77,6 +78,7 @@ std::string ruleSetName(const RuleSet& rules) {
         case RuleSet::Kind::Blc: return "blc";
         case RuleSet::Kind::Dorn: return "dorn";
         case RuleSet::Kind::Yb18: return "yb18";
+        case RuleSet::Kind::Li20: return "li20";
         case RuleSet::Kind::MonteCarlo: return "mc:" + std::to_string(rules.samples);
     }
     return "blc";

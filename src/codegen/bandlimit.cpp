@@ -152,7 +152,9 @@ private:
             operands.push_back(m);
             w.value = m.mean;
         }
-        rules::RuleContext context{rules_.samples, {}};
+        rules::RuleContext context{rules_.samples, {}, {}};
+        for (std::size_t i = first; i < inst.operands.size(); ++i)
+            if (inst.operands[i].isId) context.ranges.push_back(hullOf(inst.operands[i].value));
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
         record(inst, result ? rule : nullptr);
@@ -164,6 +166,15 @@ private:
                         fallbackToMean_ ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
         moments_[inst.result] = *result;
+    }
+
+    analysis::Interval hullOf(Id value) const {
+        const auto r = ranges_.find(value);
+        if (r == ranges_.end() || r->second.empty()) return {};
+        analysis::Interval h = r->second[0];
+        for (const analysis::Interval& i : r->second)
+            h = {std::min(h.lo, i.lo), std::max(h.hi, i.hi)};
+        return h;
     }
 
     void record(const ir::Instruction& inst, const rules::Rule* rule) {

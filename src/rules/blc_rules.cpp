@@ -205,6 +205,7 @@ constexpr char kRoundEven[] = "blc_roundeven_moments";
 constexpr char kExp2[] = "blc_exp2_moments";
 constexpr char kLog2[] = "blc_log2_moments";
 constexpr char kAtan[] = "blc_atan_moments";
+constexpr char kClampedExp[] = "blc_clamped_exp_moments";
 
 // degrees and radians: a constant factor.
 Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
@@ -338,7 +339,9 @@ const RuleTables& blcRules() {
             {GLSLstd450Fma, {"product and sum", true, 6, fma}},
             {GLSLstd450Sin, {"Gaussian closed form", true, 12, unary<kSin>}},
             {GLSLstd450Cos, {"Gaussian closed form", true, 12, unary<kCos>}},
-            {GLSLstd450Exp, {"log-normal", true, 8, unary<kExp>}},
+            {GLSLstd450Exp,
+             {"log-normal, or the renormalised box on a bounded range", false, 30,
+              clampedDomain<kClampedExp, kExp>}},
             {GLSLstd450FAbs, {"folded normal", true, 25, unary<kAbs>}},
             {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
             {GLSLstd450Fract, {"erf sum or Fourier series", true, 120, unary<kFract>}},

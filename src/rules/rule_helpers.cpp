@@ -1,5 +1,7 @@
 #include "rules/rule_helpers.hpp"
 
+#include <cmath>
+
 namespace blc::rules {
 
 using spv::Op;
@@ -127,6 +129,20 @@ std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
     const Id x = vectorPart(vector);
     return Moments{inst.result, matrixFirst ? e.op(inst.opcode, inst.type, {mapped, x})
                                             : e.op(inst.opcode, inst.type, {x, mapped})};
+}
+
+std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
+                               const std::vector<Moments>& operands, const RuleContext& context,
+                               const char* clamped, const char* whole) {
+    const analysis::Interval range =
+        context.ranges.empty() ? analysis::Interval{} : context.ranges[0];
+    const Moments& x = operands[0];
+    if (range.empty() || (!std::isfinite(range.lo) && !std::isfinite(range.hi)))
+        return e.callPerComponent(whole, inst.type, {x.mean, x.var});
+    const Id f = e.floatType();
+    return e.callPerComponent(clamped, inst.type,
+                              {x.mean, x.var, e.constant(f, static_cast<float>(range.lo)),
+                               e.constant(f, static_cast<float>(range.hi))});
 }
 
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,

@@ -94,4 +94,17 @@ std::optional<Moments> smoothstep(Emitter& e, const ir::Instruction& inst,
     return smoothstepBy(e, inst, operands, context, kFunction);
 }
 
+// For a function of one argument whose range has a finite end: the runtime's
+// kClamped(m, v, a, b) on the range [a, b] (Li et al.'s renormalised box); otherwise
+// kWhole(m, v), the Gaussian on the whole line.
+std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
+                               const std::vector<Moments>& operands, const RuleContext& context,
+                               const char* clamped, const char* whole);
+
+template <const char* kClamped, const char* kWhole>
+std::optional<Moments> clampedDomain(Emitter& e, const ir::Instruction& inst,
+                                     const std::vector<Moments>& operands, RuleContext& context) {
+    return onRange(e, inst, operands, context, kClamped, kWhole);
+}
+
 }  // namespace blc::rules

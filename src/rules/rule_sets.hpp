@@ -21,6 +21,7 @@ struct RuleTables {
 const RuleTables& blcRules();
 const RuleTables& yb18Rules();
 const RuleTables& dornRules();
+const RuleTables& li20Rules();
 const RuleTables& monteCarloRules();
 
 }  // namespace blc::rules

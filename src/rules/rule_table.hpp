@@ -5,6 +5,7 @@
 // reported.
 #pragma once
 
+#include "analysis/ranges.hpp"
 #include "blc/compiler.hpp"
 #include "codegen/emitter.hpp"
 #include "ir/module.hpp"
@@ -20,7 +21,10 @@ using codegen::Moments;
 
 struct RuleContext {
     unsigned samples = 0;  // of the Monte Carlo rule
-    std::string why;       // set by a rule that does not apply to its operands
+    // Per operand (as `operands`), its interval from the range analysis, the hull over its
+    // components.
+    std::vector<analysis::Interval> ranges;
+    std::string why;  // set by a rule that does not apply to its operands
 };
 
 // Emits the rule's code. `inst` is the original instruction with its operands already replaced

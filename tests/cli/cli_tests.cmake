@@ -63,7 +63,7 @@ blc_cli_test(write_kernel EXIT 0 ARGS compile ${demo} --kernel -S -o -
 blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel --output-variance LINES 1
   STDERR "option '--output-variance' needs --mode bandlimited, and no --kernel")
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
-  STDERR "option '--rules' takes blc, dorn, yb18 or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
+  STDERR "option '--rules' takes blc, dorn, yb18, li20 or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "option '--rules' needs --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18

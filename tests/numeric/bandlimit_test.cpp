@@ -6,8 +6,8 @@
 
 #include <catch2/catch.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <numbers>
 
@@ -68,8 +68,8 @@ std::pair<double, double> quadrature(const std::function<double(double)>& f, dou
 }
 
 // For X of Yang & Barnes' tent density of variance v around m: half-width w = sqrt(6 v).
-std::pair<double, double> tentQuadrature(const std::function<double(double)>& f, double m,
-                                         double v, const Breaks& breaks) {
+std::pair<double, double> tentQuadrature(const std::function<double(double)>& f, double m, double v,
+                                         const Breaks& breaks) {
     const double w = std::sqrt(6.0 * v);
     auto density = [&](double x) { return std::max(w - std::abs(x - m), 0.0) / (w * w); };
     std::vector<double> points = breaks(m - w, m + w);
@@ -137,19 +137,19 @@ const std::vector<RuleCase>& exactCases() {
 const std::vector<double> kMeans = {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7};
 const std::vector<double> kVariances = {1e-12, 1e-6, 1e-2, 1.0, 1e2, 1e4};
 
-
 // Evaluates `glsl` (the body of float shade(float x)) band-limited at (m, v) points; returns
 // (mean, variance) per point.
 std::vector<std::pair<float, float>> moments(const std::string& glsl, const char* rules,
                                              const std::vector<std::pair<double, double>>& points) {
-    const CompileResult kernel = test::compileSourceOrFail(
-        "float shade(float x) { " + glsl + " }", bandlimited(rules));
+    const CompileResult kernel =
+        test::compileSourceOrFail("float shade(float x) { " + glsl + " }", bandlimited(rules));
     std::vector<float> inputs;
     for (const auto& [m, v] : points)
         inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
     const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
     std::vector<std::pair<float, float>> out;
-    for (std::size_t i = 0; i < points.size(); ++i) out.emplace_back(values[2 * i], values[2 * i + 1]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        out.emplace_back(values[2 * i], values[2 * i + 1]);
     return out;
 }
 
@@ -272,6 +272,9 @@ TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe]") {
 TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe]") {
     checkZeroVariance("dorn");
 }
+TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
+    checkZeroVariance("li20");
+}
 TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
     checkZeroVariance("mc:2");
 }
@@ -359,6 +362,11 @@ void checkExtremes(const char* rules) {
         {"return round(x);", -1e30, 1e30},
         {"return exp2(x);", -1e30, 40.0, 40.0},
         {"return log2(x);", 1e-30, 1e30},
+        // The clamped domain: exp and sin of a value bounded on one side, on a single point.
+        {"return exp(-(x * x));", -1e30, 1e30},
+        {"return sin(x * x);", -1e15, 1e15, 1e15},
+        {"return exp(clamp(x, 0.5, 0.5));", -1e30, 1e30},
+        {"return exp(fract(x) * 30.0);", -1e30, 1e30},
     };
     const std::vector<double> means = {-1e4, -1.0,       -1e-6, 0.0,        1e-30, 1e-6,
                                        0.5,  1.0 - 1e-6, 1.0,   1.0 + 1e-6, 1e4};
@@ -390,8 +398,8 @@ void checkExtremes(const char* rules) {
 TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lavapipe]") {
     checkExtremes("blc");
 }
-TEST_CASE("extreme inputs under yb18, dorn and mc:8", "[lavapipe]") {
-    for (const char* rules : {"yb18", "dorn", "mc:8"}) checkExtremes(rules);
+TEST_CASE("extreme inputs under yb18, dorn, li20 and mc:8", "[lavapipe]") {
+    for (const char* rules : {"yb18", "dorn", "li20", "mc:8"}) checkExtremes(rules);
 }
 
 TEST_CASE("yb18's composed rules stay within their documented tolerance", "[lavapipe]") {
@@ -446,10 +454,18 @@ TEST_CASE("dorn propagates standard deviations as documented", "[lavapipe]") {
         };
     };
     const std::vector<Expected> cases = {
-        {"return 3.0 * x - 1.0;", [](double m, double v) { return std::pair{3 * m - 1, 9 * v}; }},
-        {"return x * x;", [](double m, double v) { return std::pair{m * m, v * v}; }},
+        {"return 3.0 * x - 1.0;",
+         [](double m, double v) {
+             return std::pair{3 * m - 1, 9 * v};
+         }},
+        {"return x * x;",
+         [](double m, double v) {
+             return std::pair{m * m, v * v};
+         }},
         {"return x + sin(x);",
-         [](double m, double v) { return std::pair{m + std::sin(m) * std::exp(-v / 2), 4 * v}; }},
+         [](double m, double v) {
+             return std::pair{m + std::sin(m) * std::exp(-v / 2), 4 * v};
+         }},
         {"return sin(x);", gaussian([](double x) { return std::sin(x); }, none)},
         {"return abs(x);", gaussian([](double x) { return std::abs(x); }, at({0.0}))},
         {"return fract(x);",
@@ -507,9 +523,9 @@ TEST_CASE("mc:N agrees with quadrature within its sampling error", "[lavapipe]")
             const double meanError = 4.0 * std::sqrt(variance / n);
             const double scale = 1.0 + std::sqrt(variance + mean * mean);
             CHECK(std::abs(values[i].first - mean) <= meanError + 2e-5 * scale);
-            CHECK(std::abs(values[i].second - variance) <=
-                  4.0 * spreadOfSquares / std::sqrt(n) + meanError * meanError +
-                      4e-5 * scale * scale);
+            CHECK(std::abs(values[i].second - variance) <= 4.0 * spreadOfSquares / std::sqrt(n) +
+                                                               meanError * meanError +
+                                                               4e-5 * scale * scale);
         }
     }
 }
@@ -536,8 +552,7 @@ TEST_CASE("smooth: every smoothed parameter varies, and only those", "[lavapipe]
         const double cosMean = std::cos(t) * std::exp(-vt / 2);
         const double cosSecond = 0.5 + 0.5 * std::cos(2 * t) * std::exp(-2 * vt);
         const double mean = 2 * sinMean + cosMean;
-        const double variance =
-            4 * (sinSecond - sinMean * sinMean) + cosSecond - cosMean * cosMean;
+        const double variance = 4 * (sinSecond - sinMean * sinMean) + cosSecond - cosMean * cosMean;
 
         const std::vector<float> variant =
             test::evaluateOrFail(test::compileSourceOrFail(source, options), inputs);

@@ -76,8 +76,8 @@ CompileResult instrument(const CompileResult& kernel, std::vector<Probe>* probes
         for (unsigned c = 0; c < n; ++c) stored.emplace_back(inst.result, c);
     }
     const unsigned count = static_cast<unsigned>(stored.size());
-    instrumented.push_back(b.make(Op::OpIMul, uintType,
-                                  {ir::id(invocation), ir::id(b.constantUInt(count))}));
+    instrumented.push_back(
+        b.make(Op::OpIMul, uintType, {ir::id(invocation), ir::id(b.constantUInt(count))}));
     const Id base = instrumented.back().result;
     for (unsigned j = 0; j < count; ++j) {
         const auto [value, c] = stored[j];
@@ -136,9 +136,9 @@ TEST_CASE("every value lies in its interval", "[lavapipe]") {
                 const float v = values[point * probes.size() + j];
                 if (std::isnan(v) || probes[j].interval.contains(v)) continue;
                 if (outside++ < 5)
-                    UNSCOPED_INFO("%" << probes[j].value << "[" << probes[j].component << "] = " << v
-                                      << " outside [" << probes[j].interval.lo << ", "
-                                      << probes[j].interval.hi << "]");
+                    UNSCOPED_INFO("%" << probes[j].value << "[" << probes[j].component
+                                      << "] = " << v << " outside [" << probes[j].interval.lo
+                                      << ", " << probes[j].interval.hi << "]");
             }
         CHECK(outside == 0);
     }

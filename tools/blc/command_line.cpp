@@ -170,7 +170,7 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             const std::optional<RuleSet> rules = ruleSetFromName(v.substr(start, comma - start));
             if (!rules) {
                 usageError(
-                    "option '--methods' takes rule sets (blc, dorn, yb18, mc:N) separated "
+                    "option '--methods' takes rule sets (blc, dorn, yb18, li20, mc:N) separated "
                     "by commas, not '" +
                     v + "'");
                 return false;
@@ -183,8 +183,9 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
     } else if (name == "--rules") {
         const std::optional<RuleSet> rules = ruleSetFromName(v);
         if (!rules) {
-            usageError("option '--rules' takes blc, dorn, yb18 or mc:N (N from 1 to 1024), not '" +
-                       v + "'");
+            usageError(
+                "option '--rules' takes blc, dorn, yb18, li20 or mc:N (N from 1 to 1024), not '" +
+                v + "'");
             return false;
         }
         inv.options.rules = *rules;
@@ -384,7 +385,8 @@ Options of compile, render and eval:
   --smooth NAME[,NAME]  the entry's parameters that are Gaussian (default: the first one); the
                       others are deterministic
   --rules SET         the band-limiting rules: blc (the default, the most accurate known),
-                      dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), or mc:N (each
+                      dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
+                      2020's clamped domain, so far its renormalised box), or mc:N (each
                       instruction averaged over N samples of its operands, N from 1 to 1024)
 
 Options of compile:
