@@ -10,4 +10,4 @@ scenes=()
 for pattern in checkerboard circles color_circles quadratic_sine zigzag; do
   for parallax in none bumps ripples; do scenes+=("shaders/${pattern}_${parallax}.glsl"); done
 done
-./build/blc bench "${scenes[@]}" --methods blc,yb18,dorn,mc:16 -o bench/report "$@"
+./build/blc bench "${scenes[@]}" --methods blc,yb18,li20,dorn,mc:16 -o bench/report "$@"
