@@ -64,6 +64,13 @@ struct RuleSet {
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 
+// A rule set for the varying instructions of one source line (--rule-at FILE:LINE=SET).
+struct RuleAt {
+    std::string file;  // matches a source file whose path ends with it, at a '/' or whole
+    unsigned line = 0;
+    RuleSet rules;
+};
+
 struct CompileOptions {
     std::string entry = "shade";
     Kernel kernel = Kernel::Point;
@@ -79,6 +86,8 @@ struct CompileOptions {
     // fallback, the square of its varying operands' mean standard deviation.
     bool fallbackToMean = false;
     RuleSet rules;
+    // Other rule sets for chosen lines; a line named where no instruction varies is a warning.
+    std::vector<RuleAt> ruleAt;
     // Write the entry as a function to link into other modules, not as a compute kernel: an
     // exported SPIR-V function (capability Linkage) NAME_bl(T mean, T variance, other
     // parameters) returning the mean (Point: NAME(parameters) as normalized). Sampled kernels
@@ -127,6 +136,7 @@ struct RuleChoice {
     std::string domain;       // the argument's range within the instruction's domain, if it has
                               // one; "none: ..." when the two do not meet
     std::string rule;         // the rule's name; empty: none (an error or --fallback=mean)
+    std::string set;          // the rule set it was taken from
     bool exact = false;
     unsigned cost = 0;  // rough instructions per component beyond the original
 };

@@ -46,6 +46,7 @@ public:
           entry_(entry),
           fallbackToMean_(options.fallbackToMean),
           rules_(options.rules),
+          ruleAt_(options.ruleAt),
           sink_(sink),
           choices_(choices) {}
 
@@ -102,6 +103,10 @@ public:
                 apply(e, inst);
             }
         }
+        for (std::size_t i = 0; i < ruleAt_.size(); ++i)
+            if (ruleAtUsed_.count(i) == 0)
+                sink_({Severity::Warning, ruleAt_[i].file, ruleAt_[i].line, 0,
+                       "--rule-at names a line where no instruction varies; it has no effect"});
         if (!unsupported_.empty() && !fallbackToMean_) return Status::Unsupported;
         std::vector<ir::Instruction> body = std::move(e.variables());
         for (ir::Instruction& i : e.body()) body.push_back(std::move(i));
@@ -140,8 +145,26 @@ private:
         e.op(Op::OpStore, 0, {pointer, e.materialize(value.var, e.typeOf(value.mean))});
     }
 
+    // The rule set for an instruction: --rule-at's for its line, else the shader's.
+    RuleSet setFor(const ir::Instruction& inst) {
+        if (!inst.loc.valid()) return rules_;
+        const std::string& file = module_.stringOf(inst.loc.file);
+        for (std::size_t i = 0; i < ruleAt_.size(); ++i) {
+            const RuleAt& at = ruleAt_[i];
+            const bool fileMatches =
+                file == at.file || (file.size() > at.file.size() && file.ends_with(at.file) &&
+                                    file[file.size() - at.file.size() - 1] == '/');
+            if (fileMatches && inst.loc.line == at.line) {
+                ruleAtUsed_.insert(i);
+                return at.rules;
+            }
+        }
+        return rules_;
+    }
+
     void apply(Emitter& e, const ir::Instruction& inst) {
-        const rules::Rule* rule = rules::findRule(rules_, inst);
+        const RuleSet set = setFor(inst);
+        const rules::Rule* rule = rules::findRule(set, inst);
         ir::Instruction remapped = inst;
         std::vector<Moments> operands;
         const std::size_t first = inst.opcode == Op::OpExtInst ? 2 : 0;
@@ -152,14 +175,14 @@ private:
             operands.push_back(m);
             w.value = m.mean;
         }
-        rules::RuleContext context{rules_.samples, {}, {}};
+        rules::RuleContext context{set.samples, {}, {}};
         for (std::size_t i = first; i < inst.operands.size(); ++i)
             if (inst.operands[i].isId) context.ranges.push_back(hullOf(inst.operands[i].value));
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
-        record(inst, result ? rule : nullptr);
+        record(inst, result ? rule : nullptr, set);
         if (!result) {
-            report(inst, rule == nullptr ? "" : context.why);
+            report(inst, rule == nullptr ? "" : context.why, set);
             e.keep(remapped);
             result =
                 Moments{inst.result,
@@ -177,7 +200,7 @@ private:
         return h;
     }
 
-    void record(const ir::Instruction& inst, const rules::Rule* rule) {
+    void record(const ir::Instruction& inst, const rules::Rule* rule, const RuleSet& set) {
         if (choices_ == nullptr) return;
         RuleChoice c;
         if (inst.loc.valid()) {
@@ -198,6 +221,7 @@ private:
             c.domain = empty ? "none: the argument is never in " + analysis::describe({domain})
                              : analysis::describe(within);
         }
+        c.set = ruleSetName(set);
         if (rule != nullptr) {
             c.rule = rule->name;
             c.exact = rule->exact;
@@ -207,7 +231,7 @@ private:
     }
 
     // Each unsupported instruction once per source line, with what the user can do.
-    void report(const ir::Instruction& inst, const std::string& why) {
+    void report(const ir::Instruction& inst, const std::string& why, const RuleSet& rules) {
         const char* mark = rules::deterministicOnly(inst);
         const std::string marked =
             mark != nullptr ? std::string(" (") + mark + ": deterministic only)" : "";
@@ -216,9 +240,9 @@ private:
         if (!unsupported_.insert({inst.loc.file, inst.loc.line, what}).second) return;
         // A rule set other than blc may lack a rule that blc has.
         const bool blcHasOne =
-            rules_.kind != RuleSet::Kind::Blc && rules::findRule(RuleSet{}, inst) != nullptr;
+            rules.kind != RuleSet::Kind::Blc && rules::findRule(RuleSet{}, inst) != nullptr;
         const std::string set =
-            rules_.kind == RuleSet::Kind::Blc ? "" : " in the " + ruleSetName(rules_) + " rules";
+            rules.kind == RuleSet::Kind::Blc ? "" : " in the " + ruleSetName(rules) + " rules";
         const std::string remedy =
             fallbackToMean_ ? "; evaluated at the mean (--fallback=mean)"
             : blcHasOne     ? "; use --rules blc, or evaluate it at the mean with --fallback=mean"
@@ -237,6 +261,8 @@ private:
     const EntrySignature& entry_;
     const bool fallbackToMean_;
     const RuleSet rules_;
+    const std::vector<RuleAt>& ruleAt_;
+    std::set<std::size_t> ruleAtUsed_;  // indices into ruleAt_ that matched an instruction
     const DiagnosticConsumer& sink_;
     std::vector<RuleChoice>* choices_;
     std::unordered_map<Id, analysis::Range> ranges_;

@@ -130,10 +130,8 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
             const Id point =
                 components == 1 ? points[0] : e.builder().constantComposite(operandType, points);
             if (d.probability) {
-                const Id boolType =
-                    components == 1 ? e.builder().typeBool()
-                                    : e.builder().typeVector(e.builder().typeBool(), components);
-                words[d.word].value = e.op(Op::OpFOrdLessThan, boolType, {point, d.moments->mean});
+                words[d.word].value =
+                    e.op(Op::OpFOrdLessThan, boolsLike(operandType), {point, d.moments->mean});
             } else {
                 words[d.word].value = e.add(d.moments->mean, e.mul(d.deviation, point));
             }

@@ -65,7 +65,7 @@ blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
   STDERR "option '--rules' takes blc, dorn, yb18, li20 or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
-  LINES 1 STDERR "option '--rules' needs --mode bandlimited")
+  LINES 1 STDERR "options '--rules' and '--rule-at' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
   STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for Log of a varying value; use --rules blc")
 blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,q LINES 2
@@ -181,6 +181,16 @@ blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
 blc_cli_test(bench_methods_unknown EXIT 1 ARGS bench shaders/default.glsl --methods blc,foo -o ${cli_out}/b
   LINES 1 STDERR "option '--methods' takes rule sets")
 blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.glsl --report
-  STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
+  STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
+# The worked example: blc's renormalised box (0.4215), and the Gaussian of yb18 for line 3 alone.
+blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+blc_cli_test(rule_at_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+blc_cli_test(rule_at_unused EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at worked_example.glsl:9=yb18 STDIN ${points}/worked_example.txt
+  STDERR "^worked_example.glsl:9: warning: --rule-at names a line where no instruction varies; it has no effect\n$")
+blc_cli_test(rule_at_malformed EXIT 1 ARGS compile ${points}/worked_example.glsl --rule-at line3=yb18
+  LINES 1 STDERR "option '--rule-at' takes FILE:LINE=SET")

@@ -45,6 +45,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--gt-spp", true, {Command::Bench}},
     {"--rules", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--smooth", true, {Command::Compile, Command::Render, Command::Eval}},
+    {"--rule-at", true, {Command::Compile, Command::Render, Command::Eval}},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
@@ -180,6 +181,19 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         }
     } else if (name == "--gt-spp") {
         return parseNumber<unsigned>(name, v, 16, 1U << 20, &inv.samples);
+    } else if (name == "--rule-at") {
+        static const std::regex form(R"((.+):(\d{1,9})=(.+))");
+        std::smatch m;
+        const std::optional<RuleSet> rules =
+            std::regex_match(v, m, form) ? ruleSetFromName(m[3].str()) : std::nullopt;
+        if (!rules || std::stoul(m[2]) == 0) {
+            usageError(
+                "option '--rule-at' takes FILE:LINE=SET with SET one of blc, dorn, yb18, "
+                "li20, mc:N, not '" +
+                v + "'");
+            return false;
+        }
+        inv.options.ruleAt.push_back({m[1].str(), static_cast<unsigned>(std::stoul(m[2])), *rules});
     } else if (name == "--rules") {
         const std::optional<RuleSet> rules = ruleSetFromName(v);
         if (!rules) {
@@ -348,8 +362,9 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--output-variance' needs --mode bandlimited, and no --kernel");
         return std::nullopt;
     }
-    if (inv.options.rules.kind != RuleSet::Kind::Blc && inv.mode != Mode::Bandlimited) {
-        usageError("option '--rules' needs --mode bandlimited");
+    if ((inv.options.rules.kind != RuleSet::Kind::Blc || !inv.options.ruleAt.empty()) &&
+        inv.mode != Mode::Bandlimited) {
+        usageError("options '--rules' and '--rule-at' need --mode bandlimited");
         return std::nullopt;
     }
     if (inv.samples != 0 && inv.command != Command::Bench && inv.mode != Mode::Supersample &&
@@ -384,6 +399,8 @@ Options of compile, render and eval:
                       (a warning, not an error)
   --smooth NAME[,NAME]  the entry's parameters that are Gaussian (default: the first one); the
                       others are deterministic
+  --rule-at FILE:LINE=SET  the rule set for the varying instructions of one source line
+                      (repeatable; FILE matches the end of a path at a '/')
   --rules SET         the band-limiting rules: blc (the default, the most accurate known),
                       dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
                       2020's clamped domain, so far its renormalised box), or mc:N (each

@@ -32,8 +32,8 @@ void printReport(const CompileResult& r, const RuleSet& rules) {
         if (c.rule.empty())
             std::cout << "  no rule\n";
         else
-            std::cout << "  rule '" << c.rule << "' (" << (c.exact ? "exact" : "approximate")
-                      << ", cost " << c.cost << ")\n";
+            std::cout << "  rule '" << c.rule << "' of " << c.set << " ("
+                      << (c.exact ? "exact" : "approximate") << ", cost " << c.cost << ")\n";
     }
 }
 
