@@ -13,6 +13,7 @@ packages=(
   vulkan-validationlayers           # validation in the test suite
   libopenimageio-dev libglm-dev     # images; double-precision references in tests
   catch2 llvm-14-tools              # unit tests, FileCheck
+  nlohmann-json3-dev                # variant files
   clang-format clang-tidy           # formatting and lint checks (ctest runs them)
 )
 missing=()

@@ -8,6 +8,7 @@ add_library(blc STATIC
   api/compiler.cpp
   api/diagnostic.cpp
   api/evaluate.cpp
+  api/variant_file.cpp
   ir/module.cpp
   ir/reader.cpp
   ir/writer.cpp
@@ -59,7 +60,8 @@ target_include_directories(blc
 target_compile_definitions(blc PRIVATE BLC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(blc PRIVATE
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
-  SPIRV-Tools-opt SPIRV-Tools-static Vulkan::Vulkan PkgConfig::OpenImageIO)
+  SPIRV-Tools-opt SPIRV-Tools-static Vulkan::Vulkan PkgConfig::OpenImageIO
+  nlohmann_json::nlohmann_json)
 
 # GLSL.std.450 instruction names, from SPIRV-Headers' grammar (for statistics and reports).
 find_file(BLC_GLSL_STD_450_GRAMMAR extinst.glsl.std.450.grammar.json PATHS /usr/include/spirv/unified1 REQUIRED)

@@ -151,6 +151,22 @@ struct CompileResult {
     std::vector<RuleChoice> rules;          // Bandlimited: per varying instruction, in order
 };
 
+// A variant file: the rules for a whole shader and for chosen source lines, in JSON:
+//   {"blc_variant": 1, "rules": "blc",
+//    "at": [{"file": "plane/lighting.glsl", "line": 23, "rules": "mc:16"}]}
+// "rules" (optional, default blc) names a rule set as --rules does; each entry of "at" (optional)
+// is one --rule-at. Source locations, not instruction ids, are the key: they survive a change
+// elsewhere in the shader.
+struct Variant {
+    RuleSet rules;
+    std::vector<RuleAt> at;
+};
+
+// Reads a variant file; nothing, after a diagnostic naming the file and what is wrong, if it
+// cannot be read or is not one.
+std::optional<Variant> readVariantFile(const std::string& path,
+                                       const DiagnosticConsumer& diagnostics);
+
 // Floats per input point of a kernel: every parameter's mean, then the variances of the
 // smoothed parameters.
 unsigned inputStride(const EntrySignature& entry);

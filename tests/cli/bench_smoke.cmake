@@ -1,12 +1,14 @@
-# A small blc bench run (two scenes, a tiny image, few samples): the report's files are written
+# A small blc bench run (two checkerboard scenes, a tiny image, few samples, two rule sets and a
+# variant file for a line of their pattern): the report's files are written
 # and well formed. results.csv has its header and one row of 15 fields per scene and method;
 # every image index.html shows exists; index.html has a plot per scene; results.md starts with
 # the summary table, which the command also prints.
 cmake_minimum_required(VERSION 3.25)  # lists keep their empty elements (CMP0007)
 set(dir ${OUT_DIR}/bench)
 file(REMOVE_RECURSE ${dir})
-execute_process(COMMAND ${BLC} bench shaders/checkerboard_none.glsl shaders/default.glsl
-                        --size 24x16 --gt-spp 64 --methods blc,yb18 -o ${dir}
+execute_process(COMMAND ${BLC} bench shaders/checkerboard_none.glsl shaders/checkerboard_ripples.glsl
+                        --size 24x16 --gt-spp 64
+                        --methods blc,yb18,tests/cli/points/checkerboard_variant.json -o ${dir}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "blc bench failed (${rc}):\n${err}")
@@ -14,15 +16,15 @@ endif()
 if(NOT err STREQUAL "")
   message(FATAL_ERROR "progress or messages on a stderr that is no terminal:\n${err}")
 endif()
-if(NOT out MATCHES "^Measured by `blc bench`.*\\| variant \\| scenes \\|.*\\| blc \\| 2 \\|.*\\| yb18 \\| 2 \\|")
+if(NOT out MATCHES "^Measured by `blc bench`.*\\| variant \\| scenes \\|.*\\| blc \\| 2 \\|.*\\| yb18 \\| 2 \\|.*\\| checkerboard_variant \\| 2 \\|")
   message(FATAL_ERROR "unexpected summary:\n${out}")
 endif()
 
 file(STRINGS ${dir}/results.csv rows)
 list(LENGTH rows count)
-# 2 scenes x (original, 6 supersampling counts, 2 rule sets), and the header.
-if(NOT count EQUAL 19)
-  message(FATAL_ERROR "results.csv has ${count} lines, not 19")
+# 2 scenes x (original, 6 supersampling counts, 2 rule sets, 1 variant file), and the header.
+if(NOT count EQUAL 21)
+  message(FATAL_ERROR "results.csv has ${count} lines, not 21")
 endif()
 list(GET rows 0 header)
 if(NOT header STREQUAL "scene,method,spp,rms,rms_8bit,psnr_db,frame_ms,time_ratio,compile_ms,pareto,equal_time_spp,equal_time_error_ratio,equal_error_spp,equal_error_reached,equal_error_speedup")

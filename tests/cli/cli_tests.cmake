@@ -65,7 +65,7 @@ blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
   STDERR "option '--rules' takes blc, dorn, yb18, li20 or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
-  LINES 1 STDERR "options '--rules' and '--rule-at' need --mode bandlimited")
+  LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
   STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for Log of a varying value; use --rules blc")
 blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,q LINES 2
@@ -194,3 +194,14 @@ blc_cli_test(rule_at_unused EXIT 0 ARGS eval ${points}/worked_example.glsl --mod
   STDERR "^worked_example.glsl:9: warning: --rule-at names a line where no instruction varies; it has no effect\n$")
 blc_cli_test(rule_at_malformed EXIT 1 ARGS compile ${points}/worked_example.glsl --rule-at line3=yb18
   LINES 1 STDERR "option '--rule-at' takes FILE:LINE=SET")
+# Variant files: one line's rules, the whole shader's, and malformed files.
+blc_cli_test(variant_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --variant ${points}/worked_example_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+blc_cli_test(variant_shader EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --variant ${points}/all_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+blc_cli_test(variant_overridden EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --variant ${points}/all_yb18.json --rules li20 STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+blc_cli_test(variant_no_line EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_no_line.json
+  LINES 2 STDERR "^tests/cli/points/variant_no_line.json: error: entry 1 of \"at\": it needs \"file\" \\(a string\\), \"line\" \\(from 1\\) and \"rules\"\n")
+blc_cli_test(variant_not_json EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_not_json.json
+  LINES 2 STDERR "^tests/cli/points/variant_not_json.json: error: not JSON")

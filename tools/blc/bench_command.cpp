@@ -56,15 +56,26 @@ struct Method {
     std::string name;
     Kernel kernel;
     unsigned spp;  // 1 for the original, the sample count for supersampling, else 0
-    RuleSet rules;
+    Variant rules;
 };
 
-std::vector<Method> methodsOf(const Invocation& inv) {
+// The original, supersampling, then each --methods entry: a rule set, or a variant file named
+// by its file's stem. Nothing after a diagnostic for a bad variant file.
+std::optional<std::vector<Method>> methodsOf(const Invocation& inv,
+                                             const DiagnosticConsumer& diagnostics) {
     std::vector<Method> methods = {{"original", Kernel::Point, 1, {}}};
     for (const unsigned spp : kSupersampling)
         methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}});
-    for (const RuleSet& rules : inv.methods)
-        methods.push_back({ruleSetName(rules), Kernel::Bandlimited, 0, rules});
+    for (const std::string& name : inv.methods) {
+        if (const std::optional<RuleSet> rules = ruleSetFromName(name)) {
+            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}});
+            continue;
+        }
+        const std::optional<Variant> variant = readVariantFile(name, diagnostics);
+        if (!variant) return std::nullopt;
+        methods.push_back(
+            {std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0, *variant});
+    }
     return methods;
 }
 
@@ -77,8 +88,12 @@ std::string fileName(std::string name) {
 
 class Bench {
 public:
-    Bench(const Invocation& inv, Evaluator& evaluator, const DiagnosticConsumer& diagnostics)
-        : inv_(inv), evaluator_(evaluator), diagnostics_(diagnostics) {}
+    Bench(const Invocation& inv, std::vector<Method> methods, Evaluator& evaluator,
+          const DiagnosticConsumer& diagnostics)
+        : inv_(inv),
+          methods_(std::move(methods)),
+          evaluator_(evaluator),
+          diagnostics_(diagnostics) {}
 
     Status scene(const std::string& shader, std::size_t index, Progress& progress,
                  bench::SceneResult* out) {
@@ -117,11 +132,12 @@ public:
         if (!writeImage((dir / "groundtruth.png").string(), truthImage, diagnostics_))
             return Status::UsageOrIo;
 
-        for (const Method& method : methodsOf(inv_)) {
+        for (const Method& method : methods_) {
             progress.step(name, index, inv_.inputs.size(), method.name);
             CompileOptions o = inv_.options;
             o.kernel = method.kernel;
-            o.rules = method.rules;
+            o.rules = method.rules.rules;
+            o.ruleAt = method.rules.at;
             const Clock::time_point start = Clock::now();
             const CompileResult kernel = compileFile(shader, o, diagnostics_);
             const double compileSeconds = secondsSince(start);
@@ -164,6 +180,7 @@ public:
 
 private:
     const Invocation& inv_;
+    const std::vector<Method> methods_;
     Evaluator& evaluator_;
     const DiagnosticConsumer& diagnostics_;
 };
@@ -171,6 +188,8 @@ private:
 }  // namespace
 
 Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    const std::optional<std::vector<Method>> methods = methodsOf(inv, diagnostics);
+    if (!methods) return Status::UsageOrIo;
     EvaluatorOptions device;
     device.device = inv.device;
     std::unique_ptr<Evaluator> evaluator = Evaluator::open(device, diagnostics);
@@ -186,8 +205,8 @@ Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     std::vector<bench::SceneResult> scenes;
     Status status = Status::Ok;
     {
-        Progress progress(inv.inputs.size() * (1 + methodsOf(inv).size()));
-        Bench bench(inv, *evaluator, diagnostics);
+        Progress progress(inv.inputs.size() * (1 + methods->size()));
+        Bench bench(inv, *methods, *evaluator, diagnostics);
         for (std::size_t i = 0; i < inv.inputs.size() && status == Status::Ok; ++i) {
             scenes.emplace_back();
             status = bench.scene(inv.inputs[i], i, progress, &scenes.back());

@@ -46,6 +46,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--rules", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--smooth", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--rule-at", true, {Command::Compile, Command::Render, Command::Eval}},
+    {"--variant", true, {Command::Compile, Command::Render, Command::Eval}},
     {"-S", false, {Command::Compile}},
     {"--print-after-all", false, {Command::Compile}},
     {"--stats", false, {Command::Compile}},
@@ -168,19 +169,21 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         std::size_t start = 0;
         while (start <= v.size()) {
             const std::size_t comma = std::min(v.find(',', start), v.size());
-            const std::optional<RuleSet> rules = ruleSetFromName(v.substr(start, comma - start));
-            if (!rules) {
+            const std::string method = v.substr(start, comma - start);
+            if (!ruleSetFromName(method) && !method.ends_with(".json")) {
                 usageError(
-                    "option '--methods' takes rule sets (blc, dorn, yb18, li20, mc:N) separated "
-                    "by commas, not '" +
+                    "option '--methods' takes rule sets (blc, dorn, yb18, li20, mc:N) and "
+                    "variant files (.json) separated by commas, not '" +
                     v + "'");
                 return false;
             }
-            inv.methods.push_back(*rules);
+            inv.methods.push_back(method);
             start = comma + 1;
         }
     } else if (name == "--gt-spp") {
         return parseNumber<unsigned>(name, v, 16, 1U << 20, &inv.samples);
+    } else if (name == "--variant") {
+        inv.variant = v;
     } else if (name == "--rule-at") {
         static const std::regex form(R"((.+):(\d{1,9})=(.+))");
         std::smatch m;
@@ -362,9 +365,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--output-variance' needs --mode bandlimited, and no --kernel");
         return std::nullopt;
     }
-    if ((inv.options.rules.kind != RuleSet::Kind::Blc || !inv.options.ruleAt.empty()) &&
+    if ((inv.options.rules.kind != RuleSet::Kind::Blc || !inv.options.ruleAt.empty() ||
+         !inv.variant.empty()) &&
         inv.mode != Mode::Bandlimited) {
-        usageError("options '--rules' and '--rule-at' need --mode bandlimited");
+        usageError("options '--rules', '--rule-at' and '--variant' need --mode bandlimited");
         return std::nullopt;
     }
     if (inv.samples != 0 && inv.command != Command::Bench && inv.mode != Mode::Supersample &&
@@ -373,6 +377,18 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         return std::nullopt;
     }
     return inv;
+}
+
+bool optionsWithVariant(const Invocation& inv, CompileOptions* options,
+                        const DiagnosticConsumer& diagnostics) {
+    *options = inv.options;
+    if (inv.variant.empty()) return true;
+    const std::optional<Variant> variant = readVariantFile(inv.variant, diagnostics);
+    if (!variant) return false;
+    if (inv.options.rules.kind == RuleSet::Kind::Blc) options->rules = variant->rules;
+    // The command line's lines first: the first entry that matches a line decides.
+    options->ruleAt.insert(options->ruleAt.end(), variant->at.begin(), variant->at.end());
+    return true;
 }
 
 std::string helpText() {
@@ -401,6 +417,8 @@ Options of compile, render and eval:
                       others are deterministic
   --rule-at FILE:LINE=SET  the rule set for the varying instructions of one source line
                       (repeatable; FILE matches the end of a path at a '/')
+  --variant FILE      the rule sets of a variant file (JSON, see the README); --rules and
+                      --rule-at override it
   --rules SET         the band-limiting rules: blc (the default, the most accurate known),
                       dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
                       2020's clamped domain, so far its renormalised box), or mc:N (each
@@ -446,7 +464,8 @@ variances for bandlimited).
 
 Options of bench (and -I, -D, --entry, --exact, --fallback of compile):
   -o DIR              the report: index.html, results.md, results.csv, the images
-  --methods LIST      the band-limited rule sets to measure, comma-separated (default: blc);
+  --methods LIST      the band-limited rule sets and variant files (.json) to measure,
+                      comma-separated (default: blc);
                       the original and supersampling at 2 to 64 samples are always measured
   --gt-spp N          ground truth's samples per pixel (default: 1000)
   --size WxH, --sigma S, --device NAME   as for render

@@ -28,6 +28,7 @@ struct Invocation {
     bool stats = false;
     bool kernel = false;  // compile: the compute kernel, not the exported function
     bool report = false;  // compile: the rule chosen for each varying instruction
+    std::string variant;  // a variant file, read when the command runs
     CompileOptions options;
     // render and eval
     Mode mode = Mode::Original;
@@ -41,11 +42,17 @@ struct Invocation {
     std::string device;
     std::string cacheDir;
     // bench: the band-limited variants to measure; `samples` is ground truth's
-    std::vector<RuleSet> methods = {RuleSet{}};
+    std::vector<std::string> methods = {"blc"};  // rule set names and variant files
     // compare
     std::string heatmap;
     double heatmapScale = 0.25;
 };
+
+// The invocation's compile options with its variant file's rule sets applied; --rules and
+// --rule-at given on the command line take precedence. False after a diagnostic if the file is
+// bad.
+bool optionsWithVariant(const Invocation& inv, CompileOptions* options,
+                        const DiagnosticConsumer& diagnostics);
 
 // Parses argv; on a usage error prints one line to stderr and returns nothing.
 std::optional<Invocation> parse(const std::vector<std::string>& args);

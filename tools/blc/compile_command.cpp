@@ -40,7 +40,8 @@ void printReport(const CompileResult& r, const RuleSet& rules) {
 }  // namespace
 
 Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
-    CompileOptions options = inv.options;
+    CompileOptions options;
+    if (!optionsWithVariant(inv, &options, diagnostics)) return Status::UsageOrIo;
     options.kernel = kernelFor(inv.mode);
     options.exportFunction = !inv.kernel && !isSampled(options.kernel);
     if (inv.printAfterAll)

@@ -20,7 +20,8 @@ struct Prepared {
 
 // Compiles the kernel of the invocation's mode and opens the device.
 Status prepare(const Invocation& inv, const DiagnosticConsumer& diagnostics, Prepared* out) {
-    CompileOptions options = inv.options;
+    CompileOptions options;
+    if (!optionsWithVariant(inv, &options, diagnostics)) return Status::UsageOrIo;
     options.kernel = kernelFor(inv.mode);
     out->kernel = compileFile(inv.inputs[0], options, diagnostics);
     if (out->kernel.status != Status::Ok) return out->kernel.status;
