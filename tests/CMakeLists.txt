@@ -24,6 +24,7 @@ add_executable(blc_numeric_tests
   unit/main.cpp
   unit/glslang_module.cpp
   numeric/lavapipe.cpp
+  numeric/quadrature.cpp
   numeric/normalization_test.cpp
   numeric/ground_truth_test.cpp
   numeric/scene_reference_test.cpp

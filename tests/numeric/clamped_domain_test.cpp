@@ -2,46 +2,29 @@
 // analysis gives, against Gaussian quadrature, on the worked example of rules.md and on the
 // three functions of the paper's supplement, figure 1.
 #include "lavapipe.hpp"
+#include "quadrature.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <functional>
-#include <numbers>
 
 namespace {
 
 using namespace blc;
 
-// E[f(X)] for X ~ N(m, v) by Simpson's rule over m +- 12 sigma (f smooth).
+// E[f(X)] for X ~ N(m, v).
 double gaussianMean(const std::function<double(double)>& f, double m, double v) {
-    const double s = std::sqrt(v);
-    const int n = 20000;
-    const double lo = m - 12.0 * s;
-    const double h = 24.0 * s / n;
-    double sum = 0.0;
-    for (int i = 0; i <= n; ++i) {
-        const double x = lo + i * h;
-        const double w = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
-        sum += w * f(x) * std::exp(-0.5 * (x - m) * (x - m) / v);
-    }
-    return sum * h / 3.0 / (s * std::sqrt(2.0 * std::numbers::pi));
+    return test::quadrature(f, m, std::sqrt(v), test::none).first;
 }
 
-// The band-limited means of `glsl` (the body of float shade(float x)) at (m, v) points.
+// The band-limited means of `glsl` (the body of float shade(float x)) at means `ms`, variance v.
 std::vector<float> means(const std::string& glsl, const char* rules, const std::vector<double>& ms,
                          double v) {
-    CompileOptions options;
-    options.kernel = Kernel::Bandlimited;
-    options.rules = *ruleSetFromName(rules);
-    const CompileResult kernel =
-        test::compileSourceOrFail("float shade(float x) { " + glsl + " }", options);
-    std::vector<float> inputs;
-    for (const double m : ms)
-        inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
-    const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+    std::vector<std::pair<double, double>> points;
+    for (const double m : ms) points.emplace_back(m, v);
     std::vector<float> out;
-    for (std::size_t i = 0; i < ms.size(); ++i) out.push_back(values[2 * i]);
+    for (const auto& [mean, variance] : test::moments(glsl, rules, points)) out.push_back(mean);
     return out;
 }
 

@@ -1,0 +1,39 @@
+// Double-precision references for the band-limiting tests: expectations of a function of a
+// Gaussian (or of Yang & Barnes' tent) by Simpson's rule split at the function's jumps, and the
+// band-limited variant's moments at (mean, variance) points on lavapipe.
+#pragma once
+
+#include "blc/compiler.hpp"
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace blc::test {
+
+// Where a function jumps or kinks within [lo, hi].
+using Breaks = std::function<std::vector<double>(double, double)>;
+std::vector<double> none(double, double);
+std::vector<double> integers(double lo, double hi);
+Breaks at(std::vector<double> points);
+
+// E[f(X)] and Var[f(X)] for X ~ N(m, s^2), over m +- 12 s (cut at `lowest`, the end of f's
+// domain).
+std::pair<double, double> quadrature(const std::function<double(double)>& f, double m, double s,
+                                     const Breaks& breaks, double lowest = -INFINITY);
+
+// The same for X of Yang & Barnes' tent density of variance v around m (half-width sqrt(6 v)).
+std::pair<double, double> tentQuadrature(const std::function<double(double)>& f, double m, double v,
+                                         const Breaks& breaks);
+
+// Options of the band-limited kernel under a rule set.
+CompileOptions bandlimited(const char* rules = "blc");
+
+// The band-limited variant of `glsl` (the body of float shade(float x)) at (m, v) points:
+// (mean, variance) per point.
+std::vector<std::pair<float, float>> moments(const std::string& glsl, const char* rules,
+                                             const std::vector<std::pair<double, double>>& points);
+
+}  // namespace blc::test
