@@ -556,3 +556,34 @@ vec2 blc_clamped_sin_moments(float m, float v, float a, float b) {
     float second = 0.5 - 0.25 * blc_box_average(sin(2.0 * lo), sin(2.0 * m), sin(2.0 * hi), y);
     return blc_from_second_moment(mean, second, v);
 }
+
+// mod(K, c) for an integer-valued K of mean m and variance v: K taken as the normal N(m, v)
+// discretized, P(K = k) proportional to its mass within 1/2 of k, over the integers within 8
+// standard deviations (at most 33 of them; wider, the Gaussian fract of K / c is used).
+vec2 blc_integer_mod_moments(float m, float v, float c) {
+    if (v == 0.0) return vec2(mod(m, c), 0.0);
+    float s = sqrt(v);
+    if (s > 2.0) {
+        vec2 f = blc_fract_moments(m / c, v / (c * c));
+        return vec2(c * f.x, c * c * f.y);
+    }
+    float first = floor(m - 8.0 * s + 0.5);
+    float mass = 0.0;
+    float mean = 0.0;
+    float second = 0.0;
+    float below = blc_normal_cdf((first - 0.5 - m) / s);
+    for (int i = 0; i < 33; ++i) {
+        float k = first + float(i);
+        if (k > m + 8.0 * s + 0.5) break;
+        float above = blc_normal_cdf((k + 0.5 - m) / s);
+        float p = max(above - below, 0.0);
+        float g = mod(k, c);
+        mass += p;
+        mean += p * g;
+        second += p * g * g;
+        below = above;
+    }
+    if (mass <= 0.0) return vec2(mod(floor(m + 0.5), c), 0.0);
+    mean /= mass;
+    return vec2(mean, max(second / mass - mean * mean, 0.0));
+}

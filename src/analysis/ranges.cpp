@@ -353,6 +353,50 @@ std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
     return Analysis(module).run(function);
 }
 
+std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Function& function) {
+    std::unordered_set<Id> integral;
+    // Constants whose every component is an integer.
+    const std::unordered_map<Id, Range> constants = Analysis(module).run(ir::Function{});
+    for (const auto& [id, range] : constants)
+        if (!range.empty() && std::all_of(range.begin(), range.end(), [](const Interval& i) {
+                return i.lo == i.hi && std::isfinite(i.lo) && std::floor(i.lo) == i.lo;
+            }))
+            integral.insert(id);
+    auto all = [&](const ir::Instruction& inst, std::size_t first) {
+        for (std::size_t i = first; i < inst.operands.size(); ++i)
+            if (inst.operands[i].isId && integral.count(inst.operands[i].value) == 0) return false;
+        return true;
+    };
+    for (const ir::Block& block : function.blocks)
+        for (const ir::Instruction& inst : block.body) {
+            bool is = false;
+            switch (inst.opcode) {
+                case Op::OpConvertSToF:
+                case Op::OpConvertUToF: is = true; break;
+                case Op::OpFAdd:
+                case Op::OpFSub:
+                case Op::OpFNegate:
+                case Op::OpFMul:
+                case Op::OpVectorTimesScalar:
+                case Op::OpCompositeConstruct:
+                case Op::OpCompositeExtract:
+                case Op::OpVectorShuffle:
+                case Op::OpCopyObject: is = all(inst, 0); break;
+                case Op::OpSelect: is = all(inst, 1); break;
+                case Op::OpExtInst:
+                    is = inst.operandWord(1) == GLSLstd450Floor ||
+                         inst.operandWord(1) == GLSLstd450Ceil ||
+                         inst.operandWord(1) == GLSLstd450Round ||
+                         inst.operandWord(1) == GLSLstd450RoundEven ||
+                         inst.operandWord(1) == GLSLstd450Trunc;
+                    break;
+                default: break;
+            }
+            if (is && inst.result != 0) integral.insert(inst.result);
+        }
+    return integral;
+}
+
 bool argumentDomain(const ir::Instruction& inst, Interval* domain) {
     if (inst.opcode != spv::Op::OpExtInst) return false;
     switch (inst.operandWord(1)) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace blc::analysis {
@@ -32,6 +33,11 @@ using Range = std::vector<Interval>;
 // The ranges of the results of `function`'s instructions; loads of inputs are unbounded.
 std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
                                               const ir::Function& function);
+
+// The float values of `function` that only take integer values (in every component): floor,
+// ceil and round of anything, integers converted, and sums, differences, negations, products
+// and selects of such values and of integral constants.
+std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Function& function);
 
 // The domain an instruction needs of its argument (GLSL.std.450 Sqrt: [0, inf)), if any.
 bool argumentDomain(const ir::Instruction& inst, Interval* domain);

@@ -81,6 +81,7 @@ public:
         }
         const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
         ranges_ = analysis::valueRanges(module_, *main);
+        integral_ = analysis::integerValues(module_, *main);
 
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) {
@@ -175,9 +176,12 @@ private:
             operands.push_back(m);
             w.value = m.mean;
         }
-        rules::RuleContext context{set.samples, {}, {}};
+        rules::RuleContext context{set.samples, {}, {}, {}};
         for (std::size_t i = first; i < inst.operands.size(); ++i)
-            if (inst.operands[i].isId) context.ranges.push_back(hullOf(inst.operands[i].value));
+            if (inst.operands[i].isId) {
+                context.ranges.push_back(hullOf(inst.operands[i].value));
+                context.integral.push_back(integral_.count(inst.operands[i].value) != 0);
+            }
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
         record(inst, result ? rule : nullptr, set);
@@ -266,6 +270,7 @@ private:
     const DiagnosticConsumer& sink_;
     std::vector<RuleChoice>* choices_;
     std::unordered_map<Id, analysis::Range> ranges_;
+    std::unordered_set<Id> integral_;
     Id results_ = 0;
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;

@@ -207,6 +207,20 @@ constexpr char kLog2[] = "blc_log2_moments";
 constexpr char kAtan[] = "blc_atan_moments";
 constexpr char kClampedExp[] = "blc_clamped_exp_moments";
 
+// mod(x, y) for a deterministic y: for an integer-valued x (a floor, a sum of floors), over the
+// integers near its mean, each weighted by the normal mass within 1/2 of it; otherwise
+// y fract(x / y). A Gaussian across the jumps of mod at the integers would put half its mass
+// past a jump that an integer-valued x never crosses.
+Result integerOrFract(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                      RuleContext& c) {
+    if (c.integral.empty() || !c.integral[0] || ops[1].varying())
+        return moduloByFract(e, inst, ops, c, kFract);
+    e.keep(inst);
+    const Moments rule = e.callPerComponent("blc_integer_mod_moments", inst.type,
+                                            {ops[0].mean, ops[0].var, ops[1].mean});
+    return exactAtZero(e, inst.result, rule, {ops[0].var});
+}
+
 // degrees and radians: a constant factor.
 Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
@@ -306,7 +320,9 @@ const RuleTables& blcRules() {
             {Op::OpFSub, {"sum", true, 1, addOrSubtract}},
             {Op::OpFMul, {"product", true, 5, multiply}},
             {Op::OpFDiv, {"quotient", false, 8, divide}},
-            {Op::OpFMod, {"mod as fract", true, 60, modulo<kFract>}},
+            {Op::OpFMod,
+             {"mod as fract (exact), or over the integers (approximate)", false, 60,
+              integerOrFract}},
             {Op::OpDot, {"dot product", true, 6, dot}},
             {Op::OpVectorTimesScalar, {"product", true, 5, vectorTimesScalar}},
             {Op::OpMatrixTimesVector, {"linear map", true, 6, matrixVector}},

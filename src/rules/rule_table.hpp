@@ -24,7 +24,8 @@ struct RuleContext {
     // Per operand (as `operands`), its interval from the range analysis, the hull over its
     // components.
     std::vector<analysis::Interval> ranges;
-    std::string why;  // set by a rule that does not apply to its operands
+    std::vector<bool> integral;  // per operand: it only takes integer values
+    std::string why;             // set by a rule that does not apply to its operands
 };
 
 // Emits the rule's code. `inst` is the original instruction with its operands already replaced

@@ -91,3 +91,62 @@ TEST_CASE("the supplement's figure 1: exp(-x^2), exp(-2x^2), sin(x^2) at v = 1/4
             CHECK(gaussianError < boxError);
     }
 }
+
+TEST_CASE("mod of a sum of floors goes over the integers", "[lavapipe]") {
+    // K = floor(x) + floor(y) only takes integer values. The exact E[mod(K, 2)] = P(K odd) comes
+    // from the cells' normal masses; the rule takes K as a discretized normal of K's mean and
+    // variance. Measured over 400 points in [-5, 5]^2: the mean error at most 0.07 and the
+    // largest 0.134 (at the edges of cells, where K is the sum of two Bernoulli-like parts);
+    // a Gaussian through mod's jumps (yb18) errs by 0.1 to 0.5 on average, up to 1.08.
+    const std::string source = "float shade(vec2 p) { return mod(floor(p.x) + floor(p.y), 2.0); }";
+    auto oddProbability = [](double mx, double my, double v) {
+        auto cells = [v](double m) {  // P(floor X even), P(floor X odd)
+            const double s = std::sqrt(v);
+            double even = 0.0;
+            double odd = 0.0;
+            for (double k = std::floor(m - 10 * s); k <= m + 10 * s; ++k) {
+                const double p = 0.5 * (std::erfc((k - m) / (s * std::sqrt(2.0))) -
+                                        std::erfc((k + 1 - m) / (s * std::sqrt(2.0))));
+                (std::fmod(std::abs(k), 2.0) == 0.0 ? even : odd) += p;
+            }
+            return std::pair{even, odd};
+        };
+        const auto [ex, ox] = cells(mx);
+        const auto [ey, oy] = cells(my);
+        return ex * oy + ox * ey;
+    };
+    const std::vector<double> variances = {0.0004, 0.0025, 0.01, 0.04, 0.1, 0.25, 1.0};
+    for (const char* rules : {"blc", "yb18"}) {
+        CompileOptions options = test::bandlimited(rules);
+        const CompileResult kernel = test::compileSourceOrFail(source, options);
+        for (const double v : variances) {
+            INFO(rules << ", v = " << v);
+            std::vector<float> inputs;
+            std::vector<double> expected;
+            for (int i = 0; i < 60; ++i) {
+                const double x = -5.0 + 10.0 * std::fmod(i * 0.6180339887, 1.0);
+                const double y = -5.0 + 10.0 * std::fmod(i * 0.7548776662 + 0.3, 1.0);
+                inputs.insert(inputs.end(), {static_cast<float>(x), static_cast<float>(y),
+                                             static_cast<float>(v), static_cast<float>(v)});
+                expected.push_back(oddProbability(static_cast<float>(x), static_cast<float>(y),
+                                                  static_cast<float>(v)));
+            }
+            const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+            double sum = 0.0;
+            double largest = 0.0;
+            for (std::size_t i = 0; i < expected.size(); ++i) {
+                const double error = std::abs(values[2 * i] - expected[i]);
+                sum += error;
+                largest = std::max(largest, error);
+            }
+            const double mean = sum / static_cast<double>(expected.size());
+            INFO("mean error " << mean << ", largest " << largest);
+            if (std::string(rules) == "blc") {
+                CHECK(mean <= 0.08);
+                CHECK(largest <= 0.16);
+            } else if (v >= 0.0025) {
+                CHECK(mean >= 0.09);  // what the integer rule is there to avoid
+            }
+        }
+    }
+}
