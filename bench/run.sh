@@ -3,7 +3,8 @@
 # shaders/README.md (480 x 320, sigma 0.5 px, 1000-sample ground truth), with every rule set.
 # The report goes to bench/report/ (its results.md and results.csv are kept in the repository,
 # its images are not); ground truth is cached in bench/report/cache between runs. Extra options
-# (-DHEIGHT_SCALE=3, --methods blc) are passed on.
+# are passed on: `bench/run.sh -DHEIGHT_SCALE=3 -o bench/report_h3` gives Li et al.'s height
+# scale (kept in bench/report_h3/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenes=()
