@@ -6,6 +6,8 @@
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
 
+#include <algorithm>
+
 namespace blc::rules {
 namespace {
 
@@ -126,13 +128,6 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
         e, inst, e.add(productDeviation(e, ops[0], rest), productDeviation(e, ops[1], ops[2])));
 }
 
-// The mean of the closed form kFunction(m, v), the variance passed through.
-template <const char* kFunction>
-Result passThrough(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
-    const Moments m = e.callPerComponent(kFunction, inst.type, {ops[0].mean, ops[0].var});
-    return Moments{m.mean, ops[0].var};
-}
-
 // min and max: the mean of Clark's formula.
 Result extremum(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
     const Result r = blcRules().glsl.at(inst.operandWord(1)).emit(e, inst, ops, c);
@@ -151,12 +146,6 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     return keptWithDeviation(e, inst, s);
 }
 
-Result power(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
-    const Result r = blcRules().glsl.at(GLSLstd450Pow).emit(e, inst, ops, c);
-    if (!r) return r;
-    return Moments{r->mean, ops[0].var};
-}
-
 Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const Id spread = e.add(deviation(e, ops[0].var), deviation(e, ops[1].var));
     const Moments p = e.callPerComponent(
@@ -165,28 +154,17 @@ Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCo
     return Moments{p.mean, meanDeviationVariance(e, inst.type, ops)};
 }
 
-// The closed forms of the yb18 set, whose variances are replaced.
-template <std::uint32_t kInstruction>
-Result yb18Mean(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
-    const Result r = yb18Rules().glsl.at(kInstruction).emit(e, inst, ops, c);
+// A library function: the mean of its closed form in the yb18 set (§2), the variance of its
+// varying argument passed through (the other arguments, bounds and divisors, are deterministic
+// or the closed form refuses them).
+Result closedFormMean(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                      RuleContext& c) {
+    const Result r = yb18Rules().find(inst)->emit(e, inst, ops, c);
     if (!r) return r;
-    const Moments& x = kInstruction == GLSLstd450SmoothStep ? ops[2] : ops[0];
-    return Moments{r->mean, x.var};
+    const auto x =
+        std::find_if(ops.begin(), ops.end(), [](const Moments& m) { return m.varying(); });
+    return Moments{r->mean, x->var};
 }
-
-Result modulo(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
-    const Result r = yb18Rules().core.at(Op::OpFMod).emit(e, inst, ops, c);
-    if (!r) return r;
-    return Moments{r->mean, ops[0].var};
-}
-
-constexpr char kSin[] = "blc_sin_moments";
-constexpr char kCos[] = "blc_cos_moments";
-constexpr char kExp[] = "blc_exp_moments";
-constexpr char kAbs[] = "blc_abs_moments";
-constexpr char kSign[] = "blc_sign_moments";
-constexpr char kSqrt[] = "blc_sqrt_moments";
-constexpr char kInverseSqrt[] = "blc_inversesqrt_moments";
 
 }  // namespace
 
@@ -199,7 +177,7 @@ const RuleTables& dornRules() {
         t.core[Op::OpFSub] = arithmetic(sum);
         t.core[Op::OpFMul] = arithmetic(product);
         t.core[Op::OpFDiv] = arithmetic(quotient);
-        t.core[Op::OpFMod] = library(modulo);
+        t.core[Op::OpFMod] = library(closedFormMean);
         t.core[Op::OpDot] = arithmetic(dot);
         t.core[Op::OpVectorTimesScalar] = arithmetic(vectorTimesScalar);
         t.core[Op::OpMatrixTimesVector] = arithmetic(matrixVector);
@@ -212,18 +190,11 @@ const RuleTables& dornRules() {
             t.core[op] = library(compare);
         t.glsl[GLSLstd450Fma] = arithmetic(fma);
         t.glsl[GLSLstd450FMix] = arithmetic(mix);
-        t.glsl[GLSLstd450Sin] = library(passThrough<kSin>);
-        t.glsl[GLSLstd450Cos] = library(passThrough<kCos>);
-        t.glsl[GLSLstd450Exp] = library(passThrough<kExp>);
-        t.glsl[GLSLstd450FAbs] = library(passThrough<kAbs>);
-        t.glsl[GLSLstd450FSign] = library(passThrough<kSign>);
-        t.glsl[GLSLstd450Sqrt] = library(passThrough<kSqrt>);
-        t.glsl[GLSLstd450InverseSqrt] = library(passThrough<kInverseSqrt>);
-        t.glsl[GLSLstd450Fract] = library(yb18Mean<GLSLstd450Fract>);
-        t.glsl[GLSLstd450Floor] = library(yb18Mean<GLSLstd450Floor>);
-        t.glsl[GLSLstd450FClamp] = library(yb18Mean<GLSLstd450FClamp>);
-        t.glsl[GLSLstd450SmoothStep] = library(yb18Mean<GLSLstd450SmoothStep>);
-        t.glsl[GLSLstd450Pow] = library(power);
+        for (const std::uint32_t f :
+             {GLSLstd450Sin, GLSLstd450Cos, GLSLstd450Exp, GLSLstd450FAbs, GLSLstd450FSign,
+              GLSLstd450Sqrt, GLSLstd450InverseSqrt, GLSLstd450Fract, GLSLstd450Floor,
+              GLSLstd450FClamp, GLSLstd450SmoothStep, GLSLstd450Pow})
+            t.glsl[f] = library(closedFormMean);
         t.glsl[GLSLstd450Step] = library(step);
         t.glsl[GLSLstd450FMax] = library(extremum);
         t.glsl[GLSLstd450FMin] = library(extremum);
