@@ -167,8 +167,15 @@ struct Variant {
 std::optional<Variant> readVariantFile(const std::string& path,
                                        const DiagnosticConsumer& diagnostics);
 
-// Floats per input point of a kernel: every parameter's mean, then the variances of the
-// smoothed parameters.
+// Where a kernel's inputs lie within a point's floats: every parameter's mean, then the
+// variances of the smoothed parameters.
+struct InputLayout {
+    std::vector<unsigned> means;      // per parameter, the offset of its mean
+    std::vector<unsigned> variances;  // per smoothed parameter (EntrySignature::smoothed)
+    unsigned stride = 0;              // floats per point
+};
+InputLayout inputLayout(const EntrySignature& entry);
+// Floats per input point of a kernel: inputLayout(entry).stride.
 unsigned inputStride(const EntrySignature& entry);
 // Floats per result of a kernel: the result, followed by its standard error or variance where
 // the kernel has one.

@@ -90,11 +90,20 @@ unsigned smoothedComponents(const EntrySignature& entry) {
     return n;
 }
 
-unsigned inputStride(const EntrySignature& entry) {
-    unsigned stride = smoothedComponents(entry);
-    for (const unsigned c : entry.parameterComponents) stride += c;
-    return stride;
+InputLayout inputLayout(const EntrySignature& entry) {
+    InputLayout layout;
+    for (const unsigned c : entry.parameterComponents) {
+        layout.means.push_back(layout.stride);
+        layout.stride += c;
+    }
+    for (const std::size_t p : entry.smoothed) {
+        layout.variances.push_back(layout.stride);
+        layout.stride += entry.parameterComponents.at(p);
+    }
+    return layout;
 }
+
+unsigned inputStride(const EntrySignature& entry) { return inputLayout(entry).stride; }
 
 unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
     const bool twice = kernel == Kernel::SampleMeanAndError || kernel == Kernel::Bandlimited;

@@ -62,23 +62,14 @@ public:
         RuntimeLinker linker(module_, *library);
         Emitter e(module_, linker);
         // The K-th smoothed parameter is read through BlcSmoothedK; its variance lies `delta`
-        // floats after its mean: past all means, then past the smoothed variances before it.
-        std::vector<unsigned> meanAt;
-        unsigned means = 0;
-        for (const unsigned c : entry_.parameterComponents) {
-            meanAt.push_back(means);
-            means += c;
-        }
+        // floats after its mean in the point's inputs.
+        const InputLayout layout = inputLayout(entry_);
         std::set<Id> smoothed;
-        unsigned varianceAt = means;
-        for (std::size_t k = 0; k < entry_.smoothed.size(); ++k) {
-            const std::size_t p = entry_.smoothed[k];
+        for (std::size_t k = 0; k < entry_.smoothed.size(); ++k)
             if (const Id v = blockVariable(module_, "BlcSmoothed" + std::to_string(k))) {
                 smoothed.insert(v);
-                varianceDelta_[v] = varianceAt - meanAt[p];
+                varianceDelta_[v] = layout.variances[k] - layout.means[entry_.smoothed[k]];
             }
-            varianceAt += entry_.parameterComponents[p];
-        }
         const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
         ranges_ = analysis::valueRanges(module_, *main);
         integral_ = analysis::integerValues(module_, *main);

@@ -103,18 +103,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
                     std::to_string(offset + c) + "u]";
         return text + ')';
     };
-    // Where each parameter's mean is, and where each smoothed one's variance is.
-    std::vector<unsigned> meanAt;
-    unsigned offset = 0;
-    for (const unsigned n : params) {
-        meanAt.push_back(offset);
-        offset += n;
-    }
-    std::vector<unsigned> varianceAt;
-    for (const std::size_t p : smoothed) {
-        varianceAt.push_back(offset);
-        offset += params[p];
-    }
+    const InputLayout layout = inputLayout(entry);
     auto smoothedIndex = [&](std::size_t p) {
         const auto k = std::find(smoothed.begin(), smoothed.end(), p);
         return k == smoothed.end() ? -1 : static_cast<int>(k - smoothed.begin());
@@ -125,7 +114,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
                                        ? "blc_smoothed" + std::to_string(k)
                                        : std::string("blc_inputs");
         w << "    " << glslType(params[p]) << " blc_arg" << p << " = "
-          << load(buffer.c_str(), "blc_in", meanAt[p], params[p]) << ";\n";
+          << load(buffer.c_str(), "blc_in", layout.means[p], params[p]) << ";\n";
     }
     // The entry called with blc_x<p> for the smoothed parameters (`drawn`), blc_arg<p> otherwise.
     auto call = [&](bool drawn) {
@@ -147,7 +136,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
         for (std::size_t k = 0; k < smoothed.size(); ++k) {
             const std::size_t p = smoothed[k];
             w << "    " << glslType(params[p]) << " blc_sigma" << p << " = sqrt("
-              << load("blc_inputs", "blc_in", varianceAt[k], params[p]) << ");\n";
+              << load("blc_inputs", "blc_in", layout.variances[k], params[p]) << ");\n";
         }
         if (error)
             w << "    " << resultType << " blc_batch_sum = " << zero << ";\n"
