@@ -59,6 +59,11 @@ bool Emitter::isBoolType(Id type) const {
 
 Id Emitter::asFloat(Id type) { return floatVector(components(type)); }
 
+Id Emitter::asBool(Id type) {
+    const unsigned n = components(type);
+    return n == 1 ? builder_.typeBool() : builder_.typeVector(builder_.typeBool(), n);
+}
+
 Id Emitter::op(Op opcode, Id type, const std::vector<ir::Word>& operands) {
     ir::Instruction inst = builder_.make(opcode, type, operands, loc_);
     const Id result = inst.result;

@@ -39,6 +39,8 @@ public:
     bool isBoolType(ir::Id type) const;
     // The float type with as many components as `type` (bool vectors become probabilities).
     ir::Id asFloat(ir::Id type);
+    // The bool type with as many components as `type` (for comparisons of its values).
+    ir::Id asBool(ir::Id type);
 
     // Instructions, appended to the body with the current source location.
     ir::Id op(spv::Op opcode, ir::Id type, const std::vector<ir::Word>& operands);

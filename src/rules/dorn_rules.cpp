@@ -71,10 +71,8 @@ Result quotient(Emitter& e, const ir::Instruction& inst, const Operands& ops, Ru
     const Id byDeviation =
         e.ext(GLSLstd450FMin, inst.type,
               {e.op(Op::OpFDiv, inst.type, {a.var, b.var}), e.constant(inst.type, 3.4e38F)});
-    const unsigned n = e.components(inst.type);
-    const Id boolType =
-        n == 1 ? e.builder().typeBool() : e.builder().typeVector(e.builder().typeBool(), n);
-    const Id certain = e.op(Op::OpFOrdEqual, boolType, {b.var, e.constant(inst.type, 0.0F)});
+    const Id certain =
+        e.op(Op::OpFOrdEqual, e.asBool(inst.type), {b.var, e.constant(inst.type, 0.0F)});
     return Moments{inst.result, e.op(Op::OpSelect, inst.type, {certain, byConstant, byDeviation})};
 }
 

@@ -84,22 +84,18 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
     }
 
     // The instruction at the means (bools: at p > 1/2): the sums are taken about it.
-    auto boolsLike = [&](Id floatType) {  // the bool type of as many components
-        const unsigned k = e.components(floatType);
-        return k == 1 ? e.builder().typeBool() : e.builder().typeVector(e.builder().typeBool(), k);
-    };
     ir::Instruction atMeans = inst;
     for (const Drawn& d : drawn)
         if (d.probability)
             atMeans.operands[d.word].value =
-                e.op(Op::OpFOrdGreaterThan, boolsLike(e.typeOf(d.moments->mean)),
+                e.op(Op::OpFOrdGreaterThan, e.asBool(e.typeOf(d.moments->mean)),
                      {d.moments->mean, e.constant(e.typeOf(d.moments->mean), 0.5F)});
     e.keep(atMeans);
     const Id reference = asNumber(inst.result);
 
     // Samples where the instruction is not finite (outside its domain: the Gaussian reaches
     // where the operand never goes) are left out, and the rest renormalized.
-    const Id boolType = boolsLike(type);
+    const Id boolType = e.asBool(type);
     auto finite = [&](Id value) {
         return e.op(
             Op::OpLogicalNot, boolType,
@@ -131,7 +127,7 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
                 components == 1 ? points[0] : e.builder().constantComposite(operandType, points);
             if (d.probability) {
                 words[d.word].value =
-                    e.op(Op::OpFOrdLessThan, boolsLike(operandType), {point, d.moments->mean});
+                    e.op(Op::OpFOrdLessThan, e.asBool(operandType), {point, d.moments->mean});
             } else {
                 words[d.word].value = e.add(d.moments->mean, e.mul(d.deviation, point));
             }

@@ -26,9 +26,7 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
     const unsigned n = e.components(type);
     Id zero =
         e.op(Op::OpFOrdEqual, e.builder().typeBool(), {total, e.constant(e.floatType(), 0.0F)});
-    if (n > 1)
-        zero = e.construct(e.builder().typeVector(e.builder().typeBool(), n),
-                           std::vector<Id>(n, zero));
+    if (n > 1) zero = e.construct(e.asBool(type), std::vector<Id>(n, zero));
     return {
         e.op(Op::OpSelect, type, {zero, original, e.materialize(rule.mean, type)}),
         e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), e.materialize(rule.var, type)})};
