@@ -129,6 +129,18 @@ bool parseNumber(const std::string& option, const std::string& text, T min, T ma
     return true;
 }
 
+// "a,b,,c" -> {"a", "b", "", "c"}.
+std::vector<std::string> splitAtCommas(const std::string& text) {
+    std::vector<std::string> parts;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        parts.push_back(text.substr(start, comma - start));
+        start = comma + 1;
+    }
+    return parts;
+}
+
 // Applies one option and its value to `inv`; false after a usage error.
 bool apply(const std::string& name, const std::string& v, Invocation& inv) {
     if (name == "-S")
@@ -152,24 +164,16 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         }
         inv.options.fallbackToMean = true;
     } else if (name == "--smooth") {
-        inv.options.smooth.clear();
-        std::size_t start = 0;
-        while (start <= v.size()) {
-            const std::size_t comma = std::min(v.find(',', start), v.size());
-            inv.options.smooth.push_back(v.substr(start, comma - start));
-            if (inv.options.smooth.back().empty()) {
-                usageError("option '--smooth' takes parameter names separated by commas, not '" +
-                           v + "'");
-                return false;
-            }
-            start = comma + 1;
+        inv.options.smooth = splitAtCommas(v);
+        if (std::find(inv.options.smooth.begin(), inv.options.smooth.end(), "") !=
+            inv.options.smooth.end()) {
+            usageError("option '--smooth' takes parameter names separated by commas, not '" + v +
+                       "'");
+            return false;
         }
     } else if (name == "--methods") {
-        inv.methods.clear();
-        std::size_t start = 0;
-        while (start <= v.size()) {
-            const std::size_t comma = std::min(v.find(',', start), v.size());
-            const std::string method = v.substr(start, comma - start);
+        inv.methods = splitAtCommas(v);
+        for (const std::string& method : inv.methods)
             if (!ruleSetFromName(method) && !method.ends_with(".json")) {
                 usageError(
                     "option '--methods' takes rule sets (blc, dorn, yb18, li20, mc:N) and "
@@ -177,9 +181,6 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
                     v + "'");
                 return false;
             }
-            inv.methods.push_back(method);
-            start = comma + 1;
-        }
     } else if (name == "--gt-spp") {
         return parseNumber<unsigned>(name, v, 16, 1U << 20, &inv.samples);
     } else if (name == "--variant") {
