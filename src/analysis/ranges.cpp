@@ -411,10 +411,15 @@ bool argumentDomain(const ir::Instruction& inst, Interval* domain) {
     }
 }
 
-std::string describe(const Range& range) {
-    if (range.empty()) return "(-inf, inf)";
+Interval hull(const Range& range) {
+    if (range.empty()) return kAll;
     Interval h = range[0];
     for (const Interval& i : range) h = hull(h, i);
+    return h;
+}
+
+std::string describe(const Range& range) {
+    const Interval h = hull(range);
     if (h.empty()) return "empty";
     auto end = [](double x) {
         if (std::isinf(x)) return std::string(x < 0 ? "-inf" : "inf");

@@ -42,6 +42,9 @@ std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Fun
 // The domain an instruction needs of its argument (GLSL.std.450 Sqrt: [0, inf)), if any.
 bool argumentDomain(const ir::Instruction& inst, Interval* domain);
 
+// The hull over a range's components; unbounded for an empty range (nothing known).
+Interval hull(const Range& range);
+
 // "[0, 1]", "(-inf, inf)", "[0, 0.5]" for a range: the hull over components when they differ.
 std::string describe(const Range& range);
 

@@ -188,11 +188,7 @@ private:
 
     analysis::Interval hullOf(Id value) const {
         const auto r = ranges_.find(value);
-        if (r == ranges_.end() || r->second.empty()) return {};
-        analysis::Interval h = r->second[0];
-        for (const analysis::Interval& i : r->second)
-            h = {std::min(h.lo, i.lo), std::max(h.hi, i.hi)};
-        return h;
+        return r == ranges_.end() ? analysis::Interval{} : analysis::hull(r->second);
     }
 
     void record(const ir::Instruction& inst, const rules::Rule* rule, const RuleSet& set) {
