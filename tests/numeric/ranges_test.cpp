@@ -67,25 +67,27 @@ CompileResult instrument(const CompileResult& kernel, std::vector<Probe>* probes
     REQUIRE(results != 0);
     REQUIRE(invocation != 0);
     std::vector<ir::Instruction> instrumented;
-    std::vector<std::pair<Id, unsigned>> stored;
+    struct Stored {
+        Id value;
+        unsigned component;
+        bool inVector;  // extracted from a vector first
+    };
+    std::vector<Stored> stored;
     for (ir::Instruction& inst : body) {
         if (inst.opcode == Op::OpStore) continue;  // the shader's result: probed below instead
         if (inst.opcode == Op::OpReturn) break;
         instrumented.push_back(inst);
         const unsigned n = inst.result != 0 ? isFloat(inst.type) : 0;
-        for (unsigned c = 0; c < n; ++c) stored.emplace_back(inst.result, c);
+        for (unsigned c = 0; c < n; ++c) stored.push_back({inst.result, c, n > 1});
     }
     const unsigned count = static_cast<unsigned>(stored.size());
     instrumented.push_back(
         b.make(Op::OpIMul, uintType, {ir::id(invocation), ir::id(b.constantUInt(count))}));
     const Id base = instrumented.back().result;
     for (unsigned j = 0; j < count; ++j) {
-        const auto [value, c] = stored[j];
+        const auto [value, c, inVector] = stored[j];
         Id component = value;
-        const ir::Instruction* def = nullptr;
-        for (const ir::Instruction& i : instrumented)
-            if (i.result == value) def = &i;
-        if (isFloat(def->type) > 1) {
+        if (inVector) {
             instrumented.push_back(
                 b.make(Op::OpCompositeExtract, floatType, {ir::id(value), ir::literal(c)}));
             component = instrumented.back().result;
@@ -105,8 +107,9 @@ CompileResult instrument(const CompileResult& kernel, std::vector<Probe>* probes
     body = std::move(instrumented);
     CompileResult out = kernel;
     out.spirv = ir::writeModule(module);
-    INFO(ir::validate(out.spirv));
-    REQUIRE(ir::validate(out.spirv).empty());
+    const std::string invalid = ir::validate(out.spirv);
+    INFO(invalid);
+    REQUIRE(invalid.empty());
     out.entry.resultComponents = count;
     return out;
 }
