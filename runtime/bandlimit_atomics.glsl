@@ -507,47 +507,231 @@ vec2 blc_atan_moments(float m, float v) {
     return vec2(atan(m) - (m * d) * (v * d), v * d * d);  // no inf * 0 for huge m
 }
 
-// ---- Li et al. 2020: the clamped domain (the li20 set, and blc's exp) -------------------------
+// ---- Li et al. 2020: the clamped domain (rules.md §5) ---------------------------------------
+// A value X of mean m and variance v whose range is [a, b] (an end may be infinite). A bound
+// beyond 8 standard deviations of m changes nothing in float, and the functions below then give
+// the Gaussian on the whole line.
 
-// The renormalised box kernel of Li et al. on [m - y.x, m + y.y] within the value's range
-// [a, b]: mass 1, mean m, variance y.x y.y / 3 = v, density y.y / (y.x (y.x + y.y)) left of m
-// and y.x / (y.y (y.x + y.y)) right. Far from the bounds it is the plain box of half-width
-// sqrt(3 v); a side nearer a bound is cut at it and the other widened; where both bounds are
-// that near the variance cannot be kept, and the box spans [a, b]. A side of length 0 (m on a
-// bound that the other side also nearly reaches) leaves no box: the value is then the point m.
-vec2 blc_box_extent(float m, float v, float a, float b) {
-    float s = sqrt(3.0 * v);
+bool blc_bounds_far(float m, float v, float a, float b) {
+    float reach = 8.0 * sqrt(v);
+    return m - a > reach && b - m > reach;
+}
+
+// The partial moments of N(m, v) over [a, b]: vec3(M0, M1, M2) with M0 = Phi(beta) - Phi(alpha),
+// M1 = s (phi(alpha) - phi(beta)) and M2 = s^2 (M0 + alpha phi(alpha) - beta phi(beta)), that is
+// the integrals of 1, x - m and (x - m)^2 against the density over [a, b].
+vec3 blc_partial_moments(float m, float v, float a, float b) {
+    if (v == 0.0) return vec3((a <= m && m <= b) ? 1.0 : 0.0, 0.0, 0.0);
+    float s = sqrt(v);
+    float alpha = clamp((a - m) / s, -40.0, 40.0);  // no inf * 0 at infinite ends
+    float beta = clamp((b - m) / s, -40.0, 40.0);
+    float pa = blc_normal_pdf(alpha);
+    float pb = blc_normal_pdf(beta);
+    float m0 = blc_normal_mass(alpha, beta);
+    return vec3(m0, s * (pa - pb), v * (m0 + alpha * pa - beta * pb));
+}
+
+// E[(X - m)^k | a <= X <= b] for k = 1..4, by the recursion of the truncated moments
+// I_k = (k - 1) I_{k-2} + alpha^(k-1) phi(alpha) - beta^(k-1) phi(beta). Where [a, b] holds no
+// mass in float, X is the point of [a, b] nearest m.
+vec4 blc_truncated_central_moments(float m, float v, float a, float b) {
+    float nearest = clamp(m, a, b) - m;
+    if (v == 0.0) return vec4(nearest, 0.0, 0.0, 0.0);
+    float s = sqrt(v);
+    float alpha = clamp((a - m) / s, -40.0, 40.0);
+    float beta = clamp((b - m) / s, -40.0, 40.0);
+    float mass = blc_normal_mass(alpha, beta);
+    if (mass < 1e-30) return vec4(nearest, nearest * nearest, 0.0, 0.0);
+    float pa = blc_normal_pdf(alpha) / mass;
+    float pb = blc_normal_pdf(beta) / mass;
+    float i1 = pa - pb;
+    float i2 = 1.0 + alpha * pa - beta * pb;
+    float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
+    float i4 = 3.0 * i2 + alpha * alpha * alpha * pa - beta * beta * beta * pb;
+    return vec4(s * i1, v * i2, v * s * i3, v * v * i4);
+}
+
+// log(Phi(beta) - Phi(alpha)), also deep in a tail where the mass itself underflows: there
+// log Q(z) = log phi(z) - log z + log(1 - 1/z^2 + 3/z^4) (Mills' ratio, z > 5).
+float blc_log_upper_tail(float z) {
+    if (z < 5.0) return log(blc_normal_cdf(-z));
+    float r = 1.0 / (z * z);
+    return -0.5 * z * z - log(z / BLC_INV_SQRT_2PI) + log(1.0 - r + 3.0 * r * r);
+}
+float blc_log_normal_mass(float alpha, float beta) {
+    if (alpha > 0.0 || beta < 0.0) {  // one tail: Q(lo) - Q(hi) of the mirrored interval
+        float lo = alpha > 0.0 ? alpha : -beta;
+        float hi = alpha > 0.0 ? beta : -alpha;
+        float near = blc_log_upper_tail(lo);
+        float far = hi >= 40.0 ? -1e30 : blc_log_upper_tail(hi);
+        return near + log(max(1.0 - exp(far - near), 1e-30));
+    }
+    return log(max(blc_normal_mass(alpha, beta), 1e-30));
+}
+
+// v / (m - a)^2 of N(mu, s^2) truncated to [a, inf), a function of alpha = (a - mu) / s alone:
+// with lambda = phi(alpha) / Q(alpha), m - a = s (lambda - alpha) and
+// v = s^2 (1 + alpha lambda - lambda^2). It rises from 0 (alpha -> -inf) to 1 (the exponential
+// distribution, alpha -> inf).
+float blc_truncated_lambda(float alpha) {
+    return exp(-0.5 * alpha * alpha + log(BLC_INV_SQRT_2PI) - blc_log_upper_tail(alpha));
+}
+float blc_truncated_spread(float alpha) {
+    float lambda = blc_truncated_lambda(alpha);
+    float gap = lambda - alpha;
+    return (1.0 + alpha * lambda - lambda * lambda) / (gap * gap);
+}
+
+// Rule #1's Gaussian kernel: the N(mu, s^2) whose truncation to [a, b] has mean m and variance
+// v, as vec3(mu, s, 1); vec3(..., 0) where no truncated Gaussian has these moments.
+// - One bound within 8 standard deviations: the truncation's shape depends on alpha alone, found
+//   by 24 steps of bisection of v / (m - a)^2 over alpha in [-8, 12] (about 30 operations a
+//   step). No truncated Gaussian matches where v / (m - a)^2 is 1 or more; beyond alpha = 12
+//   float cannot tell.
+// - Both bounds near: 20 steps of moment matching (mu moved by the mean's miss, s^2 scaled by
+//   the variance's ratio), accepted when within 1% of the standard deviation and 2% of v.
+vec3 blc_truncated_gaussian_fit(float m, float v, float a, float b) {
+    float reach = 8.0 * sqrt(v);
+    bool lowerNear = m - a <= reach;
+    if (lowerNear != (b - m <= reach)) {
+        float gap = lowerNear ? m - a : b - m;  // mirrored for an upper bound
+        float target = v / (gap * gap);
+        if (!(target < blc_truncated_spread(12.0))) return vec3(m, sqrt(v), 0.0);
+        float lo = -8.0;
+        float hi = 12.0;
+        for (int i = 0; i < 24; ++i) {
+            float mid = 0.5 * (lo + hi);
+            if (blc_truncated_spread(mid) < target) lo = mid; else hi = mid;
+        }
+        float alpha = 0.5 * (lo + hi);
+        float s = gap / (blc_truncated_lambda(alpha) - alpha);
+        return vec3(lowerNear ? a - alpha * s : b + alpha * s, s, 1.0);
+    }
+    float mu = m;
+    float s2 = v;
+    for (int i = 0; i < 20; ++i) {
+        vec4 t = blc_truncated_central_moments(mu, s2, a, b);
+        float variance = t.y - t.x * t.x;
+        if (!(variance > 0.0)) return vec3(m, sqrt(v), 0.0);
+        mu += m - (mu + t.x);
+        s2 *= v / variance;
+    }
+    vec4 t = blc_truncated_central_moments(mu, s2, a, b);
+    float missMean = abs(mu + t.x - m);
+    float missVariance = abs(t.y - t.x * t.x - v);
+    bool matched = missMean <= 0.01 * sqrt(v) && missVariance <= 0.02 * v;
+    return vec3(mu, sqrt(s2), matched ? 1.0 : 0.0);
+}
+
+// _cov and _cov2 of exp: vec2(int_a^b e^x G, int_a^b e^2x G) / M0 for G = N(mu, s^2), that is
+// the moments of e^X under the truncated Gaussian, from
+// int_a^b e^(k x) G dx = e^(k mu + k^2 s^2 / 2) (Phi(beta - k s) - Phi(alpha - k s)), in logs so
+// that neither the exponential nor a tail's mass overflows or underflows. Saturates at the
+// largest float.
+vec2 blc_exp_cov(float mu, float s, float a, float b) {
+    float alpha = clamp((a - mu) / s, -40.0, 40.0);
+    float beta = clamp((b - mu) / s, -40.0, 40.0);
+    float logMass = blc_log_normal_mass(alpha, beta);
+    float first = mu + 0.5 * s * s + blc_log_normal_mass(alpha - s, beta - s) - logMass;
+    float second =
+        2.0 * mu + 2.0 * s * s + blc_log_normal_mass(alpha - 2.0 * s, beta - 2.0 * s) - logMass;
+    return vec2(exp(min(first, 88.0)), exp(min(second, 88.0)));
+}
+
+// _cov and _cov2 of sin: vec2(E[sin X], E[sin^2 X]) under N(mu, s^2) truncated to [a, b], by
+// Gauss-Legendre quadrature over the part within 8 standard deviations, in panels of at most 2
+// radians of 2X (6 nodes each, at most 24 panels: up to 144 evaluations). There is no closed
+// form over a finite interval short of the error function of a complex argument.
+vec2 blc_sin_cov(float mu, float s, float a, float b) {
+    const float nodes[6] = float[6](-0.932469514, -0.661209386, -0.238619186, 0.238619186,
+                                    0.661209386, 0.932469514);
+    const float weights[6] = float[6](0.171324492, 0.360761573, 0.467913935, 0.467913935,
+                                      0.360761573, 0.171324492);
+    float lo = clamp((a - mu) / s, -8.0, 8.0);
+    float hi = clamp((b - mu) / s, -8.0, 8.0);
+    if (hi <= lo) {
+        float x = clamp(mu, a, b);
+        return vec2(sin(x), sin(x) * sin(x));
+    }
+    int panels = clamp(int(ceil((hi - lo) * s)), 1, 24);
+    float width = (hi - lo) / float(panels);
+    float mass = 0.0;
+    float first = 0.0;
+    float cos2 = 0.0;
+    for (int p = 0; p < panels; ++p) {
+        float centre = lo + (float(p) + 0.5) * width;
+        for (int k = 0; k < 6; ++k) {
+            float z = centre + 0.5 * width * nodes[k];
+            float w = weights[k] * blc_normal_pdf(z);
+            float x = mu + s * z;
+            mass += w;
+            first += w * sin(x);
+            cos2 += w * cos(2.0 * x);
+        }
+    }
+    return vec2(first / mass, 0.5 - 0.5 * cos2 / mass);
+}
+
+// exp X and sin X under Rule #1's Gaussian kernel; where no truncated Gaussian matches, the
+// renormalised box of the same moments (rules.md §5).
+vec2 blc_box_exp_moments(float m, float v, float a, float b);
+vec2 blc_box_sin_moments(float m, float v, float a, float b);
+vec2 blc_gaussian_exp_moments(float m, float v, float a, float b) {
+    if (v == 0.0 || blc_bounds_far(m, v, a, b)) return blc_exp_moments(m, v);
+    m = clamp(m, a, b);
+    vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
+    if (fit.z == 0.0) return blc_box_exp_moments(m, v, a, b);
+    vec2 c = blc_exp_cov(fit.x, fit.y, a, b);
+    return blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v);
+}
+vec2 blc_gaussian_sin_moments(float m, float v, float a, float b) {
+    if (v == 0.0 || blc_bounds_far(m, v, a, b)) return blc_sin_moments(m, v);
+    m = clamp(m, a, b);
+    vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
+    if (fit.z == 0.0) return blc_box_sin_moments(m, v, a, b);
+    vec2 c = blc_sin_cov(fit.x, fit.y, a, b);
+    return blc_from_second_moment(c.x, c.y, v);
+}
+
+// The renormalised kernels of Li et al. on [m - y.x, m + y.y] within [a, b]: mass 1, mean m and
+// variance v = y.x y.y / c, with c = 3 for the box and 6 for the tent. Far from the bounds the
+// kernel is symmetric, of half-width sqrt(c v); a side nearer a bound is cut at it and the other
+// widened; where both bounds are that near the variance cannot be kept, and the kernel spans
+// [a, b]. A side of length 0 (m on a bound that the other side also nearly reaches) leaves no
+// kernel: the value is then the point m.
+vec2 blc_kernel_extent(float m, float v, float a, float b, float c) {
+    float s = sqrt(c * v);
     float left = m - a;
     float right = b - m;
     if (left < s && right < s) return vec2(max(left, 0.0), max(right, 0.0));
-    float near = clamp(min(left, right), 1e-6 * s, s);  // a box must have two sides
-    float far = min(3.0 * v / near, max(left, right));
+    float near = clamp(min(left, right), 1e-6 * s, s);  // a kernel must have two sides
+    float far = min(c * v / near, max(left, right));
     return left < right ? vec2(near, far) : vec2(far, near);
 }
 
-// The box average of f from its antiderivative F at m - y.x, m, m + y.y.
+// The box: density y.y / (y.x (y.x + y.y)) left of m and y.x / (y.y (y.x + y.y)) right. Its
+// average of f from f's antiderivative F at m - y.x, m, m + y.y.
 float blc_box_average(float lower, float middle, float upper, vec2 y) {
     float total = y.x + y.y;
     return y.y / (y.x * total) * (middle - lower) + y.x / (y.y * total) * (upper - middle);
 }
 
-// exp X for X in [a, b] (an end may be infinite), through the renormalised box. Saturates at
-// the largest float.
-vec2 blc_clamped_exp_moments(float m, float v, float a, float b) {
+// exp X through the renormalised box. Saturates at the largest float.
+vec2 blc_box_exp_moments(float m, float v, float a, float b) {
     if (v == 0.0) return vec2(exp(m), 0.0);
     m = clamp(m, a, b);  // the value never leaves its range
-    vec2 y = blc_box_extent(m, v, a, b);
+    vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
     if (y.x == 0.0 || y.y == 0.0) return vec2(exp(m), 0.0);
     float mean = blc_box_average(exp(m - y.x), exp(m), exp(m + y.y), y);
     float second = 0.5 * blc_box_average(exp(2.0 * (m - y.x)), exp(2.0 * m), exp(2.0 * (m + y.y)), y);
     return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
 }
 
-// sin X for X in [a, b], through the renormalised box.
-vec2 blc_clamped_sin_moments(float m, float v, float a, float b) {
+// sin X through the renormalised box.
+vec2 blc_box_sin_moments(float m, float v, float a, float b) {
     if (v == 0.0) return vec2(sin(m), 0.0);
     m = clamp(m, a, b);
-    vec2 y = blc_box_extent(m, v, a, b);
+    vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
     if (y.x == 0.0 || y.y == 0.0) return vec2(sin(m), 0.0);
     float lo = m - y.x;
     float hi = m + y.y;
@@ -555,6 +739,78 @@ vec2 blc_clamped_sin_moments(float m, float v, float a, float b) {
     // sin^2 t = (1 - cos 2t) / 2, and cos 2t has the antiderivative sin(2t) / 2.
     float second = 0.5 - 0.25 * blc_box_average(sin(2.0 * lo), sin(2.0 * m), sin(2.0 * hi), y);
     return blc_from_second_moment(mean, second, v);
+}
+
+// The tent: left piece 2 y.y / (y.x^2 (y.x + y.y)) (t - m + y.x), right piece
+// 2 y.x / (y.y^2 (y.x + y.y)) (m + y.y - t). Each piece's integral of f is a weight times
+// H = int_0^w (w - u) f(m -+ u) du / w^2, so the average is
+// 2 (y.y H_left + y.x H_right) / (y.x + y.y), with nothing divided by a short side.
+// For f = e^(k t): H = e^(k m) g(-+k w) with g(x) = (e^x - 1 - x) / x^2, by its series near 0.
+float blc_tent_exp_piece(float km, float x) {
+    if (abs(x) < 0.5)
+        return exp(km) * (0.5 + x * (1.0 / 6.0 + x * (1.0 / 24.0 + x * (1.0 / 120.0 + x * (1.0 / 720.0 + x / 5040.0)))));
+    // (e^(km + x) - e^km (1 + x)) / x^2, in logs so that a long side saturates, never overflows
+    return exp(min(km + x - 2.0 * log(abs(x)), 88.0)) * (1.0 - (1.0 + x) * exp(-x));
+}
+// For f = e^(i k t): H = e^(i k m) (C(x) -+ i S(x)) with x = k w, C = (1 - cos x) / x^2 and
+// S = (x - sin x) / x^2: vec2(C, S), by their series near 0.
+vec2 blc_tent_wave_piece(float x) {
+    float x2 = x * x;
+    if (abs(x) < 0.5)
+        return vec2(0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 / 40320.0)),
+                    x * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0)));
+    return vec2((1.0 - cos(x)) / x2, (x - sin(x)) / x2);
+}
+
+// exp X through the renormalised tent. Saturates at the largest float.
+vec2 blc_tent_exp_moments(float m, float v, float a, float b) {
+    if (v == 0.0) return vec2(exp(m), 0.0);
+    m = clamp(m, a, b);
+    vec2 y = blc_kernel_extent(m, v, a, b, 6.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec2(exp(m), 0.0);
+    vec2 weight = 2.0 * y.yx / (y.x + y.y);
+    float mean = weight.x * blc_tent_exp_piece(m, -y.x) + weight.y * blc_tent_exp_piece(m, y.y);
+    float second = weight.x * blc_tent_exp_piece(2.0 * m, -2.0 * y.x) +
+                   weight.y * blc_tent_exp_piece(2.0 * m, 2.0 * y.y);
+    return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
+}
+
+// sin X through the renormalised tent: sin from e^(i t), sin^2 t = (1 - cos 2t) / 2 from
+// e^(2 i t). On the left piece u runs towards lower t, which turns the sign of S.
+vec2 blc_tent_sin_moments(float m, float v, float a, float b) {
+    if (v == 0.0) return vec2(sin(m), 0.0);
+    m = clamp(m, a, b);
+    vec2 y = blc_kernel_extent(m, v, a, b, 6.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec2(sin(m), 0.0);
+    vec2 weight = 2.0 * y.yx / (y.x + y.y);
+    vec2 left = blc_tent_wave_piece(y.x);
+    vec2 right = blc_tent_wave_piece(y.y);
+    vec2 left2 = blc_tent_wave_piece(2.0 * y.x);
+    vec2 right2 = blc_tent_wave_piece(2.0 * y.y);
+    float mean = weight.x * (sin(m) * left.x - cos(m) * left.y) +
+                 weight.y * (sin(m) * right.x + cos(m) * right.y);
+    float cos2 = weight.x * (cos(2.0 * m) * left2.x + sin(2.0 * m) * left2.y) +
+                 weight.y * (cos(2.0 * m) * right2.x - sin(2.0 * m) * right2.y);
+    return blc_from_second_moment(mean, 0.5 - 0.5 * cos2, v);
+}
+
+// Rule #2, mode matching (Li et al. Eq. 11-12): the mean is the mode y* of the density of f(X)
+// and the variance matches its peak, 1 / (2 pi p(y*)^2). For exp, y* = e^(m - v) and the peak
+// gives v e^(2m - v).
+vec2 blc_mode_exp_moments(float m, float v) {
+    return vec2(exp(min(m - v, 88.0)), min(v * exp(min(2.0 * m - v, 88.0)), 3.4e38));
+}
+
+// For X^2: y* = r^2 with r = (|m| + sqrt(m^2 - 4v)) / 2, the larger root of r^2 - |m| r + v = 0
+// (the density's local peak away from its pole at 0), and p(y*) from both roots of y* =
+// X^2. Where m^2 < 4v there is no such peak, only the pole; the exact moments are given then.
+vec2 blc_mode_square_moments(float m, float v) {
+    float d = m * m - 4.0 * v;
+    if (v == 0.0 || d < 0.0) return vec2(min(m * m + v, 3.4e38), min(4.0 * m * m * v + 2.0 * v * v, 3.4e38));
+    float r = 0.5 * (abs(m) + sqrt(d));
+    float s = sqrt(v);
+    float density = (blc_normal_pdf((r - abs(m)) / s) + blc_normal_pdf((r + abs(m)) / s)) / (2.0 * s * r);
+    return vec2(r * r, 1.0 / (2.0 * BLC_PI * density * density));
 }
 
 // mod(K, c) for an integer-valued K of mean m and variance v: K taken as the normal N(m, v)

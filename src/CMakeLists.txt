@@ -36,6 +36,7 @@ add_library(blc STATIC
   rules/yb18_rules.cpp
   rules/dorn_rules.cpp
   rules/li20_rules.cpp
+  rules/taylor_rule.cpp
   rules/monte_carlo_rules.cpp
   codegen/emitter.cpp
   codegen/runtime_library.cpp
@@ -49,6 +50,7 @@ add_library(blc STATIC
   bench/tradeoff.cpp
   bench/report.cpp
   bench/svg_plot.cpp
+  bench/kernel_figure.cpp
   image/image_file.cpp
   image/image_difference.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp

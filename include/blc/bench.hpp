@@ -94,4 +94,27 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
 // variants as points.
 std::string errorTimePlot(const SceneResult& scene);
 
+// The clamped-domain kernels on the three functions of Li et al.'s supplement, figure 1: E[f(X)]
+// for X ~ N(m, v) over a range of means, exactly (quadrature) and by each rule set.
+struct KernelCurve {
+    std::string label;           // the rule set
+    std::vector<double> values;  // per mean
+};
+struct KernelPanel {
+    std::string function;  // GLSL, e.g. "exp(-(x * x))"
+    std::vector<double> means;
+    std::vector<double> exact;
+    std::vector<KernelCurve> curves;
+};
+// E[f(X)] for X ~ N(m, v) by composite Gauss-Legendre quadrature over m +- 12 sd, in double.
+double gaussianExpectation(double (*f)(double), double m, double v);
+// The largest |curve - exact| over the means.
+double largestError(const KernelPanel& panel, const KernelCurve& curve);
+// One plot per function, side by side: the exact curve and each rule set's.
+std::string kernelPlot(const std::vector<KernelPanel>& panels, double variance);
+// A table of the largest errors, a row per function and a column per rule set.
+std::string kernelTable(const std::vector<KernelPanel>& panels, double variance);
+// function,m,exact,then one column per rule set.
+std::string kernelCsv(const std::vector<KernelPanel>& panels);
+
 }  // namespace blc::bench

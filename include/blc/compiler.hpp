@@ -53,14 +53,24 @@ struct RuleSet {
         Blc,         // the most accurate rule known for each instruction (the default)
         Dorn,        // Dorn et al. 2015: standard deviations propagated, means of library calls
         Yb18,        // Yang & Barnes 2018's adaptive Gaussian
-        Li20,        // Li et al. 2020's clamped domain (so far: the renormalised box)
+        Li20,        // Li et al. 2020's clamped domain
         MonteCarlo,  // each instruction averaged over `samples` draws of its operands
+    };
+    // Li20 only: which of Li et al.'s rules a function of a value with a bounded range takes.
+    enum class Clamped {
+        Gaussian,  // Rule #1 with the truncated Gaussian of the value's moments: "li20"
+        Box,       // Rule #1 with the renormalised box: "li20:box"
+        Tent,      // Rule #1 with the renormalised tent: "li20:tent"
+        Mode,      // Rule #2, mode and peak matching (exp and x * x), else #1: "li20:mode"
+        Taylor,    // Rule #3, a Taylor expansion of the whole expression, else #1: "li20:taylor"
     };
     Kind kind = Kind::Blc;
     unsigned samples = 0;  // MonteCarlo only
+    Clamped clamped = Clamped::Gaussian;
 };
 
-// "blc", "dorn", "yb18", "li20" or "mc:N" (N from 1 to 1024); nothing for any other name.
+// "blc", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode", "li20:taylor" or "mc:N"
+// (N from 1 to 1024); nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 

@@ -38,7 +38,7 @@ std::string instructionName(const ir::Instruction& inst) {
     return std::string("Op") + spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
 }
 
-class Transform {
+class Transform : public rules::Values {
 public:
     Transform(ir::Module& module, const EntrySignature& entry, const CompileOptions& options,
               const DiagnosticConsumer& sink, std::vector<RuleChoice>* choices)
@@ -75,6 +75,7 @@ public:
         integral_ = analysis::integerValues(module_, *main);
 
         ir::Block& block = main->blocks[0];
+        for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
         for (const ir::Instruction& inst : block.body) {
             e.setLocation(inst.loc);
             if (inst.opcode == Op::OpAccessChain) chains_[inst.result] = &inst;
@@ -104,6 +105,30 @@ public:
         for (ir::Instruction& i : e.body()) body.push_back(std::move(i));
         block.body = std::move(body);
         return Status::Ok;
+    }
+
+    const ir::Instruction* definition(Id value) const override {
+        const auto d = definitions_.find(value);
+        return d == definitions_.end() ? nullptr : d->second;
+    }
+    Moments moments(Id value) const override { return momentsOf(value); }
+    analysis::Interval range(Id value) const override { return hullOf(value); }
+
+    // The rule set for an instruction: --rule-at's for its line, else the shader's.
+    RuleSet setFor(const ir::Instruction& inst) const override {
+        if (!inst.loc.valid()) return rules_;
+        const std::string& file = module_.stringOf(inst.loc.file);
+        for (std::size_t i = 0; i < ruleAt_.size(); ++i) {
+            const RuleAt& at = ruleAt_[i];
+            const bool fileMatches =
+                file == at.file || (file.size() > at.file.size() && file.ends_with(at.file) &&
+                                    file[file.size() - at.file.size() - 1] == '/');
+            if (fileMatches && inst.loc.line == at.line) {
+                ruleAtUsed_.insert(i);
+                return at.rules;
+            }
+        }
+        return rules_;
     }
 
 private:
@@ -137,23 +162,6 @@ private:
         e.op(Op::OpStore, 0, {pointer, e.materialize(value.var, e.typeOf(value.mean))});
     }
 
-    // The rule set for an instruction: --rule-at's for its line, else the shader's.
-    RuleSet setFor(const ir::Instruction& inst) {
-        if (!inst.loc.valid()) return rules_;
-        const std::string& file = module_.stringOf(inst.loc.file);
-        for (std::size_t i = 0; i < ruleAt_.size(); ++i) {
-            const RuleAt& at = ruleAt_[i];
-            const bool fileMatches =
-                file == at.file || (file.size() > at.file.size() && file.ends_with(at.file) &&
-                                    file[file.size() - at.file.size() - 1] == '/');
-            if (fileMatches && inst.loc.line == at.line) {
-                ruleAtUsed_.insert(i);
-                return at.rules;
-            }
-        }
-        return rules_;
-    }
-
     void apply(Emitter& e, const ir::Instruction& inst) {
         const RuleSet set = setFor(inst);
         const rules::Rule* rule = rules::findRule(set, inst);
@@ -167,7 +175,7 @@ private:
             operands.push_back(m);
             w.value = m.mean;
         }
-        rules::RuleContext context{set.samples, {}, {}, {}};
+        rules::RuleContext context{set.samples, {}, {}, {}, this};
         for (std::size_t i = first; i < inst.operands.size(); ++i)
             if (inst.operands[i].isId) {
                 context.ranges.push_back(hullOf(inst.operands[i].value));
@@ -253,7 +261,7 @@ private:
     const bool fallbackToMean_;
     const RuleSet rules_;
     const std::vector<RuleAt>& ruleAt_;
-    std::set<std::size_t> ruleAtUsed_;  // indices into ruleAt_ that matched an instruction
+    mutable std::set<std::size_t> ruleAtUsed_;  // indices into ruleAt_ that matched an instruction
     const DiagnosticConsumer& sink_;
     std::vector<RuleChoice>* choices_;
     std::unordered_map<Id, analysis::Range> ranges_;
@@ -262,6 +270,7 @@ private:
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;
     std::map<Id, const ir::Instruction*> chains_;
+    std::unordered_map<Id, const ir::Instruction*> definitions_;  // of the original entry
     std::map<Id, Id> variancePointers_;
     std::set<std::tuple<Id, unsigned, std::string>> unsupported_;
 };

@@ -146,10 +146,14 @@ Id Emitter::callScalar(Id function, Id resultType, const std::vector<Id>& args) 
     return op(Op::OpFunctionCall, resultType, operands);
 }
 
-Moments Emitter::callPerComponent(const std::string& name, Id resultType,
-                                  const std::vector<Id>& args) {
+Id Emitter::call(const std::string& name, Id resultType, const std::vector<Id>& args) {
     const Id function = runtime_.function(name);
     if (function == 0) throw std::logic_error("the runtime has no function " + name);
+    return callScalar(function, resultType, args);
+}
+
+Moments Emitter::callPerComponent(const std::string& name, Id resultType,
+                                  const std::vector<Id>& args) {
     const unsigned n = components(resultType);
     const Id pair = floatVector(2);
     std::vector<Id> means;
@@ -157,7 +161,7 @@ Moments Emitter::callPerComponent(const std::string& name, Id resultType,
     for (unsigned c = 0; c < n; ++c) {
         std::vector<Id> scalars;
         for (const Id a : args) scalars.push_back(components(typeOf(a)) == 1 ? a : extract(a, c));
-        const Id result = callScalar(function, pair, scalars);
+        const Id result = call(name, pair, scalars);
         means.push_back(extract(result, 0));
         vars.push_back(extract(result, 1));
     }

@@ -64,6 +64,9 @@ public:
     ir::Id extract(ir::Id composite, unsigned index);
     ir::Id construct(ir::Id type, const std::vector<ir::Id>& parts);
 
+    // Calls the runtime function `name` with scalar arguments.
+    ir::Id call(const std::string& name, ir::Id resultType, const std::vector<ir::Id>& args);
+
     // Calls the scalar runtime function `name` (returning vec2(mean, variance)) once per
     // component: `args` are per-component values (or scalars, passed to every call), of float
     // or bool type. Returns the moments with `resultType`.

@@ -205,7 +205,8 @@ constexpr char kRoundEven[] = "blc_roundeven_moments";
 constexpr char kExp2[] = "blc_exp2_moments";
 constexpr char kLog2[] = "blc_log2_moments";
 constexpr char kAtan[] = "blc_atan_moments";
-constexpr char kClampedExp[] = "blc_clamped_exp_moments";
+constexpr char kGaussianExp[] = "blc_gaussian_exp_moments";
+constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
 
 // mod(x, y) for a deterministic y: for an integer-valued x (a floor, a sum of floors), over the
 // integers near its mean, each weighted by the normal mass within 1/2 of it; otherwise
@@ -353,11 +354,13 @@ const RuleTables& blcRules() {
         },
         {
             {GLSLstd450Fma, {"product and sum", true, 6, fma}},
-            {GLSLstd450Sin, {"Gaussian closed form", true, 12, unary<kSin>}},
+            {GLSLstd450Sin,
+             {"Gaussian closed form, or the truncated Gaussian on a bounded range", false, 150,
+              clampedDomain<kGaussianSin, kSin>}},
             {GLSLstd450Cos, {"Gaussian closed form", true, 12, unary<kCos>}},
             {GLSLstd450Exp,
-             {"log-normal, or the renormalised box on a bounded range", false, 30,
-              clampedDomain<kClampedExp, kExp>}},
+             {"log-normal, or the truncated Gaussian on a bounded range", false, 150,
+              clampedDomain<kGaussianExp, kExp>}},
             {GLSLstd450FAbs, {"folded normal", true, 25, unary<kAbs>}},
             {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
             {GLSLstd450Fract, {"erf sum or Fourier series", true, 120, unary<kFract>}},

@@ -1,30 +1,84 @@
-// The li20 set: Li et al. 2020's clamped domain (rules.md §5), so far its Rule #1 with the
-// renormalised box kernel: a function of one argument whose range (from the range analysis) has
-// a finite end takes the box confined to that range, of the argument's mean and variance, where
-// a bound is within the plain box's reach. The blc table with these differences:
-// - sin through the renormalised box on a bounded range (blc keeps the Gaussian closed form:
-//   on sin(x^2) the box is the worse of the two, see the tests);
-// - exp as in blc, which takes the box on a bounded range too.
-// Not yet: the Gaussian and tent kernels, Rules #2 and #3.
+// The li20 sets: Li et al. 2020's clamped domain (rules.md §5). A function of one argument whose
+// range (from the range analysis) has a finite end takes a density confined to that range, of
+// the argument's mean and variance. The blc table with these differences:
+// - exp and sin by Rule #1 with the truncated Gaussian ("li20"), the renormalised box
+//   ("li20:box") or the renormalised tent ("li20:tent"); where no truncated Gaussian has the
+//   argument's moments, the box. On the whole line all three are the Gaussian closed forms.
+// - "li20:mode": exp and x * x by Rule #2, mode and peak matching, on any range.
+// - "li20:taylor": Rule #3, the Taylor expansion of the whole expression an instruction ends
+//   (src/rules/taylor_rule.cpp), where it is one of a single varying scalar; Rule #1 elsewhere.
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
+#include "rules/taylor_rule.hpp"
 
 namespace blc::rules {
 namespace {
 
-constexpr char kClampedSin[] = "blc_clamped_sin_moments";
+using Clamped = RuleSet::Clamped;
+
+constexpr char kExp[] = "blc_exp_moments";
 constexpr char kSin[] = "blc_sin_moments";
+constexpr char kGaussianExp[] = "blc_gaussian_exp_moments";
+constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
+constexpr char kBoxExp[] = "blc_box_exp_moments";
+constexpr char kBoxSin[] = "blc_box_sin_moments";
+constexpr char kTentExp[] = "blc_tent_exp_moments";
+constexpr char kTentSin[] = "blc_tent_sin_moments";
+constexpr char kModeExp[] = "blc_mode_exp_moments";
+constexpr char kModeSquare[] = "blc_mode_square_moments";
+
+RuleTables withKernel(const char* name, Handler exp, Handler sin, unsigned cost) {
+    RuleTables t = blcRules();
+    t.glsl[GLSLstd450Exp] = {name, false, cost, exp};
+    t.glsl[GLSLstd450Sin] = {name, false, cost, sin};
+    return t;
+}
+
+const RuleTables& gaussianKernel() {
+    static const RuleTables t =
+        withKernel("truncated Gaussian on a bounded range (Rule #1)",
+                   clampedDomain<kGaussianExp, kExp>, clampedDomain<kGaussianSin, kSin>, 150);
+    return t;
+}
+
+// x * x by Rule #2; other products as blc.
+std::optional<Moments> modeSquare(Emitter& e, const ir::Instruction& inst,
+                                  const std::vector<Moments>& operands, RuleContext& context) {
+    if (inst.operandWord(0) != inst.operandWord(1))
+        return blcRules().core.at(spv::Op::OpFMul).emit(e, inst, operands, context);
+    const Moments rule =
+        e.callPerComponent(kModeSquare, inst.type, {operands[0].mean, operands[0].var});
+    e.keep(inst);
+    return exactAtZero(e, inst.result, rule, {operands[0].var});
+}
+
+RuleTables modeMatching() {
+    RuleTables t = gaussianKernel();
+    t.glsl[GLSLstd450Exp] = {"mode and peak matching (Rule #2)", false, 10, unary<kModeExp>};
+    t.core[spv::Op::OpFMul] = {"mode and peak matching of x * x (Rule #2), else the product", false,
+                               20, modeSquare};
+    return t;
+}
 
 }  // namespace
 
-const RuleTables& li20Rules() {
-    static const RuleTables tables = [] {
-        RuleTables t = blcRules();
-        t.glsl[GLSLstd450Sin] = {"renormalised box on a bounded range", false, 30,
-                                 clampedDomain<kClampedSin, kSin>};
-        return t;
-    }();
-    return tables;
+const RuleTables& li20Rules(Clamped rule) {
+    static const RuleTables box =
+        withKernel("renormalised box on a bounded range (Rule #1)", clampedDomain<kBoxExp, kExp>,
+                   clampedDomain<kBoxSin, kSin>, 30);
+    static const RuleTables tent =
+        withKernel("renormalised tent on a bounded range (Rule #1)", clampedDomain<kTentExp, kExp>,
+                   clampedDomain<kTentSin, kSin>, 40);
+    static const RuleTables mode = modeMatching();
+    static const RuleTables taylor = withTaylorExpansion(gaussianKernel());
+    switch (rule) {
+        case Clamped::Gaussian: return gaussianKernel();
+        case Clamped::Box: return box;
+        case Clamped::Tent: return tent;
+        case Clamped::Mode: return mode;
+        case Clamped::Taylor: return taylor;
+    }
+    return gaussianKernel();
 }
 
 }  // namespace blc::rules

@@ -21,7 +21,7 @@ struct RuleTables {
 const RuleTables& blcRules();
 const RuleTables& yb18Rules();
 const RuleTables& dornRules();
-const RuleTables& li20Rules();
+const RuleTables& li20Rules(RuleSet::Clamped rule);
 const RuleTables& monteCarloRules();
 
 }  // namespace blc::rules

@@ -21,7 +21,7 @@ const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
         case RuleSet::Kind::Blc: return blcRules().find(inst);
         case RuleSet::Kind::Dorn: return dornRules().find(inst);
         case RuleSet::Kind::Yb18: return yb18Rules().find(inst);
-        case RuleSet::Kind::Li20: return li20Rules().find(inst);
+        case RuleSet::Kind::Li20: return li20Rules(set.clamped).find(inst);
         case RuleSet::Kind::MonteCarlo: return monteCarloRules().find(inst);
     }
     return nullptr;

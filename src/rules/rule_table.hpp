@@ -19,6 +19,18 @@ namespace blc::rules {
 using codegen::Emitter;
 using codegen::Moments;
 
+// What the transform knows of the entry's values, for a rule over more than one instruction.
+class Values {
+public:
+    virtual ~Values() = default;
+    // The instruction of the original entry that defines `value`; nullptr for a constant, a
+    // global, or anything defined outside the entry.
+    virtual const ir::Instruction* definition(ir::Id value) const = 0;
+    virtual Moments moments(ir::Id value) const = 0;           // of the band-limited code
+    virtual analysis::Interval range(ir::Id value) const = 0;  // the hull of its components
+    virtual RuleSet setFor(const ir::Instruction& inst) const = 0;
+};
+
 struct RuleContext {
     unsigned samples = 0;  // of the Monte Carlo rule
     // Per operand (as `operands`), its interval from the range analysis, the hull over its
@@ -26,6 +38,7 @@ struct RuleContext {
     std::vector<analysis::Interval> ranges;
     std::vector<bool> integral;  // per operand: it only takes integer values
     std::string why;             // set by a rule that does not apply to its operands
+    const Values* values = nullptr;
 };
 
 // Emits the rule's code. `inst` is the original instruction with its operands already replaced

@@ -4,7 +4,8 @@
 // - select(c, a, b) as c a + (1 - c) b by the product rule, not as a mixture;
 // - clamp as min(max()) and smoothstep as a cubic of that clamp, each intermediate taken as
 //   Gaussian;
-// - exp always log-normal (blc takes the renormalised box on a bounded range);
+// - exp always log-normal and sin always the Gaussian closed form (blc takes the truncated
+//   Gaussian on a bounded range);
 // - no rule for log or atan2, which the paper cannot smooth.
 // Where the paper's reference code is wrong, the paper's intent is implemented: min and max keep
 // Clark's sigma phi term, and the floor's second moment uses E[x^2] = m^2 + v.
@@ -23,6 +24,7 @@ constexpr char kFloor[] = "blc_yb18_floor_moments";
 constexpr char kClamp[] = "blc_yb18_clamp_moments";
 constexpr char kSmoothStep[] = "blc_yb18_smoothstep_moments";
 constexpr char kExp[] = "blc_exp_moments";
+constexpr char kSin[] = "blc_sin_moments";
 
 // c a + (1 - c) b with the condition a value of its own, independent of a and b.
 Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
@@ -47,6 +49,7 @@ const RuleTables& yb18Rules() {
         t.glsl[GLSLstd450SmoothStep] = {"Gaussian cubic of the clamp", false, 90,
                                         smoothstep<kSmoothStep>};
         t.glsl[GLSLstd450Exp] = {"log-normal", true, 8, unary<kExp>};  // on the whole line
+        t.glsl[GLSLstd450Sin] = {"Gaussian closed form", true, 12, unary<kSin>};
         t.glsl.erase(GLSLstd450Log);
         t.glsl.erase(GLSLstd450Atan2);
         return t;

@@ -63,7 +63,7 @@ blc_cli_test(write_kernel EXIT 0 ARGS compile ${demo} --kernel -S -o -
 blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel --output-variance LINES 1
   STDERR "option '--output-variance' needs --mode bandlimited, and no --kernel")
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
-  STDERR "option '--rules' takes blc, dorn, yb18, li20 or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
+  STDERR "option '--rules' takes blc, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
@@ -176,6 +176,12 @@ add_test(NAME cli.bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The kernel figure: Rule #1's truncated Gaussian errs by about 0.016 on exp(-x^2), the whole
+# line's Gaussian by 0.09 (see the clamped-domain test).
+blc_cli_test(bench_kernels EXIT 0 ARGS bench --kernels -o ${cli_out}/kernels
+  STDOUT "\\| function \\| li20 \\| li20:box \\| li20:tent \\| yb18 \\|\n\\|---\\|---\\|---\\|---\\|---\\|\n\\| exp\\(-\\(x \\* x\\)\\) \\| 0.01[5-8][0-9]* \\| [^|]* \\| [^|]* \\| 0.09[0-9]* \\|\n")
+blc_cli_test(bench_kernels_no_shaders EXIT 1 ARGS bench --kernels shaders/default.glsl -o ${cli_out}/k
+  LINES 1 STDERR "bench --kernels takes no shaders")
 blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
   STDERR "bench needs a directory for its report: -o DIR")
 blc_cli_test(bench_methods_unknown EXIT 1 ARGS bench shaders/default.glsl --methods blc,foo -o ${cli_out}/b
@@ -184,9 +190,16 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
   STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
-# The worked example: blc's renormalised box (0.4215), and the Gaussian of yb18 for line 3 alone.
+# The worked example (exact 0.4192): blc's truncated Gaussian, the renormalised box (0.4215,
+# rules.md), Rules #2 and #3, and the Gaussian of yb18 for line 3 alone.
 blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+  STDIN ${points}/worked_example.txt STDOUT "^0.4189[67][0-9]* ")
+blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+blc_cli_test(rule_at_tent EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at worked_example.glsl:3=li20:tent STDIN ${points}/worked_example.txt STDOUT "^0.3856[0-9]* ")
+blc_cli_test(rule_at_taylor EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at worked_example.glsl:3=li20:taylor STDIN ${points}/worked_example.txt STDOUT "^0.45984[0-9]* ")
 blc_cli_test(rule_at_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
 blc_cli_test(rule_at_unused EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
@@ -200,7 +213,7 @@ blc_cli_test(variant_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode 
 blc_cli_test(variant_shader EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --variant ${points}/all_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
 blc_cli_test(variant_overridden EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/all_yb18.json --rules li20 STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+  --variant ${points}/all_yb18.json --rules li20:box STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
 blc_cli_test(variant_no_line EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_no_line.json
   LINES 2 STDERR "^tests/cli/points/variant_no_line.json: error: entry 1 of \"at\": it needs \"file\" \\(a string\\), \"line\" \\(from 1\\) and \"rules\"\n")
 blc_cli_test(variant_not_json EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_not_json.json

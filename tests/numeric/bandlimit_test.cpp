@@ -187,7 +187,8 @@ TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe]") {
     checkZeroVariance("dorn");
 }
 TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
-    checkZeroVariance("li20");
+    for (const char* rules : {"li20", "li20:box", "li20:tent", "li20:mode", "li20:taylor"})
+        checkZeroVariance(rules);
 }
 TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
     checkZeroVariance("mc:2");
@@ -314,6 +315,10 @@ TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lav
 }
 TEST_CASE("extreme inputs under yb18, dorn, li20 and mc:8", "[lavapipe]") {
     for (const char* rules : {"yb18", "dorn", "li20", "mc:8"}) checkExtremes(rules);
+}
+TEST_CASE("extreme inputs under Li et al.'s box, tent, Rule #2 and Rule #3", "[lavapipe]") {
+    for (const char* rules : {"li20:box", "li20:tent", "li20:mode", "li20:taylor"})
+        checkExtremes(rules);
 }
 
 TEST_CASE("yb18's composed rules stay within their documented tolerance", "[lavapipe]") {

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -34,7 +35,8 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     // Exact (1 + 2v)^(-1/2) exp(-m^2 / (1 + 2v)) = 0.4192. x^2 has mean 1.25, variance 1.125 and
     // the range [0, inf): -x^2 lives on (-inf, 0], 1.25 from its bound, within sqrt(3 * 1.125).
     // The box is cut there, Y2 = 1.25, and widened below, Y1 = 3 * 1.125 / 1.25 = 2.7; its mean
-    // of exp is 0.4215 (rules.md). The Gaussian on the whole line gives exp(-1.25 + 1.125 / 2).
+    // of exp is 0.4215 (rules.md). The Gaussian on the whole line gives exp(-1.25 + 1.125 / 2),
+    // Rule #3 e^-1 (1 + (2 m^2 - 1) v) = 1.25 / e.
     const double exact = std::exp(-1.0 / 1.5) / std::sqrt(1.5);
     CHECK(exact == Approx(gaussianMean([](double x) { return std::exp(-x * x); }, 1.0, 0.25)));
     const double y1 = 2.7;
@@ -43,52 +45,119 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     const double box = y2 / (y1 * (y1 + y2)) * (std::exp(m) - std::exp(m - y1)) +
                        y1 / (y2 * (y1 + y2)) * (std::exp(m + y2) - std::exp(m));
     CHECK(box == Approx(0.4215).margin(1e-4));
+    const std::string glsl = "return exp(-(x * x));";
+    CHECK(means(glsl, "li20:box", {1.0}, 0.25)[0] == Approx(box).epsilon(1e-5));
+    CHECK(means(glsl, "yb18", {1.0}, 0.25)[0] == Approx(std::exp(-1.25 + 0.5625)).epsilon(1e-5));
+    CHECK(means(glsl, "li20:taylor", {1.0}, 0.25)[0] == Approx(1.25 / std::exp(1.0)).epsilon(1e-5));
+    // The truncated Gaussian of mean -1.25 and variance 1.125 on (-inf, 0] (measured 0.41897).
     for (const char* rules : {"blc", "li20"}) {
         INFO(rules);
-        CHECK(means("return exp(-(x * x));", rules, {1.0}, 0.25)[0] == Approx(box).epsilon(1e-5));
+        CHECK(means(glsl, rules, {1.0}, 0.25)[0] == Approx(exact).margin(0.001));
     }
-    CHECK(means("return exp(-(x * x));", "yb18", {1.0}, 0.25)[0] ==
-          Approx(std::exp(-1.25 + 0.5625)).epsilon(1e-5));
 }
 
 TEST_CASE("the supplement's figure 1: exp(-x^2), exp(-2x^2), sin(x^2) at v = 1/4", "[lavapipe]") {
-    // The largest error over m in [-3, 3] (steps of 1/4) of the renormalised box (li20) and of
-    // the Gaussian on the whole line (yb18), against quadrature. Measured: exp(-x^2) 0.026
-    // against 0.091, exp(-2 x^2) 0.032 against 0.78; on sin(x^2) the box is the worse, 0.26
-    // against 0.16, which is why blc keeps sin's closed form. The bounds leave 20% above the
-    // measurement.
+    // The largest error over m in [-3, 3] (steps of 1/4), against quadrature, of Rule #1 with
+    // the truncated Gaussian (li20), the renormalised box and tent, and of the Gaussian on the
+    // whole line (yb18). Measured:
+    //                 Gaussian  box     tent    whole line
+    //   exp(-x^2)     0.0165    0.0261  0.0336  0.0914
+    //   exp(-2 x^2)   0.0307    0.0318  0.0826  0.779
+    //   sin(x^2)      0.0767    0.264   0.142   0.162
+    // The bounds leave 20% above the measurement; the whole line's error is asserted to stay
+    // at least 80% of it, so that the clamped domain's gain cannot pass unnoticed.
     struct Curve {
         const char* glsl;
         std::function<double(double)> f;
-        double boxBound;
-        double gaussianAtLeast;
+        std::array<double, 4> measured;  // Gaussian, box, tent, whole line
     };
     const std::vector<Curve> curves = {
-        {"return exp(-(x * x));", [](double x) { return std::exp(-x * x); }, 0.032, 0.085},
-        {"return exp(-2.0 * (x * x));", [](double x) { return std::exp(-2.0 * x * x); }, 0.039,
-         0.7},
-        {"return sin(x * x);", [](double x) { return std::sin(x * x); }, 0.32, 0.0},
+        {"return exp(-(x * x));",
+         [](double x) { return std::exp(-x * x); },
+         {0.0165, 0.0261, 0.0336, 0.0914}},
+        {"return exp(-2.0 * (x * x));",
+         [](double x) { return std::exp(-2.0 * x * x); },
+         {0.0307, 0.0318, 0.0826, 0.779}},
+        {"return sin(x * x);",
+         [](double x) { return std::sin(x * x); },
+         {0.0767, 0.264, 0.142, 0.162}},
     };
+    const std::array<const char*, 4> sets = {"li20", "li20:box", "li20:tent", "yb18"};
     std::vector<double> ms;
     for (int i = 0; i <= 24; ++i) ms.push_back(-3.0 + 0.25 * i);
     for (const Curve& c : curves) {
-        INFO(c.glsl);
-        const std::vector<float> box = means(c.glsl, "li20", ms, 0.25);
-        const std::vector<float> gaussian = means(c.glsl, "yb18", ms, 0.25);
-        double boxError = 0.0;
-        double gaussianError = 0.0;
-        for (std::size_t i = 0; i < ms.size(); ++i) {
-            const double exact = gaussianMean(c.f, ms[i], 0.25);
-            boxError = std::max(boxError, std::abs(box[i] - exact));
-            gaussianError = std::max(gaussianError, std::abs(gaussian[i] - exact));
+        std::vector<double> exact;
+        for (const double m : ms) exact.push_back(gaussianMean(c.f, m, 0.25));
+        std::array<double, 4> largest{};
+        for (std::size_t k = 0; k < sets.size(); ++k) {
+            const std::vector<float> values = means(c.glsl, sets[k], ms, 0.25);
+            for (std::size_t i = 0; i < ms.size(); ++i)
+                largest[k] = std::max(largest[k], std::abs(values[i] - exact[i]));
         }
-        INFO("box " << boxError << ", Gaussian " << gaussianError);
-        CHECK(boxError <= c.boxBound);
-        CHECK(gaussianError >= c.gaussianAtLeast);
-        if (c.gaussianAtLeast > 0.0)
-            CHECK(boxError * 3.0 < gaussianError);
-        else
-            CHECK(gaussianError < boxError);
+        INFO(c.glsl << ": Gaussian " << largest[0] << ", box " << largest[1] << ", tent "
+                    << largest[2] << ", whole line " << largest[3]);
+        for (std::size_t k = 0; k < 3; ++k) CHECK(largest[k] <= 1.2 * c.measured[k]);
+        CHECK(largest[3] >= 0.8 * c.measured[3]);
+        CHECK(largest[0] < largest[3]);  // the truncated Gaussian beats the whole line
+    }
+}
+
+TEST_CASE("Rule #2 matches the mode and the peak", "[lavapipe]") {
+    // exp X has the log-normal density, whose mode is e^(m - v) and whose peak height p gives
+    // 1 / (2 pi p^2) = v e^(2m - v). For X^2 the peak away from 0 lies at r^2 with r the larger
+    // root of r^2 - |m| r + v; found here by a fine search of the density itself, down from
+    // y = 4 m^2 to its first local maximum.
+    const std::vector<std::pair<double, double>> points = {{1.0, 0.1}, {2.0, 0.25}, {-1.0, 0.04}};
+    const std::vector<std::pair<float, float>> exp =
+        test::moments("return exp(x);", "li20:mode", points);
+    const std::vector<std::pair<float, float>> square =
+        test::moments("return x * x;", "li20:mode", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        INFO("m = " << m << ", v = " << v);
+        CHECK(exp[i].first == Approx(std::exp(m - v)).epsilon(1e-5));
+        CHECK(exp[i].second == Approx(v * std::exp(2 * m - v)).epsilon(1e-4));
+        auto density = [m, v](double y) {  // of X^2 at y > 0
+            const double r = std::sqrt(y);
+            const double g = 1.0 / std::sqrt(2.0 * M_PI * v);
+            return g *
+                   (std::exp(-(r - m) * (r - m) / (2 * v)) +
+                    std::exp(-(r + m) * (r + m) / (2 * v))) /
+                   (2 * r);
+        };
+        double mode = 4 * m * m;
+        double peak = density(mode);
+        for (double y = mode; y > 0.0 && density(y) >= peak; y -= m * m * 1e-6) {
+            peak = density(y);
+            mode = y;
+        }
+        CHECK(square[i].first == Approx(mode).epsilon(1e-3));
+        CHECK(square[i].second == Approx(1.0 / (2 * M_PI * peak * peak)).epsilon(2e-3));
+    }
+    // Where m^2 < 4v the density has no peak besides its pole at 0: the exact moments.
+    const auto flat = test::moments("return x * x;", "li20:mode", {{0.5, 0.1}});
+    CHECK(flat[0].first == Approx(0.35).epsilon(1e-6));
+    CHECK(flat[0].second == Approx(4 * 0.25 * 0.1 + 2 * 0.01).epsilon(1e-5));
+}
+
+TEST_CASE("Rule #3 is the second-order expansion in the clamped domain", "[lavapipe]") {
+    // exp(-x^2) on the whole line: e^(-m^2) (1 + (2 m^2 - 1) v).
+    const std::vector<std::pair<double, double>> points = {{0.0, 0.01}, {1.5, 0.25}, {-2.0, 0.04}};
+    const auto values = test::moments("return exp(-(x * x));", "li20:taylor", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        INFO("m = " << m << ", v = " << v);
+        CHECK(values[i].first ==
+              Approx(std::exp(-m * m) * (1 + (2 * m * m - 1) * v)).epsilon(1e-4).margin(1e-6));
+    }
+    // x (1 - x) on x in (-inf, inf) is a quadratic: mean m (1 - m) - v, variance
+    // (1 - 2m)^2 v + 2 v^2, exactly (the t^4 term of the square included).
+    const auto quadratic = test::moments("return x * (1.0 - x);", "li20:taylor", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        CHECK(quadratic[i].first == Approx(m * (1 - m) - v).epsilon(1e-5).margin(1e-6));
+        CHECK(quadratic[i].second ==
+              Approx((1 - 2 * m) * (1 - 2 * m) * v + 2 * v * v).epsilon(1e-4).margin(1e-7));
     }
 }
 

@@ -202,6 +202,11 @@ Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
              "cannot create the report directory '" + inv.output + "': " + error.message()});
         return Status::UsageOrIo;
     }
+    if (inv.kernels) {
+        const Status status = runKernelFigure(inv, *evaluator, diagnostics);
+        const Status closed = evaluator->close(diagnostics);
+        return status != Status::Ok ? status : closed;
+    }
     std::vector<bench::SceneResult> scenes;
     Status status = Status::Ok;
     {

@@ -42,6 +42,7 @@ const std::vector<OptionSpec> kOptions = {
     {"--exact", false, kShaderCommands},
     {"--fallback", true, kShaderCommands},
     {"--methods", true, {Command::Bench}},
+    {"--kernels", false, {Command::Bench}},
     {"--gt-spp", true, {Command::Bench}},
     {"--rules", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--smooth", true, {Command::Compile, Command::Render, Command::Eval}},
@@ -157,6 +158,8 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.options.outputVariance = true;
     else if (name == "--exact")
         inv.options.exactArithmetic = true;
+    else if (name == "--kernels")
+        inv.kernels = true;
     else if (name == "--fallback") {
         if (v != "mean") {
             usageError("option '--fallback' takes 'mean', not '" + v + "'");
@@ -202,7 +205,8 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         const std::optional<RuleSet> rules = ruleSetFromName(v);
         if (!rules) {
             usageError(
-                "option '--rules' takes blc, dorn, yb18, li20 or mc:N (N from 1 to 1024), not '" +
+                "option '--rules' takes blc, dorn, yb18, li20, li20:box, li20:tent, li20:mode, "
+                "li20:taylor or mc:N (N from 1 to 1024), not '" +
                 v + "'");
             return false;
         }
@@ -337,7 +341,11 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         if (!apply(spec->name, value, inv)) return std::nullopt;
     }
     const std::size_t wanted = inv.command == Command::Compare ? 2 : 1;
-    const bool many = inv.command == Command::Bench && !inv.inputs.empty();
+    const bool many = inv.command == Command::Bench && (!inv.inputs.empty() || inv.kernels);
+    if (inv.kernels && !inv.inputs.empty()) {
+        usageError("bench --kernels takes no shaders");
+        return std::nullopt;
+    }
     if (inv.inputs.size() != wanted && !many) {
         const std::string usage = inv.command == Command::Compare
                                       ? "blc compare A B [--heatmap OUT.png]"
@@ -422,8 +430,11 @@ Options of compile, render and eval:
                       --rule-at override it
   --rules SET         the band-limiting rules: blc (the default, the most accurate known),
                       dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
-                      2020's clamped domain, so far its renormalised box), or mc:N (each
-                      instruction averaged over N samples of its operands, N from 1 to 1024)
+                      2020's clamped domain: Rule #1, the truncated Gaussian), li20:box and
+                      li20:tent (Rule #1's renormalised box and tent), li20:mode (Rule #2,
+                      mode matching), li20:taylor (Rule #3, the Taylor expansion of the
+                      expression), or mc:N (each instruction averaged over N samples of its
+                      operands, N from 1 to 1024)
 
 Options of compile:
   --mode M            bandlimited (the default) or original (the normalized shader), or a
@@ -469,6 +480,9 @@ Options of bench (and -I, -D, --entry, --exact, --fallback of compile):
                       comma-separated (default: blc);
                       the original and supersampling at 2 to 64 samples are always measured
   --gt-spp N          ground truth's samples per pixel (default: 1000)
+  --kernels           instead of scenes, Li et al.'s clamped-domain kernels on the functions
+                      of their supplement's figure 1, v = sigma^2 (default 0.25): DIR/kernels.svg,
+                      kernels.md and kernels.csv
   --size WxH, --sigma S, --device NAME   as for render
   --cache DIR         where ground truth is cached (default: DIR/cache)
 

@@ -26,9 +26,10 @@ struct Invocation {
     bool assembly = false;
     bool printAfterAll = false;
     bool stats = false;
-    bool kernel = false;  // compile: the compute kernel, not the exported function
-    bool report = false;  // compile: the rule chosen for each varying instruction
-    std::string variant;  // a variant file, read when the command runs
+    bool kernel = false;   // compile: the compute kernel, not the exported function
+    bool report = false;   // compile: the rule chosen for each varying instruction
+    bool kernels = false;  // bench: the clamped-domain kernels' figure, not scenes
+    std::string variant;   // a variant file, read when the command runs
     CompileOptions options;
     // render and eval
     Mode mode = Mode::Original;

@@ -3,6 +3,8 @@
 
 #include "command_line.hpp"
 
+#include "blc/evaluate.hpp"
+
 namespace blc::cli {
 
 Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics);
@@ -10,5 +12,7 @@ Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runCompare(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics);
+Status runKernelFigure(const Invocation& inv, Evaluator& evaluator,
+                       const DiagnosticConsumer& diagnostics);
 
 }  // namespace blc::cli
