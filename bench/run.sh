@@ -4,11 +4,15 @@
 # The report goes to bench/report/ (its results.md and results.csv are kept in the repository,
 # its images are not); ground truth is cached in bench/report/cache between runs. Extra options
 # are passed on: `bench/run.sh -DHEIGHT_SCALE=3 -o bench/report_h3` gives Li et al.'s height
-# scale (kept in bench/report_h3/).
+# scale (kept in bench/report_h3/). bench/specular_taylor.json is the variant that takes Rule #3 on
+# the specular line (docs/results.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenes=()
 for pattern in checkerboard circles color_circles quadratic_sine zigzag; do
   for parallax in none bumps ripples; do scenes+=("shaders/${pattern}_${parallax}.glsl"); done
 done
-./build/blc bench "${scenes[@]}" --methods blc,yb18,li20,dorn,mc:16 -o bench/report "$@"
+./build/blc bench "${scenes[@]}" --methods blc,yb18,li20,dorn,mc:16,bench/specular_taylor.json \
+  -o bench/report "$@"
+# The clamped-domain kernels on the supplement's figure 1 (kept in bench/kernels/).
+./build/blc bench --kernels -o bench/kernels

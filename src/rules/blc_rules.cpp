@@ -283,7 +283,10 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     return exactAtZero(e, inst.result, rule, {ops[0].var});
 }
 
-// x / |x| as x * |x|^-1, the two treated as independent (approximate).
+// x / |x| as x * |x|^-1, the two treated as independent (approximate), then held to the
+// identity sum E[n_i^2] = 1 of a unit vector, which the independence breaks (by 20-30% on the
+// bumped normals): the means scaled by 1 / sqrt(s), the variances by 1 / s, for
+// s = sum (mean_i^2 + var_i).
 Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
@@ -296,10 +299,13 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
                    ? e.mul(vector, scalar)
                    : e.op(Op::OpVectorTimesScalar, inst.type, {vector, scalar});
     };
-    const Moments rule{
-        times(x.mean, inverse.mean),
+    const Id mean = times(x.mean, inverse.mean);
+    const Id var =
         e.add(e.add(times(e.square(x.mean), inverse.var), times(x.var, e.square(inverse.mean))),
-              times(x.var, inverse.var))};
+              times(x.var, inverse.var));
+    const Id second = sumComponents(e, e.add(e.square(mean), var));
+    const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});
+    const Moments rule{times(mean, unit), times(var, e.square(unit))};
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 

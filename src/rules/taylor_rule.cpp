@@ -72,8 +72,12 @@ public:
     // value at zero variance).
     Moments emit(Id root) {
         const Moments x = values_.moments(leaf_);
-        const Jet g = jet(root);
         const analysis::Interval range = values_.range(leaf_);
+        // The expansion point: X's mean, within X's range even where rounding put it outside.
+        point_ = e_.ext(GLSLstd450FClamp, f_,
+                        {x.mean, e_.constant(f_, static_cast<float>(range.lo)),
+                         e_.constant(f_, static_cast<float>(range.hi))});
+        const Jet g = jet(root);
         const Id t = e_.call("blc_truncated_central_moments", e_.floatVector(4),
                              {x.mean, x.var, e_.constant(f_, static_cast<float>(range.lo)),
                               e_.constant(f_, static_cast<float>(range.hi))});
@@ -149,7 +153,7 @@ private:
     }
 
     Jet jet(Id value) {
-        if (value == leaf_) return {values_.moments(value).mean, e_.constant(f_, 1.0F), 0};
+        if (value == leaf_) return {point_, e_.constant(f_, 1.0F), 0};
         if (!interior(value)) return {values_.moments(value).mean, 0, 0};
         if (const auto known = jets_.find(value); known != jets_.end()) return known->second;
         const ir::Instruction& def = *values_.definition(value);
@@ -237,6 +241,7 @@ private:
     const Id f_;
     Id root_ = 0;
     Id leaf_ = 0;
+    Id point_ = 0;
     std::map<Id, Jet> jets_;
 };
 

@@ -176,6 +176,10 @@ add_test(NAME cli.bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The benchmark's variant names the specular line of the scenes' lighting.
+blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
+  --variant bench/specular_taylor.json --report
+  STDOUT "shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor")
 # The kernel figure: Rule #1's truncated Gaussian errs by about 0.016 on exp(-x^2), the whole
 # line's Gaussian by 0.09 (see the clamped-domain test).
 blc_cli_test(bench_kernels EXIT 0 ARGS bench --kernels -o ${cli_out}/kernels
