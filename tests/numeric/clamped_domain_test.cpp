@@ -150,6 +150,31 @@ TEST_CASE("Rule #3 is the second-order expansion in the clamped domain", "[lavap
         CHECK(values[i].first ==
               Approx(std::exp(-m * m) * (1 + (2 * m * m - 1) * v)).epsilon(1e-4).margin(1e-6));
     }
+    // On a bounded argument: u = fract(x) lives on [0, 1], and u * (1 - u) is a quadratic of it,
+    // so Rule #3 gives its exact moments under the Gaussian of u's moments (from fract's rule)
+    // confined to [0, 1]; here against quadrature of that truncated Gaussian.
+    const std::vector<std::pair<double, double>> bounded = {{0.3, 0.01}, {0.05, 0.01}, {2.9, 0.04}};
+    const auto u = test::moments("return fract(x);", "li20:taylor", bounded);
+    const auto g = test::moments("float u = fract(x); return u * (1.0 - u);", "li20:taylor", bounded);
+    for (std::size_t i = 0; i < bounded.size(); ++i) {
+        const double m = u[i].first;
+        const double s = std::sqrt(static_cast<double>(u[i].second));
+        double mass = 0.0;
+        double first = 0.0;
+        double second = 0.0;
+        for (int k = 0; k < 100000; ++k) {  // midpoints of [0, 1]
+            const double t = (k + 0.5) / 100000.0;
+            const double w = std::exp(-0.5 * (t - m) * (t - m) / (s * s));
+            const double y = t * (1.0 - t);
+            mass += w;
+            first += w * y;
+            second += w * y * y;
+        }
+        const double mean = first / mass;
+        INFO("fract's moments " << m << ", " << s * s);
+        CHECK(g[i].first == Approx(mean).epsilon(1e-4));
+        CHECK(g[i].second == Approx(second / mass - mean * mean).epsilon(2e-3));
+    }
     // x (1 - x) on x in (-inf, inf) is a quadratic: mean m (1 - m) - v, variance
     // (1 - 2m)^2 v + 2 v^2, exactly (the t^4 term of the square included).
     const auto quadratic = test::moments("return x * (1.0 - x);", "li20:taylor", points);
