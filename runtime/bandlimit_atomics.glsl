@@ -693,6 +693,66 @@ vec2 blc_gaussian_sin_moments(float m, float v, float a, float b) {
     return blc_from_second_moment(c.x, c.y, v);
 }
 
+// _cov and _cov2 of x^q for 0 <= a: vec2(E[X^q], E[X^2q]) under N(mu, s^2) truncated to [a, b],
+// by Gauss-Legendre quadrature over the part within 8 standard deviations, in panels over which
+// neither q log x nor the density changes much (6 nodes each, at most 24 panels).
+vec2 blc_power_cov(float mu, float s, float q, float a, float b) {
+    const float nodes[6] = float[6](-0.932469514, -0.661209386, -0.238619186, 0.238619186,
+                                    0.661209386, 0.932469514);
+    const float weights[6] = float[6](0.171324492, 0.360761573, 0.467913935, 0.467913935,
+                                      0.360761573, 0.171324492);
+    float lo = max(a, mu - 8.0 * s);
+    float hi = min(b, mu + 8.0 * s);
+    if (!(hi > lo)) {
+        float x = clamp(mu, a, b);
+        return vec2(pow(x, q), pow(x, 2.0 * q));
+    }
+    float steps = max(0.5 * abs(q) * (hi - lo) / hi, 0.5 * (hi - lo) / s);
+    int panels = clamp(int(ceil(steps)), 1, 24);
+    float width = (hi - lo) / float(panels);
+    float mass = 0.0;
+    float first = 0.0;
+    float second = 0.0;
+    for (int p = 0; p < panels; ++p) {
+        float centre = lo + (float(p) + 0.5) * width;
+        for (int k = 0; k < 6; ++k) {
+            float x = centre + 0.5 * width * nodes[k];
+            float w = weights[k] * blc_normal_pdf((x - mu) / s);
+            float y = pow(x, q);
+            mass += w;
+            first += w * y;
+            second += w * y * y;
+        }
+    }
+    return vec2(first / mass, second / mass);
+}
+
+// x^q, q > 0, for a base in [a, b], 0 <= a, with b within 8 standard deviations of m: Rule #1 with the
+// truncated Gaussian (where none matches, the renormalised box); otherwise the box kernel of
+// blc_power_moments. The Gaussian on the whole line would put mass above b, which a large q
+// turns into most of the mean.
+vec2 blc_kernel_extent(float m, float v, float a, float b, float c);
+float blc_box_average(float lower, float middle, float upper, vec2 y);
+vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
+    if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) return blc_power_moments(m, v, q);
+    m = clamp(m, a, b);
+    vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
+    vec2 c;
+    if (fit.z != 0.0) {
+        c = blc_power_cov(fit.x, fit.y, q, a, b);
+    } else {
+        vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
+        if (y.x == 0.0 || y.y == 0.0) return vec2(pow(m, q), 0.0);
+        // the box's average of x^q from the antiderivative x^(q+1) / (q+1), q > -1 here
+        float lo = m - y.x;
+        float hi = m + y.y;
+        c = vec2(blc_box_average(pow(lo, q + 1.0), pow(m, q + 1.0), pow(hi, q + 1.0), y) / (q + 1.0),
+                 blc_box_average(pow(lo, 2.0 * q + 1.0), pow(m, 2.0 * q + 1.0),
+                                 pow(hi, 2.0 * q + 1.0), y) / (2.0 * q + 1.0));
+    }
+    return blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v);
+}
+
 // The renormalised kernels of Li et al. on [m - y.x, m + y.y] within [a, b]: mass 1, mean m and
 // variance v = y.x y.y / c, with c = 3 for the box and 6 for the tent. Far from the bounds the
 // kernel is symmetric, of half-width sqrt(c v); a side nearer a bound is cut at it and the other

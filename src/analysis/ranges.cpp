@@ -20,10 +20,11 @@ Interval hull(Interval a, Interval b) { return {std::min(a.lo, b.lo), std::max(a
 // Widened by float rounding and the device's approximations of transcendental functions: a
 // relative 1e-6. An end at 0 stays: rounding is monotone and 0 a float, so a value whose exact
 // result is not negative does not round below 0.
+constexpr double kRelative = 1e-6;
 Interval rounded(Interval a) {
     if (a.empty()) return a;
     auto out = [](double x, double sign) {
-        return std::isfinite(x) ? x + sign * std::abs(x) * 1e-6 : x;
+        return std::isfinite(x) ? x + sign * std::abs(x) * kRelative : x;
     };
     return {out(a.lo, -1.0), out(a.hi, 1.0)};
 }
@@ -75,8 +76,16 @@ public:
             for (const ir::Instruction& inst : block.body)
                 if (inst.result != 0 && inst.type != 0) {
                     types_[inst.result] = inst.type;
+                    definitions_[inst.result] = &inst;
                     Range r = rangeOf(inst);
                     for (Interval& i : r) i = rounded(i);
+                    if (isFloat(inst.type) && components(inst.type) > 1) {
+                        // |x| bounds every component of x
+                        const double n = std::min(lengthOf(inst), lengthOf(r));
+                        norms_[inst.result] = n * (1.0 + kRelative);
+                        for (Interval& i : r)
+                            i = intersect(i, {-norms_[inst.result], norms_[inst.result]});
+                    }
                     ranges_[inst.result] = r;
                 }
         return ranges_;
@@ -188,7 +197,9 @@ private:
                 Interval sum = point(0.0);
                 for (unsigned c = 0; c < k; ++c)
                     sum = add(sum, same ? square(at(a, c)) : multiply(at(a, c), at(b, c)));
-                return {sum};
+                const double bound = product(norm(inst.operandWord(0)), norm(inst.operandWord(1))) *
+                                     (1.0 + kRelative);
+                return {intersect(sum, {-bound, bound})};
             }
             case Op::OpSelect: {
                 const Range a = operand(1);
@@ -235,6 +246,95 @@ private:
             }
             case Op::OpExtInst: return glslRange(inst, n);
             default: return Range(n, kAll);
+        }
+    }
+
+    // Bounds on the Euclidean length of float vectors, which intervals per component do not
+    // keep: |normalize(x)| = 1, |s x| = |s| |x|, |a +- b| <= |a| + |b|, and the reflection
+    // |2 (A.B) A - B| = |B| for a unit A (below). A dot product lies within the product of its
+    // operands' lengths, a component within the length.
+    static double lengthOf(const Range& r) {
+        double sum = 0.0;
+        for (const Interval& i : r) sum += std::max(i.lo * i.lo, i.hi * i.hi);
+        return std::sqrt(sum);
+    }
+    double norm(Id value) const {
+        if (const auto n = norms_.find(value); n != norms_.end()) return n->second;
+        if (const auto r = ranges_.find(value); r != ranges_.end() && r->second.size() > 1)
+            return lengthOf(r->second);
+        return INFINITY;
+    }
+    const ir::Instruction* definition(Id value) const {
+        const auto d = definitions_.find(value);
+        return d == definitions_.end() ? nullptr : d->second;
+    }
+    bool isConstant(Id value, double x) const {
+        const auto r = ranges_.find(value);
+        return globals_.count(value) != 0 && r != ranges_.end() && r->second.size() == 1 &&
+               r->second[0].lo == x && r->second[0].hi == x;
+    }
+    bool isGlsl(const ir::Instruction* inst, std::uint32_t f) const {
+        return inst != nullptr && inst->opcode == Op::OpExtInst && inst->operandWord(1) == f;
+    }
+    // Whether d is A.B (or B.A).
+    bool isDotOf(Id d, Id a, Id b) const {
+        const ir::Instruction* dot = definition(d);
+        if (dot == nullptr || dot->opcode != Op::OpDot) return false;
+        const Id x = dot->operandWord(0);
+        const Id y = dot->operandWord(1);
+        return (x == a && y == b) || (x == b && y == a);
+    }
+    // c A - B with c = 2 g and g = A.B or max(A.B, 0): |c A - B|^2 = 4 g (g |A|^2 - A.B) + |B|^2,
+    // which is |B|^2 for |A| = 1, as g (g - A.B) = 0 in both cases. For |A| <= alpha and
+    // |B| <= beta it is at most beta^2 + 4 g^2 (alpha^2 - 1) <= beta^2 + 4 alpha^2 beta^2
+    // (alpha^2 - 1). The reflection of -B about A, as the scenes' lighting writes it.
+    double reflectionLength(const ir::Instruction& inst) const {
+        const ir::Instruction* scaled = definition(inst.operandWord(0));
+        if (scaled == nullptr || scaled->opcode != Op::OpVectorTimesScalar) return INFINITY;
+        const Id a = scaled->operandWord(0);
+        const Id b = inst.operandWord(1);
+        const ir::Instruction* twice = definition(scaled->operandWord(1));
+        if (twice == nullptr || twice->opcode != Op::OpFMul) return INFINITY;
+        Id g = twice->operandWord(1);
+        if (!isConstant(twice->operandWord(0), 2.0)) {
+            if (!isConstant(g, 2.0)) return INFINITY;
+            g = twice->operandWord(0);
+        }
+        const ir::Instruction* gDef = definition(g);
+        if (isGlsl(gDef, GLSLstd450FMax)) {
+            const Id x = gDef->operandWord(2);
+            const Id y = gDef->operandWord(3);
+            if (isConstant(y, 0.0))
+                g = x;
+            else if (isConstant(x, 0.0))
+                g = y;
+            else
+                return INFINITY;
+        }
+        if (!isDotOf(g, a, b)) return INFINITY;
+        const double alpha = norm(a);
+        const double beta = norm(b);
+        return std::sqrt(beta * beta +
+                         4.0 * alpha * alpha * beta * beta * std::max(alpha * alpha - 1.0, 0.0));
+    }
+    double lengthOf(const ir::Instruction& inst) const {
+        switch (inst.opcode) {
+            case Op::OpFNegate:
+            case Op::OpCopyObject: return norm(inst.operandWord(0));
+            case Op::OpVectorTimesScalar: {
+                const Interval s = of(inst.operandWord(1), 1)[0];
+                return product(norm(inst.operandWord(0)), std::max(std::abs(s.lo), std::abs(s.hi)));
+            }
+            case Op::OpFAdd: return norm(inst.operandWord(0)) + norm(inst.operandWord(1));
+            case Op::OpFSub:
+                return std::min(reflectionLength(inst),
+                                norm(inst.operandWord(0)) + norm(inst.operandWord(1)));
+            case Op::OpSelect:
+                return std::max(norm(inst.operandWord(1)), norm(inst.operandWord(2)));
+            case Op::OpExtInst:
+                if (inst.operandWord(1) == GLSLstd450Normalize) return 1.0;
+                return INFINITY;
+            default: return INFINITY;
         }
     }
 
@@ -333,7 +433,7 @@ private:
                     return add(same ? square(at(a, c)) : multiply(at(a, c), at(b, c)), at(d, c));
                 });
             }
-            case GLSLstd450Length: return {{0.0, INFINITY}};
+            case GLSLstd450Length: return {{0.0, norm(inst.operandWord(2)) * (1.0 + kRelative)}};
             case GLSLstd450Normalize: return Range(n, {-1.0, 1.0});
             case GLSLstd450Atan2:
             case GLSLstd450Atan: return Range(n, {-std::numbers::pi, std::numbers::pi});
@@ -344,6 +444,8 @@ private:
     std::unordered_map<Id, const ir::Instruction*> globals_;
     std::unordered_map<Id, Id> types_;  // of every value
     std::unordered_map<Id, Range> ranges_;
+    std::unordered_map<Id, double> norms_;  // of float vectors, an upper bound
+    std::unordered_map<Id, const ir::Instruction*> definitions_;
 };
 
 }  // namespace

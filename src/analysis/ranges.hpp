@@ -1,7 +1,9 @@
 // Range analysis (rules.md §5): an interval for every component of every value of the
 // straight-line entry function, from each instruction's range table and its operands'
-// intervals (ends may be infinite). Sound: a value computed in float lies in its interval (the
-// ends are widened by float rounding). Consumers' domains (sqrt, log and inversesqrt need
+// intervals (ends may be infinite), and for float vectors a bound on their length, which
+// bounds their components and dot products (normalize gives 1, a reflection about a unit
+// vector keeps the length). Sound: a value computed in float lies in its interval (the ends are
+// widened by float rounding). Consumers' domains (sqrt, log and inversesqrt need
 // [0, inf), pow's base [0, inf), asin and acos [-1, 1]) are reported beside, for the rules that
 // treat a Gaussian as living on the domain.
 #pragma once

@@ -231,15 +231,6 @@ Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 }
 constexpr char kSmoothStep[] = "blc_smoothstep_moments";
 
-Result power(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
-    if (ops[1].varying()) {
-        c.why = "pow() with a varying exponent (write exp(y * log(x)) if x > 0)";
-        return std::nullopt;
-    }
-    return e.callPerComponent("blc_power_moments", inst.type,
-                              {ops[0].mean, ops[0].var, ops[1].mean});
-}
-
 Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const Moments& edge = ops[0];
     const Moments& x = ops[1];
@@ -382,7 +373,9 @@ const RuleTables& blcRules() {
             {GLSLstd450Sqrt, {"box kernel", false, 20, unary<kSqrt>}},
             {GLSLstd450InverseSqrt, {"box kernel", false, 20, unary<kInverseSqrt>}},
             {GLSLstd450Log, {"box kernel", false, 20, unary<kLog>}},
-            {GLSLstd450Pow, {"box kernel", false, 20, power}},
+            {GLSLstd450Pow,
+             {"box kernel, or the truncated Gaussian on a base bounded above", false, 150,
+              power<true>}},
             {GLSLstd450Step, {"normal probability", true, 20, step}},
             {GLSLstd450FMax, {"Clark's maximum", true, 30, maximum}},
             {GLSLstd450FMin, {"Clark's maximum", true, 30, maximum}},

@@ -64,6 +64,18 @@ std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
                                  const std::function<Id(Id)>& column,
                                  const std::function<Id(const Moments&)>& vectorPart);
 
+// pow(x, q) for a deterministic q by the box kernel of Yang & Barnes; with `bounded`, where the
+// base's range ends above within reach, Rule #1 on that range. Nothing for a varying q.
+std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
+                               const std::vector<Moments>& operands, RuleContext& context,
+                               bool bounded);
+
+template <bool kBounded>
+std::optional<Moments> power(Emitter& e, const ir::Instruction& inst,
+                             const std::vector<Moments>& operands, RuleContext& context) {
+    return powerBy(e, inst, operands, context, kBounded);
+}
+
 // A comparison of operands a and b as a probability: P(a - b > 0) or the like for the difference
 // of normals, whose standard deviation is `spread`.
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,

@@ -4,8 +4,8 @@
 // - select(c, a, b) as c a + (1 - c) b by the product rule, not as a mixture;
 // - clamp as min(max()) and smoothstep as a cubic of that clamp, each intermediate taken as
 //   Gaussian;
-// - exp always log-normal and sin always the Gaussian closed form (blc takes the truncated
-//   Gaussian on a bounded range);
+// - exp always log-normal, sin always the Gaussian closed form and pow always the box kernel
+//   (blc takes the truncated Gaussian on a bounded range);
 // - no rule for log or atan2, which the paper cannot smooth.
 // Where the paper's reference code is wrong, the paper's intent is implemented: min and max keep
 // Clark's sigma phi term, and the floor's second moment uses E[x^2] = m^2 + v.
@@ -50,6 +50,7 @@ const RuleTables& yb18Rules() {
                                         smoothstep<kSmoothStep>};
         t.glsl[GLSLstd450Exp] = {"log-normal", true, 8, unary<kExp>};  // on the whole line
         t.glsl[GLSLstd450Sin] = {"Gaussian closed form", true, 12, unary<kSin>};
+        t.glsl[GLSLstd450Pow] = {"box kernel", false, 20, power<false>};
         t.glsl.erase(GLSLstd450Log);
         t.glsl.erase(GLSLstd450Atan2);
         return t;

@@ -176,6 +176,9 @@ add_test(NAME cli.bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
+blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
+  STDOUT "lighting.glsl:22: OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n[^\n]*FMax  range \\[0, 1.00001\\][^\n]*\n[^\n]*Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
 # The benchmark's variant names the specular line of the scenes' lighting.
 blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
   --variant bench/specular_taylor.json --report

@@ -155,7 +155,8 @@ TEST_CASE("Rule #3 is the second-order expansion in the clamped domain", "[lavap
     // confined to [0, 1]; here against quadrature of that truncated Gaussian.
     const std::vector<std::pair<double, double>> bounded = {{0.3, 0.01}, {0.05, 0.01}, {2.9, 0.04}};
     const auto u = test::moments("return fract(x);", "li20:taylor", bounded);
-    const auto g = test::moments("float u = fract(x); return u * (1.0 - u);", "li20:taylor", bounded);
+    const auto g =
+        test::moments("float u = fract(x); return u * (1.0 - u);", "li20:taylor", bounded);
     for (std::size_t i = 0; i < bounded.size(); ++i) {
         const double m = u[i].first;
         const double s = std::sqrt(static_cast<double>(u[i].second));
@@ -242,5 +243,49 @@ TEST_CASE("mod of a sum of floors goes over the integers", "[lavapipe]") {
                 CHECK(mean >= 0.09);  // what the integer rule is there to avoid
             }
         }
+    }
+}
+
+TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range", "[lavapipe]") {
+    // b = 0.5 + 0.5 sin(x) lives on [0, 1]; b^20 is then E[B^20] for B the Gaussian of b's
+    // moments (from sin's rule) truncated to [0, 1]. The reference fits that truncated Gaussian
+    // in double by 2000 steps of moment matching and integrates by the midpoint rule (yb18's box
+    // on the whole line, printed beside, integrates x^20 past 1). The points are where a truncated
+    // Gaussian has b's moments ((1 - m)^2 > v near the upper bound).
+    const std::vector<std::pair<double, double>> points = {{0.8, 0.05}, {1.0, 0.02}, {0.3, 0.1}};
+    const auto base = test::moments("return 0.5 + 0.5 * sin(x);", "blc", points);
+    const std::string glsl = "return pow(0.5 + 0.5 * sin(x), 20.0);";
+    const auto bounded = test::moments(glsl, "blc", points);
+    const auto whole = test::moments(glsl, "yb18", points);
+    auto truncated = [](double mu, double s, auto&& f) {  // E[f(X)], X ~ N(mu, s^2) on [0, 1]
+        double mass = 0.0;
+        double sum = 0.0;
+        for (int k = 0; k < 20000; ++k) {
+            const double t = (k + 0.5) / 20000.0;
+            const double w = std::exp(-0.5 * (t - mu) * (t - mu) / (s * s));
+            mass += w;
+            sum += w * f(t);
+        }
+        return sum / mass;
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double m = base[i].first;
+        const double v = base[i].second;
+        double mu = m;
+        double s2 = v;
+        for (int step = 0; step < 2000; ++step) {
+            const double s = std::sqrt(s2);
+            const double mean = truncated(mu, s, [](double t) { return t; });
+            const double var =
+                truncated(mu, s, [mean](double t) { return (t - mean) * (t - mean); });
+            mu += m - mean;
+            s2 *= v / var;
+        }
+        const double s = std::sqrt(s2);
+        const double expected = truncated(mu, s, [](double t) { return std::pow(t, 20.0); });
+        INFO("b's moments " << m << ", " << v << ": expected " << expected << ", whole line "
+                            << whole[i].first);
+        CHECK(bounded[i].first == Approx(expected).epsilon(2e-3).margin(1e-5));
+        CHECK(bounded[i].first <= 1.0F);
     }
 }
