@@ -531,24 +531,24 @@ vec3 blc_partial_moments(float m, float v, float a, float b) {
     return vec3(m0, s * (pa - pb), v * (m0 + alpha * pa - beta * pb));
 }
 
-// E[(X - m)^k | a <= X <= b] for k = 1..4, by the recursion of the truncated moments
-// I_k = (k - 1) I_{k-2} + alpha^(k-1) phi(alpha) - beta^(k-1) phi(beta). Where [a, b] holds no
-// mass in float, X is the point of [a, b] nearest m.
+// E[(X - m)^k | a <= X <= b] for k = 1..4: M1 / M0 and M2 / M0, then by the recursion of the
+// truncated moments I_k = (k - 1) I_{k-2} + alpha^(k-1) phi(alpha) - beta^(k-1) phi(beta).
+// Where [a, b] holds no mass in float, X is the point of [a, b] nearest m.
 vec4 blc_truncated_central_moments(float m, float v, float a, float b) {
     float nearest = clamp(m, a, b) - m;
     if (v == 0.0) return vec4(nearest, 0.0, 0.0, 0.0);
+    vec3 partial = blc_partial_moments(m, v, a, b);
+    if (partial.x < 1e-30) return vec4(nearest, nearest * nearest, 0.0, 0.0);
     float s = sqrt(v);
     float alpha = clamp((a - m) / s, -40.0, 40.0);
     float beta = clamp((b - m) / s, -40.0, 40.0);
-    float mass = blc_normal_mass(alpha, beta);
-    if (mass < 1e-30) return vec4(nearest, nearest * nearest, 0.0, 0.0);
-    float pa = blc_normal_pdf(alpha) / mass;
-    float pb = blc_normal_pdf(beta) / mass;
+    float pa = blc_normal_pdf(alpha) / partial.x;
+    float pb = blc_normal_pdf(beta) / partial.x;
     float i1 = pa - pb;
     float i2 = 1.0 + alpha * pa - beta * pb;
     float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
     float i4 = 3.0 * i2 + alpha * alpha * alpha * pa - beta * beta * beta * pb;
-    return vec4(s * i1, v * i2, v * s * i3, v * v * i4);
+    return vec4(partial.y / partial.x, partial.z / partial.x, v * s * i3, v * v * i4);
 }
 
 // log(Phi(beta) - Phi(alpha)), also deep in a tail where the mass itself underflows: there

@@ -369,6 +369,18 @@ private:
                 return each([](Interval a) {
                     return Interval{std::sqrt(std::max(a.lo, 0.0)), std::sqrt(std::max(a.hi, 0.0))};
                 });
+            case GLSLstd450Pow: {  // of a base in [0, inf): monotone in it for a fixed exponent
+                const Range a = argument(0);
+                const Range q = argument(1);
+                return perComponent(n, [&](unsigned c) {
+                    const Interval x{std::max(at(a, c).lo, 0.0), std::max(at(a, c).hi, 0.0)};
+                    const Interval y = at(q, c);
+                    if (y.lo != y.hi || !std::isfinite(y.lo) || y.lo == 0.0)
+                        return Interval{0.0, INFINITY};
+                    const Interval ends{std::pow(x.lo, y.lo), std::pow(x.hi, y.lo)};
+                    return y.lo > 0.0 ? ends : Interval{ends.hi, ends.lo};
+                });
+            }
             case GLSLstd450InverseSqrt:
                 return each([](Interval a) {
                     return a.lo > 0.0

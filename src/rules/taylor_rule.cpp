@@ -47,7 +47,8 @@ bool knownDerivatives(const ir::Instruction& inst) {
         case GLSLstd450Sqrt:
         case GLSLstd450InverseSqrt:
         case GLSLstd450Pow:
-        case GLSLstd450Atan: return true;
+        case GLSLstd450Atan:
+        case GLSLstd450Fma: return true;
         default: return false;
     }
 }
@@ -171,6 +172,13 @@ private:
         return out;
     }
 
+    // The derivatives of a b (with the value y).
+    Jet product(const Jet& a, const Jet& b, Id y) {
+        return {y, e_.add(e_.mul(a.d1, b.value), e_.mul(a.value, b.d1)),
+                e_.add(e_.add(e_.mul(a.d2, b.value), e_.scale(e_.mul(a.d1, b.d1), 2.0F)),
+                       e_.mul(a.value, b.d2))};
+    }
+
     Jet derivatives(const ir::Instruction& def, const std::vector<Jet>& in, Id y) {
         Emitter& e = e_;
         const Jet& a = in[0];
@@ -179,12 +187,7 @@ private:
             case Op::OpFNegate: return {y, e.sub(0, a.d1), e.sub(0, a.d2)};
             case Op::OpFAdd: return {y, e.add(a.d1, in[1].d1), e.add(a.d2, in[1].d2)};
             case Op::OpFSub: return {y, e.sub(a.d1, in[1].d1), e.sub(a.d2, in[1].d2)};
-            case Op::OpFMul: {
-                const Jet& b = in[1];
-                return {y, e.add(e.mul(a.d1, b.value), e.mul(a.value, b.d1)),
-                        e.add(e.add(e.mul(a.d2, b.value), e.scale(e.mul(a.d1, b.d1), 2.0F)),
-                              e.mul(a.value, b.d2))};
-            }
+            case Op::OpFMul: return product(a, in[1], y);
             case Op::OpFDiv: {  // q = a / b: q' = (a' - q b') / b, q'' = (a'' - 2 q' b' - q b'') /
                                 // b
                 const Jet& b = in[1];
@@ -227,6 +230,10 @@ private:
                 const Id f2 = e.mul(e.mul(c, c1), e.ext(GLSLstd450Pow, f_, {u, e.sub(c1, one)}));
                 return chain(e, a, y, f1, f2);
             }
+            case GLSLstd450Fma: {  // a b + c
+                const Jet ab = product(a, in[1], y);
+                return {y, e.add(ab.d1, in[2].d1), e.add(ab.d2, in[2].d2)};
+            }
             case GLSLstd450Atan: {  // 1 / (1 + u^2), -2 u / (1 + u^2)^2
                 const Id f1 = divide(one, e.add(one, e.square(u)));
                 return chain(e, a, y, f1, e.mul(e.scale(u, -2.0F), e.square(f1)));
@@ -263,9 +270,9 @@ RuleTables withTaylorExpansion(RuleTables base) {
     const char* name = "Taylor expansion of the expression (Rule #3), else Rule #1";
     for (const Op op : {Op::OpFAdd, Op::OpFSub, Op::OpFMul, Op::OpFDiv, Op::OpFNegate})
         base.core[op] = {name, false, 40, taylorOrRuleOne};
-    for (const GLSLstd450 f :
-         {GLSLstd450Sin, GLSLstd450Cos, GLSLstd450Exp, GLSLstd450Exp2, GLSLstd450Log,
-          GLSLstd450Log2, GLSLstd450Sqrt, GLSLstd450InverseSqrt, GLSLstd450Pow, GLSLstd450Atan})
+    for (const GLSLstd450 f : {GLSLstd450Sin, GLSLstd450Cos, GLSLstd450Exp, GLSLstd450Exp2,
+                               GLSLstd450Log, GLSLstd450Log2, GLSLstd450Sqrt, GLSLstd450InverseSqrt,
+                               GLSLstd450Pow, GLSLstd450Atan, GLSLstd450Fma})
         base.glsl[f] = {name, false, 40, taylorOrRuleOne};
     return base;
 }

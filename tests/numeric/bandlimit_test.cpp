@@ -282,6 +282,8 @@ void checkExtremes(const char* rules) {
         {"return sin(x * x);", -1e15, 1e15, 1e15},
         {"return exp(clamp(x, 0.5, 0.5));", -1e30, 1e30},
         {"return exp(fract(x) * 30.0);", -1e30, 1e30},
+        {"return pow(0.5 + 0.5 * sin(x), 20.0);", -1e30, 1e30},
+        {"return pow(clamp(x, 0.0, 1.0), 50.0);", -1e30, 1e30},
     };
     const std::vector<double> means = {-1e4, -1.0,       -1e-6, 0.0,        1e-30, 1e-6,
                                        0.5,  1.0 - 1e-6, 1.0,   1.0 + 1e-6, 1e4};
