@@ -642,11 +642,12 @@ vec2 blc_exp_cov(float mu, float s, float a, float b) {
 // Gauss-Legendre quadrature over the part within 8 standard deviations, in panels of at most 2
 // radians of 2X (6 nodes each, at most 24 panels: up to 144 evaluations). There is no closed
 // form over a finite interval short of the error function of a complex argument.
+void blc_sin_node(float z, float weight, float mu, float s, inout vec3 sums) {
+    float w = weight * blc_normal_pdf(z);
+    float x = mu + s * z;
+    sums += w * vec3(1.0, sin(x), cos(2.0 * x));
+}
 vec2 blc_sin_cov(float mu, float s, float a, float b) {
-    const float nodes[6] = float[6](-0.932469514, -0.661209386, -0.238619186, 0.238619186,
-                                    0.661209386, 0.932469514);
-    const float weights[6] = float[6](0.171324492, 0.360761573, 0.467913935, 0.467913935,
-                                      0.360761573, 0.171324492);
     float lo = clamp((a - mu) / s, -8.0, 8.0);
     float hi = clamp((b - mu) / s, -8.0, 8.0);
     if (hi <= lo) {
@@ -655,21 +656,19 @@ vec2 blc_sin_cov(float mu, float s, float a, float b) {
     }
     int panels = clamp(int(ceil((hi - lo) * s)), 1, 24);
     float width = (hi - lo) / float(panels);
-    float mass = 0.0;
-    float first = 0.0;
-    float cos2 = 0.0;
+    float half_width = 0.5 * width;
+    vec3 sums = vec3(0.0);  // mass, sin, cos 2x
+    // 6-point Gauss-Legendre, its nodes in symmetric pairs (constant arrays are slow on lavapipe)
     for (int p = 0; p < panels; ++p) {
         float centre = lo + (float(p) + 0.5) * width;
-        for (int k = 0; k < 6; ++k) {
-            float z = centre + 0.5 * width * nodes[k];
-            float w = weights[k] * blc_normal_pdf(z);
-            float x = mu + s * z;
-            mass += w;
-            first += w * sin(x);
-            cos2 += w * cos(2.0 * x);
-        }
+        blc_sin_node(centre - half_width * 0.932469514, 0.171324492, mu, s, sums);
+        blc_sin_node(centre + half_width * 0.932469514, 0.171324492, mu, s, sums);
+        blc_sin_node(centre - half_width * 0.661209386, 0.360761573, mu, s, sums);
+        blc_sin_node(centre + half_width * 0.661209386, 0.360761573, mu, s, sums);
+        blc_sin_node(centre - half_width * 0.238619186, 0.467913935, mu, s, sums);
+        blc_sin_node(centre + half_width * 0.238619186, 0.467913935, mu, s, sums);
     }
-    return vec2(first / mass, 0.5 - 0.5 * cos2 / mass);
+    return vec2(sums.y / sums.x, 0.5 - 0.5 * sums.z / sums.x);
 }
 
 // exp X and sin X under Rule #1's Gaussian kernel; where no truncated Gaussian matches, the
@@ -693,38 +692,40 @@ vec2 blc_gaussian_sin_moments(float m, float v, float a, float b) {
     return blc_from_second_moment(c.x, c.y, v);
 }
 
-// _cov and _cov2 of x^q for 0 <= a: vec2(E[X^q], E[X^2q]) under N(mu, s^2) truncated to [a, b],
-// by Gauss-Legendre quadrature over the part within 8 standard deviations, in panels over which
-// neither q log x nor the density changes much (6 nodes each, at most 24 panels).
+// _cov and _cov2 of x^q for 0 <= a, q > 0: vec2(E[X^q], E[X^2q]) under N(mu, s^2) truncated
+// to [a, b]. The mass is the normal's; the integrals by Gauss-Legendre quadrature over the part
+// within 8 standard deviations and above hi e^(-16 / q), below which x^q is under e^-16 of its
+// largest value, in panels over which neither q log x nor the density changes much (6 nodes
+// each, at most 24 panels).
+void blc_power_node(float x, float weight, float mu, float s, float q, inout vec2 sums) {
+    float w = weight * blc_normal_pdf((x - mu) / s);
+    float y = pow(x, q);
+    sums += w * vec2(y, y * y);
+}
 vec2 blc_power_cov(float mu, float s, float q, float a, float b) {
-    const float nodes[6] = float[6](-0.932469514, -0.661209386, -0.238619186, 0.238619186,
-                                    0.661209386, 0.932469514);
-    const float weights[6] = float[6](0.171324492, 0.360761573, 0.467913935, 0.467913935,
-                                      0.360761573, 0.171324492);
-    float lo = max(a, mu - 8.0 * s);
     float hi = min(b, mu + 8.0 * s);
-    if (!(hi > lo)) {
+    float lo = max(max(a, mu - 8.0 * s), hi * exp(-16.0 / q));
+    float mass = blc_normal_mass(clamp((a - mu) / s, -40.0, 40.0), clamp((b - mu) / s, -40.0, 40.0));
+    if (!(hi > lo) || !(mass > 1e-30)) {
         float x = clamp(mu, a, b);
         return vec2(pow(x, q), pow(x, 2.0 * q));
     }
-    float steps = max(0.5 * abs(q) * (hi - lo) / hi, 0.5 * (hi - lo) / s);
+    float steps = max(0.5 * q * (hi - lo) / hi, 0.5 * (hi - lo) / s);
     int panels = clamp(int(ceil(steps)), 1, 24);
     float width = (hi - lo) / float(panels);
-    float mass = 0.0;
-    float first = 0.0;
-    float second = 0.0;
+    float half_width = 0.5 * width;
+    vec2 sums = vec2(0.0);
+    // 6-point Gauss-Legendre, its nodes in symmetric pairs (constant arrays are slow on lavapipe)
     for (int p = 0; p < panels; ++p) {
         float centre = lo + (float(p) + 0.5) * width;
-        for (int k = 0; k < 6; ++k) {
-            float x = centre + 0.5 * width * nodes[k];
-            float w = weights[k] * blc_normal_pdf((x - mu) / s);
-            float y = pow(x, q);
-            mass += w;
-            first += w * y;
-            second += w * y * y;
-        }
+        blc_power_node(centre - half_width * 0.932469514, 0.171324492, mu, s, q, sums);
+        blc_power_node(centre + half_width * 0.932469514, 0.171324492, mu, s, q, sums);
+        blc_power_node(centre - half_width * 0.661209386, 0.360761573, mu, s, q, sums);
+        blc_power_node(centre + half_width * 0.661209386, 0.360761573, mu, s, q, sums);
+        blc_power_node(centre - half_width * 0.238619186, 0.467913935, mu, s, q, sums);
+        blc_power_node(centre + half_width * 0.238619186, 0.467913935, mu, s, q, sums);
     }
-    return vec2(first / mass, second / mass);
+    return sums * (half_width / (s * mass));  // the nodes' weights over [-1, 1], the density's 1 / s
 }
 
 // x^q, q > 0, for a base in [a, b], 0 <= a, with b within 8 standard deviations of m: Rule #1 with the
