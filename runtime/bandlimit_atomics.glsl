@@ -728,29 +728,32 @@ vec2 blc_power_cov(float mu, float s, float q, float a, float b) {
     return sums * (half_width / (s * mass));  // the nodes' weights over [-1, 1], the density's 1 / s
 }
 
-// x^q, q > 0, for a base in [a, b], 0 <= a, with b within 8 standard deviations of m: Rule #1 with the
-// truncated Gaussian (where none matches, the renormalised box); otherwise the box kernel of
-// blc_power_moments. The Gaussian on the whole line would put mass above b, which a large q
-// turns into most of the mean.
+// x^q, q > 0, for a base in [a, b], 0 <= a, through the renormalised box: its average of x^q
+// from the antiderivative x^(q+1) / (q+1). Where the upper bound is beyond 8 standard
+// deviations, the box kernel of blc_power_moments.
 vec2 blc_kernel_extent(float m, float v, float a, float b, float c);
 float blc_box_average(float lower, float middle, float upper, vec2 y);
+vec2 blc_box_bounded_power_moments(float m, float v, float q, float a, float b) {
+    if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) return blc_power_moments(m, v, q);
+    m = clamp(m, a, b);
+    vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec2(pow(m, q), 0.0);
+    float lo = m - y.x;
+    float hi = m + y.y;
+    float mean = blc_box_average(pow(lo, q + 1.0), pow(m, q + 1.0), pow(hi, q + 1.0), y) / (q + 1.0);
+    float second = blc_box_average(pow(lo, 2.0 * q + 1.0), pow(m, 2.0 * q + 1.0),
+                                   pow(hi, 2.0 * q + 1.0), y) / (2.0 * q + 1.0);
+    return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
+}
+
+// The same with Rule #1's truncated Gaussian (where none matches, the box above). The Gaussian
+// on the whole line would put mass above b, which a large q turns into most of the mean.
 vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
     if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) return blc_power_moments(m, v, q);
     m = clamp(m, a, b);
     vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
-    vec2 c;
-    if (fit.z != 0.0) {
-        c = blc_power_cov(fit.x, fit.y, q, a, b);
-    } else {
-        vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
-        if (y.x == 0.0 || y.y == 0.0) return vec2(pow(m, q), 0.0);
-        // the box's average of x^q from the antiderivative x^(q+1) / (q+1), q > -1 here
-        float lo = m - y.x;
-        float hi = m + y.y;
-        c = vec2(blc_box_average(pow(lo, q + 1.0), pow(m, q + 1.0), pow(hi, q + 1.0), y) / (q + 1.0),
-                 blc_box_average(pow(lo, 2.0 * q + 1.0), pow(m, 2.0 * q + 1.0),
-                                 pow(hi, 2.0 * q + 1.0), y) / (2.0 * q + 1.0));
-    }
+    if (fit.z == 0.0) return blc_box_bounded_power_moments(m, v, q, a, b);
+    vec2 c = blc_power_cov(fit.x, fit.y, q, a, b);
     return blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v);
 }
 

@@ -207,6 +207,7 @@ constexpr char kLog2[] = "blc_log2_moments";
 constexpr char kAtan[] = "blc_atan_moments";
 constexpr char kGaussianExp[] = "blc_gaussian_exp_moments";
 constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
+constexpr char kBoundedPower[] = "blc_bounded_power_moments";
 
 // mod(x, y) for a deterministic y: for an integer-valued x (a floor, a sum of floors), over the
 // integers near its mean, each weighted by the normal mass within 1/2 of it; otherwise
@@ -375,7 +376,7 @@ const RuleTables& blcRules() {
             {GLSLstd450Log, {"box kernel", false, 20, unary<kLog>}},
             {GLSLstd450Pow,
              {"box kernel, or the truncated Gaussian on a base bounded above", false, 150,
-              power<true>}},
+              power<kBoundedPower>}},
             {GLSLstd450Step, {"normal probability", true, 20, step}},
             {GLSLstd450FMax, {"Clark's maximum", true, 30, maximum}},
             {GLSLstd450FMin, {"Clark's maximum", true, 30, maximum}},

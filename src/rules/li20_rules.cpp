@@ -4,6 +4,8 @@
 // - exp and sin by Rule #1 with the truncated Gaussian ("li20"), the renormalised box
 //   ("li20:box") or the renormalised tent ("li20:tent"); where no truncated Gaussian has the
 //   argument's moments, the box. On the whole line all three are the Gaussian closed forms.
+//   pow of a base bounded above takes the truncated Gaussian as in blc, or the box under
+//   "li20:box" (at about half the cost).
 // - "li20:mode": exp and x * x by Rule #2, mode and peak matching, on any range.
 // - "li20:taylor": Rule #3, the Taylor expansion of the whole expression an instruction ends
 //   (src/rules/taylor_rule.cpp), where it is one of a single varying scalar; Rule #1 elsewhere.
@@ -24,6 +26,7 @@ constexpr char kBoxExp[] = "blc_box_exp_moments";
 constexpr char kBoxSin[] = "blc_box_sin_moments";
 constexpr char kTentExp[] = "blc_tent_exp_moments";
 constexpr char kTentSin[] = "blc_tent_sin_moments";
+constexpr char kBoxPower[] = "blc_box_bounded_power_moments";
 constexpr char kModeExp[] = "blc_mode_exp_moments";
 constexpr char kModeSquare[] = "blc_mode_square_moments";
 
@@ -63,9 +66,13 @@ RuleTables modeMatching() {
 }  // namespace
 
 const RuleTables& li20Rules(Clamped rule) {
-    static const RuleTables box =
-        withKernel("renormalised box on a bounded range (Rule #1)", clampedDomain<kBoxExp, kExp>,
-                   clampedDomain<kBoxSin, kSin>, 30);
+    static const RuleTables box = [] {
+        RuleTables t = withKernel("renormalised box on a bounded range (Rule #1)",
+                                  clampedDomain<kBoxExp, kExp>, clampedDomain<kBoxSin, kSin>, 30);
+        t.glsl[GLSLstd450Pow] = {"renormalised box on a base bounded above (Rule #1)", false, 30,
+                                 power<kBoxPower>};
+        return t;
+    }();
     static const RuleTables tent =
         withKernel("renormalised tent on a bounded range (Rule #1)", clampedDomain<kTentExp, kExp>,
                    clampedDomain<kTentSin, kSin>, 40);

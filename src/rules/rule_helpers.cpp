@@ -145,7 +145,7 @@ std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
 
 std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
                                const std::vector<Moments>& operands, RuleContext& context,
-                               bool bounded) {
+                               const char* bounded) {
     if (operands[1].varying()) {
         context.why = "pow() with a varying exponent (write exp(y * log(x)) if x > 0)";
         return std::nullopt;
@@ -153,11 +153,11 @@ std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
     const Moments& x = operands[0];
     const analysis::Interval range =
         context.ranges.empty() ? analysis::Interval{} : context.ranges[0];
-    if (!bounded || range.empty() || !std::isfinite(range.hi))
+    if (bounded == nullptr || range.empty() || !std::isfinite(range.hi))
         return e.callPerComponent("blc_power_moments", inst.type,
                                   {x.mean, x.var, operands[1].mean});
     const Id f = e.floatType();
-    return e.callPerComponent("blc_bounded_power_moments", inst.type,
+    return e.callPerComponent(bounded, inst.type,
                               {x.mean, x.var, operands[1].mean,
                                e.constant(f, static_cast<float>(std::max(range.lo, 0.0))),
                                e.constant(f, static_cast<float>(range.hi))});

@@ -64,13 +64,14 @@ std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
                                  const std::function<Id(Id)>& column,
                                  const std::function<Id(const Moments&)>& vectorPart);
 
-// pow(x, q) for a deterministic q by the box kernel of Yang & Barnes; with `bounded`, where the
-// base's range ends above within reach, Rule #1 on that range. Nothing for a varying q.
+// pow(x, q) for a deterministic q by the box kernel of Yang & Barnes; for a base bounded above,
+// the runtime's `bounded`(m, v, q, a, b) on its range (Rule #1), when given. Nothing for a
+// varying q.
 std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
                                const std::vector<Moments>& operands, RuleContext& context,
-                               bool bounded);
+                               const char* bounded);
 
-template <bool kBounded>
+template <const char* kBounded>
 std::optional<Moments> power(Emitter& e, const ir::Instruction& inst,
                              const std::vector<Moments>& operands, RuleContext& context) {
     return powerBy(e, inst, operands, context, kBounded);

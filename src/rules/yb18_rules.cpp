@@ -50,7 +50,7 @@ const RuleTables& yb18Rules() {
                                         smoothstep<kSmoothStep>};
         t.glsl[GLSLstd450Exp] = {"log-normal", true, 8, unary<kExp>};  // on the whole line
         t.glsl[GLSLstd450Sin] = {"Gaussian closed form", true, 12, unary<kSin>};
-        t.glsl[GLSLstd450Pow] = {"box kernel", false, 20, power<false>};
+        t.glsl[GLSLstd450Pow] = {"box kernel", false, 20, power<nullptr>};
         t.glsl.erase(GLSLstd450Log);
         t.glsl.erase(GLSLstd450Atan2);
         return t;

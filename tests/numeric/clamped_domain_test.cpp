@@ -288,4 +288,25 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
         CHECK(bounded[i].first == Approx(expected).epsilon(2e-3).margin(1e-5));
         CHECK(bounded[i].first <= 1.0F);
     }
+    // li20:box: the renormalised box of rules.md on [0, 1] (its upper side cut at 1 - m where
+    // that is nearer than sqrt(3 v)), its mean of x^20 from x^21 / 21. At x = 1.5, v = 0.2, b
+    // has v > (1 - m)^2, where no truncated Gaussian matches: blc takes the same box there.
+    std::vector<std::pair<double, double>> boxPoints = points;
+    boxPoints.emplace_back(1.5, 0.2);
+    const auto boxBase = test::moments("return 0.5 + 0.5 * sin(x);", "blc", boxPoints);
+    const auto boxed = test::moments(glsl, "li20:box", boxPoints);
+    const auto fallback = test::moments(glsl, "blc", {boxPoints.back()});
+    for (std::size_t i = 0; i < boxPoints.size(); ++i) {
+        const double m = boxBase[i].first;
+        const double v = boxBase[i].second;
+        const double reach = std::sqrt(3.0 * v);
+        const double up = std::min(1.0 + 1e-6 - m, reach);  // b's range ends at 1 + 1e-6
+        const double down = std::min(3.0 * v / up, m);
+        const double box = (up / (down * (down + up)) * (std::pow(m, 21) - std::pow(m - down, 21)) +
+                            down / (up * (down + up)) * (std::pow(m + up, 21) - std::pow(m, 21))) /
+                           21.0;
+        INFO("b's moments " << m << ", " << v);
+        CHECK(boxed[i].first == Approx(box).epsilon(2e-3));
+        if (i + 1 == boxPoints.size()) CHECK(fallback[0].first == Approx(box).epsilon(2e-3));
+    }
 }
