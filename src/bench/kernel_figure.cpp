@@ -1,5 +1,6 @@
 // The kernel figure: quadrature for the exact curves, the largest errors, and the plot, three
 // panels of E[f(X)] against the mean.
+#include "bench/svg_style.hpp"
 #include "blc/bench.hpp"
 
 #include <algorithm>
@@ -16,13 +17,7 @@ constexpr double kLeft = 60;
 constexpr double kRight = 15;
 constexpr double kTop = 30;
 constexpr double kBottom = 60;
-const char* const kColours[] = {"#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#1f77b4"};
-
-std::string number(double v, int digits = 3) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*g", digits, v);
-    return text;
-}
+std::string number(double v, int digits = 3) { return svgNumber(v, digits); }
 
 }  // namespace
 
@@ -100,7 +95,7 @@ std::string kernelPlot(const std::vector<KernelPanel>& panels, double variance) 
         };
         polyline(panel.exact, "black", 2.5);
         for (std::size_t c = 0; c < panel.curves.size(); ++c)
-            polyline(panel.curves[c].values, kColours[c % 5], 1.2);
+            polyline(panel.curves[c].values, kCurveColours[c % std::size(kCurveColours)], 1.2);
         // The legend, under the axis: exact, then each set with its largest error.
         double lx = x0;
         const double ly = bottom + 46;
@@ -108,8 +103,8 @@ std::string kernelPlot(const std::vector<KernelPanel>& panels, double variance) 
         for (std::size_t c = 0; c < panel.curves.size(); ++c) {
             lx += c == 0 ? 34 : 78;
             svg << "<text x=\"" << number(lx) << "\" y=\"" << ly << "\" font-size=\"10\" fill=\""
-                << kColours[c % 5] << "\">" << panel.curves[c].label << ' '
-                << number(largestError(panel, panel.curves[c])) << "</text>\n";
+                << kCurveColours[c % std::size(kCurveColours)] << "\">" << panel.curves[c].label
+                << ' ' << number(largestError(panel, panel.curves[c])) << "</text>\n";
         }
     }
     svg << "</svg>\n";

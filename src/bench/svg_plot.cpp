@@ -1,5 +1,6 @@
 // The error-versus-time plot: time relative to the original on a logarithmic axis, rms_8bit on
 // a linear one; supersampling as a line through its sample counts, each variant a labelled dot.
+#include "bench/svg_style.hpp"
 #include "blc/bench.hpp"
 
 #include <algorithm>
@@ -16,7 +17,6 @@ constexpr double kLeft = 60;
 constexpr double kRight = 20;
 constexpr double kTop = 20;
 constexpr double kBottom = 50;
-const char* const kColours[] = {"#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
 
 std::string number(double v) {
     char text[32];
@@ -89,7 +89,7 @@ std::string errorTimePlot(const SceneResult& scene) {
     std::size_t colour = 0;
     for (const VariantComparison& v : scene.variants) {
         const MethodResult& m = scene.methods[v.method];
-        const char* c = kColours[colour++ % std::size(kColours)];
+        const char* c = kCurveColours[colour++ % std::size(kCurveColours)];
         svg << "<rect x=\"" << number(x(m.timeRatio) - 5) << "\" y=\"" << number(y(m.rms8) - 5)
             << "\" width=\"10\" height=\"10\" fill=\"" << c << "\"><title>" << m.method
             << "</title></rect><text x=\"" << number(x(m.timeRatio) + 8) << "\" y=\""
