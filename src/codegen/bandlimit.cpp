@@ -111,8 +111,14 @@ public:
         const auto d = definitions_.find(value);
         return d == definitions_.end() ? nullptr : d->second;
     }
-    Moments moments(Id value) const override { return momentsOf(value); }
-    analysis::Interval range(Id value) const override { return hullOf(value); }
+    Moments moments(Id value) const override {
+        const auto m = moments_.find(value);
+        return m != moments_.end() ? m->second : Moments{value, 0};
+    }
+    analysis::Interval range(Id value) const override {
+        const auto r = ranges_.find(value);
+        return r == ranges_.end() ? analysis::Interval{} : analysis::hull(r->second);
+    }
 
     // The rule set for an instruction: --rule-at's for its line, else the shader's.
     RuleSet setFor(const ir::Instruction& inst) const override {
@@ -132,11 +138,6 @@ public:
     }
 
 private:
-    Moments momentsOf(Id value) const {
-        const auto m = moments_.find(value);
-        return m != moments_.end() ? m->second : Moments{value, 0};
-    }
-
     // A copy of an access chain with its last index moved on by `offset` elements.
     Id offsetChain(Emitter& e, const ir::Instruction& chain, unsigned offset) {
         const Id index = chain.operands.back().value;
@@ -152,7 +153,7 @@ private:
 
     // A result store, and the store of its variance beside it.
     void store(Emitter& e, const ir::Instruction& inst) {
-        const Moments value = momentsOf(inst.operandWord(1));
+        const Moments value = moments(inst.operandWord(1));
         ir::Instruction mean = inst;
         mean.operands[1].value = value.mean;
         e.keep(mean);
@@ -171,14 +172,14 @@ private:
         for (std::size_t i = 0; i < remapped.operands.size(); ++i) {
             ir::Word& w = remapped.operands[i];
             if (!w.isId || i < first) continue;
-            const Moments m = momentsOf(w.value);
+            const Moments m = moments(w.value);
             operands.push_back(m);
             w.value = m.mean;
         }
         rules::RuleContext context{set.samples, {}, {}, {}, this};
         for (std::size_t i = first; i < inst.operands.size(); ++i)
             if (inst.operands[i].isId) {
-                context.ranges.push_back(hullOf(inst.operands[i].value));
+                context.ranges.push_back(range(inst.operands[i].value));
                 context.integral.push_back(integral_.count(inst.operands[i].value) != 0);
             }
         std::optional<Moments> result;
@@ -194,11 +195,6 @@ private:
         moments_[inst.result] = *result;
     }
 
-    analysis::Interval hullOf(Id value) const {
-        const auto r = ranges_.find(value);
-        return r == ranges_.end() ? analysis::Interval{} : analysis::hull(r->second);
-    }
-
     void record(const ir::Instruction& inst, const rules::Rule* rule, const RuleSet& set) {
         if (choices_ == nullptr) return;
         RuleChoice c;
@@ -207,8 +203,8 @@ private:
             c.line = inst.loc.line;
         }
         c.instruction = instructionName(inst);
-        const auto range = ranges_.find(inst.result);
-        c.range = analysis::describe(range == ranges_.end() ? analysis::Range{} : range->second);
+        const auto result = ranges_.find(inst.result);
+        c.range = analysis::describe(result == ranges_.end() ? analysis::Range{} : result->second);
         analysis::Interval domain;
         if (analysis::argumentDomain(inst, &domain)) {
             const auto argument = ranges_.find(inst.operandWord(2));

@@ -1,11 +1,10 @@
 // The li20 sets: Li et al. 2020's clamped domain (rules.md §5). A function of one argument whose
 // range (from the range analysis) has a finite end takes a density confined to that range, of
-// the argument's mean and variance. The blc table with these differences:
-// - exp and sin by Rule #1 with the truncated Gaussian ("li20"), the renormalised box
-//   ("li20:box") or the renormalised tent ("li20:tent"); where no truncated Gaussian has the
-//   argument's moments, the box. On the whole line all three are the Gaussian closed forms.
-//   pow of a base bounded above takes the truncated Gaussian as in blc, or the box under
-//   "li20:box" (at about half the cost).
+// the argument's mean and variance. "li20" is the blc table, which takes Rule #1 with the
+// truncated Gaussian for exp, sin and pow of a bounded base; the others differ from it in:
+// - "li20:box", "li20:tent": exp and sin by Rule #1 with the renormalised box or tent instead
+//   (on the whole line, the Gaussian closed forms still); under "li20:box" pow of a base bounded
+//   above too, at about half the cost of the truncated Gaussian's quadrature.
 // - "li20:mode": exp and x * x by Rule #2, mode and peak matching, on any range.
 // - "li20:taylor": Rule #3, the Taylor expansion of the whole expression an instruction ends
 //   (src/rules/taylor_rule.cpp), where it is one of a single varying scalar; Rule #1 elsewhere.
@@ -20,8 +19,6 @@ using Clamped = RuleSet::Clamped;
 
 constexpr char kExp[] = "blc_exp_moments";
 constexpr char kSin[] = "blc_sin_moments";
-constexpr char kGaussianExp[] = "blc_gaussian_exp_moments";
-constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
 constexpr char kBoxExp[] = "blc_box_exp_moments";
 constexpr char kBoxSin[] = "blc_box_sin_moments";
 constexpr char kTentExp[] = "blc_tent_exp_moments";
@@ -37,13 +34,6 @@ RuleTables withKernel(const char* name, Handler exp, Handler sin, unsigned cost)
     return t;
 }
 
-const RuleTables& gaussianKernel() {
-    static const RuleTables t =
-        withKernel("truncated Gaussian on a bounded range (Rule #1)",
-                   clampedDomain<kGaussianExp, kExp>, clampedDomain<kGaussianSin, kSin>, 150);
-    return t;
-}
-
 // x * x by Rule #2; other products as blc.
 std::optional<Moments> modeSquare(Emitter& e, const ir::Instruction& inst,
                                   const std::vector<Moments>& operands, RuleContext& context) {
@@ -56,7 +46,7 @@ std::optional<Moments> modeSquare(Emitter& e, const ir::Instruction& inst,
 }
 
 RuleTables modeMatching() {
-    RuleTables t = gaussianKernel();
+    RuleTables t = blcRules();
     t.glsl[GLSLstd450Exp] = {"mode and peak matching (Rule #2)", false, 10, unary<kModeExp>};
     t.core[spv::Op::OpFMul] = {"mode and peak matching of x * x (Rule #2), else the product", false,
                                20, modeSquare};
@@ -77,15 +67,15 @@ const RuleTables& li20Rules(Clamped rule) {
         withKernel("renormalised tent on a bounded range (Rule #1)", clampedDomain<kTentExp, kExp>,
                    clampedDomain<kTentSin, kSin>, 40);
     static const RuleTables mode = modeMatching();
-    static const RuleTables taylor = withTaylorExpansion(gaussianKernel());
+    static const RuleTables taylor = withTaylorExpansion(blcRules());
     switch (rule) {
-        case Clamped::Gaussian: return gaussianKernel();
+        case Clamped::Gaussian: return blcRules();  // blc takes Rule #1's truncated Gaussian
         case Clamped::Box: return box;
         case Clamped::Tent: return tent;
         case Clamped::Mode: return mode;
         case Clamped::Taylor: return taylor;
     }
-    return gaussianKernel();
+    return blcRules();
 }
 
 }  // namespace blc::rules

@@ -261,7 +261,7 @@ std::optional<Moments> taylorOrRuleOne(Emitter& e, const ir::Instruction& inst,
             return expansion.emit(inst.result);
         }
     }
-    return li20Rules(RuleSet::Clamped::Gaussian).find(inst)->emit(e, inst, operands, context);
+    return blcRules().find(inst)->emit(e, inst, operands, context);  // Rule #1, as li20
 }
 
 }  // namespace
