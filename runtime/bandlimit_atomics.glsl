@@ -907,3 +907,144 @@ vec2 blc_integer_mod_moments(float m, float v, float c) {
     mean /= mass;
     return vec2(mean, max(second / mass - mean * mean, 0.0));
 }
+
+// ---- regression slopes: the linear part of f(X) (docs/correlation.md) -----------------------
+// Each `blc_<f>_slope` returns beta = Cov(f(X), X) / v, which for a Gaussian X is E[f'(X)]
+// (Stein's lemma) and the derivative of E[f(X)] in m: the coefficient that carries X's linear
+// dependence on the smoothed inputs through f. Where a rule integrates against a box instead of
+// the Gaussian, beta is E[f'] under that box, the difference of f across it over its width. At
+// v = 0 every slope is 0, since it then multiplies coefficients that are exactly 0.
+
+// beta clamped so that beta^2 v never exceeds f's variance (Cauchy-Schwarz: the linear part
+// cannot carry more than the whole), and 0 where nothing is finite to go by.
+float blc_linear_slope(float beta, float fVariance, float v) {
+    if (!(v > 0.0) || !(fVariance >= 0.0) || isinf(v) || isnan(beta)) return 0.0;
+    float most = sqrt(fVariance / v);
+    if (isinf(most)) return clamp(beta, -3.4e38, 3.4e38);
+    return clamp(beta, -most, most);
+}
+
+float blc_sin_slope(float m, float v) { return v == 0.0 ? 0.0 : cos(m) * exp(-0.5 * v); }
+float blc_cos_slope(float m, float v) { return v == 0.0 ? 0.0 : -sin(m) * exp(-0.5 * v); }
+float blc_exp_slope(float m, float v) { return v == 0.0 ? 0.0 : min(exp(m + 0.5 * v), 3.4e38); }
+
+float blc_exp2_slope(float m, float v) {
+    const float ln2 = 0.693147180559945;
+    return v == 0.0 ? 0.0 : ln2 * blc_exp_slope(m * ln2, v * ln2 * ln2);
+}
+
+// E[sign X] = 1 - 2 Phi(-m / s); E[2 delta(X)] = 2 phi(m / s) / s.
+float blc_abs_slope(float m, float v) {
+    return v == 0.0 ? 0.0 : 1.0 - 2.0 * blc_normal_cdf(-m / sqrt(v));
+}
+float blc_sign_slope(float m, float v) {
+    if (v == 0.0) return 0.0;
+    float s = sqrt(v);
+    return 2.0 * blc_normal_pdf(m / s) / s;
+}
+
+// floor' is the comb of unit deltas at the integers, fract' = 1 - floor'.
+float blc_floor_slope(float m, float v) {
+    if (v == 0.0 || blc_within_one_interval(m, v)) return 0.0;
+    return blc_fract_terms(m, v).z;
+}
+float blc_fract_slope(float m, float v) { return v == 0.0 ? 0.0 : 1.0 - blc_floor_slope(m, v); }
+float blc_ceil_slope(float m, float v) { return blc_floor_slope(-m, v); }
+float blc_round_slope(float m, float v) { return blc_floor_slope(m + 0.5, v); }
+float blc_roundeven_slope(float m, float v) { return blc_floor_slope(m + 0.5, v); }
+
+// The mass between the bounds, where clamp' = 1.
+float blc_clamp_slope(float m, float v, float lo, float hi) {
+    if (v == 0.0) return 0.0;
+    float s = sqrt(v);
+    return blc_normal_mass((lo - m) / s, (hi - m) / s);
+}
+
+// smoothstep' = 6 t (1 - t) / (e1 - e0) for t = (x - e0) / (e1 - e0) in [0, 1].
+float blc_smoothstep_slope(float e0, float e1, float m, float v) {
+    if (v == 0.0) return 0.0;
+    float scale = 1.0 / (e1 - e0);
+    float derivative[7] = float[7](0.0, 6.0, -6.0, 0.0, 0.0, 0.0, 0.0);
+    return scale * blc_polynomial_integral(derivative, (m - e0) * scale, sqrt(v) * abs(scale), 0.0, 1.0);
+}
+
+// x^q under blc_power_moments' box (the same narrowing, the same mirrored negative mean):
+// (f(m + r) - f(m - r)) / 2r, or for a narrow box its Taylor form
+// q m^(q-1) (1 + (q-1)(q-2) t / 2m^2), t = r^2 / 3.
+float blc_power_slope(float m, float v, float q) {
+    if (v == 0.0) return 0.0;
+    float sign = 1.0;
+    if (m < 0.0 && q == floor(q)) {
+        sign = mod(q, 2.0) == 0.0 ? -1.0 : 1.0;  // d/dm of (+-1) |m|^q carries -1 more
+        m = -m;
+    }
+    float d = q < 0.0 ? abs(m) : max(m, 0.0);
+    float t = min(v, 0.25 * d * d);
+    float r = min(sqrt(3.0 * t), 0.8660254 * d);
+    if (r == 0.0) return 0.0;
+    float beta;
+    if (r < 0.05 * d) {
+        float relative = t / m / m;
+        beta = q * (pow(m, q) / m) * (1.0 + 0.5 * (q - 1.0) * (q - 2.0) * relative);
+    } else {
+        beta = (pow(m + r, q) - pow(m - r, q)) / (2.0 * r);
+    }
+    return sign * clamp(beta, -3.4e38, 3.4e38);
+}
+float blc_sqrt_slope(float m, float v) { return blc_power_slope(m, v, 0.5); }
+float blc_inversesqrt_slope(float m, float v) { return blc_power_slope(m, v, -0.5); }
+
+// log x under blc_log_moments' box.
+float blc_log_slope(float m, float v) {
+    if (v == 0.0) return 0.0;
+    float d = max(m, 0.0);
+    float t = min(v, 0.25 * d * d);
+    float r = min(sqrt(3.0 * t), 0.8660254 * d);
+    if (r <= 0.0) return 0.0;
+    if (r < 0.05 * d) return (1.0 / m) * (1.0 + t / m / m);
+    return (log(m + r) - log(m - r)) / (2.0 * r);
+}
+float blc_log2_slope(float m, float v) { return blc_log_slope(m, v) / 0.693147180559945; }
+
+// atan by the same second-order Taylor form as its moments: atan'(m) + atan'''(m) v / 2.
+float blc_atan_slope(float m, float v) {
+    if (v == 0.0) return 0.0;
+    float d = 1.0 / (1.0 + m * m);
+    return d + (v * d) * (3.0 * m * m - 1.0) * d * d;
+}
+
+// The clamped-domain kernels: the whole line's slope where the range's bounds are far (the
+// moments are the whole line's there too); nearer, the truncated kernel's slope is not derived
+// and the value is carried as independent of the inputs (slope 0), as without correlation.
+float blc_gaussian_sin_slope(float m, float v, float a, float b) {
+    return blc_bounds_far(m, v, a, b) ? blc_sin_slope(m, v) : 0.0;
+}
+float blc_gaussian_exp_slope(float m, float v, float a, float b) {
+    return blc_bounds_far(m, v, a, b) ? blc_exp_slope(m, v) : 0.0;
+}
+float blc_bounded_power_slope(float m, float v, float q, float a, float b) {
+    return (!(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) ? blc_power_slope(m, v, q) : 0.0;
+}
+
+// The density of D ~ N(d, s^2) at 0: the slope of P(D > 0) in d.
+float blc_comparison_slope(float d, float s) { return s > 0.0 ? blc_normal_pdf(d / s) / s : 0.0; }
+
+// max(A, B) of correlated Gaussians of covariance c (Clark 1961): as blc_max_moments with
+// theta^2 = va + vb - 2c. Where theta is 0, A - B is a constant and the larger is the maximum.
+vec2 blc_max_cov_moments(float ma, float va, float mb, float vb, float c) {
+    float s = sqrt(max(va + vb - 2.0 * c, 0.0));
+    if (s == 0.0) return ma >= mb ? vec2(ma, va) : vec2(mb, vb);
+    float alpha = (ma - mb) / s;
+    float pa = blc_normal_cdf(alpha);
+    float density = blc_normal_pdf(alpha);
+    float mean = ma * pa + mb * (1.0 - pa) + s * density;
+    float second = (ma * ma + va) * pa + (mb * mb + vb) * (1.0 - pa) + (ma + mb) * s * density;
+    return vec2(mean, max(second - mean * mean, 0.0));
+}
+
+// d E[max(A, B)] / d ma = P(A > B).
+float blc_max_cov_slope(float ma, float va, float mb, float vb, float c) {
+    float s = sqrt(max(va + vb - 2.0 * c, 0.0));
+    if (s == 0.0) return ma >= mb ? 1.0 : 0.0;
+    return blc_normal_cdf((ma - mb) / s);
+}

@@ -32,6 +32,7 @@ add_library(blc STATIC
   analysis/ranges.cpp
   rules/rule_table.cpp
   rules/rule_helpers.cpp
+  rules/linear_part.cpp
   rules/blc_rules.cpp
   rules/yb18_rules.cpp
   rules/dorn_rules.cpp

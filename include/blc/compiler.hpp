@@ -67,9 +67,14 @@ struct RuleSet {
     Kind kind = Kind::Blc;
     unsigned samples = 0;  // MonteCarlo only
     Clamped clamped = Clamped::Gaussian;
+    // Blc only: each varying value carries its linear dependence on the smoothed inputs, so that
+    // the rules see the covariance of their operands ("blc"); off, the operands are taken as
+    // independent as in the published sets ("blc:independent").
+    bool correlated = true;
+    bool tracksCorrelation() const { return kind == Kind::Blc && correlated; }
 };
 
-// "blc", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode", "li20:taylor" or "mc:N"
+// "blc", "blc:independent", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode", "li20:taylor" or "mc:N"
 // (N from 1 to 1024); nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);

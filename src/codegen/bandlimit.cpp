@@ -76,6 +76,7 @@ public:
 
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
+        numberInputComponents(e, block, smoothed);
         for (const ir::Instruction& inst : block.body) {
             e.setLocation(inst.loc);
             if (inst.opcode == Op::OpAccessChain) chains_[inst.result] = &inst;
@@ -91,7 +92,11 @@ public:
                 e.keep(inst);
                 const Id var =
                     e.op(Op::OpLoad, inst.type, {variancePointers_.at(inst.operandWord(0))});
-                moments_[inst.result] = {inst.result, var};
+                // An input component is mean + sqrt(var) z_i for its own standard normal z_i.
+                std::vector<Id> linear(inputComponents_, 0);
+                linear.at(inputComponent_.at(inst.result)) =
+                    e.ext(GLSLstd450Sqrt, inst.type, {var});
+                moments_[inst.result] = {inst.result, var, linear};
             } else {
                 apply(e, inst);
             }
@@ -138,6 +143,41 @@ public:
     }
 
 private:
+    // Numbers the smoothed input components that main loads, 0 to k - 1: each load reads one
+    // float at the point's base index plus a constant, and that constant tells the components
+    // of one parameter apart. They are the k standard normals of the linear parts.
+    void numberInputComponents(Emitter& e, const ir::Block& block, const std::set<Id>& smoothed) {
+        std::map<std::pair<Id, std::uint32_t>, std::vector<Id>> loads;
+        std::map<Id, const ir::Instruction*> chains;
+        for (const ir::Instruction& inst : block.body) {
+            if (inst.opcode == Op::OpAccessChain && smoothed.count(inst.operandWord(0)) != 0)
+                chains[inst.result] = &inst;
+            if (inst.opcode != Op::OpLoad) continue;
+            const auto chain = chains.find(inst.operandWord(0));
+            if (chain == chains.end()) continue;
+            const Id index = chain->second->operands.back().value;
+            loads[{chain->second->operandWord(0), constantAddend(e, index)}].push_back(inst.result);
+        }
+        inputComponents_ = static_cast<unsigned>(loads.size());
+        unsigned next = 0;
+        for (const auto& [component, results] : loads) {
+            for (const Id r : results) inputComponent_[r] = next;
+            ++next;
+        }
+    }
+
+    // The sum of the integer constants that `index` adds to its base through OpIAdd.
+    std::uint32_t constantAddend(Emitter& e, Id index) const {
+        const ir::Instruction* def = definition(index);
+        if (def == nullptr || def->opcode != Op::OpIAdd) return 0;
+        for (std::size_t side = 0; side < 2; ++side) {
+            const ir::Instruction* c = e.builder().findGlobal(def->operandWord(side));
+            if (c != nullptr && c->opcode == Op::OpConstant)
+                return c->operandWord(0) + constantAddend(e, def->operandWord(1 - side));
+        }
+        return 0;
+    }
+
     // A copy of an access chain with its last index moved on by `offset` elements.
     Id offsetChain(Emitter& e, const ir::Instruction& chain, unsigned offset) {
         const Id index = chain.operands.back().value;
@@ -169,14 +209,16 @@ private:
         ir::Instruction remapped = inst;
         std::vector<Moments> operands;
         const std::size_t first = inst.opcode == Op::OpExtInst ? 2 : 0;
+        const bool correlated = set.tracksCorrelation();
         for (std::size_t i = 0; i < remapped.operands.size(); ++i) {
             ir::Word& w = remapped.operands[i];
             if (!w.isId || i < first) continue;
-            const Moments m = moments(w.value);
+            Moments m = moments(w.value);
+            if (!correlated) m.linear.clear();
             operands.push_back(m);
             w.value = m.mean;
         }
-        rules::RuleContext context{set.samples, {}, {}, {}, this};
+        rules::RuleContext context{set.samples, {}, {}, {}, this, correlated};
         for (std::size_t i = first; i < inst.operands.size(); ++i)
             if (inst.operands[i].isId) {
                 context.ranges.push_back(range(inst.operands[i].value));
@@ -184,6 +226,7 @@ private:
             }
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
+        if (result && !correlated) result->linear.clear();
         record(inst, result ? rule : nullptr, set);
         if (!result) {
             report(inst, rule == nullptr ? "" : context.why, set);
@@ -268,6 +311,8 @@ private:
     std::map<Id, const ir::Instruction*> chains_;
     std::unordered_map<Id, const ir::Instruction*> definitions_;  // of the original entry
     std::map<Id, Id> variancePointers_;
+    unsigned inputComponents_ = 0;                 // k, the smoothed components main reads
+    std::unordered_map<Id, unsigned> inputComponent_;  // a smoothed load -> its normal, 0 to k - 1
     std::set<std::tuple<Id, unsigned, std::string>> unsupported_;
 };
 

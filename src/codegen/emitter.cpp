@@ -168,4 +168,15 @@ Moments Emitter::callPerComponent(const std::string& name, Id resultType,
     return {construct(resultType, means), construct(resultType, vars)};
 }
 
+Id Emitter::callEach(const std::string& name, Id resultType, const std::vector<Id>& args) {
+    const unsigned n = components(resultType);
+    std::vector<Id> results;
+    for (unsigned c = 0; c < n; ++c) {
+        std::vector<Id> scalars;
+        for (const Id a : args) scalars.push_back(components(typeOf(a)) == 1 ? a : extract(a, c));
+        results.push_back(call(name, floatType(), scalars));
+    }
+    return construct(resultType, results);
+}
+
 }  // namespace blc::codegen

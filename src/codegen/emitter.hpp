@@ -15,9 +15,15 @@
 namespace blc::codegen {
 
 // The mean and variance of a value. var == 0 means exactly zero: the value is deterministic.
+// `linear` holds, where correlations are tracked, the value's coefficients g on the k
+// independent standard normals of the smoothed inputs, each of the value's type (0: exactly
+// zero): the value is mean + g . z + e, with e independent of everything else and
+// Var(e) = var - |g|^2 (docs/correlation.md). Empty: no linear part is known, and the value is
+// taken as independent of every other.
 struct Moments {
     ir::Id mean = 0;
     ir::Id var = 0;
+    std::vector<ir::Id> linear = {};
     bool varying() const { return var != 0; }
 };
 
@@ -72,6 +78,8 @@ public:
     // or bool type. Returns the moments with `resultType`.
     Moments callPerComponent(const std::string& name, ir::Id resultType,
                              const std::vector<ir::Id>& args);
+    // The same for a runtime function returning one float: the results as `resultType`.
+    ir::Id callEach(const std::string& name, ir::Id resultType, const std::vector<ir::Id>& args);
 
 private:
     ir::Id callScalar(ir::Id function, ir::Id resultType, const std::vector<ir::Id>& args);

@@ -1,6 +1,9 @@
 // The blc rule set: the most accurate rule known for each instruction (rules.md §1, §2, §6).
-// Products and sums treat their operands as independent; an operand used twice (x * x) is
-// recognised. Rules whose formula is not exactly the original at zero variance select the
+// Under "blc" the operands carry their linear parts (Moments::linear), and products, sums,
+// comparisons, max and min, select and mix use their covariance; every rule gives its result's
+// linear part (docs/correlation.md). Under "blc:independent" and li20, which share this table,
+// the parts are empty and the same code takes the operands as independent; an operand used
+// twice (x * x) is recognised either way. Rules whose formula is not exactly the original at zero variance select the
 // original there, so a shader given zero variance computes what it computed before.
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
@@ -24,53 +27,112 @@ using Operands = std::vector<Moments>;
 
 Result negate(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
-    return Moments{inst.result, ops[0].var};
+    return Moments{inst.result, ops[0].var, eachCoefficient(ops[0].linear, [&](Id g) {
+                       return e.op(Op::OpFNegate, inst.type, {g});
+                   })};
 }
 
-Result addOrSubtract(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+// max(0, v): a variance computed with a covariance can round below 0.
+Id nonNegative(Emitter& e, Id v) {
+    return v == 0 ? 0 : e.ext(GLSLstd450FMax, e.typeOf(v), {v, e.constant(e.typeOf(v), 0.0F)});
+}
+
+// Var(a +- b) = Va + Vb +- 2 Cov(a, b); a + a is 2a, a - a exactly 0.
+Result addOrSubtract(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                     RuleContext& context) {
     e.keep(inst);
-    return Moments{inst.result, e.add(ops[0].var, ops[1].var)};
+    const Moments& a = ops[0];
+    const Moments& b = ops[1];
+    const bool subtract = inst.opcode == Op::OpFSub;
+    if (context.correlated && inst.operandWord(0) == inst.operandWord(1)) {
+        if (subtract) return Moments{inst.result, 0};
+        return Moments{inst.result, e.scale(a.var, 4.0F), plus(e, a.linear, a.linear)};
+    }
+    const Id twice = e.scale(covariance(e, a, b), 2.0F);
+    Id var = e.add(a.var, b.var);
+    if (twice != 0) var = nonNegative(e, subtract ? e.sub(var, twice) : e.add(var, twice));
+    return Moments{inst.result, var,
+                   subtract ? minus(e, a.linear, b.linear) : plus(e, a.linear, b.linear)};
+}
+
+// a b of one type for jointly Gaussian operands (Isserlis), given the product of the means:
+// E = ma mb + C, Var = ma^2 Vb + mb^2 Va + Va Vb + 2 ma mb C + C^2, g = mb ga + ma gb.
+Moments product(Emitter& e, Id meanProduct, const Moments& a, const Moments& b) {
+    const Id c = covariance(e, a, b);
+    Id var = productVariance(e, a, b, false);
+    if (c != 0)
+        var = nonNegative(
+            e, e.add(var, e.add(e.scale(e.mul(e.mul(a.mean, b.mean), c), 2.0F), e.square(c))));
+    return {e.add(meanProduct, c), var, combine(e, b.mean, a.linear, a.mean, b.linear)};
 }
 
 Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const bool same = inst.operandWord(0) == inst.operandWord(1);
-    const Id var = productVariance(e, ops[0], ops[1], same);
-    if (same) return Moments{e.add(inst.result, ops[0].var), var};  // E[X^2] = m^2 + v
-    return Moments{inst.result, var};
+    if (same)  // E[X^2] = m^2 + v, g = 2 m g
+        return Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
+                       scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))};
+    return product(e, inst.result, ops[0], ops[1]);
 }
 
 Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     if (!ops[1].varying())
         return Moments{inst.result,
-                       e.op(Op::OpFDiv, inst.type, {ops[0].var, e.square(ops[1].mean)})};
+                       e.op(Op::OpFDiv, inst.type, {ops[0].var, e.square(ops[1].mean)}),
+                       eachCoefficient(ops[0].linear, [&](Id g) {
+                           return e.op(Op::OpFDiv, inst.type, {g, ops[1].mean});
+                       })};
     // a * (1/b), with 1/b by the power rule (approximate).
-    const Moments inverse =
-        e.callPerComponent("blc_power_moments", inst.type,
-                           {ops[1].mean, ops[1].var, e.constant(e.floatType(), -1.0F)});
-    const Moments rule{e.mul(ops[0].mean, inverse.mean),
-                       productVariance(e, ops[0], inverse, false)};
+    const char* power = "blc_power_moments";
+    const std::vector<Id> args = {ops[1].mean, ops[1].var, e.constant(e.floatType(), -1.0F)};
+    Moments inverse = e.callPerComponent(power, inst.type, args);
+    inverse.linear = throughSlope(e, power, args, ops[1], inverse, inst.type);
+    const Moments rule = product(e, e.mul(ops[0].mean, inverse.mean), ops[0], inverse);
     return exactAtZero(e, inst.result, rule, {ops[0].var, ops[1].var});
 }
 
 // The moments of x . x for a varying x, given the dot product of its means: E = |m|^2 + sum v,
-// Var = sum 4 m^2 v + 2 v^2.
+// Var = sum 4 m^2 v + 2 v^2 for independent components. With a linear part g = 2 m . g_i, and
+// Var = |g|^2 + sum 4 m^2 r + 2 v^2 (r the residuals; the components' covariances enter the
+// linear part, their squares, second order, are left out).
 Moments squaredLength(Emitter& e, const Moments& x, Id meansSquared) {
-    const Id var = e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), x.var),
-                         e.scale(dotOf(e, x.var, x.var), 2.0F));
-    return {e.add(meansSquared, sumComponents(e, x.var)), var};
+    const Id mean = e.add(meansSquared, sumComponents(e, x.var));
+    const Id quadratic = e.scale(dotOf(e, x.var, x.var), 2.0F);
+    if (x.linear.empty())
+        return {mean, e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), x.var), quadratic)};
+    const Id twice = e.scale(x.mean, 2.0F);
+    const Linear linear = eachCoefficient(x.linear, [&](Id g) { return dotOf(e, twice, g); });
+    const Id rest = e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), residual(e, x)), quadratic);
+    return {mean, e.add(rest, squaredNorm(e, linear)), linear};
 }
 
+// a . b: the sum of the components' products. With linear parts each product by Isserlis, the
+// covariances between products through their linear parts (their second-order terms left out).
 Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const Moments& a = ops[0];
     const Moments& b = ops[1];
     if (inst.operandWord(0) == inst.operandWord(1)) return squaredLength(e, a, inst.result);
-    const Id var =
-        e.add(e.add(dotOf(e, e.square(a.mean), b.var), dotOf(e, e.square(b.mean), a.var)),
-              dotOf(e, a.var, b.var));
-    return Moments{inst.result, var};
+    if (a.linear.empty() && b.linear.empty()) {
+        const Id var =
+            e.add(e.add(dotOf(e, e.square(a.mean), b.var), dotOf(e, e.square(b.mean), a.var)),
+                  dotOf(e, a.var, b.var));
+        return Moments{inst.result, var};
+    }
+    const std::size_t k = std::max(a.linear.size(), b.linear.size());
+    Linear linear(k, 0);
+    for (std::size_t i = 0; i < k; ++i) {
+        const Id ga = i < a.linear.size() ? a.linear[i] : 0;
+        const Id gb = i < b.linear.size() ? b.linear[i] : 0;
+        linear[i] = e.add(dotOf(e, b.mean, ga), dotOf(e, a.mean, gb));
+    }
+    const Id c = covariance(e, a, b);
+    const Id rest = e.add(e.add(dotOf(e, e.square(a.mean), residual(e, b)),
+                                dotOf(e, e.square(b.mean), residual(e, a))),
+                          e.add(dotOf(e, a.var, b.var), dotOf(e, c, c)));
+    return Moments{e.add(inst.result, sumComponents(e, c)), e.add(rest, squaredNorm(e, linear)),
+                   linear};
 }
 
 Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands& ops,
@@ -83,9 +145,22 @@ Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands
     };
     const Moments& v = ops[0];
     const Moments& s = ops[1];
-    const Id var = e.add(e.add(times(e.square(v.mean), s.var), times(v.var, e.square(s.mean))),
-                         times(v.var, s.var));
-    return Moments{inst.result, var};
+    Id var = e.add(e.add(times(e.square(v.mean), s.var), times(v.var, e.square(s.mean))),
+                   times(v.var, s.var));
+    // Per component as product(): C_j = g_vj . g_s.
+    Id c = 0;
+    const std::size_t k = std::max(v.linear.size(), s.linear.size());
+    Linear linear(k, 0);
+    for (std::size_t i = 0; i < k; ++i) {
+        const Id gv = i < v.linear.size() ? v.linear[i] : 0;
+        const Id gs = i < s.linear.size() ? s.linear[i] : 0;
+        c = e.add(c, times(gv, gs));
+        linear[i] = e.add(times(gv, s.mean), times(v.mean, gs));
+    }
+    if (c != 0)
+        var = nonNegative(
+            e, e.add(var, e.add(e.scale(times(e.mul(v.mean, c), s.mean), 2.0F), e.square(c))));
+    return Moments{e.add(inst.result, c), var, k == 0 ? Linear{} : linear};
 }
 
 // M x and x M for a deterministic matrix: the variance goes through M with squared entries.
@@ -120,7 +195,24 @@ Result composite(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     };
     if (!boolean) {
         e.keep(inst);
-        return Moments{inst.result, rebuild(true)};
+        // The same instruction on each coefficient, where any operand has one.
+        std::size_t k = 0;
+        for (const Moments& m : ops) k = std::max(k, m.linear.size());
+        Linear linear(k, 0);
+        for (std::size_t i = 0; i < k; ++i) {
+            bool any = false;
+            for (const Moments& m : ops) any = any || (i < m.linear.size() && m.linear[i] != 0);
+            if (!any) continue;
+            std::vector<ir::Word> words = inst.operands;
+            std::size_t next = 0;
+            for (ir::Word& w : words) {
+                if (!w.isId) continue;
+                const Moments& m = ops[next++];
+                w.value = e.materialize(i < m.linear.size() ? m.linear[i] : 0, e.typeOf(m.mean));
+            }
+            linear[i] = e.op(inst.opcode, type, words);
+        }
+        return Moments{inst.result, rebuild(true), linear};
     }
     return Moments{rebuild(false), rebuild(true)};
 }
@@ -137,34 +229,97 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
         if (!c.varying()) return bernoulli(e, e.op(Op::OpSelect, type, {c.mean, pa, pb}));
         return bernoulli(e, e.ext(GLSLstd450FMix, type, {pb, pa, c.mean}));
     }
+    const std::size_t k = std::max(a.linear.size(), b.linear.size());
     if (!c.varying()) {
         e.keep(inst);
-        return Moments{inst.result, e.op(Op::OpSelect, inst.type,
-                                         {c.mean, e.materialize(a.var, inst.type),
-                                          e.materialize(b.var, inst.type)})};
+        Linear linear(k, 0);
+        for (std::size_t i = 0; i < k; ++i) {
+            const Id ga = i < a.linear.size() ? a.linear[i] : 0;
+            const Id gb = i < b.linear.size() ? b.linear[i] : 0;
+            if (ga != 0 || gb != 0)
+                linear[i] = e.op(Op::OpSelect, inst.type,
+                                 {c.mean, e.materialize(ga, inst.type), e.materialize(gb, inst.type)});
+        }
+        return Moments{inst.result,
+                       e.op(Op::OpSelect, inst.type,
+                            {c.mean, e.materialize(a.var, inst.type),
+                             e.materialize(b.var, inst.type)}),
+                       linear};
     }
-    return e.callPerComponent(
+    Moments r = e.callPerComponent(
         "blc_mixture", inst.type,
         {c.mean, a.mean, e.materialize(a.var, inst.type), b.mean, e.materialize(b.var, inst.type)});
+    if (c.linear.empty() && k == 0) return r;
+    // b + c (a - b) with c's linear part: E gains Cov(c, a - b), and
+    // g = p ga + (1 - p) gb + (ma - mb) gc.
+    const Linear difference = minus(e, a.linear, b.linear);
+    r.mean = e.add(r.mean, covariance(e, c, Moments{0, 0, difference}));
+    const Id rest = e.sub(e.constant(inst.type, 1.0F), c.mean);
+    r.linear = plus(e, combine(e, c.mean, a.linear, rest, b.linear),
+                    scaled(e, c.linear, e.sub(a.mean, b.mean)));
+    return r;
+}
+
+// Var(a - b) = Va + Vb - 2 Cov(a, b).
+Id differenceVariance(Emitter& e, const Moments& a, const Moments& b) {
+    const Id twice = e.scale(covariance(e, a, b), 2.0F);
+    const Id var = e.add(a.var, b.var);
+    return twice == 0 ? var : nonNegative(e, e.sub(var, twice));
 }
 
 Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
-    const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type), {e.add(ops[0].var, ops[1].var)});
-    return orderingProbability(e, inst, ops, spread);
+    const Id var = differenceVariance(e, ops[0], ops[1]);
+    const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type), {var});
+    return orderingProbability(e, inst, ops, spread, var);
 }
 
+// With linear parts, P(A and B) = pa pb + Cov(A, B) held to the bounds that any joint law of
+// two events obeys, [max(0, pa + pb - 1), min(pa, pb)]; otherwise the conditions are
+// independent.
 Result logical(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const Id type = e.asFloat(inst.type);
     const Id one = e.constant(type, 1.0F);
-    const Id pa = probability(e, ops[0], inst.type);
-    if (inst.opcode == Op::OpLogicalNot) return bernoulli(e, e.sub(one, pa));
-    const Id pb = probability(e, ops[1], inst.type);
-    const Id both = e.mul(pa, pb);  // independent conditions
-    if (inst.opcode == Op::OpLogicalAnd) return bernoulli(e, both);
-    if (inst.opcode == Op::OpLogicalOr) return bernoulli(e, e.sub(e.add(pa, pb), both));
-    // Equal: both or neither.
+    const Moments& a = ops[0];
+    const Id pa = probability(e, a, inst.type);
+    if (inst.opcode == Op::OpLogicalNot) {
+        Moments r = bernoulli(e, e.sub(one, pa));
+        r.linear = eachCoefficient(a.linear, [&](Id g) { return e.op(Op::OpFNegate, type, {g}); });
+        return r;
+    }
+    const Moments& b = ops[1];
+    const Id pb = probability(e, b, inst.type);
+    const Id independent = e.mul(pa, pb);
+    Id both = independent;
+    Linear bothLinear;
+    const Id c = covariance(e, a, b);
+    if (c != 0) {
+        const Id zero = e.constant(type, 0.0F);
+        const Id lowest = e.ext(GLSLstd450FMax, type, {e.sub(e.add(pa, pb), one), zero});
+        const Id highest = e.ext(GLSLstd450FMin, type, {pa, pb});
+        both = e.ext(GLSLstd450FClamp, type, {e.add(both, c), lowest, highest});
+    }
+    if (!a.linear.empty() || !b.linear.empty())
+        bothLinear = combine(e, pb, a.linear, pa, b.linear);
+    if (inst.opcode == Op::OpLogicalAnd) {
+        Moments r = bernoulli(e, both);
+        r.linear = bothLinear;
+        return r;
+    }
+    const Linear sum = plus(e, a.linear, b.linear);
+    if (inst.opcode == Op::OpLogicalOr) {
+        Moments r = bernoulli(e, e.sub(e.add(pa, pb), both));
+        r.linear = minus(e, sum, bothLinear);
+        return r;
+    }
+    // Equal: both or neither, 1 - pa - pb + 2 P(A and B).
     const Id equal = e.add(both, e.mul(e.sub(one, pa), e.sub(one, pb)));
-    return bernoulli(e, inst.opcode == Op::OpLogicalEqual ? equal : e.sub(one, equal));
+    const Id p = c == 0 ? equal : e.add(equal, e.sub(both, independent));
+    Moments r = bernoulli(e, inst.opcode == Op::OpLogicalEqual ? p : e.sub(one, p));
+    Linear linear = minus(e, scaled(e, bothLinear, e.constant(type, 2.0F)), sum);
+    if (inst.opcode != Op::OpLogicalEqual)
+        linear = eachCoefficient(linear, [&](Id g) { return e.op(Op::OpFNegate, type, {g}); });
+    r.linear = bothLinear.empty() && sum.empty() ? Linear{} : linear;
+    return r;
 }
 
 // a == b of a varying difference of normals has probability 0 (a != b: 1), the comparison
@@ -181,11 +336,18 @@ Result equality(Emitter& e, const ir::Instruction& inst, const Operands& ops, Ru
 
 // ---- GLSL.std.450 ---------------------------------------------------------------------------
 
+// a b + c: the product as multiply's, then the sum with Cov(a b, c) through the linear parts.
 Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const bool same = argument(inst, 0) == argument(inst, 1);
-    const Id var = e.add(productVariance(e, ops[0], ops[1], same), ops[2].var);
-    return Moments{same ? e.add(inst.result, ops[0].var) : inst.result, var};
+    const Moments ab =
+        same ? Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
+                       scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))}
+             : product(e, inst.result, ops[0], ops[1]);
+    const Id twice = e.scale(covariance(e, ab, ops[2]), 2.0F);
+    Id var = e.add(ab.var, ops[2].var);
+    if (twice != 0) var = nonNegative(e, e.add(var, twice));
+    return Moments{ab.mean, var, plus(e, ab.linear, ops[2].linear)};
 }
 
 constexpr char kSin[] = "blc_sin_moments";
@@ -228,27 +390,45 @@ Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     e.keep(inst);
     const double factor = inst.operandWord(1) == GLSLstd450Degrees ? 180.0 / 3.14159265358979
                                                                    : 3.14159265358979 / 180.0;
-    return Moments{inst.result, e.scale(ops[0].var, static_cast<float>(factor * factor))};
+    return Moments{inst.result, e.scale(ops[0].var, static_cast<float>(factor * factor)),
+                   eachCoefficient(ops[0].linear,
+                                   [&](Id g) { return e.scale(g, static_cast<float>(factor)); })};
 }
 constexpr char kSmoothStep[] = "blc_smoothstep_moments";
 
+// P(x - edge >= 0); the linear part through the density of x - edge at 0.
 Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const Moments& edge = ops[0];
     const Moments& x = ops[1];
-    const Id s = e.ext(GLSLstd450Sqrt, inst.type, {e.add(edge.var, x.var)});
-    return e.callPerComponent("blc_comparison_moments", inst.type,
-                              {e.sub(x.mean, edge.mean), s, e.constantBool(false)});
+    const Id var = differenceVariance(e, x, edge);
+    const Id s = e.ext(GLSLstd450Sqrt, inst.type, {var});
+    const Id d = e.sub(x.mean, edge.mean);
+    Moments r = e.callPerComponent("blc_comparison_moments", inst.type, {d, s, e.constantBool(false)});
+    r.linear = throughSlope(e, "blc_comparison_moments", {d, s},
+                            Moments{d, var, minus(e, x.linear, edge.linear)}, r, inst.type);
+    return r;
 }
 
+// Clark's maximum, with the operands' covariance where they have linear parts; the result's
+// linear part is P(a > b) ga + P(a < b) gb, exactly (Stein's lemma in two variables).
 Result maximum(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const bool min = inst.operandWord(1) == GLSLstd450FMin || inst.operandWord(1) == GLSLstd450NMin;
     auto mean = [&](const Moments& m) {
         return min ? e.op(Op::OpFNegate, inst.type, {m.mean}) : m.mean;
     };
-    Moments r = e.callPerComponent("blc_max_moments", inst.type,
-                                   {mean(ops[0]), e.materialize(ops[0].var, inst.type),
-                                    mean(ops[1]), e.materialize(ops[1].var, inst.type)});
+    const Moments& a = ops[0];
+    const Moments& b = ops[1];
+    std::vector<Id> args = {mean(a), e.materialize(a.var, inst.type), mean(b),
+                            e.materialize(b.var, inst.type)};
+    const bool linear = !a.linear.empty() || !b.linear.empty();
+    if (linear) args.push_back(e.materialize(covariance(e, a, b), inst.type));
+    Moments r = e.callPerComponent(linear ? "blc_max_cov_moments" : "blc_max_moments", inst.type,
+                                   args);
     if (min) r.mean = e.op(Op::OpFNegate, inst.type, {r.mean});  // min(a, b) = -max(-a, -b)
+    if (linear) {
+        const Id first = e.callEach("blc_max_cov_slope", inst.type, args);
+        r.linear = combine(e, first, a.linear, e.sub(e.constant(inst.type, 1.0F), first), b.linear);
+    }
     return r;
 }
 
@@ -260,6 +440,17 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     const Moments& t = ops[2];
     const Id one = e.constant(inst.type, 1.0F);
     const Id rest = e.sub(one, t.mean);
+    if (!a.linear.empty() || !b.linear.empty() || !t.linear.empty()) {
+        // a + t (b - a), as a sum and a product of correlated values.
+        const Id gap = e.sub(b.mean, a.mean);
+        const Moments d{gap, differenceVariance(e, b, a), minus(e, b.linear, a.linear)};
+        const Moments td = product(e, e.mul(t.mean, gap), t, d);
+        const Id twice = e.scale(covariance(e, a, td), 2.0F);
+        Id var = e.add(a.var, td.var);
+        if (twice != 0) var = nonNegative(e, e.add(var, twice));
+        const Id correction = covariance(e, t, d);
+        return Moments{e.add(inst.result, correction), var, plus(e, a.linear, td.linear)};
+    }
     Id var = e.add(e.mul(e.square(rest), a.var), e.mul(e.square(t.mean), b.var));
     if (t.varying()) {
         const Id gap = e.sub(b.mean, a.mean);
@@ -271,7 +462,9 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
 Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
-    const Moments rule = e.callPerComponent(kSqrt, inst.type, {squared.mean, squared.var});
+    const std::vector<Id> args = {squared.mean, squared.var};
+    Moments rule = e.callPerComponent(kSqrt, inst.type, args);
+    rule.linear = throughSlope(e, kSqrt, args, squared, rule, inst.type);
     return exactAtZero(e, inst.result, rule, {ops[0].var});
 }
 
@@ -282,8 +475,9 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
-    const Moments inverse =
-        e.callPerComponent(kInverseSqrt, e.floatType(), {squared.mean, squared.var});
+    const std::vector<Id> args = {squared.mean, squared.var};
+    Moments inverse = e.callPerComponent(kInverseSqrt, e.floatType(), args);
+    inverse.linear = throughSlope(e, kInverseSqrt, args, squared, inverse, e.floatType());
     const Moments& x = ops[0];
     auto times = [&](Id vector, Id scalar) {
         if (vector == 0 || scalar == 0) return Id{0};
@@ -291,13 +485,31 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
                    ? e.mul(vector, scalar)
                    : e.op(Op::OpVectorTimesScalar, inst.type, {vector, scalar});
     };
-    const Id mean = times(x.mean, inverse.mean);
-    const Id var =
+    Id mean = times(x.mean, inverse.mean);
+    Id var =
         e.add(e.add(times(e.square(x.mean), inverse.var), times(x.var, e.square(inverse.mean))),
               times(x.var, inverse.var));
+    // With linear parts, each component's product with the inverse length as product():
+    // C_j = g_xj . g_inv.
+    Id c = 0;
+    const std::size_t k = std::max(x.linear.size(), inverse.linear.size());
+    Linear linear(k, 0);
+    for (std::size_t i = 0; i < k; ++i) {
+        const Id gx = i < x.linear.size() ? x.linear[i] : 0;
+        const Id gi = i < inverse.linear.size() ? inverse.linear[i] : 0;
+        c = e.add(c, times(gx, gi));
+        linear[i] = e.add(times(gx, inverse.mean), times(x.mean, gi));
+    }
+    if (c != 0) {
+        mean = e.add(mean, c);
+        var = nonNegative(
+            e, e.add(var, e.add(e.scale(times(e.mul(x.mean, c), inverse.mean), 2.0F),
+                                e.square(c))));
+    }
     const Id second = sumComponents(e, e.add(e.square(mean), var));
     const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});
-    const Moments rule{times(mean, unit), times(var, e.square(unit))};
+    const Moments rule{times(mean, unit), times(var, e.square(unit)),
+                       eachCoefficient(linear, [&](Id g) { return times(g, unit); })};
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 

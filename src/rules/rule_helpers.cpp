@@ -1,5 +1,7 @@
 #include "rules/rule_helpers.hpp"
 
+#include "rules/linear_part.hpp"
+
 #include <cmath>
 
 namespace blc::rules {
@@ -29,7 +31,8 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
     if (n > 1) zero = e.construct(e.asBool(type), std::vector<Id>(n, zero));
     return {
         e.op(Op::OpSelect, type, {zero, original, e.materialize(rule.mean, type)}),
-        e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), e.materialize(rule.var, type)})};
+        e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), e.materialize(rule.var, type)}),
+        rule.linear};  // exactly 0 where no operand varies
 }
 
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
@@ -77,7 +80,10 @@ std::optional<Moments> moduloByFract(Emitter& e, const ir::Instruction& inst,
     const Id t = e.op(Op::OpFDiv, inst.type, {operands[0].mean, y});
     const Id tv = e.op(Op::OpFDiv, inst.type, {operands[0].var, e.square(y)});
     const Moments f = e.callPerComponent(fractFunction, inst.type, {t, tv});
-    const Moments rule{e.mul(y, f.mean), e.mul(e.square(y), f.var)};
+    // y fract(x / y) has the slope of fract in t = x / y, on x's own coefficients.
+    const Moments x{t, tv, operands[0].linear};
+    const Moments rule{e.mul(y, f.mean), e.mul(e.square(y), f.var),
+                       throughSlope(e, fractFunction, {t, tv}, x, f, inst.type)};
     return exactAtZero(e, inst.result, rule, {operands[0].var});
 }
 
@@ -88,9 +94,11 @@ std::optional<Moments> clampBy(Emitter& e, const ir::Instruction& inst,
         context.why = "clamp() with varying bounds (write min(max(x, lo), hi))";
         return std::nullopt;
     }
-    return e.callPerComponent(
-        function, inst.type,
-        {operands[0].mean, operands[0].var, operands[1].mean, operands[2].mean});
+    const std::vector<Id> args = {operands[0].mean, operands[0].var, operands[1].mean,
+                                  operands[2].mean};
+    Moments r = e.callPerComponent(function, inst.type, args);
+    r.linear = throughSlope(e, function, args, operands[0], r, inst.type);
+    return r;
 }
 
 std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
@@ -100,9 +108,11 @@ std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
         context.why = "smoothstep() with varying edges";
         return std::nullopt;
     }
-    return e.callPerComponent(
-        function, inst.type,
-        {operands[0].mean, operands[1].mean, operands[2].mean, operands[2].var});
+    const std::vector<Id> args = {operands[0].mean, operands[1].mean, operands[2].mean,
+                                  operands[2].var};
+    Moments r = e.callPerComponent(function, inst.type, args);
+    r.linear = throughSlope(e, function, args, operands[2], r, inst.type);
+    return r;
 }
 
 std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
@@ -124,9 +134,14 @@ std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
         columns.push_back(column(e.op(Op::OpCompositeExtract, type->operandWord(0),
                                       std::vector<ir::Word>{ir::id(matrix.mean), ir::literal(k)})));
     const Id mapped = e.construct(matrixType, columns);
-    const Id x = vectorPart(vector);
-    return Moments{inst.result, matrixFirst ? e.op(inst.opcode, inst.type, {mapped, x})
-                                            : e.op(inst.opcode, inst.type, {x, mapped})};
+    auto map = [&](Id m, Id x) {
+        return matrixFirst ? e.op(inst.opcode, inst.type, {m, x}) : e.op(inst.opcode, inst.type, {x, m});
+    };
+    if (vector.linear.empty()) return Moments{inst.result, map(mapped, vectorPart(vector))};
+    // The linear part goes through M exactly; only the residual through `column`.
+    const Linear linear = eachCoefficient(vector.linear, [&](Id g) { return map(matrix.mean, g); });
+    const Id rest = map(mapped, vectorPart(Moments{vector.mean, residual(e, vector)}));
+    return Moments{inst.result, e.add(rest, squaredNorm(e, linear)), linear};
 }
 
 std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
@@ -135,12 +150,16 @@ std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
     const analysis::Interval range =
         context.ranges.empty() ? analysis::Interval{} : context.ranges[0];
     const Moments& x = operands[0];
-    if (range.empty() || (!std::isfinite(range.lo) && !std::isfinite(range.hi)))
-        return e.callPerComponent(whole, inst.type, {x.mean, x.var});
+    const bool unbounded = range.empty() || (!std::isfinite(range.lo) && !std::isfinite(range.hi));
     const Id f = e.floatType();
-    return e.callPerComponent(clamped, inst.type,
-                              {x.mean, x.var, e.constant(f, static_cast<float>(range.lo)),
-                               e.constant(f, static_cast<float>(range.hi))});
+    const std::vector<Id> args =
+        unbounded ? std::vector<Id>{x.mean, x.var}
+                  : std::vector<Id>{x.mean, x.var, e.constant(f, static_cast<float>(range.lo)),
+                                    e.constant(f, static_cast<float>(range.hi))};
+    const char* function = unbounded ? whole : clamped;
+    Moments r = e.callPerComponent(function, inst.type, args);
+    r.linear = throughSlope(e, function, args, x, r, inst.type);
+    return r;
 }
 
 std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
@@ -153,18 +172,21 @@ std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
     const Moments& x = operands[0];
     const analysis::Interval range =
         context.ranges.empty() ? analysis::Interval{} : context.ranges[0];
-    if (bounded == nullptr || range.empty() || !std::isfinite(range.hi))
-        return e.callPerComponent("blc_power_moments", inst.type,
-                                  {x.mean, x.var, operands[1].mean});
+    const bool whole = bounded == nullptr || range.empty() || !std::isfinite(range.hi);
     const Id f = e.floatType();
-    return e.callPerComponent(bounded, inst.type,
-                              {x.mean, x.var, operands[1].mean,
-                               e.constant(f, static_cast<float>(std::max(range.lo, 0.0))),
-                               e.constant(f, static_cast<float>(range.hi))});
+    const std::vector<Id> args =
+        whole ? std::vector<Id>{x.mean, x.var, operands[1].mean}
+              : std::vector<Id>{x.mean, x.var, operands[1].mean,
+                                e.constant(f, static_cast<float>(std::max(range.lo, 0.0))),
+                                e.constant(f, static_cast<float>(range.hi))};
+    const char* function = whole ? "blc_power_moments" : bounded;
+    Moments r = e.callPerComponent(function, inst.type, args);
+    r.linear = throughSlope(e, function, args, x, r, inst.type);
+    return r;
 }
 
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
-                            const std::vector<Moments>& operands, Id spread) {
+                            const std::vector<Moments>& operands, Id spread, Id variance) {
     const Op op = inst.opcode;
     const bool less = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
                       op == Op::OpFOrdLessThanEqual || op == Op::OpFUnordLessThanEqual;
@@ -173,8 +195,15 @@ Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
     const Id a = operands[0].mean;
     const Id b = operands[1].mean;
     const Id d = less ? e.sub(b, a) : e.sub(a, b);
-    return e.callPerComponent("blc_comparison_moments", e.asFloat(inst.type),
-                              {d, spread, e.constantBool(strict)});
+    const Id type = e.asFloat(inst.type);
+    Moments r = e.callPerComponent("blc_comparison_moments", type, {d, spread, e.constantBool(strict)});
+    const Linear& la = operands[0].linear;
+    const Linear& lb = operands[1].linear;
+    if (variance != 0)
+        r.linear = throughSlope(e, "blc_comparison_moments", {d, spread},
+                                Moments{d, variance, less ? minus(e, lb, la) : minus(e, la, lb)}, r,
+                                type);
+    return r;
 }
 
 }  // namespace blc::rules

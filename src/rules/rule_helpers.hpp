@@ -5,6 +5,7 @@
 
 #include "codegen/emitter.hpp"
 #include "ir/module.hpp"
+#include "rules/linear_part.hpp"
 #include "rules/rule_table.hpp"
 
 #include <functional>
@@ -78,15 +79,20 @@ std::optional<Moments> power(Emitter& e, const ir::Instruction& inst,
 }
 
 // A comparison of operands a and b as a probability: P(a - b > 0) or the like for the difference
-// of normals, whose standard deviation is `spread`.
+// of normals, whose standard deviation is `spread` (and variance `variance`, for the linear part
+// through the density of the difference at 0 where the operands have linear parts).
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
-                            const std::vector<Moments>& operands, Id spread);
+                            const std::vector<Moments>& operands, Id spread, Id variance = 0);
 
 // f(m, v) of the runtime function kFunction, per component, for an instruction of one argument.
+// With a linear part through the slope of the same name (see throughSlope).
 template <const char* kFunction>
 std::optional<Moments> unary(Emitter& e, const ir::Instruction& inst,
                              const std::vector<Moments>& operands, RuleContext&) {
-    return e.callPerComponent(kFunction, inst.type, {operands[0].mean, operands[0].var});
+    const std::vector<Id> args = {operands[0].mean, operands[0].var};
+    Moments r = e.callPerComponent(kFunction, inst.type, args);
+    r.linear = throughSlope(e, kFunction, args, operands[0], r, inst.type);
+    return r;
 }
 
 template <const char* kFract>

@@ -39,6 +39,9 @@ struct RuleContext {
     std::vector<bool> integral;  // per operand: it only takes integer values
     std::string why;             // set by a rule that does not apply to its operands
     const Values* values = nullptr;
+    // The operands carry their linear parts (Moments::linear) and the rule is to give the
+    // result's; otherwise every operand's part is empty and the rule takes them as independent.
+    bool correlated = false;
 };
 
 // Emits the rule's code. `inst` is the original instruction with its operands already replaced
