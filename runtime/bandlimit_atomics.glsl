@@ -1048,3 +1048,54 @@ float blc_max_cov_slope(float ma, float va, float mb, float vb, float c) {
     if (s == 0.0) return ma >= mb ? 1.0 : 0.0;
     return blc_normal_cdf((ma - mb) / s);
 }
+
+// ---- step of a periodic function: a square wave of a Gaussian (docs/correlation.md) ---------
+// vec2(P(fract(X) in [lo, hi)), its derivative in m) for X ~ N(m, v), 0 <= lo <= hi <= 1:
+// exactly the probability that a threshold of fract, sin or cos of X is passed, where composing
+// their rules would take fract(X) or sin(X) for a Gaussian. For small s over the periods within
+// 8 s of m, by normal masses, the derivative the densities at the ends; else by the Fourier
+// series 1[lo, hi)(t) = w + sum 2 sin(pi n w) cos(2 pi n (t - c)) / (pi n), w = hi - lo,
+// c = (lo + hi) / 2, each harmonic damped by exp(-2 pi^2 n^2 v).
+vec2 blc_periodic_interval(float m, float v, float lo, float hi) {
+    float f = fract(m);  // the probability depends on m modulo 1 only
+    if (v == 0.0) return vec2(f >= lo && f < hi ? 1.0 : 0.0, 0.0);
+    float s = sqrt(v);
+    if (s < 0.3) {
+        float p = 0.0;
+        float slope = 0.0;
+        float first = floor(f - 8.0 * s);
+        float last = floor(f + 8.0 * s);
+        for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 periods
+            float k = first + float(i);
+            if (k > last) continue;
+            float a = (k + lo - f) / s;
+            float b = (k + hi - f) / s;
+            p += blc_normal_mass(a, b);
+            slope += (blc_normal_pdf(a) - blc_normal_pdf(b)) / s;
+        }
+        return vec2(clamp(p, 0.0, 1.0), slope);
+    }
+    float w = hi - lo;
+    float q = exp(-2.0 * BLC_PI * BLC_PI * v);
+    float p = w;
+    float slope = 0.0;
+    float damping = q;
+    float step = q * q * q;  // q^(2n+1) for n = 1
+    for (int n = 1; n <= 5; ++n) {  // q^(n^2) < 1e-12 beyond n = 4 when s >= 0.3
+        float pn = BLC_PI * float(n);
+        float phase = 2.0 * pn * (f - 0.5 * (lo + hi));
+        float amplitude = 2.0 * sin(pn * w) * damping;
+        p += amplitude * cos(phase) / pn;
+        slope -= 2.0 * amplitude * sin(phase);
+        damping *= step;
+        step *= q * q;
+    }
+    return vec2(clamp(p, 0.0, 1.0), slope);
+}
+
+vec2 blc_periodic_step_moments(float m, float v, float lo, float hi) {
+    return blc_bernoulli(blc_periodic_interval(m, v, lo, hi).x);
+}
+float blc_periodic_step_slope(float m, float v, float lo, float hi) {
+    return blc_periodic_interval(m, v, lo, hi).y;
+}

@@ -74,8 +74,8 @@ struct RuleSet {
     bool tracksCorrelation() const { return kind == Kind::Blc && correlated; }
 };
 
-// "blc", "blc:independent", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode", "li20:taylor" or "mc:N"
-// (N from 1 to 1024); nothing for any other name.
+// "blc", "blc:independent", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode",
+// "li20:taylor" or "mc:N" (N from 1 to 1024); nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 

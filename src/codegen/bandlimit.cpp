@@ -311,7 +311,7 @@ private:
     std::map<Id, const ir::Instruction*> chains_;
     std::unordered_map<Id, const ir::Instruction*> definitions_;  // of the original entry
     std::map<Id, Id> variancePointers_;
-    unsigned inputComponents_ = 0;                 // k, the smoothed components main reads
+    unsigned inputComponents_ = 0;                     // k, the smoothed components main reads
     std::unordered_map<Id, unsigned> inputComponent_;  // a smoothed load -> its normal, 0 to k - 1
     std::set<std::tuple<Id, unsigned, std::string>> unsupported_;
 };

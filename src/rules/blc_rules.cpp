@@ -3,8 +3,9 @@
 // comparisons, max and min, select and mix use their covariance; every rule gives its result's
 // linear part (docs/correlation.md). Under "blc:independent" and li20, which share this table,
 // the parts are empty and the same code takes the operands as independent; an operand used
-// twice (x * x) is recognised either way. Rules whose formula is not exactly the original at zero variance select the
-// original there, so a shader given zero variance computes what it computed before.
+// twice (x * x) is recognised either way. Rules whose formula is not exactly the original at zero
+// variance select the original there, so a shader given zero variance computes what it computed
+// before.
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
 
@@ -14,6 +15,7 @@
 #include <spirv-tools/libspirv.hpp>
 
 #include <map>
+#include <numbers>
 
 namespace blc::rules {
 namespace {
@@ -237,14 +239,15 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
             const Id ga = i < a.linear.size() ? a.linear[i] : 0;
             const Id gb = i < b.linear.size() ? b.linear[i] : 0;
             if (ga != 0 || gb != 0)
-                linear[i] = e.op(Op::OpSelect, inst.type,
-                                 {c.mean, e.materialize(ga, inst.type), e.materialize(gb, inst.type)});
+                linear[i] =
+                    e.op(Op::OpSelect, inst.type,
+                         {c.mean, e.materialize(ga, inst.type), e.materialize(gb, inst.type)});
         }
-        return Moments{inst.result,
-                       e.op(Op::OpSelect, inst.type,
-                            {c.mean, e.materialize(a.var, inst.type),
-                             e.materialize(b.var, inst.type)}),
-                       linear};
+        return Moments{
+            inst.result,
+            e.op(Op::OpSelect, inst.type,
+                 {c.mean, e.materialize(a.var, inst.type), e.materialize(b.var, inst.type)}),
+            linear};
     }
     Moments r = e.callPerComponent(
         "blc_mixture", inst.type,
@@ -298,8 +301,7 @@ Result logical(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
         const Id highest = e.ext(GLSLstd450FMin, type, {pa, pb});
         both = e.ext(GLSLstd450FClamp, type, {e.add(both, c), lowest, highest});
     }
-    if (!a.linear.empty() || !b.linear.empty())
-        bothLinear = combine(e, pb, a.linear, pa, b.linear);
+    if (!a.linear.empty() || !b.linear.empty()) bothLinear = combine(e, pb, a.linear, pa, b.linear);
     if (inst.opcode == Op::OpLogicalAnd) {
         Moments r = bernoulli(e, both);
         r.linear = bothLinear;
@@ -396,14 +398,74 @@ Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 }
 constexpr char kSmoothStep[] = "blc_smoothstep_moments";
 
+// step(c, f(y)) and step(f(y), c) for f = fract, sin or cos and a deterministic threshold c: the
+// probability that y lies where f passes c, a union of intervals of each period, of y itself
+// taken as Gaussian (blc_periodic_step_moments). Composing the rules would take f(y) for a
+// Gaussian, which a fract that wraps or a sin near its peaks is not. Nothing for other operands.
+std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                                    const RuleContext& context) {
+    if (context.values == nullptr || ops[0].varying() == ops[1].varying() ||
+        context.values->setFor(inst).kind != RuleSet::Kind::Blc)  // li20 composes as published
+        return std::nullopt;
+    const bool functionIsX = ops[1].varying();  // step(c, f(y)) = [f(y) >= c]
+    // `inst` has its operands replaced by their means: its original names f's result.
+    const ir::Instruction* original = context.values->definition(inst.result);
+    if (original == nullptr) return std::nullopt;
+    const ir::Instruction* f = context.values->definition(argument(*original, functionIsX ? 1 : 0));
+    if (f == nullptr || f->opcode != Op::OpExtInst) return std::nullopt;
+    const std::uint32_t which = f->operandWord(1);
+    if (which != GLSLstd450Fract && which != GLSLstd450Sin && which != GLSLstd450Cos)
+        return std::nullopt;
+    Moments y = context.values->moments(argument(*f, 0));
+    if (!context.correlated) y.linear.clear();
+    const Id type = inst.type;
+    const Id c = ops[functionIsX ? 0 : 1].mean;
+    const Id zero = e.constant(type, 0.0F);
+    const Id one = e.constant(type, 1.0F);
+    Moments t = y;  // the argument in periods
+    Id lo = 0;
+    Id hi = 0;
+    if (which == GLSLstd450Fract) {  // fract(y) >= c on [c, 1)
+        lo = e.ext(GLSLstd450FClamp, type, {c, zero, one});
+        hi = one;
+    } else {  // sin(y) >= c on [0, w) of t = y / 2pi - a, a = asin(c) / 2pi, w = 1/2 - 2a
+        const float inverse = 1.0F / (2.0F * std::numbers::pi_v<float>);
+        const Id a =
+            e.scale(e.ext(GLSLstd450Asin, type,
+                          {e.ext(GLSLstd450FClamp, type, {c, e.constant(type, -1.0F), one})}),
+                    inverse);
+        Id mean = e.sub(e.scale(y.mean, inverse), a);
+        if (which == GLSLstd450Cos)
+            mean = e.add(mean, e.constant(type, 0.25F));  // cos = sin(+pi/2)
+        t = Moments{mean, e.scale(y.var, inverse * inverse),
+                    eachCoefficient(y.linear, [&](Id g) { return e.scale(g, inverse); })};
+        lo = zero;
+        hi = e.sub(e.constant(type, 0.5F), e.scale(a, 2.0F));
+    }
+    if (!functionIsX) {  // c >= f(y): the complement, [hi, 1) of [0, hi), [0, lo) of [lo, 1)
+        const bool fromZero = lo == zero;
+        const Id end = fromZero ? hi : lo;
+        lo = fromZero ? end : zero;
+        hi = fromZero ? one : end;
+    }
+    e.keep(inst);
+    const char* function = "blc_periodic_step_moments";
+    const std::vector<Id> args = {t.mean, e.materialize(t.var, type), lo, hi};
+    Moments rule = e.callPerComponent(function, type, args);
+    rule.linear = throughSlope(e, function, args, t, rule, type);
+    return exactAtZero(e, inst.result, rule, {y.var});
+}
+
 // P(x - edge >= 0); the linear part through the density of x - edge at 0.
-Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
+    if (Result periodic = periodicStep(e, inst, ops, context)) return periodic;
     const Moments& edge = ops[0];
     const Moments& x = ops[1];
     const Id var = differenceVariance(e, x, edge);
     const Id s = e.ext(GLSLstd450Sqrt, inst.type, {var});
     const Id d = e.sub(x.mean, edge.mean);
-    Moments r = e.callPerComponent("blc_comparison_moments", inst.type, {d, s, e.constantBool(false)});
+    Moments r =
+        e.callPerComponent("blc_comparison_moments", inst.type, {d, s, e.constantBool(false)});
     r.linear = throughSlope(e, "blc_comparison_moments", {d, s},
                             Moments{d, var, minus(e, x.linear, edge.linear)}, r, inst.type);
     return r;
@@ -422,8 +484,8 @@ Result maximum(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
                             e.materialize(b.var, inst.type)};
     const bool linear = !a.linear.empty() || !b.linear.empty();
     if (linear) args.push_back(e.materialize(covariance(e, a, b), inst.type));
-    Moments r = e.callPerComponent(linear ? "blc_max_cov_moments" : "blc_max_moments", inst.type,
-                                   args);
+    Moments r =
+        e.callPerComponent(linear ? "blc_max_cov_moments" : "blc_max_moments", inst.type, args);
     if (min) r.mean = e.op(Op::OpFNegate, inst.type, {r.mean});  // min(a, b) = -max(-a, -b)
     if (linear) {
         const Id first = e.callEach("blc_max_cov_slope", inst.type, args);
@@ -502,9 +564,8 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     }
     if (c != 0) {
         mean = e.add(mean, c);
-        var = nonNegative(
-            e, e.add(var, e.add(e.scale(times(e.mul(x.mean, c), inverse.mean), 2.0F),
-                                e.square(c))));
+        var = nonNegative(e, e.add(var, e.add(e.scale(times(e.mul(x.mean, c), inverse.mean), 2.0F),
+                                              e.square(c))));
     }
     const Id second = sumComponents(e, e.add(e.square(mean), var));
     const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});

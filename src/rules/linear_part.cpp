@@ -62,8 +62,8 @@ Linear scaled(Emitter& e, const Linear& g, Id factor) {
     return eachCoefficient(g, [&](Id c) { return e.mul(c, factor); });
 }
 
-Linear throughSlope(Emitter& e, const char* function, const std::vector<Id>& args,
-                    const Moments& x, const Moments& result, Id type) {
+Linear throughSlope(Emitter& e, const char* function, const std::vector<Id>& args, const Moments& x,
+                    const Moments& result, Id type) {
     if (x.linear.empty()) return {};
     std::string slope = function;
     const std::string suffix = "_moments";

@@ -40,8 +40,8 @@ Linear scaled(Emitter& e, const Linear& g, Id factor);
 // runtime's blc_<f>_slope beside the rule's blc_<f>_moments `function`, called per component
 // with the same `args`, and held so that the linear part never carries more variance than f(X)
 // has (blc_linear_slope). Empty for an untracked X.
-Linear throughSlope(Emitter& e, const char* function, const std::vector<Id>& args,
-                    const Moments& x, const Moments& result, Id type);
+Linear throughSlope(Emitter& e, const char* function, const std::vector<Id>& args, const Moments& x,
+                    const Moments& result, Id type);
 
 // The same for a slope computed in place, already per component of `type`.
 Linear throughSlopeValue(Emitter& e, Id beta, const Moments& x, const Moments& result, Id type);

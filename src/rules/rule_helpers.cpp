@@ -29,10 +29,9 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
     Id zero =
         e.op(Op::OpFOrdEqual, e.builder().typeBool(), {total, e.constant(e.floatType(), 0.0F)});
     if (n > 1) zero = e.construct(e.asBool(type), std::vector<Id>(n, zero));
-    return {
-        e.op(Op::OpSelect, type, {zero, original, e.materialize(rule.mean, type)}),
-        e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), e.materialize(rule.var, type)}),
-        rule.linear};  // exactly 0 where no operand varies
+    return {e.op(Op::OpSelect, type, {zero, original, e.materialize(rule.mean, type)}),
+            e.op(Op::OpSelect, type, {zero, e.constant(type, 0.0F), e.materialize(rule.var, type)}),
+            rule.linear};  // exactly 0 where no operand varies
 }
 
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
@@ -135,7 +134,8 @@ std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
                                       std::vector<ir::Word>{ir::id(matrix.mean), ir::literal(k)})));
     const Id mapped = e.construct(matrixType, columns);
     auto map = [&](Id m, Id x) {
-        return matrixFirst ? e.op(inst.opcode, inst.type, {m, x}) : e.op(inst.opcode, inst.type, {x, m});
+        return matrixFirst ? e.op(inst.opcode, inst.type, {m, x})
+                           : e.op(inst.opcode, inst.type, {x, m});
     };
     if (vector.linear.empty()) return Moments{inst.result, map(mapped, vectorPart(vector))};
     // The linear part goes through M exactly; only the residual through `column`.
@@ -196,13 +196,14 @@ Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
     const Id b = operands[1].mean;
     const Id d = less ? e.sub(b, a) : e.sub(a, b);
     const Id type = e.asFloat(inst.type);
-    Moments r = e.callPerComponent("blc_comparison_moments", type, {d, spread, e.constantBool(strict)});
+    Moments r =
+        e.callPerComponent("blc_comparison_moments", type, {d, spread, e.constantBool(strict)});
     const Linear& la = operands[0].linear;
     const Linear& lb = operands[1].linear;
     if (variance != 0)
-        r.linear = throughSlope(e, "blc_comparison_moments", {d, spread},
-                                Moments{d, variance, less ? minus(e, lb, la) : minus(e, la, lb)}, r,
-                                type);
+        r.linear =
+            throughSlope(e, "blc_comparison_moments", {d, spread},
+                         Moments{d, variance, less ? minus(e, lb, la) : minus(e, la, lb)}, r, type);
     return r;
 }
 

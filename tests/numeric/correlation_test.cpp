@@ -1,0 +1,437 @@
+// Correlated values on lavapipe (docs/correlation.md): products and sums of affine forms of the
+// inputs against their closed forms; each rule's regression slope through the mean of x f(x)
+// and the variance of f(x) + 2x against quadrature; correlated nonlinear terms of a 2-D input
+// against 2-D quadrature; extreme inputs through correlated expressions.
+#include "lavapipe.hpp"
+#include "quadrature.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+namespace {
+
+using namespace blc;
+using namespace blc::test;
+
+// A point of a vec2 input: means and (unequal) variances of its two components.
+struct Point {
+    double mx, my, vx, vy;
+};
+const std::vector<Point> kPoints = {
+    {0.3, 0.7, 0.05, 0.02}, {-1.2, 2.5, 0.7, 1.3}, {4.0, -0.5, 2e-3, 0.3}, {0.0, 0.0, 1.0, 0.25}};
+
+// (mean, variance) of `body` (of float shade(vec2 p)) at each point under `rules`.
+std::vector<std::pair<double, double>> moments2(const std::string& body, const char* rules,
+                                                const std::vector<Point>& points) {
+    const CompileResult kernel =
+        compileSourceOrFail("float shade(vec2 p) { " + body + " }", bandlimited(rules));
+    std::vector<float> inputs;
+    for (const Point& p : points)
+        for (const double x : {p.mx, p.my, p.vx, p.vy}) inputs.push_back(static_cast<float>(x));
+    const std::vector<float> values = evaluateOrFail(kernel, inputs);
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        out.emplace_back(values[2 * i], values[2 * i + 1]);
+    return out;
+}
+
+// An affine form c + gx x + gy y of the input.
+struct Affine {
+    double c, gx, gy;
+    double mean(const Point& p) const { return c + gx * p.mx + gy * p.my; }
+    double covariance(const Affine& o, const Point& p) const {
+        return gx * o.gx * p.vx + gy * o.gy * p.vy;
+    }
+};
+
+// a b for jointly Gaussian a, b (Isserlis).
+std::pair<double, double> productMoments(const Affine& a, const Affine& b, const Point& p) {
+    const double ma = a.mean(p);
+    const double mb = b.mean(p);
+    const double va = a.covariance(a, p);
+    const double vb = b.covariance(b, p);
+    const double c = a.covariance(b, p);
+    return {ma * mb + c, ma * ma * vb + mb * mb * va + 2.0 * ma * mb * c + va * vb + c * c};
+}
+
+// The float rounding of a few operations on terms the size of the second moment: 1e-5 of the
+// result's scale for the mean (the bound), 1e-4 of the variance's.
+void checkClose(const std::pair<double, double>& got, const std::pair<double, double>& expected) {
+    const auto [mean, variance] = expected;
+    INFO("mean " << got.first << " vs " << mean << ", variance " << got.second << " vs "
+                 << variance);
+    CHECK(std::abs(got.first - mean) <= 1e-5 * (std::abs(mean) + std::sqrt(variance)) + 1e-7);
+    CHECK(std::abs(got.second - variance) <= 1e-4 * variance + 1e-9);
+}
+
+// E and Var of f(x, y) for the point's independent Gaussian components, by nested quadrature;
+// `breaks` gives, for a fixed x, where f jumps in y.
+std::pair<double, double> quadrature2(const std::function<double(double, double)>& f,
+                                      const Point& p,
+                                      const std::function<std::vector<double>(double, double,
+                                                                              double)>& breaks) {
+    auto inner = [&](double x) {
+        return quadrature([&](double y) { return f(x, y); }, p.my, std::sqrt(p.vy),
+                          [&](double lo, double hi) { return breaks(x, lo, hi); });
+    };
+    const auto [mean, unused] = quadrature([&](double x) { return inner(x).first; }, p.mx,
+                                           std::sqrt(p.vx), none);
+    const auto [secondMean, unused2] = quadrature(
+        [&](double x) {
+            const auto [m, v] = inner(x);
+            return v + m * m;
+        },
+        p.mx, std::sqrt(p.vx), none);
+    return {mean, std::max(secondMean - mean * mean, 0.0)};
+}
+
+}  // namespace
+
+TEST_CASE("products and sums of affine forms are exact", "[lavapipe]") {
+    struct Case {
+        const char* body;
+        std::function<std::pair<double, double>(const Point&)> exact;
+    };
+    const Affine a{1.0, 2.0, -0.5};
+    const Affine b{0.0, 1.0, 3.0};
+    const Affine x{0.0, 1.0, 0.5};
+    const Affine oneMinusX{1.0, -1.0, -0.5};
+    const Affine twoX{0.0, 2.0, 0.0};
+    const Affine twoY{0.0, 0.0, 2.0};
+    const Affine negX{0.0, -1.0, 0.0};
+    const Affine px{0.0, 1.0, 0.0};
+    const std::vector<Case> cases = {
+        {"float a = 2.0 * p.x - 0.5 * p.y + 1.0; float b = p.x + 3.0 * p.y; return a * b;",
+         [&](const Point& p) { return productMoments(a, b, p); }},
+        {"float a = p.x + p.y; float b = p.x - p.y; return (a + b) * (a - b);",
+         [&](const Point& p) { return productMoments(twoX, twoY, p); }},
+        {"float x = p.x + 0.5 * p.y; return x * (1.0 - x);",
+         [&](const Point& p) { return productMoments(x, oneMinusX, p); }},
+        {"return (-p.x) * p.x;", [&](const Point& p) { return productMoments(negX, px, p); }},
+        {"float a = 2.0 * p.x - 0.5 * p.y + 1.0; float b = p.x + 3.0 * p.y; "
+         "return 0.5 * a - b + a;",
+         [&](const Point& p) {
+             const Affine sum{1.5 * a.c - b.c, 1.5 * a.gx - b.gx, 1.5 * a.gy - b.gy};
+             return std::pair{sum.mean(p), sum.covariance(sum, p)};
+         }},
+        {"vec2 q = vec2(p.x + p.y, 2.0 * p.x - p.y); return dot(q, vec2(0.5, -1.5)) - q.y;",
+         [&](const Point& p) {
+             const Affine d{0.0, 0.5 - 1.5 * 2.0 - 2.0, 0.5 + 1.5 + 1.0};
+             return std::pair{d.mean(p), d.covariance(d, p)};
+         }},
+    };
+    for (const Case& c : cases) {
+        INFO(c.body);
+        const auto got = moments2(c.body, "blc", kPoints);
+        for (std::size_t i = 0; i < kPoints.size(); ++i) {
+            const Point& p = kPoints[i];
+            INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
+            checkClose(got[i], c.exact(p));
+        }
+    }
+}
+
+TEST_CASE("correlated nonlinear terms agree with 2-D quadrature", "[lavapipe]") {
+    // Exact for jointly Gaussian inputs by Stein's lemma: Cov(f(u), b) = E[f'(u)] Cov(u, b) for
+    // affine u and b, and likewise for max and step of two affine values. Only the means where
+    // the rule's variance of a product of non-Gaussian factors is approximate.
+    struct Case {
+        const char* body;
+        std::function<double(double, double)> f;
+        bool varianceExact;
+    };
+    const std::vector<Case> cases = {
+        {"float u = p.x + 0.5 * p.y; return sin(u) + (p.x - 0.3 * p.y);",
+         [](double x, double y) { return std::sin(x + 0.5 * y) + (x - 0.3 * y); }, true},
+        {"float u = p.x + 0.5 * p.y; return 0.5 * u + cos(u);",
+         [](double x, double y) { return 0.5 * (x + 0.5 * y) + std::cos(x + 0.5 * y); }, true},
+        {"return max(p.x, p.y) + p.x;", [](double x, double y) { return std::max(x, y) + x; },
+         true},
+        {"float u = p.x + 0.5 * p.y; return exp(0.3 * u) * (p.y - p.x);",
+         [](double x, double y) { return std::exp(0.3 * (x + 0.5 * y)) * (y - x); }, false},
+        {"return step(p.y, p.x) * p.x;", [](double x, double y) { return x >= y ? x : 0.0; },
+         false},
+    };
+    for (const Case& c : cases) {
+        INFO(c.body);
+        const auto got = moments2(c.body, "blc", kPoints);
+        for (std::size_t i = 0; i < kPoints.size(); ++i) {
+            const Point& p = kPoints[i];
+            INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
+            const auto breaks = [](double x, double, double) { return std::vector<double>{x}; };
+            const auto [mean, variance] = quadrature2(c.f, p, breaks);
+            INFO("mean " << got[i].first << " vs " << mean << ", variance " << got[i].second
+                         << " vs " << variance);
+            // The float rounding of the closed forms and of the erf approximation (1.5e-7).
+            const double scale = std::abs(mean) + std::sqrt(variance);
+            CHECK(std::abs(got[i].first - mean) <= 2e-5 * scale + 1e-6);
+            if (c.varianceExact) CHECK(std::abs(got[i].second - variance) <= 1e-4 * variance + 1e-6);
+        }
+    }
+}
+
+TEST_CASE("the checker of correlated coordinates is far nearer quadrature than independence",
+          "[lavapipe]") {
+    // The flat checkerboard's pattern on coordinates that share both inputs, as the camera makes
+    // them: the linear parts give E[sq q] a covariance that independence leaves out. Not exact
+    // (the Bernoulli factors are not Gaussian, so the covariance is its linear part), so compared
+    // by the error of each set.
+    const std::string body =
+        "float u = 0.5 * p.x + 0.25 * p.y; float v = 0.5 * p.y - 0.125 * p.x;"
+        "float sq = step(0.5, fract(u)); float q = step(0.5, fract(v));"
+        "return sq * q + (1.0 - sq) * (1.0 - q);";
+    auto f = [](double x, double y) {
+        const double u = 0.5 * x + 0.25 * y;
+        const double v = 0.5 * y - 0.125 * x;
+        const double sq = u - std::floor(u) >= 0.5 ? 1.0 : 0.0;
+        const double q = v - std::floor(v) >= 0.5 ? 1.0 : 0.0;
+        return sq * q + (1.0 - sq) * (1.0 - q);
+    };
+    // For a fixed x, u and v jump at the y where 2u or 2v is an integer.
+    auto breaks = [](double x, double lo, double hi) {
+        std::vector<double> points;
+        for (double k = std::ceil(2.0 * (0.5 * x + 0.25 * lo)); k <= 2.0 * (0.5 * x + 0.25 * hi);
+             k += 1.0)
+            points.push_back((0.5 * k - 0.5 * x) / 0.25);
+        for (double k = std::ceil(2.0 * (0.5 * lo - 0.125 * x)); k <= 2.0 * (0.5 * hi - 0.125 * x);
+             k += 1.0)
+            points.push_back((0.5 * k + 0.125 * x) / 0.5);
+        return points;
+    };
+    // Near the corner (u, v) = (1/2, 1/2) at p = (4/9, 10/9), where both factors are uncertain,
+    // and within one cell of fract, so that fract and step are exact and the product is left.
+    const std::vector<Point> points = {{0.444, 1.111, 0.01, 0.04},
+                                       {0.5, 1.0, 0.02, 0.03},
+                                       {0.35, 1.25, 0.01, 0.02},
+                                       {0.6, 1.05, 0.005, 0.05}};
+    const auto correlated = moments2(body, "blc", points);
+    const auto independent = moments2(body, "blc:independent", points);
+    double errorCorrelated = 0.0;
+    double errorIndependent = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const double mean = quadrature2(f, points[i], breaks).first;
+        UNSCOPED_INFO("point " << i << ": " << correlated[i].first << " and " << independent[i].first
+                      << " vs " << mean);
+        errorCorrelated += std::pow(correlated[i].first - mean, 2);
+        errorIndependent += std::pow(independent[i].first - mean, 2);
+    }
+    INFO("rms error " << std::sqrt(errorCorrelated / 4) << " against independence's "
+                      << std::sqrt(errorIndependent / 4));
+    CHECK(errorCorrelated < 0.25 * errorIndependent);  // half the rms error at most
+}
+
+// Where the periodic steps below jump.
+std::vector<double> scaledIntegers(double lo, double hi, double period, double offset) {
+    std::vector<double> points;
+    for (double k = std::ceil((lo - offset) / period); k * period + offset <= hi; k += 1.0)
+        points.push_back(k * period + offset);
+    return points;
+}
+std::vector<double> halves(double lo, double hi) { return scaledIntegers(lo, hi, 0.5, 0.0); }
+std::vector<double> quarters(double lo, double hi) {
+    std::vector<double> points = scaledIntegers(lo, hi, 1.0, 0.0);
+    for (const double q : scaledIntegers(lo, hi, 1.0, 0.25)) points.push_back(q);
+    return points;
+}
+std::vector<double> multiplesOfPi(double lo, double hi) {
+    return scaledIntegers(lo, hi, std::numbers::pi, 0.0);
+}
+std::vector<double> cosineCrossings(double lo, double hi) {
+    const double a = std::acos(0.3);
+    std::vector<double> points = scaledIntegers(lo, hi, 2.0 * std::numbers::pi, a);
+    for (const double q : scaledIntegers(lo, hi, 2.0 * std::numbers::pi, -a)) points.push_back(q);
+    return points;
+}
+
+TEST_CASE("a step of a periodic function is exactly the probability of its intervals", "[lavapipe]") {
+    // blc integrates step(c, f(x)) for a periodic f against x's Gaussian itself: exact, as the
+    // closed forms of bandlimit_test's checkExact (within the erf approximation and rounding).
+    struct Case {
+        const char* glsl;
+        std::function<double(double)> f;
+        Breaks breaks;
+    };
+    const std::vector<Case> cases = {
+        {"return step(0.5, fract(x));", [](double x) { return x - std::floor(x) >= 0.5 ? 1.0 : 0.0; },
+         halves},
+        {"return step(fract(x), 0.25);", [](double x) { return x - std::floor(x) <= 0.25 ? 1.0 : 0.0; },
+         quarters},
+        {"return 1.0 - step(sin(x), 0.0);", [](double x) { return std::sin(x) > 0.0 ? 1.0 : 0.0; },
+         multiplesOfPi},
+        {"return step(0.3, cos(x));", [](double x) { return std::cos(x) >= 0.3 ? 1.0 : 0.0; },
+         cosineCrossings},
+    };
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7})
+        for (const double v : {1e-6, 1e-2, 0.05, 0.3, 1.0, 1e2})
+            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    for (const Case& c : cases) {
+        INFO(c.glsl);
+        const auto got = moments(c.glsl, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
+            INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
+                        << " vs " << mean << ", " << variance);
+            CHECK(std::abs(got[i].first - mean) <= 2e-5 * (1.0 + std::sqrt(variance + mean * mean)));
+            CHECK(std::abs(got[i].second - variance) <= 4e-5 * (1.0 + mean * mean + variance));
+        }
+    }
+}
+
+TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
+    // E[X f(X)] = m E[f] + Cov(X, f(X)) and Var(f(X) + 2X) = Var f + 4 v + 4 Cov(X, f(X)): the
+    // variant's product and sum read the linear part that f's slope gave. For the Gaussian
+    // closed forms the slope is exact, so both are within the float rounding of checkExact's
+    // bound; the functions below each stand for one runtime slope.
+    struct Case {
+        const char* f;  // GLSL of x
+        std::function<double(double)> reference;
+        Breaks breaks;
+        double maxVariance;
+    };
+    const std::vector<Case> cases = {
+        {"sin(x)", [](double x) { return std::sin(x); }, none, 1e2},
+        {"cos(x)", [](double x) { return std::cos(x); }, none, 1e2},
+        {"exp(x)", [](double x) { return std::exp(x); }, none, 2.0},
+        {"exp2(x)", [](double x) { return std::exp2(x); }, none, 2.0},
+        {"abs(x)", [](double x) { return std::abs(x); }, at({0.0}), 1e2},
+        {"sign(x)", [](double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }, at({0.0}), 1e2},
+        {"fract(x)", [](double x) { return x - std::floor(x); }, integers, 1e2},
+        {"floor(x)", [](double x) { return std::floor(x); }, integers, 1e2},
+        {"ceil(x)", [](double x) { return std::ceil(x); }, integers, 1e2},
+        {"step(0.25, x)", [](double x) { return x < 0.25 ? 0.0 : 1.0; }, at({0.25}), 1e2},
+        {"(x < 0.7 ? 2.0 : -1.0)", [](double x) { return x < 0.7 ? 2.0 : -1.0; }, at({0.7}), 1e2},
+        {"clamp(x, -0.5, 1.5)", [](double x) { return std::clamp(x, -0.5, 1.5); },
+         at({-0.5, 1.5}), 1e2},
+        {"smoothstep(-1.0, 2.0, x)",
+         [](double x) {
+             const double t = std::clamp((x + 1.0) / 3.0, 0.0, 1.0);
+             return t * t * (3.0 - 2.0 * t);
+         },
+         at({-1.0, 2.0}), 1e2},
+        {"max(x, 0.3)", [](double x) { return std::max(x, 0.3); }, at({0.3}), 1e2},
+        {"min(x, 0.3)", [](double x) { return std::min(x, 0.3); }, at({0.3}), 1e2},
+        {"step(0.5, fract(x))", [](double x) { return x - std::floor(x) >= 0.5 ? 1.0 : 0.0; },
+         halves, 1e2},
+        {"step(fract(x), 0.25)", [](double x) { return x - std::floor(x) <= 0.25 ? 1.0 : 0.0; },
+         quarters, 1e2},
+        {"step(sin(x), 0.0)", [](double x) { return std::sin(x) <= 0.0 ? 1.0 : 0.0; },
+         multiplesOfPi, 1e2},
+        {"step(0.3, cos(x))", [](double x) { return std::cos(x) >= 0.3 ? 1.0 : 0.0; },
+         cosineCrossings, 1e2},
+        {"mod(x, 0.5)", [](double x) { return x - 0.5 * std::floor(x / 0.5); },
+         [](double lo, double hi) {
+             std::vector<double> halves = integers(2.0 * lo, 2.0 * hi);
+             for (double& h : halves) h *= 0.5;
+             return halves;
+         },
+         1e2},
+    };
+    const std::vector<double> means = {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7};
+    const std::vector<double> variances = {1e-6, 1e-2, 0.3, 1.0, 1e2};
+    for (const Case& c : cases) {
+        INFO(c.f);
+        std::vector<std::pair<double, double>> points;
+        for (const double m : means)
+            for (const double v : variances)
+                if (v <= c.maxVariance)
+                    points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+        const std::string f = c.f;
+        const auto product = moments("return x * " + f + ";", "blc", points);
+        const auto sum = moments("return " + f + " + 2.0 * x;", "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            INFO("m = " << m << ", v = " << v);
+            const double s = std::sqrt(v);
+            const auto [fm, fv] = quadrature(c.reference, m, s, c.breaks);
+            const double xf = quadrature([&](double x) { return x * c.reference(x); }, m, s,
+                                         c.breaks)
+                                  .first;
+            const double sumVariance =
+                quadrature([&](double x) { return c.reference(x) + 2.0 * x; }, m, s, c.breaks)
+                    .second;
+            INFO("E[x f] " << product[i].first << " vs " << xf << "; Var(f + 2x) "
+                           << sum[i].second << " vs " << sumVariance);
+            // As checkExact: the float rounding of terms the size of the second moments, here
+            // of x f (its scale (|m| + s)(1 + |E f| + sd f)) and of f + 2x. Where v is small the
+            // slope's share beta v is below that, and larger v tests it.
+            const double fScale = 1.0 + std::abs(fm) + std::sqrt(fv);
+            CHECK(std::abs(product[i].first - xf) <= 4e-5 * (std::abs(m) + s) * fScale);
+            const double sumScale = fScale + 2.0 * (std::abs(m) + s);
+            CHECK(std::abs(sum[i].second - sumVariance) <= 4e-5 * sumScale * sumScale);
+        }
+    }
+}
+
+TEST_CASE("box-kernel slopes are within the box rules' tolerance", "[lavapipe]") {
+    // sqrt, inversesqrt, log, pow, 1/x and atan take the slope of the same box (or Taylor form) as
+    // their moments: the same documented tolerance as those (1% of the scale) on E[x f(x)], for
+    // means at least 6 standard deviations from the pole.
+    struct Case {
+        const char* f;
+        std::function<double(double)> reference;
+    };
+    const std::vector<Case> cases = {
+        {"sqrt(x)", [](double x) { return std::sqrt(x); }},
+        {"inversesqrt(x)", [](double x) { return 1.0 / std::sqrt(x); }},
+        {"log(x)", [](double x) { return std::log(x); }},
+        {"pow(x, 2.5)", [](double x) { return std::pow(x, 2.5); }},
+        {"(1.0 / x)", [](double x) { return 1.0 / x; }},
+        {"atan(x)", [](double x) { return std::atan(x); }},
+    };
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {0.5, 1.0, 3.0, 20.0})
+        for (const double relative : {1e-3, 0.05, 1.0 / 6.0})
+            points.emplace_back(static_cast<float>(m),
+                                static_cast<float>((relative * m) * (relative * m)));
+    for (const Case& c : cases) {
+        INFO(c.f);
+        const auto product = moments(std::string("return x * ") + c.f + ";", "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const double s = std::sqrt(v);
+            const double lowest = m - 5.9 * s;
+            const auto [fm, fv] = quadrature(c.reference, m, s, none, lowest);
+            const double xf =
+                quadrature([&](double x) { return x * c.reference(x); }, m, s, none, lowest).first;
+            // The slope's share of E[x f] is Cov(x, f) = beta v: the check is on it, within 1%
+            // of the covariance's scale s sd(f) besides the mean's 1%.
+            const double covariance = xf - m * fm;
+            const double got = product[i].first - m * fm;
+            INFO("m = " << m << ", v = " << v << ": Cov(x, f) " << got << " vs " << covariance);
+            CHECK(std::abs(got - covariance) <=
+                  0.05 * s * std::sqrt(fv) + 1e-2 * m * (std::abs(fm) + std::sqrt(fv)));
+        }
+    }
+}
+
+TEST_CASE("extreme inputs through correlated expressions stay finite", "[lavapipe]") {
+    // Sums and products of a value with functions of itself carry the linear parts; at any mean
+    // and variance the result is finite with a variance of at least 0.
+    const std::vector<const char*> bodies = {
+        "return x * (1.0 - x);", "return sin(x) + x;", "return x * fract(x);",
+        "return max(x, 0.0) * x;", "return step(0.5, fract(x)) * step(0.5, fract(x * 0.5));",
+        "return (x < 0.5 && x > -0.5) ? 1.0 : 0.0;", "return mix(x, 1.0 - x, clamp(x, 0.0, 1.0));",
+        "return exp(-x * x);"};
+    const std::vector<double> means = {-1e4, -1.0, 0.0, 1e-6, 0.5, 1.0, 1e4};
+    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1.0, 1e4, 1e12};
+    std::vector<std::pair<double, double>> points;
+    for (const double m : means)
+        for (const double v : variances) points.emplace_back(m, v);
+    for (const char* body : bodies) {
+        INFO(body);
+        const auto got = moments(body, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            INFO("m = " << points[i].first << ", v = " << points[i].second << ": " << got[i].first
+                        << ", " << got[i].second);
+            CHECK(std::isfinite(got[i].first));
+            CHECK(std::isfinite(got[i].second));
+            CHECK(got[i].second >= 0.0F);
+        }
+    }
+}
