@@ -1099,3 +1099,113 @@ vec2 blc_periodic_step_moments(float m, float v, float lo, float hi) {
 float blc_periodic_step_slope(float m, float v, float lo, float hi) {
     return blc_periodic_interval(m, v, lo, hi).y;
 }
+
+// ---- the square of an affine function of fract: x = a fract(X) + b --------------------------
+// x^2 is a periodic piecewise quadratic of X; its moments are integrated over X's Gaussian in
+// three regimes: X within one period (fract is X - k there: x is Gaussian); s < 0.3, over the
+// periods within 8 s; wider, by the Fourier series of x^2 and x^4 (docs/correlation.md).
+
+// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2): vec3(E[x 1], E[x^2 1], E[x^4 1])
+// with x = a tau + b = c + d z (c = a mu + b, d = a s), by 5-point Gauss-Legendre in panels of
+// at most two standard deviations over the part within 8 of them (the recursion of the truncated
+// moments of z cancels to a few digits in x^4).
+void blc_affine_fract_node(float z, float weight, float c, float d, inout vec3 sums) {
+    float x = c + d * z;
+    float x2 = x * x;
+    sums += weight * blc_normal_pdf(z) * vec3(x, x2, x2 * x2);
+}
+vec3 blc_affine_fract_piece(float mu, float s, float a, float b) {
+    float alpha = clamp(-mu / s, -8.0, 8.0);
+    float beta = clamp((1.0 - mu) / s, -8.0, 8.0);
+    vec3 sums = vec3(0.0);
+    if (beta <= alpha) return sums;
+    float c = a * mu + b;
+    float d = a * s;
+    int panels = clamp(int(ceil(0.5 * (beta - alpha))), 1, 8);
+    float width = (beta - alpha) / float(panels);
+    float half_width = 0.5 * width;
+    // the nodes in symmetric pairs (constant arrays are slow on lavapipe)
+    for (int p = 0; p < panels; ++p) {
+        float centre = alpha + (float(p) + 0.5) * width;
+        blc_affine_fract_node(centre, 0.568888889 * half_width, c, d, sums);
+        blc_affine_fract_node(centre - half_width * 0.906179846, 0.236926885 * half_width, c, d, sums);
+        blc_affine_fract_node(centre + half_width * 0.906179846, 0.236926885 * half_width, c, d, sums);
+        blc_affine_fract_node(centre - half_width * 0.538469310, 0.478628670 * half_width, c, d, sums);
+        blc_affine_fract_node(centre + half_width * 0.538469310, 0.478628670 * half_width, c, d, sums);
+    }
+    return sums;
+}
+
+// The Fourier series for s >= 0.3: tau^j has the coefficients c_k(j) = (i / w)(1 - j c_k(j-1))
+// on [0, 1), w = 2 pi k, c_k(0) = 0, c_0(j) = 1 / (j + 1); x^2 and x^4 by the binomial sums of
+// a^j b^(n-j) tau^j; each harmonic damped by q^(k^2), q = exp(-2 pi^2 v), negligible beyond k = 5.
+// vec3(E[x^2], E[x^4], d E[x^2] / dm).
+vec3 blc_affine_fract_fourier(float f, float v, float a, float b) {
+    float a2 = a * a;
+    float b2 = b * b;
+    float second = b2 + a * b + a2 / 3.0;
+    float fourth = b2 * b2 + 2.0 * a * b * b2 + 2.0 * a2 * b2 + a2 * a * b + a2 * a2 / 5.0;
+    float slope = 0.0;
+    float q = exp(-2.0 * BLC_PI * BLC_PI * v);
+    float damping = q;
+    float step = q * q * q;  // q^(2k+1) for k = 1
+    for (int k = 1; k <= 5; ++k) {
+        float w = 2.0 * BLC_PI * float(k);
+        // c_k(1) to c_k(4), and x^2's and x^4's sums of a^j b^(n-j) binom(n, j) c_k(j)
+        vec2 t1 = vec2(0.0, 1.0) / w;
+        vec2 r = vec2(1.0, 0.0) - 2.0 * t1;
+        vec2 t2 = vec2(-r.y, r.x) / w;
+        r = vec2(1.0, 0.0) - 3.0 * t2;
+        vec2 t3 = vec2(-r.y, r.x) / w;
+        r = vec2(1.0, 0.0) - 4.0 * t3;
+        vec2 t4 = vec2(-r.y, r.x) / w;
+        vec2 c2 = 2.0 * a * b * t1 + a2 * t2;
+        vec2 c4 = 4.0 * a * b * b2 * t1 + 6.0 * a2 * b2 * t2 + 4.0 * a2 * a * b * t3 + a2 * a2 * t4;
+        vec2 phase = vec2(cos(w * f), sin(w * f));
+        second += 2.0 * damping * (c2.x * phase.x - c2.y * phase.y);
+        fourth += 2.0 * damping * (c4.x * phase.x - c4.y * phase.y);
+        slope -= 2.0 * damping * w * (c2.x * phase.y + c2.y * phase.x);
+        damping *= step;
+        step *= q * q;
+    }
+    return vec3(second, fourth, slope);
+}
+
+// vec3(E[x^2], E[x^4], d E[x^2] / dm) for x = a fract(X) + b, X ~ N(m, v), v > 0.
+vec3 blc_affine_fract_terms(float m, float v, float a, float b) {
+    float f = fract(m);
+    if (blc_within_one_interval(m, v)) {
+        float mx = a * f + b;
+        float vx = a * a * v;
+        return vec3(mx * mx + vx, mx * mx * mx * mx + 6.0 * mx * mx * vx + 3.0 * vx * vx, 2.0 * a * mx);
+    }
+    float s = sqrt(v);
+    if (s >= 0.3) return blc_affine_fract_fourier(f, v, a, b);
+    // d E[x^2] / dm = E[2 a x] plus the jumps of x^2 at the integers, b^2 - (a + b)^2, each
+    // weighted by the density there.
+    float first = floor(f - 8.0 * s);
+    float last = floor(f + 8.0 * s);
+    vec3 sums = vec3(0.0);
+    float comb = 0.0;
+    for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 periods
+        float k = first + float(i);
+        if (k > last) continue;
+        sums += blc_affine_fract_piece(f - k, s, a, b);
+        comb += blc_normal_pdf((k - f) / s) / s;
+    }
+    return vec3(sums.y, sums.z, 2.0 * a * sums.x + (b * b - (a + b) * (a + b)) * comb);
+}
+
+// x * x for x = a fract(X) + b: exactly, where the product rule would take x for a Gaussian
+// (one that wraps is far from it).
+vec2 blc_square_of_fract_moments(float m, float v, float a, float b) {
+    if (v == 0.0) {
+        float x = a * fract(m) + b;
+        return vec2(x * x, 0.0);
+    }
+    vec3 t = blc_affine_fract_terms(m, v, a, b);
+    return vec2(t.x, max(t.y - t.x * t.x, 0.0));
+}
+float blc_square_of_fract_slope(float m, float v, float a, float b) {
+    return v == 0.0 ? 0.0 : blc_affine_fract_terms(m, v, a, b).z;
+}

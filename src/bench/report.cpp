@@ -19,6 +19,11 @@ std::string equalErrorText(const EqualError& e) {
     return (e.reached ? "" : "> ") + format("%.1f", e.spp);
 }
 
+// The ratio, flagged where the variant is worse than the unfiltered shader.
+std::string originalText(double ratio) {
+    return format("%.2f", ratio) + (ratio > 1.0 ? " (worse)" : "");
+}
+
 std::string speedupText(const EqualError& e) {
     return (e.reached ? "" : "> ") + format("%.2fx", e.speedup);
 }
@@ -30,8 +35,17 @@ struct Summary {
     std::vector<double> errorRatios;
     std::vector<double> speedups;
     unsigned onFront = 0;
+    unsigned noWorse = 0;  // scenes where its error is at most the original shader's
     unsigned scenes = 0;
 };
+
+// The variant's error over the unfiltered shader's in the same scene (above 1: worse than not
+// filtering at all); 0 where the scene has no original.
+double errorOverOriginal(const SceneResult& scene, const MethodResult& m) {
+    for (const MethodResult& o : scene.methods)
+        if (o.method == "original") return o.rms8 > 0.0 ? m.rms8 / o.rms8 : 0.0;
+    return 0.0;
+}
 
 std::vector<Summary> summarize(const std::vector<SceneResult>& scenes) {
     std::vector<Summary> summaries;
@@ -48,6 +62,7 @@ std::vector<Summary> summarize(const std::vector<SceneResult>& scenes) {
             s->errorRatios.push_back(v.equalTime.errorRatio);
             s->speedups.push_back(v.equalError.speedup);
             s->onFront += m.pareto ? 1 : 0;
+            s->noWorse += errorOverOriginal(scene, m) <= 1.0 ? 1 : 0;
             ++s->scenes;
         }
     return summaries;
@@ -112,7 +127,7 @@ std::string csvReport(const std::vector<SceneResult>& scenes) {
     std::ostringstream out;
     out << "scene,method,spp,rms,rms_8bit,psnr_db,frame_ms,time_ratio,compile_ms,pareto,"
            "equal_time_spp,equal_time_error_ratio,equal_error_spp,equal_error_reached,"
-           "equal_error_speedup\n";
+           "equal_error_speedup,error_over_original\n";
     for (const SceneResult& scene : scenes)
         for (std::size_t i = 0; i < scene.methods.size(); ++i) {
             const MethodResult& m = scene.methods[i];
@@ -123,13 +138,14 @@ std::string csvReport(const std::vector<SceneResult>& scenes) {
             const auto v = std::find_if(scene.variants.begin(), scene.variants.end(),
                                         [&](const VariantComparison& c) { return c.method == i; });
             if (v == scene.variants.end()) {
-                out << ",,,,,\n";
+                out << ",,,,,,\n";
                 continue;
             }
             out << ',' << scene.methods[scene.curve[v->equalTime.point]].spp << ','
                 << format("%.3f", v->equalTime.errorRatio) << ','
                 << format("%.2f", v->equalError.spp) << ',' << (v->equalError.reached ? 1 : 0)
-                << ',' << format("%.3f", v->equalError.speedup) << '\n';
+                << ',' << format("%.3f", v->equalError.speedup) << ','
+                << format("%.3f", errorOverOriginal(scene, m)) << '\n';
         }
     return out.str();
 }
@@ -141,15 +157,16 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
         << settings.groundTruthSamples
         << "-sample ground truth, times relative to the original in the same run.\n\n";
     out << "| variant | scenes | error ratio of supersampling at equal time (geometric mean) | "
-           "speed-up at equal error (median) | on the Pareto front |\n|---|---|---|---|---|\n";
+           "speed-up at equal error (median) | on the Pareto front | no worse than the original "
+           "|\n|---|---|---|---|---|---|\n";
     for (const Summary& s : summarize(scenes))
         out << "| " << s.method << " | " << s.scenes << " | "
             << format("%.2f", geometricMean(s.errorRatios)) << " | "
             << format("%.2fx", median(s.speedups)) << " | " << s.onFront << " of " << s.scenes
-            << " |\n";
+            << " | " << s.noWorse << " of " << s.scenes << " |\n";
     out << "\n| scene | variant | error | time | supersampling at equal time | its error | "
-           "spp for equal error | speed-up | ground truth's standard error |\n"
-           "|---|---|---|---|---|---|---|---|---|\n";
+           "spp for equal error | speed-up | error over the original's | ground truth's standard "
+           "error |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SceneResult& scene : scenes)
         for (const VariantComparison& v : scene.variants) {
             const MethodResult& m = scene.methods[v.method];
@@ -157,8 +174,8 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
             out << "| " << scene.name << " | " << m.method << " | " << format("%.4f", m.rms8)
                 << " | " << format("%.1fx", m.timeRatio) << " | " << ss.method << " | "
                 << format("%.4f", ss.rms8) << " | " << equalErrorText(v.equalError) << " | "
-                << speedupText(v.equalError) << " | " << format("%.4f", scene.groundTruthError)
-                << " |\n";
+                << speedupText(v.equalError) << " | " << originalText(errorOverOriginal(scene, m))
+                << " | " << format("%.4f", scene.groundTruthError) << " |\n";
         }
     out << "\n| scene | method | rms_8bit | rms | PSNR | time | ms per frame | compile ms | "
            "Pareto |\n|---|---|---|---|---|---|---|---|---|\n";

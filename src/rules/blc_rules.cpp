@@ -68,12 +68,92 @@ Moments product(Emitter& e, Id meanProduct, const Moments& a, const Moments& b) 
     return {e.add(meanProduct, c), var, combine(e, b.mean, a.linear, a.mean, b.linear)};
 }
 
-Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+// x = a fract(t) + b for a scalar x, through affine instructions with deterministic
+// coefficients (a and b emitted from the entry's own deterministic values); t is the original
+// id of fract's argument.
+struct AffineOfFract {
+    Id t = 0;
+    Id a = 0;
+    Id b = 0;  // 0: exactly zero
+};
+
+std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id x,
+                                           unsigned depth = 0) {
+    const ir::Instruction* def = values.definition(x);
+    if (def == nullptr || depth > 8 || def->type != e.floatType()) return std::nullopt;
+    auto varying = [&](Id id) { return values.moments(id).varying(); };
+    auto inner = [&](Id id) { return affineOfFract(e, values, id, depth + 1); };
+    std::optional<AffineOfFract> r;
+    if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fract)
+        return AffineOfFract{argument(*def, 0), e.constant(e.floatType(), 1.0F), 0};
+    if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fma) {
+        const Id p = argument(*def, 0);
+        const Id q = argument(*def, 1);
+        const Id c = argument(*def, 2);
+        if (varying(c) || varying(p) == varying(q)) return std::nullopt;
+        const Id factor = varying(p) ? q : p;
+        if ((r = inner(varying(p) ? p : q)))
+            return AffineOfFract{r->t, e.mul(r->a, factor), e.add(e.mul(r->b, factor), c)};
+        return std::nullopt;
+    }
+    if (def->opcode == Op::OpFNegate) {
+        if ((r = inner(def->operandWord(0))))
+            return AffineOfFract{r->t, e.op(Op::OpFNegate, def->type, {r->a}), e.sub(0, r->b)};
+        return std::nullopt;
+    }
+    const bool binary =
+        def->opcode == Op::OpFAdd || def->opcode == Op::OpFSub || def->opcode == Op::OpFMul;
+    if (!binary) return std::nullopt;
+    const Id p = def->operandWord(0);
+    const Id q = def->operandWord(1);
+    if (varying(p) == varying(q)) return std::nullopt;
+    const bool first = varying(p);
+    const Id c = first ? q : p;
+    if (!(r = inner(first ? p : q))) return std::nullopt;
+    switch (def->opcode) {
+        case Op::OpFAdd: return AffineOfFract{r->t, r->a, e.add(r->b, c)};
+        case Op::OpFMul: return AffineOfFract{r->t, e.mul(r->a, c), e.mul(r->b, c)};
+        default:  // OpFSub: x - c, or c - x
+            if (first) return AffineOfFract{r->t, r->a, e.sub(r->b, c)};
+            return AffineOfFract{r->t, e.op(Op::OpFNegate, def->type, {r->a}), e.sub(c, r->b)};
+    }
+}
+
+// x * x + addend for x = a fract(t) + b: the square integrated exactly against t's Gaussian
+// over the periods (blc_square_of_fract_moments), where the product rule would take x for a
+// Gaussian, which a fract that wraps is far from (the circles' grid lines); `original` at zero
+// variance. blc only: li20 composes as published.
+std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id original,
+                                     Id addend, const RuleContext& context) {
+    if (context.values == nullptr || context.values->setFor(inst).kind != RuleSet::Kind::Blc)
+        return std::nullopt;
+    const ir::Instruction* source = context.values->definition(inst.result);
+    if (source == nullptr) return std::nullopt;
+    const std::optional<AffineOfFract> affine =
+        affineOfFract(e, *context.values,
+                      inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0));
+    if (!affine) return std::nullopt;
+    Moments t = context.values->moments(affine->t);
+    if (!context.correlated) t.linear.clear();
+    const char* function = "blc_square_of_fract_moments";
+    const std::vector<Id> args = {t.mean, t.var, affine->a,
+                                  e.materialize(affine->b, e.floatType())};
+    Moments rule = e.callPerComponent(function, e.floatType(), args);
+    rule.linear = throughSlope(e, function, args, t, rule, e.floatType());
+    rule.mean = e.add(rule.mean, addend);
+    return exactAtZero(e, original, rule, {t.var});
+}
+
+Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                RuleContext& context) {
     e.keep(inst);
     const bool same = inst.operandWord(0) == inst.operandWord(1);
-    if (same)  // E[X^2] = m^2 + v, g = 2 m g
+    if (same) {
+        if (Result square = squareOfFract(e, inst, inst.result, 0, context)) return square;
+        // E[X^2] = m^2 + v, g = 2 m g
         return Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
                        scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))};
+    }
     return product(e, inst.result, ops[0], ops[1]);
 }
 
@@ -339,13 +419,16 @@ Result equality(Emitter& e, const ir::Instruction& inst, const Operands& ops, Ru
 // ---- GLSL.std.450 ---------------------------------------------------------------------------
 
 // a b + c: the product as multiply's, then the sum with Cov(a b, c) through the linear parts.
-Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     e.keep(inst);
     const bool same = argument(inst, 0) == argument(inst, 1);
+    std::optional<Moments> square;
+    if (same) square = squareOfFract(e, inst, inst.result, ops[2].mean, context);  // a a + c
     const Moments ab =
-        same ? Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
-                       scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))}
-             : product(e, inst.result, ops[0], ops[1]);
+        square ? *square
+        : same ? Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
+                         scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))}
+               : product(e, inst.result, ops[0], ops[1]);
     const Id twice = e.scale(covariance(e, ab, ops[2]), 2.0F);
     Id var = e.add(ab.var, ops[2].var);
     if (twice != 0) var = nonNegative(e, e.add(var, twice));

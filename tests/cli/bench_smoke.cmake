@@ -1,6 +1,6 @@
 # A small blc bench run (two checkerboard scenes, a tiny image, few samples, two rule sets and a
 # variant file for a line of their pattern): the report's files are written
-# and well formed. results.csv has its header and one row of 15 fields per scene and method;
+# and well formed. results.csv has its header and one row of 16 fields per scene and method;
 # every image index.html shows exists; index.html has a plot per scene; results.md starts with
 # the summary table, which the command also prints.
 cmake_minimum_required(VERSION 3.25)  # lists keep their empty elements (CMP0007)
@@ -27,14 +27,35 @@ if(NOT count EQUAL 21)
   message(FATAL_ERROR "results.csv has ${count} lines, not 21")
 endif()
 list(GET rows 0 header)
-if(NOT header STREQUAL "scene,method,spp,rms,rms_8bit,psnr_db,frame_ms,time_ratio,compile_ms,pareto,equal_time_spp,equal_time_error_ratio,equal_error_spp,equal_error_reached,equal_error_speedup")
+if(NOT header STREQUAL "scene,method,spp,rms,rms_8bit,psnr_db,frame_ms,time_ratio,compile_ms,pareto,equal_time_spp,equal_time_error_ratio,equal_error_spp,equal_error_reached,equal_error_speedup,error_over_original")
   message(FATAL_ERROR "unexpected header: ${header}")
 endif()
 foreach(row ${rows})
   string(REPLACE "," ";" fields "${row},end")
   list(LENGTH fields n)
-  if(NOT n EQUAL 16)
-    message(FATAL_ERROR "a row without 15 fields: ${row}")
+  if(NOT n EQUAL 17)
+    message(FATAL_ERROR "a row without 16 fields: ${row}")
+  endif()
+endforeach()
+# error_over_original is the variant's rms_8bit over the original's in the same scene, and blc
+# is no worse than the unfiltered shader on the smoke scenes (it is 3-5 times better).
+foreach(row ${rows})
+  string(REPLACE "," ";" fields "${row}")
+  list(GET fields 0 scene)
+  list(GET fields 1 method)
+  list(GET fields 4 error)
+  if(method STREQUAL "original")
+    set(original_${scene} ${error})
+  elseif(method STREQUAL "blc")
+    list(GET fields 15 ratio)
+    # CMake has no float arithmetic: awk checks ratio <= 1 and ratio x original = error.
+    execute_process(COMMAND awk "BEGIN { r = ${ratio}; o = ${original_${scene}}; e = ${error};
+                                         exit !(r <= 1.0 && (r * o - e) ^ 2 < (0.002 * o) ^ 2) }"
+                    RESULT_VARIABLE bad)
+    if(bad)
+      message(FATAL_ERROR "blc on ${scene}: error ${error}, original ${original_${scene}}, "
+                          "error_over_original ${ratio}")
+    endif()
   endif()
 endforeach()
 

@@ -283,6 +283,43 @@ TEST_CASE("a step of a periodic function is exactly the probability of its inter
     }
 }
 
+TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
+    // x * x and fma(x, x, c) for x = a fract(t) + b, integrated over t's periods: exact up to the
+    // rounding of terms the size of x^4 (the circles' squared distances, cut at the cell's edge).
+    struct Case {
+        const char* glsl;
+        std::function<double(double)> f;
+        Breaks breaks;
+    };
+    auto fract = [](double x) { return x - std::floor(x); };
+    const std::vector<Case> cases = {
+        {"float d = fract(x) * 20.0 - 10.0; return d * d;",
+         [&](double x) { return std::pow(fract(x) * 20.0 - 10.0, 2); }, integers},
+        {"float d = 3.0 - 2.0 * fract(x); return fma(d, d, 0.5);",
+         [&](double x) { return std::pow(3.0 - 2.0 * fract(x), 2) + 0.5; }, integers},
+        {"float d = -(fract(x * 0.5 + 0.1) + 0.25); return d * d;",
+         [&](double x) { return std::pow(fract(x * 0.5 + 0.1) + 0.25, 2); },
+         [](double lo, double hi) { return scaledIntegers(lo, hi, 2.0, -0.2); }},
+    };
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
+        for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
+            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    for (const Case& c : cases) {
+        INFO(c.glsl);
+        const auto got = moments(c.glsl, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
+            INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
+                        << " vs " << mean << ", " << variance);
+            const double second = variance + mean * mean;  // E[x^4], the size of the terms
+            CHECK(std::abs(got[i].first - mean) <= 2e-5 * (1.0 + std::sqrt(second)));
+            CHECK(std::abs(got[i].second - variance) <= 4e-5 * (1.0 + second));
+        }
+    }
+}
+
 TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
     // E[X f(X)] = m E[f] + Cov(X, f(X)) and Var(f(X) + 2X) = Var f + 4 v + 4 Cov(X, f(X)): the
     // variant's product and sum read the linear part that f's slope gave. For the Gaussian
@@ -293,6 +330,7 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
         std::function<double(double)> reference;
         Breaks breaks;
         double maxVariance;
+        const char* prelude = "";  // statements before the return
     };
     const std::vector<Case> cases = {
         {"sin(x)", [](double x) { return std::sin(x); }, none, 1e2},
@@ -324,6 +362,8 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
          multiplesOfPi, 1e2},
         {"step(0.3, cos(x))", [](double x) { return std::cos(x) >= 0.3 ? 1.0 : 0.0; },
          cosineCrossings, 1e2},
+        {"d * d", [](double x) { return std::pow(2.0 * (x - std::floor(x)) - 0.5, 2); }, integers,
+         1e2, "float d = fract(x) * 2.0 - 0.5;"},
         {"mod(x, 0.5)", [](double x) { return x - 0.5 * std::floor(x / 0.5); },
          [](double lo, double hi) {
              std::vector<double> halves = integers(2.0 * lo, 2.0 * hi);
@@ -342,8 +382,9 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
                 if (v <= c.maxVariance)
                     points.emplace_back(static_cast<float>(m), static_cast<float>(v));
         const std::string f = c.f;
-        const auto product = moments("return x * " + f + ";", "blc", points);
-        const auto sum = moments("return " + f + " + 2.0 * x;", "blc", points);
+        const std::string prelude = c.prelude;
+        const auto product = moments(prelude + "return x * (" + f + ");", "blc", points);
+        const auto sum = moments(prelude + "return " + f + " + 2.0 * x;", "blc", points);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const auto [m, v] = points[i];
             INFO("m = " << m << ", v = " << v);
