@@ -1105,35 +1105,28 @@ float blc_periodic_step_slope(float m, float v, float lo, float hi) {
 // three regimes: X within one period (fract is X - k there: x is Gaussian); s < 0.3, over the
 // periods within 8 s; wider, by the Fourier series of x^2 and x^4 (docs/correlation.md).
 
-// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2): vec3(E[x 1], E[x^2 1], E[x^4 1])
-// with x = a tau + b = c + d z (c = a mu + b, d = a s), by 5-point Gauss-Legendre in panels of
-// at most two standard deviations over the part within 8 of them (the recursion of the truncated
-// moments of z cancels to a few digits in x^4).
-void blc_affine_fract_node(float z, float weight, float c, float d, inout vec3 sums) {
-    float x = c + d * z;
-    float x2 = x * x;
-    sums += weight * blc_normal_pdf(z) * vec3(x, x2, x2 * x2);
-}
+// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2), s < 0.3: vec3(E[x 1],
+// E[x^2 1], E[x^4 1]) with x = a tau + b = c + d z (c = a mu + b, d = a s), from the truncated
+// moments I_n of z over [alpha, beta], I_n = (n - 1) I_{n-2} + alpha^(n-1) phi(alpha) -
+// beta^(n-1) phi(beta). The interval is at least 1 / s > 3 standard deviations wide where it
+// is whole, so the recursion keeps its digits; |c| stays within |a| (1 + 8 s) + |b|.
 vec3 blc_affine_fract_piece(float mu, float s, float a, float b) {
-    float alpha = clamp(-mu / s, -8.0, 8.0);
-    float beta = clamp((1.0 - mu) / s, -8.0, 8.0);
-    vec3 sums = vec3(0.0);
-    if (beta <= alpha) return sums;
+    float alpha = clamp(-mu / s, -40.0, 40.0);
+    float beta = clamp((1.0 - mu) / s, -40.0, 40.0);
     float c = a * mu + b;
     float d = a * s;
-    int panels = clamp(int(ceil(0.5 * (beta - alpha))), 1, 8);
-    float width = (beta - alpha) / float(panels);
-    float half_width = 0.5 * width;
-    // the nodes in symmetric pairs (constant arrays are slow on lavapipe)
-    for (int p = 0; p < panels; ++p) {
-        float centre = alpha + (float(p) + 0.5) * width;
-        blc_affine_fract_node(centre, 0.568888889 * half_width, c, d, sums);
-        blc_affine_fract_node(centre - half_width * 0.906179846, 0.236926885 * half_width, c, d, sums);
-        blc_affine_fract_node(centre + half_width * 0.906179846, 0.236926885 * half_width, c, d, sums);
-        blc_affine_fract_node(centre - half_width * 0.538469310, 0.478628670 * half_width, c, d, sums);
-        blc_affine_fract_node(centre + half_width * 0.538469310, 0.478628670 * half_width, c, d, sums);
-    }
-    return sums;
+    float pa = blc_normal_pdf(alpha);
+    float pb = blc_normal_pdf(beta);
+    float i0 = blc_normal_mass(alpha, beta);
+    float i1 = pa - pb;
+    float i2 = i0 + alpha * pa - beta * pb;
+    float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
+    float i4 = 3.0 * i2 + alpha * alpha * alpha * pa - beta * beta * beta * pb;
+    float c2 = c * c;
+    float d2 = d * d;
+    return vec3(c * i0 + d * i1, c2 * i0 + 2.0 * c * d * i1 + d2 * i2,
+                c2 * c2 * i0 + 4.0 * c2 * c * d * i1 + 6.0 * c2 * d2 * i2 + 4.0 * c * d2 * d * i3 +
+                    d2 * d2 * i4);
 }
 
 // The Fourier series for s >= 0.3: tau^j has the coefficients c_k(j) = (i / w)(1 - j c_k(j-1))
@@ -1208,4 +1201,40 @@ vec2 blc_square_of_fract_moments(float m, float v, float a, float b) {
 }
 float blc_square_of_fract_slope(float m, float v, float a, float b) {
     return v == 0.0 ? 0.0 : blc_affine_fract_terms(m, v, a, b).z;
+}
+
+// ---- moments and slope in one call, where they share their work ------------------------------
+// blc_<f>_linear returns vec3(E[f(X)], Var[f(X)], beta): the transform calls it instead of
+// blc_<f>_moments and blc_<f>_slope where it exists.
+vec3 blc_fract_linear(float m, float v) {
+    if (v == 0.0) return vec3(fract(m), 0.0, 0.0);
+    if (blc_within_one_interval(m, v)) return vec3(fract(m), v, 1.0);
+    vec3 t = blc_fract_terms(m, v);
+    return vec3(blc_from_second_moment(t.x, t.y, v), 1.0 - t.z);
+}
+vec3 blc_floor_linear(float m, float v) {
+    if (v == 0.0 || blc_within_one_interval(m, v)) return vec3(floor(m), 0.0, 0.0);
+    vec3 t = blc_fract_terms(m, v);
+    float fractVariance = max(t.y - t.x * t.x, 0.0);
+    return vec3(m - t.x, max(v + fractVariance - 2.0 * v * (1.0 - t.z), 0.0), t.z);
+}
+vec3 blc_ceil_linear(float m, float v) {
+    if (v == 0.0) return vec3(ceil(m), 0.0, 0.0);
+    vec3 f = blc_floor_linear(-m, v);
+    return vec3(-f.x, f.y, f.z);
+}
+vec3 blc_round_linear(float m, float v) {
+    return v == 0.0 ? vec3(round(m), 0.0, 0.0) : blc_floor_linear(m + 0.5, v);
+}
+vec3 blc_roundeven_linear(float m, float v) {
+    return v == 0.0 ? vec3(roundEven(m), 0.0, 0.0) : blc_floor_linear(m + 0.5, v);
+}
+vec3 blc_periodic_step_linear(float m, float v, float lo, float hi) {
+    vec2 t = blc_periodic_interval(m, v, lo, hi);
+    return vec3(blc_bernoulli(t.x), t.y);
+}
+vec3 blc_square_of_fract_linear(float m, float v, float a, float b) {
+    if (v == 0.0) return vec3(blc_square_of_fract_moments(m, v, a, b), 0.0);
+    vec3 t = blc_affine_fract_terms(m, v, a, b);
+    return vec3(t.x, max(t.y - t.x * t.x, 0.0), t.z);
 }

@@ -154,18 +154,24 @@ Id Emitter::call(const std::string& name, Id resultType, const std::vector<Id>& 
 
 Moments Emitter::callPerComponent(const std::string& name, Id resultType,
                                   const std::vector<Id>& args) {
+    const std::vector<Id> parts = callParts(name, resultType, args, 2);
+    return {parts[0], parts[1]};
+}
+
+std::vector<Id> Emitter::callParts(const std::string& name, Id resultType,
+                                   const std::vector<Id>& args, unsigned parts) {
     const unsigned n = components(resultType);
-    const Id pair = floatVector(2);
-    std::vector<Id> means;
-    std::vector<Id> vars;
+    const Id tuple = floatVector(parts);
+    std::vector<std::vector<Id>> values(parts);
     for (unsigned c = 0; c < n; ++c) {
         std::vector<Id> scalars;
         for (const Id a : args) scalars.push_back(components(typeOf(a)) == 1 ? a : extract(a, c));
-        const Id result = call(name, pair, scalars);
-        means.push_back(extract(result, 0));
-        vars.push_back(extract(result, 1));
+        const Id result = call(name, tuple, scalars);
+        for (unsigned p = 0; p < parts; ++p) values[p].push_back(extract(result, p));
     }
-    return {construct(resultType, means), construct(resultType, vars)};
+    std::vector<Id> out;
+    for (unsigned p = 0; p < parts; ++p) out.push_back(construct(resultType, values[p]));
+    return out;
 }
 
 Id Emitter::callEach(const std::string& name, Id resultType, const std::vector<Id>& args) {

@@ -80,6 +80,10 @@ public:
                              const std::vector<ir::Id>& args);
     // The same for a runtime function returning one float: the results as `resultType`.
     ir::Id callEach(const std::string& name, ir::Id resultType, const std::vector<ir::Id>& args);
+    // The same for one returning vec`parts`: each part's results as `resultType`.
+    std::vector<ir::Id> callParts(const std::string& name, ir::Id resultType,
+                                  const std::vector<ir::Id>& args, unsigned parts);
+    bool hasFunction(const std::string& name) { return runtime_.function(name) != 0; }
 
 private:
     ir::Id callScalar(ir::Id function, ir::Id resultType, const std::vector<ir::Id>& args);

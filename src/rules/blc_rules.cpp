@@ -138,8 +138,7 @@ std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id
     const char* function = "blc_square_of_fract_moments";
     const std::vector<Id> args = {t.mean, t.var, affine->a,
                                   e.materialize(affine->b, e.floatType())};
-    Moments rule = e.callPerComponent(function, e.floatType(), args);
-    rule.linear = throughSlope(e, function, args, t, rule, e.floatType());
+    Moments rule = momentsWithSlope(e, function, e.floatType(), args, t);
     rule.mean = e.add(rule.mean, addend);
     return exactAtZero(e, original, rule, {t.var});
 }
@@ -168,8 +167,7 @@ Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     // a * (1/b), with 1/b by the power rule (approximate).
     const char* power = "blc_power_moments";
     const std::vector<Id> args = {ops[1].mean, ops[1].var, e.constant(e.floatType(), -1.0F)};
-    Moments inverse = e.callPerComponent(power, inst.type, args);
-    inverse.linear = throughSlope(e, power, args, ops[1], inverse, inst.type);
+    Moments inverse = momentsWithSlope(e, power, inst.type, args, ops[1]);
     const Moments rule = product(e, e.mul(ops[0].mean, inverse.mean), ops[0], inverse);
     return exactAtZero(e, inst.result, rule, {ops[0].var, ops[1].var});
 }
@@ -534,8 +532,7 @@ std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, con
     e.keep(inst);
     const char* function = "blc_periodic_step_moments";
     const std::vector<Id> args = {t.mean, e.materialize(t.var, type), lo, hi};
-    Moments rule = e.callPerComponent(function, type, args);
-    rule.linear = throughSlope(e, function, args, t, rule, type);
+    Moments rule = momentsWithSlope(e, function, type, args, t);
     return exactAtZero(e, inst.result, rule, {y.var});
 }
 
@@ -608,8 +605,7 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     e.keep(inst);
     const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
     const std::vector<Id> args = {squared.mean, squared.var};
-    Moments rule = e.callPerComponent(kSqrt, inst.type, args);
-    rule.linear = throughSlope(e, kSqrt, args, squared, rule, inst.type);
+    Moments rule = momentsWithSlope(e, kSqrt, inst.type, args, squared);
     return exactAtZero(e, inst.result, rule, {ops[0].var});
 }
 
@@ -621,8 +617,7 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     e.keep(inst);
     const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
     const std::vector<Id> args = {squared.mean, squared.var};
-    Moments inverse = e.callPerComponent(kInverseSqrt, e.floatType(), args);
-    inverse.linear = throughSlope(e, kInverseSqrt, args, squared, inverse, e.floatType());
+    Moments inverse = momentsWithSlope(e, kInverseSqrt, e.floatType(), args, squared);
     const Moments& x = ops[0];
     auto times = [&](Id vector, Id scalar) {
         if (vector == 0 || scalar == 0) return Id{0};

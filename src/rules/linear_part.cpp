@@ -62,14 +62,35 @@ Linear scaled(Emitter& e, const Linear& g, Id factor) {
     return eachCoefficient(g, [&](Id c) { return e.mul(c, factor); });
 }
 
+namespace {
+// blc_<f>_moments -> blc_<f>_<kind>.
+std::string sibling(const char* function, const char* kind) {
+    std::string name = function;
+    const std::string suffix = "_moments";
+    if (!name.ends_with(suffix)) throw std::logic_error(name + " is no moments function");
+    return name.replace(name.size() - suffix.size(), suffix.size(), std::string("_") + kind);
+}
+}  // namespace
+
 Linear throughSlope(Emitter& e, const char* function, const std::vector<Id>& args, const Moments& x,
                     const Moments& result, Id type) {
     if (x.linear.empty()) return {};
-    std::string slope = function;
-    const std::string suffix = "_moments";
-    if (!slope.ends_with(suffix)) throw std::logic_error(slope + " is no moments function");
-    slope.replace(slope.size() - suffix.size(), suffix.size(), "_slope");
-    return throughSlopeValue(e, e.callEach(slope, type, args), x, result, type);
+    return throughSlopeValue(e, e.callEach(sibling(function, "slope"), type, args), x, result,
+                             type);
+}
+
+Moments momentsWithSlope(Emitter& e, const char* function, Id type, const std::vector<Id>& args,
+                         const Moments& x) {
+    const std::string linear = sibling(function, "linear");
+    if (x.linear.empty() || !e.hasFunction(linear)) {
+        Moments r = e.callPerComponent(function, type, args);
+        r.linear = throughSlope(e, function, args, x, r, type);
+        return r;
+    }
+    const std::vector<Id> parts = e.callParts(linear, type, args, 3);
+    Moments r{parts[0], parts[1]};
+    r.linear = throughSlopeValue(e, parts[2], x, r, type);
+    return r;
 }
 
 Linear throughSlopeValue(Emitter& e, Id beta, const Moments& x, const Moments& result, Id type) {

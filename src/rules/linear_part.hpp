@@ -43,6 +43,12 @@ Linear scaled(Emitter& e, const Linear& g, Id factor);
 Linear throughSlope(Emitter& e, const char* function, const std::vector<Id>& args, const Moments& x,
                     const Moments& result, Id type);
 
+// The moments of the runtime's blc_<f>_moments `function` per component of `type`, with the
+// linear part of the result through its slope where x has one: in one call of blc_<f>_linear
+// (mean, variance and slope) where the runtime has it, so that their shared work is done once.
+Moments momentsWithSlope(Emitter& e, const char* function, Id type, const std::vector<Id>& args,
+                         const Moments& x);
+
 // The same for a slope computed in place, already per component of `type`.
 Linear throughSlopeValue(Emitter& e, Id beta, const Moments& x, const Moments& result, Id type);
 

@@ -78,11 +78,10 @@ std::optional<Moments> moduloByFract(Emitter& e, const ir::Instruction& inst,
     const Id y = operands[1].mean;
     const Id t = e.op(Op::OpFDiv, inst.type, {operands[0].mean, y});
     const Id tv = e.op(Op::OpFDiv, inst.type, {operands[0].var, e.square(y)});
-    const Moments f = e.callPerComponent(fractFunction, inst.type, {t, tv});
     // y fract(x / y) has the slope of fract in t = x / y, on x's own coefficients.
-    const Moments x{t, tv, operands[0].linear};
-    const Moments rule{e.mul(y, f.mean), e.mul(e.square(y), f.var),
-                       throughSlope(e, fractFunction, {t, tv}, x, f, inst.type)};
+    const Moments f =
+        momentsWithSlope(e, fractFunction, inst.type, {t, tv}, Moments{t, tv, operands[0].linear});
+    const Moments rule{e.mul(y, f.mean), e.mul(e.square(y), f.var), f.linear};
     return exactAtZero(e, inst.result, rule, {operands[0].var});
 }
 
@@ -95,8 +94,7 @@ std::optional<Moments> clampBy(Emitter& e, const ir::Instruction& inst,
     }
     const std::vector<Id> args = {operands[0].mean, operands[0].var, operands[1].mean,
                                   operands[2].mean};
-    Moments r = e.callPerComponent(function, inst.type, args);
-    r.linear = throughSlope(e, function, args, operands[0], r, inst.type);
+    Moments r = momentsWithSlope(e, function, inst.type, args, operands[0]);
     return r;
 }
 
@@ -109,8 +107,7 @@ std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
     }
     const std::vector<Id> args = {operands[0].mean, operands[1].mean, operands[2].mean,
                                   operands[2].var};
-    Moments r = e.callPerComponent(function, inst.type, args);
-    r.linear = throughSlope(e, function, args, operands[2], r, inst.type);
+    Moments r = momentsWithSlope(e, function, inst.type, args, operands[2]);
     return r;
 }
 
@@ -157,8 +154,7 @@ std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
                   : std::vector<Id>{x.mean, x.var, e.constant(f, static_cast<float>(range.lo)),
                                     e.constant(f, static_cast<float>(range.hi))};
     const char* function = unbounded ? whole : clamped;
-    Moments r = e.callPerComponent(function, inst.type, args);
-    r.linear = throughSlope(e, function, args, x, r, inst.type);
+    Moments r = momentsWithSlope(e, function, inst.type, args, x);
     return r;
 }
 
@@ -180,8 +176,7 @@ std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
                                 e.constant(f, static_cast<float>(std::max(range.lo, 0.0))),
                                 e.constant(f, static_cast<float>(range.hi))};
     const char* function = whole ? "blc_power_moments" : bounded;
-    Moments r = e.callPerComponent(function, inst.type, args);
-    r.linear = throughSlope(e, function, args, x, r, inst.type);
+    Moments r = momentsWithSlope(e, function, inst.type, args, x);
     return r;
 }
 

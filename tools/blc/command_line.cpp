@@ -428,8 +428,9 @@ Options of compile, render and eval:
                       (repeatable; FILE matches the end of a path at a '/')
   --variant FILE      the rule sets of a variant file (JSON, see the README); --rules and
                       --rule-at override it
-  --rules SET         the band-limiting rules: blc (the default, the most accurate known),
-                      dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
+  --rules SET         the band-limiting rules: blc (the default, the most accurate known,
+                      with the correlations of the operands), blc:independent (the same with
+                      independent operands), dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
                       2020's clamped domain: Rule #1, the truncated Gaussian), li20:box and
                       li20:tent (Rule #1's renormalised box and tent), li20:mode (Rule #2,
                       mode matching), li20:taylor (Rule #3, the Taylor expansion of the
