@@ -12,7 +12,7 @@ scenes=()
 for pattern in checkerboard circles color_circles quadratic_sine zigzag; do
   for parallax in none bumps ripples; do scenes+=("shaders/${pattern}_${parallax}.glsl"); done
 done
-./build/blc bench "${scenes[@]}" --methods blc,yb18,li20,li20:box,dorn,mc:16,bench/specular_taylor.json \
+./build/blc bench "${scenes[@]}" --methods blc,blc:independent,yb18,li20,li20:box,dorn,mc:16,bench/specular_taylor.json \
   -o bench/report "$@"
 # The clamped-domain kernels on the supplement's figure 1 (kept in bench/kernels/).
 ./build/blc bench --kernels -o bench/kernels

@@ -14,6 +14,7 @@
 
 #include <spirv-tools/libspirv.hpp>
 
+#include <functional>
 #include <map>
 #include <numbers>
 
@@ -203,8 +204,8 @@ Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     const std::size_t k = std::max(a.linear.size(), b.linear.size());
     Linear linear(k, 0);
     for (std::size_t i = 0; i < k; ++i) {
-        const Id ga = i < a.linear.size() ? a.linear[i] : 0;
-        const Id gb = i < b.linear.size() ? b.linear[i] : 0;
+        const Id ga = coefficient(a.linear, i);
+        const Id gb = coefficient(b.linear, i);
         linear[i] = e.add(dotOf(e, b.mean, ga), dotOf(e, a.mean, gb));
     }
     const Id c = covariance(e, a, b);
@@ -215,32 +216,40 @@ Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
                    linear};
 }
 
-Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands& ops,
-                         RuleContext&) {
-    e.keep(inst);
-    auto times = [&](Id vector, Id scalar) {
-        return vector == 0 || scalar == 0
-                   ? 0
-                   : e.op(Op::OpVectorTimesScalar, inst.type, {vector, scalar});
-    };
-    const Moments& v = ops[0];
-    const Moments& s = ops[1];
+// v s for a vector (or float) v and a float s, given the product of the means: per component
+// as product(), C_j = g_vj . g_s. `times` scales a value of v's type by a float (0 for a zero).
+Moments vectorScalarProduct(Emitter& e, Id meanProduct, const Moments& v, const Moments& s,
+                            const std::function<Id(Id, Id)>& times) {
     Id var = e.add(e.add(times(e.square(v.mean), s.var), times(v.var, e.square(s.mean))),
                    times(v.var, s.var));
-    // Per component as product(): C_j = g_vj . g_s.
     Id c = 0;
     const std::size_t k = std::max(v.linear.size(), s.linear.size());
     Linear linear(k, 0);
     for (std::size_t i = 0; i < k; ++i) {
-        const Id gv = i < v.linear.size() ? v.linear[i] : 0;
-        const Id gs = i < s.linear.size() ? s.linear[i] : 0;
+        const Id gv = coefficient(v.linear, i);
+        const Id gs = coefficient(s.linear, i);
         c = e.add(c, times(gv, gs));
         linear[i] = e.add(times(gv, s.mean), times(v.mean, gs));
     }
     if (c != 0)
         var = nonNegative(
             e, e.add(var, e.add(e.scale(times(e.mul(v.mean, c), s.mean), 2.0F), e.square(c))));
-    return Moments{e.add(inst.result, c), var, k == 0 ? Linear{} : linear};
+    return Moments{e.add(meanProduct, c), var, linear};
+}
+
+// A float-scaling of values of `type`: OpVectorTimesScalar, or OpFMul for a float.
+std::function<Id(Id, Id)> scalingOf(Emitter& e, Id type) {
+    return [&e, type](Id vector, Id scalar) {
+        if (vector == 0 || scalar == 0) return Id{0};
+        return e.components(type) == 1 ? e.mul(vector, scalar)
+                                       : e.op(Op::OpVectorTimesScalar, type, {vector, scalar});
+    };
+}
+
+Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                         RuleContext&) {
+    e.keep(inst);
+    return vectorScalarProduct(e, inst.result, ops[0], ops[1], scalingOf(e, inst.type));
 }
 
 // M x and x M for a deterministic matrix: the variance goes through M with squared entries.
@@ -288,7 +297,7 @@ Result composite(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
             for (ir::Word& w : words) {
                 if (!w.isId) continue;
                 const Moments& m = ops[next++];
-                w.value = e.materialize(i < m.linear.size() ? m.linear[i] : 0, e.typeOf(m.mean));
+                w.value = e.materialize(coefficient(m.linear, i), e.typeOf(m.mean));
             }
             linear[i] = e.op(inst.opcode, type, words);
         }
@@ -314,8 +323,8 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
         e.keep(inst);
         Linear linear(k, 0);
         for (std::size_t i = 0; i < k; ++i) {
-            const Id ga = i < a.linear.size() ? a.linear[i] : 0;
-            const Id gb = i < b.linear.size() ? b.linear[i] : 0;
+            const Id ga = coefficient(a.linear, i);
+            const Id gb = coefficient(b.linear, i);
             if (ga != 0 || gb != 0)
                 linear[i] =
                     e.op(Op::OpSelect, inst.type,
@@ -619,36 +628,12 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     const std::vector<Id> args = {squared.mean, squared.var};
     Moments inverse = momentsWithSlope(e, kInverseSqrt, e.floatType(), args, squared);
     const Moments& x = ops[0];
-    auto times = [&](Id vector, Id scalar) {
-        if (vector == 0 || scalar == 0) return Id{0};
-        return e.components(inst.type) == 1
-                   ? e.mul(vector, scalar)
-                   : e.op(Op::OpVectorTimesScalar, inst.type, {vector, scalar});
-    };
-    Id mean = times(x.mean, inverse.mean);
-    Id var =
-        e.add(e.add(times(e.square(x.mean), inverse.var), times(x.var, e.square(inverse.mean))),
-              times(x.var, inverse.var));
-    // With linear parts, each component's product with the inverse length as product():
-    // C_j = g_xj . g_inv.
-    Id c = 0;
-    const std::size_t k = std::max(x.linear.size(), inverse.linear.size());
-    Linear linear(k, 0);
-    for (std::size_t i = 0; i < k; ++i) {
-        const Id gx = i < x.linear.size() ? x.linear[i] : 0;
-        const Id gi = i < inverse.linear.size() ? inverse.linear[i] : 0;
-        c = e.add(c, times(gx, gi));
-        linear[i] = e.add(times(gx, inverse.mean), times(x.mean, gi));
-    }
-    if (c != 0) {
-        mean = e.add(mean, c);
-        var = nonNegative(e, e.add(var, e.add(e.scale(times(e.mul(x.mean, c), inverse.mean), 2.0F),
-                                              e.square(c))));
-    }
-    const Id second = sumComponents(e, e.add(e.square(mean), var));
+    const auto times = scalingOf(e, inst.type);
+    const Moments p = vectorScalarProduct(e, times(x.mean, inverse.mean), x, inverse, times);
+    const Id second = sumComponents(e, e.add(e.square(p.mean), p.var));
     const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});
-    const Moments rule{times(mean, unit), times(var, e.square(unit)),
-                       eachCoefficient(linear, [&](Id g) { return times(g, unit); })};
+    const Moments rule{times(p.mean, unit), times(p.var, e.square(unit)),
+                       eachCoefficient(p.linear, [&](Id g) { return times(g, unit); })};
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 

@@ -5,10 +5,6 @@
 
 namespace blc::rules {
 
-namespace {
-Id at(const Linear& g, std::size_t i) { return i < g.size() ? g[i] : 0; }
-}  // namespace
-
 Id covariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
     if (same) return a.var;
     Id c = 0;
@@ -39,7 +35,7 @@ Linear eachCoefficient(const Linear& g, const std::function<Id(Id)>& f) {
 Linear combine(Emitter& e, Id ca, const Linear& ga, Id cb, const Linear& gb) {
     Linear out(std::max(ga.size(), gb.size()), 0);
     for (std::size_t i = 0; i < out.size(); ++i)
-        out[i] = e.add(e.mul(ca, at(ga, i)), e.mul(cb, at(gb, i)));
+        out[i] = e.add(e.mul(ca, coefficient(ga, i)), e.mul(cb, coefficient(gb, i)));
     bool any = false;
     for (const Id c : out) any = any || c != 0;
     return any ? out : Linear{};
@@ -47,13 +43,15 @@ Linear combine(Emitter& e, Id ca, const Linear& ga, Id cb, const Linear& gb) {
 
 Linear plus(Emitter& e, const Linear& a, const Linear& b) {
     Linear out(std::max(a.size(), b.size()), 0);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = e.add(at(a, i), at(b, i));
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = e.add(coefficient(a, i), coefficient(b, i));
     return out;
 }
 
 Linear minus(Emitter& e, const Linear& a, const Linear& b) {
     Linear out(std::max(a.size(), b.size()), 0);
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = e.sub(at(a, i), at(b, i));
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = e.sub(coefficient(a, i), coefficient(b, i));
     return out;
 }
 
