@@ -274,16 +274,20 @@ vec2 blc_floor_moments(float m, float v) {
     return vec2(m - t.x, max(v + fractVariance - 2.0 * covariance, 0.0));
 }
 
-// max(A, B) of independent Gaussians exactly (Clark 1961); min(a, b) = -max(-a, -b).
-vec2 blc_max_moments(float ma, float va, float mb, float vb) {
-    float s = sqrt(va + vb);
-    if (s == 0.0) return vec2(max(ma, mb), 0.0);
+// Clark's max(A, B) for Gaussians whose difference has the standard deviation s > 0.
+vec2 blc_clark_max(float ma, float va, float mb, float vb, float s) {
     float alpha = (ma - mb) / s;
     float pa = blc_normal_cdf(alpha);
     float density = blc_normal_pdf(alpha);
     float mean = ma * pa + mb * (1.0 - pa) + s * density;
     float second = (ma * ma + va) * pa + (mb * mb + vb) * (1.0 - pa) + (ma + mb) * s * density;
     return vec2(mean, max(second - mean * mean, 0.0));
+}
+
+// max(A, B) of independent Gaussians exactly (Clark 1961); min(a, b) = -max(-a, -b).
+vec2 blc_max_moments(float ma, float va, float mb, float vb) {
+    float s = sqrt(va + vb);
+    return s == 0.0 ? vec2(max(ma, mb), 0.0) : blc_clark_max(ma, va, mb, vb, s);
 }
 
 // The box average of x^q over [m - r, m + r], 0 < r < m.
@@ -1034,12 +1038,7 @@ float blc_comparison_slope(float d, float s) { return s > 0.0 ? blc_normal_pdf(d
 vec2 blc_max_cov_moments(float ma, float va, float mb, float vb, float c) {
     float s = sqrt(max(va + vb - 2.0 * c, 0.0));
     if (s == 0.0) return ma >= mb ? vec2(ma, va) : vec2(mb, vb);
-    float alpha = (ma - mb) / s;
-    float pa = blc_normal_cdf(alpha);
-    float density = blc_normal_pdf(alpha);
-    float mean = ma * pa + mb * (1.0 - pa) + s * density;
-    float second = (ma * ma + va) * pa + (mb * mb + vb) * (1.0 - pa) + (ma + mb) * s * density;
-    return vec2(mean, max(second - mean * mean, 0.0));
+    return blc_clark_max(ma, va, mb, vb, s);
 }
 
 // d E[max(A, B)] / d ma = P(A > B).

@@ -224,6 +224,8 @@ TEST_CASE("the checker of correlated coordinates is far nearer quadrature than i
     CHECK(errorCorrelated < 0.25 * errorIndependent);  // half the rms error at most
 }
 
+namespace {
+
 // Where the periodic steps below jump.
 std::vector<double> scaledIntegers(double lo, double hi, double period, double offset) {
     std::vector<double> points;
@@ -247,6 +249,25 @@ std::vector<double> cosineCrossings(double lo, double hi) {
     return points;
 }
 
+// blc's moments of `glsl` (of float shade(float x)) at the points against quadrature of f, within
+// the float rounding of terms the size of f's second moment (as bandlimit_test's checkExact).
+void checkExactly(const char* glsl, const std::function<double(double)>& f, const Breaks& breaks,
+                  const std::vector<std::pair<double, double>>& points) {
+    INFO(glsl);
+    const auto got = moments(glsl, "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const auto [mean, variance] = quadrature(f, m, std::sqrt(v), breaks);
+        INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
+                    << " vs " << mean << ", " << variance);
+        const double second = variance + mean * mean;
+        CHECK(std::abs(got[i].first - mean) <= 2e-5 * (1.0 + std::sqrt(second)));
+        CHECK(std::abs(got[i].second - variance) <= 4e-5 * (1.0 + second));
+    }
+}
+
+}  // namespace
+
 TEST_CASE("a step of a periodic function is exactly the probability of its intervals", "[lavapipe]") {
     // blc integrates step(c, f(x)) for a periodic f against x's Gaussian itself: exact, as the
     // closed forms of bandlimit_test's checkExact (within the erf approximation and rounding).
@@ -269,18 +290,7 @@ TEST_CASE("a step of a periodic function is exactly the probability of its inter
     for (const double m : {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7})
         for (const double v : {1e-6, 1e-2, 0.05, 0.3, 1.0, 1e2})
             points.emplace_back(static_cast<float>(m), static_cast<float>(v));
-    for (const Case& c : cases) {
-        INFO(c.glsl);
-        const auto got = moments(c.glsl, "blc", points);
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            const auto [m, v] = points[i];
-            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
-            INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
-                        << " vs " << mean << ", " << variance);
-            CHECK(std::abs(got[i].first - mean) <= 2e-5 * (1.0 + std::sqrt(variance + mean * mean)));
-            CHECK(std::abs(got[i].second - variance) <= 4e-5 * (1.0 + mean * mean + variance));
-        }
-    }
+    for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
 
 TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
@@ -305,19 +315,7 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
     for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
         for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
             points.emplace_back(static_cast<float>(m), static_cast<float>(v));
-    for (const Case& c : cases) {
-        INFO(c.glsl);
-        const auto got = moments(c.glsl, "blc", points);
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            const auto [m, v] = points[i];
-            const auto [mean, variance] = quadrature(c.f, m, std::sqrt(v), c.breaks);
-            INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
-                        << " vs " << mean << ", " << variance);
-            const double second = variance + mean * mean;  // E[x^4], the size of the terms
-            CHECK(std::abs(got[i].first - mean) <= 2e-5 * (1.0 + std::sqrt(second)));
-            CHECK(std::abs(got[i].second - variance) <= 4e-5 * (1.0 + second));
-        }
-    }
+    for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
 
 TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
