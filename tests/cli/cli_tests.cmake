@@ -170,6 +170,17 @@ blc_cli_test(smooth_eval EXIT 0 ARGS eval tests/corpus/bandlimit/two_inputs.glsl
 # |M|: (2 sqrt(vx), sqrt(vx) + 3 sqrt(vy)), squared.
 blc_cli_test(linear_map_blc EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited
   STDIN ${points}/linear_map.txt STDOUT "^2 4 (2|1.9999998[0-9]*) 2.75\n$")  # sqrt(v)^2 rounds
+# Correlated factors: blc's product is exact (m (2 - m) - v, variance 0.033), blc:independent's
+# misses the covariance, and --rule-at switches it for one line. Each value exact to within
+# 5e-6, far below the 0.055 that tells the two apart.
+blc_cli_test(correlated_product EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
+  STDIN ${points}/correlated.txt STDOUT "^0\\.822(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.03(29[5-9][0-9]*|30[0-4][0-9]*|3)\n$")
+blc_cli_test(independent_product EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
+  --rules blc:independent STDIN ${points}/correlated.txt
+  STDOUT "^0\\.877(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.126(49[5-9][0-9]*|50[0-4][0-9]*|5)\n$")
+blc_cli_test(independent_at_line EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
+  --rule-at correlated.glsl:3=blc:independent STDIN ${points}/correlated.txt
+  STDOUT "^0\\.877(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.126(49[5-9][0-9]*|50[0-4][0-9]*|5)\n$")
 blc_cli_test(linear_map_dorn EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited --rules dorn
   STDIN ${points}/linear_map.txt STDOUT "^2 4 1.9999998[0-9]* 4.871320[0-9]*\n$")
 add_test(NAME cli.bench_smoke
