@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <numbers>
+#include <optional>
 
 namespace blc::analysis {
 namespace {
@@ -43,6 +44,13 @@ Interval square(Interval a) {
     if (a.lo >= 0.0) return {a.lo * a.lo, a.hi * a.hi};
     if (a.hi <= 0.0) return {a.hi * a.hi, a.lo * a.lo};
     return {0.0, std::max(a.lo * a.lo, a.hi * a.hi)};
+}
+// x (c - x) for x in a: the parabola's values at the ends, and its top c^2 / 4 where a holds c / 2.
+Interval parabola(Interval a, double c) {
+    auto q = [c](double x) { return std::isfinite(x) ? x * (c - x) : -INFINITY; };
+    Interval r = {std::min(q(a.lo), q(a.hi)), std::max(q(a.lo), q(a.hi))};
+    if (a.lo <= 0.5 * c && 0.5 * c <= a.hi) r.hi = 0.25 * c * c;
+    return r;
 }
 Interval reciprocal(Interval a) {
     if (a.lo > 0.0 || a.hi < 0.0) return {1.0 / a.hi, 1.0 / a.lo};
@@ -179,6 +187,10 @@ private:
                 const Range a = operand(0);
                 const Range b = of(inst.operandWord(1), 1);
                 const bool same = inst.operandWord(0) == inst.operandWord(1);
+                if (n == 1 && inst.opcode == Op::OpFMul)
+                    if (const std::optional<Interval> q =
+                            sharedFactor(inst.operandWord(0), inst.operandWord(1)))
+                        return {*q};
                 return perComponent(n, [&](unsigned c) {
                     return same ? square(at(a, c)) : multiply(at(a, c), at(b, c));
                 });
@@ -267,6 +279,30 @@ private:
     const ir::Instruction* definition(Id value) const {
         const auto d = definitions_.find(value);
         return d == definitions_.end() ? nullptr : d->second;
+    }
+    // A product whose factors are functions of one value x: (-x) x = -x^2 <= 0, and
+    // x (c - x) <= c^2 / 4 for a constant c (the affine forms that independent intervals lose).
+    std::optional<Interval> sharedFactor(Id a, Id b) const {
+        for (std::size_t side = 0; side < 2; ++side) {
+            const Id x = side == 0 ? a : b;
+            const ir::Instruction* other = definition(side == 0 ? b : a);
+            if (other == nullptr) continue;
+            const Range xs = ranges_.count(x) != 0 ? ranges_.at(x) : Range{kAll};
+            if (xs.size() != 1) continue;
+            if (other->opcode == Op::OpFNegate && other->operandWord(0) == x)
+                return negate(square(xs[0]));
+            if (other->opcode == Op::OpFSub && other->operandWord(1) == x)
+                if (const std::optional<double> c = constantOf(other->operandWord(0)))
+                    return parabola(xs[0], *c);
+        }
+        return std::nullopt;
+    }
+    std::optional<double> constantOf(Id value) const {
+        const auto r = ranges_.find(value);
+        if (globals_.count(value) == 0 || r == ranges_.end() || r->second.size() != 1 ||
+            r->second[0].lo != r->second[0].hi)
+            return std::nullopt;
+        return r->second[0].lo;
     }
     bool isConstant(Id value, double x) const {
         const auto r = ranges_.find(value);
@@ -441,6 +477,10 @@ private:
                 const Range b = argument(1);
                 const Range d = argument(2);
                 const bool same = inst.operandWord(2) == inst.operandWord(3);
+                if (n == 1)
+                    if (const std::optional<Interval> q =
+                            sharedFactor(inst.operandWord(2), inst.operandWord(3)))
+                        return {add(*q, at(d, 0))};
                 return perComponent(n, [&](unsigned c) {
                     return add(same ? square(at(a, c)) : multiply(at(a, c), at(b, c)), at(d, c));
                 });

@@ -13,6 +13,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 namespace {
 
@@ -145,4 +147,20 @@ TEST_CASE("every value lies in its interval", "[lavapipe]") {
             }
         CHECK(outside == 0);
     }
+}
+
+TEST_CASE("products of a value with a function of it get its exact range", "[analysis]") {
+    // Intervals taken as independent give (-x) x and x (c - x) the whole line; their exact ranges
+    // are (-inf, 0] and (-inf, c^2 / 4] (widened by the analysis's relative 1e-6), and exp of the
+    // first then lies in [0, 1]: what the clamped-domain rules need for exp(-x * x).
+    CompileOptions options;
+    options.kernel = Kernel::Bandlimited;
+    const CompileResult result = test::compileSourceOrFail(
+        "float shade(float x) { float a = exp(-x * x); float b = x * (3.0 - x); return a * b; }",
+        options);
+    std::map<std::string, std::string> ranges;
+    for (const RuleChoice& c : result.rules) ranges[c.instruction] += c.range + " ";
+    CHECK(ranges["Exp"] == "[0, 1] ");
+    // The two products, in the order of the source: -x^2, then x (3 - x) <= 2.25, then a b.
+    CHECK(ranges["OpFMul"].starts_with("(-inf, 0] (-inf, 2.25] "));
 }
