@@ -521,6 +521,13 @@ bool blc_bounds_far(float m, float v, float a, float b) {
     return m - a > reach && b - m > reach;
 }
 
+// For exp the moments E[e^X] and E[e^2X] are integrals of the density tilted to m + v and
+// m + 2v: a bound 8 standard deviations from m can still hold most of their mass when v is large
+// (m = -200, v = 400 has E[e^X] = 1 from around X = 200), so the tilted means must be clear too.
+bool blc_exp_bounds_far(float m, float v, float a, float b) {
+    return blc_bounds_far(m, v, a, b) && blc_bounds_far(m + 2.0 * v, v, a, b);
+}
+
 // The partial moments of N(m, v) over [a, b]: vec3(M0, M1, M2) with M0 = Phi(beta) - Phi(alpha),
 // M1 = s (phi(alpha) - phi(beta)) and M2 = s^2 (M0 + alpha phi(alpha) - beta phi(beta)), that is
 // the integrals of 1, x - m and (x - m)^2 against the density over [a, b].
@@ -680,7 +687,7 @@ vec2 blc_sin_cov(float mu, float s, float a, float b) {
 vec2 blc_box_exp_moments(float m, float v, float a, float b);
 vec2 blc_box_sin_moments(float m, float v, float a, float b);
 vec2 blc_gaussian_exp_moments(float m, float v, float a, float b) {
-    if (v == 0.0 || blc_bounds_far(m, v, a, b)) return blc_exp_moments(m, v);
+    if (v == 0.0 || blc_exp_bounds_far(m, v, a, b)) return blc_exp_moments(m, v);
     m = clamp(m, a, b);
     vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
     if (fit.z == 0.0) return blc_box_exp_moments(m, v, a, b);
@@ -1024,7 +1031,7 @@ float blc_gaussian_sin_slope(float m, float v, float a, float b) {
     return blc_bounds_far(m, v, a, b) ? blc_sin_slope(m, v) : 0.0;
 }
 float blc_gaussian_exp_slope(float m, float v, float a, float b) {
-    return blc_bounds_far(m, v, a, b) ? blc_exp_slope(m, v) : 0.0;
+    return blc_exp_bounds_far(m, v, a, b) ? blc_exp_slope(m, v) : 0.0;
 }
 float blc_bounded_power_slope(float m, float v, float q, float a, float b) {
     return (!(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) ? blc_power_slope(m, v, q) : 0.0;

@@ -310,3 +310,28 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
         if (i + 1 == boxPoints.size()) CHECK(fallback[0].first == Approx(box).epsilon(2e-3));
     }
 }
+
+TEST_CASE("exp of a value bounded above with a wide spread sees its bound", "[lavapipe]") {
+    // exp(-40 (|x| - 0.12)) has its argument X below 4.8, 10 standard deviations above X's mean
+    // at x = 5, v = 0.25 (X about -195, Var X = 400). The whole line's log-normal e^(m + v / 2)
+    // = e^5 comes from the tail near m + v = 200, past the bound (at x = 3 it saturates at the
+    // largest float). Rule #1's truncated Gaussian stands in for the law of a folded argument,
+    // so it is not exact: the check is that the bound is seen, the mean within 1e-3 of
+    // quadrature's (which is below 1e-3 at these points) and the variance below 0.1 (twice the
+    // largest true one here), where the whole line misses by e^5 and more.
+    const std::vector<std::pair<double, double>> points = {{5.0, 0.25}, {3.0, 0.25}, {-4.0, 1.0}};
+    for (const char* rules : {"blc", "li20"}) {
+        INFO(rules);
+        const auto got = blc::test::moments("return exp(-40.0 * (abs(x) - 0.12));", rules, points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const auto [mean, variance] = blc::test::quadrature(
+                [](double x) { return std::exp(-40.0 * (std::abs(x) - 0.12)); }, m, std::sqrt(v),
+                blc::test::at({0.0}));
+            INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
+                        << " vs " << mean << ", " << variance);
+            CHECK(std::abs(got[i].first - mean) <= 1e-3);
+            CHECK(got[i].second <= 0.1);
+        }
+    }
+}
