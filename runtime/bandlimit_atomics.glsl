@@ -1244,3 +1244,11 @@ vec3 blc_square_of_fract_linear(float m, float v, float a, float b) {
     vec3 t = blc_affine_fract_terms(m, v, a, b);
     return vec3(t.x, max(t.y - t.x * t.x, 0.0), t.z);
 }
+
+// The gradient of atan2(y, x) at the means, vec2(d/dy, d/dx) = (x, -y) / (x^2 + y^2): the linear
+// part of its first-order Taylor form; 0 at the origin, where it has none.
+vec2 blc_atan2_gradient(float my, float mx) {
+    float r2 = mx * mx + my * my;
+    if (!(r2 > 0.0) || isinf(r2)) return vec2(0.0);
+    return vec2(mx, -my) / r2;
+}

@@ -637,10 +637,16 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 
+// The second-order Taylor form's moments; its linear part from the gradient at the means.
 Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
-    return e.callPerComponent("blc_atan2_moments", inst.type,
-                              {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
-                               e.materialize(ops[1].var, inst.type)});
+    Moments r = e.callPerComponent("blc_atan2_moments", inst.type,
+                                   {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
+                                    e.materialize(ops[1].var, inst.type)});
+    if (ops[0].linear.empty() && ops[1].linear.empty()) return r;
+    const std::vector<Id> gradient =
+        e.callParts("blc_atan2_gradient", inst.type, {ops[0].mean, ops[1].mean}, 2);
+    r.linear = combine(e, gradient[0], ops[0].linear, gradient[1], ops[1].linear);
+    return r;
 }
 
 // ---- the table ------------------------------------------------------------------------------

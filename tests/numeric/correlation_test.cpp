@@ -407,10 +407,12 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
     }
 }
 
-TEST_CASE("box-kernel slopes are within the box rules' tolerance", "[lavapipe]") {
-    // sqrt, inversesqrt, log, pow, 1/x and atan take the slope of the same box (or Taylor form) as
-    // their moments: the same documented tolerance as those (1% of the scale) on E[x f(x)], for
-    // means at least 6 standard deviations from the pole.
+TEST_CASE("approximate slopes are within their rules' tolerance", "[lavapipe]") {
+    // sqrt, inversesqrt, log, pow and 1/x take the slope of the same box as their moments, atan
+    // that of the same Taylor form, atan2 its gradient at the means (first order). Checked on
+    // Cov(x, f) = E[x f(x)] - m E[f], for means at least 6 standard deviations from the pole: the
+    // approximate rules' documented 1% of the mean's scale, and 5% of the covariance's own
+    // scale s sd(f) for the slope.
     struct Case {
         const char* f;
         std::function<double(double)> reference;
@@ -422,6 +424,8 @@ TEST_CASE("box-kernel slopes are within the box rules' tolerance", "[lavapipe]")
         {"pow(x, 2.5)", [](double x) { return std::pow(x, 2.5); }},
         {"(1.0 / x)", [](double x) { return 1.0 / x; }},
         {"atan(x)", [](double x) { return std::atan(x); }},
+        {"atan(x, 1.0)", [](double x) { return std::atan2(x, 1.0); }},
+        {"atan(2.0, x)", [](double x) { return std::atan2(2.0, x); }},
     };
     std::vector<std::pair<double, double>> points;
     for (const double m : {0.5, 1.0, 3.0, 20.0})
