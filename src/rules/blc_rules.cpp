@@ -589,8 +589,6 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     const Moments& a = ops[0];
     const Moments& b = ops[1];
     const Moments& t = ops[2];
-    const Id one = e.constant(inst.type, 1.0F);
-    const Id rest = e.sub(one, t.mean);
     if (!a.linear.empty() || !b.linear.empty() || !t.linear.empty()) {
         // a + t (b - a), as a sum and a product of correlated values.
         const Id gap = e.sub(b.mean, a.mean);
@@ -602,6 +600,7 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
         const Id correction = covariance(e, t, d);
         return Moments{e.add(inst.result, correction), var, plus(e, a.linear, td.linear)};
     }
+    const Id rest = e.sub(e.constant(inst.type, 1.0F), t.mean);
     Id var = e.add(e.mul(e.square(rest), a.var), e.mul(e.square(t.mean), b.var));
     if (t.varying()) {
         const Id gap = e.sub(b.mean, a.mean);
