@@ -44,8 +44,9 @@ blc_cli_test(stats_bandlimited EXIT 0 ARGS compile ${demo}
 blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/integer_hash.glsl -o ${cli_out}/hash.spv
   ABSENT ${cli_out}/hash.spv
   STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: error: no band-limiting rule for OpConvertFToS of a varying value.*\n4 errors generated.\n$")
+# Its own output path: bandlimit_unsupported checks that hash.spv is not written, in parallel.
 blc_cli_test(bandlimit_fallback EXIT 0 ARGS compile tests/corpus/bandlimit/integer_hash.glsl --fallback=mean
-  -o ${cli_out}/hash.spv EXISTS ${cli_out}/hash.spv
+  -o ${cli_out}/hash_fallback.spv EXISTS ${cli_out}/hash_fallback.spv
   STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: warning: no band-limiting rule for OpConvertFToS of a varying value; evaluated at the mean \\(--fallback=mean\\)\n")
 blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --size 48x32
   -o ${cli_out}/bandlimited.png EXISTS ${cli_out}/bandlimited.png)
