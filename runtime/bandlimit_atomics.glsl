@@ -2,7 +2,7 @@
 // GLSL, linked into band-limited shaders and inlined there. Each `blc_<f>_moments` returns
 // vec2(E[f(X)], Var[f(X)]). Every function returns f(m) and a variance of exactly 0 when v is 0,
 // so that a band-limited shader given zero variance computes the original shader. All names
-// start with blc_. The mathematics: rules.md in the design notes, sections 2 and 6.
+// start with blc_. The mathematics: docs/rules.md, sections 2, 5 and 6, and docs/correlation.md.
 
 const float BLC_PI = 3.14159265358979;
 const float BLC_SQRT_HALF = 0.707106781186548;
@@ -511,7 +511,7 @@ vec2 blc_atan_moments(float m, float v) {
     return vec2(atan(m) - (m * d) * (v * d), v * d * d);  // no inf * 0 for huge m
 }
 
-// ---- Li et al. 2020: the clamped domain (rules.md §5) ---------------------------------------
+// ---- Li et al. 2020: the clamped domain (docs/rules.md §5) ---------------------------------------
 // A value X of mean m and variance v whose range is [a, b] (an end may be infinite). A bound
 // beyond 8 standard deviations of m changes nothing in float, and the functions below then give
 // the Gaussian on the whole line.
@@ -683,7 +683,7 @@ vec2 blc_sin_cov(float mu, float s, float a, float b) {
 }
 
 // exp X and sin X under Rule #1's Gaussian kernel; where no truncated Gaussian matches, the
-// renormalised box of the same moments (rules.md §5).
+// renormalised box of the same moments (docs/rules.md §5).
 vec2 blc_box_exp_moments(float m, float v, float a, float b);
 vec2 blc_box_sin_moments(float m, float v, float a, float b);
 vec2 blc_gaussian_exp_moments(float m, float v, float a, float b) {

@@ -47,7 +47,7 @@ constexpr bool isSampled(Kernel kernel) {
     return kernel == Kernel::SampleMean || kernel == Kernel::SampleMeanAndError;
 }
 
-// Which rules band-limiting applies (rules.md): every set shares the exact plumbing of §1.
+// Which rules band-limiting applies (docs/rules.md): every set shares the exact plumbing of §1.
 struct RuleSet {
     enum class Kind {
         Blc,         // the most accurate rule known for each instruction (the default)

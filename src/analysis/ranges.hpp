@@ -1,4 +1,4 @@
-// Range analysis (rules.md §5): an interval for every component of every value of the
+// Range analysis (docs/rules.md §5): an interval for every component of every value of the
 // straight-line entry function, from each instruction's range table and its operands'
 // intervals (ends may be infinite), and for float vectors a bound on their length, which
 // bounds their components and dot products (normalize gives 1, a reflection about a unit

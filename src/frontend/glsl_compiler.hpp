@@ -16,8 +16,8 @@ struct GlslInput {
     bool keepUncalled = false;  // keep functions nothing calls (for the runtime library)
 };
 
-// Parses without linking and checks the entry function of the contract (architecture.md):
-// its signature, and that no recursion is reachable from it.
+// Parses without linking and checks the entry function against the shader contract (README.md,
+// "The shader contract"): its signature, and that no recursion is reachable from it.
 Status findEntry(const GlslInput& input, EntrySignature* entry,
                  std::vector<std::string>* dependencies, const DiagnosticConsumer& sink);
 

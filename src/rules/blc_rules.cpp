@@ -1,4 +1,4 @@
-// The blc rule set: the most accurate rule known for each instruction (rules.md §1, §2, §6).
+// The blc rule set: the most accurate rule known for each instruction (docs/rules.md §1, §2, §6).
 // Under "blc" the operands carry their linear parts (Moments::linear), and products, sums,
 // comparisons, max and min, select and mix use their covariance; every rule gives its result's
 // linear part (docs/correlation.md). Under "blc:independent" and li20, which share this table,

@@ -1,4 +1,4 @@
-// The dorn rule set: Dorn et al. 2015 as Yang & Barnes re-implemented it (rules.md §3). A
+// The dorn rule set: Dorn et al. 2015 as Yang & Barnes re-implemented it (docs/rules.md §3). A
 // standard deviation s is propagated (the variance carried is s^2): s(a + b) = sa + sb,
 // s(c a) = |c| sa, s(a b) = sa sb, s(a / b) = sa / sb; a function of one argument passes s
 // through, and anything else takes the mean of its varying operands' s. Arithmetic is evaluated

@@ -1,4 +1,4 @@
-// The li20 sets: Li et al. 2020's clamped domain (rules.md §5). A function of one argument whose
+// The li20 sets: Li et al. 2020's clamped domain (docs/rules.md §5). A function of one argument whose
 // range (from the range analysis) has a finite end takes a density confined to that range, of
 // the argument's mean and variance. "li20" is the blc table, which takes Rule #1 with the
 // truncated Gaussian for exp, sin and pow of a bounded base; the others differ from it in:

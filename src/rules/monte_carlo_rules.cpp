@@ -1,4 +1,4 @@
-// The mc:N rule set (rules.md §4): each varying instruction is evaluated at N points drawn for
+// The mc:N rule set (docs/rules.md §4): each varying instruction is evaluated at N points drawn for
 // its operands, and returns the sample mean and variance. The plumbing of §1 (negation, sums,
 // composites, products with a deterministic factor) keeps the blc table's exact rules. The
 // points are a Latin hypercube: in each operand component the N quantiles (i + 1/2) / N of the

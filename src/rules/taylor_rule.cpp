@@ -1,4 +1,4 @@
-// Rule #3 (rules.md §5): for g(X) = f_n(... f_1(X)), E[g] ~ d0 + d1 E[t] + d2 E[t^2] / 2 and
+// Rule #3 (docs/rules.md §5): for g(X) = f_n(... f_1(X)), E[g] ~ d0 + d1 E[t] + d2 E[t^2] / 2 and
 // Var[g] ~ Var[d1 t + d2 t^2 / 2] with t = X - m, d_k = g^(k)(m), and E[t^k] the moments of
 // N(m, v) confined to X's range (blc_truncated_central_moments). The supplement's listing drops
 // the 1/2 and writes +0.5 for +0.5 v in one branch; this follows the derivation. The variance

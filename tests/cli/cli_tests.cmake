@@ -210,7 +210,7 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
 # The worked example (exact 0.4192): blc's truncated Gaussian, the renormalised box (0.4215,
-# rules.md), Rules #2 and #3, and the Gaussian of yb18 for line 3 alone.
+# docs/rules.md), Rules #2 and #3, and the Gaussian of yb18 for line 3 alone.
 blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   STDIN ${points}/worked_example.txt STDOUT "^0.4189[67][0-9]* ")
 blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited

@@ -1,5 +1,5 @@
-// The clamped domain (rules.md §5): Li et al.'s renormalised box kernel on the range the range
-// analysis gives, against Gaussian quadrature, on the worked example of rules.md and on the
+// The clamped domain (docs/rules.md §5): Li et al.'s renormalised box kernel on the range the range
+// analysis gives, against Gaussian quadrature, on the worked example of docs/rules.md §5 and on the
 // three functions of the paper's supplement, figure 1.
 #include "lavapipe.hpp"
 #include "quadrature.hpp"
@@ -35,7 +35,7 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     // Exact (1 + 2v)^(-1/2) exp(-m^2 / (1 + 2v)) = 0.4192. x^2 has mean 1.25, variance 1.125 and
     // the range [0, inf): -x^2 lives on (-inf, 0], 1.25 from its bound, within sqrt(3 * 1.125).
     // The box is cut there, Y2 = 1.25, and widened below, Y1 = 3 * 1.125 / 1.25 = 2.7; its mean
-    // of exp is 0.4215 (rules.md). The Gaussian on the whole line gives exp(-1.25 + 1.125 / 2),
+    // of exp is 0.4215 (docs/rules.md). The Gaussian on the whole line gives exp(-1.25 + 1.125 / 2),
     // Rule #3 e^-1 (1 + (2 m^2 - 1) v) = 1.25 / e.
     const double exact = std::exp(-1.0 / 1.5) / std::sqrt(1.5);
     CHECK(exact == Approx(gaussianMean([](double x) { return std::exp(-x * x); }, 1.0, 0.25)));
@@ -288,7 +288,7 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
         CHECK(bounded[i].first == Approx(expected).epsilon(2e-3).margin(1e-5));
         CHECK(bounded[i].first <= 1.0F);
     }
-    // li20:box: the renormalised box of rules.md on [0, 1] (its upper side cut at 1 - m where
+    // li20:box: the renormalised box of docs/rules.md §5 on [0, 1] (its upper side cut at 1 - m where
     // that is nearer than sqrt(3 v)), its mean of x^20 from x^21 / 21. At x = 1.5, v = 0.2, b
     // has v > (1 - m)^2, where no truncated Gaussian matches: blc takes the same box there.
     std::vector<std::pair<double, double>> boxPoints = points;

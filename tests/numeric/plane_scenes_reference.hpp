@@ -1,6 +1,6 @@
 // Double-precision reference of the 15 ground-plane benchmark scenes (shaders/README.md): 5 base
-// patterns x 3 parallax modes, evaluated at one pixel position. Written from scenes.md on its
-// own, not from shaders/plane/, so that the numeric tests compare two independent readings.
+// patterns x 3 parallax modes, evaluated at one pixel position. Written from the papers' formulas
+// on its own, not from shaders/plane/, so that the numeric tests compare two independent readings.
 #pragma once
 
 #include <algorithm>
@@ -29,7 +29,7 @@ struct Surface {
     glm::dvec3 view;
 };
 
-// scenes.md, "Camera": W = 480, eye (0, 0, 50), ground plane z = 0, T/B/N the world axes.
+// The camera (shaders/README.md): W = 480, eye (0, 0, 50), ground plane z = 0, T/B/N the world axes.
 inline Surface camera(glm::dvec2 p) {
     const double width = 480.0;
     const glm::dvec3 d(p.x - 0.5 - width / 2.0, p.y - 0.5 + 1.0, width / 2.0);
@@ -39,7 +39,7 @@ inline Surface camera(glm::dvec2 p) {
     return Surface{glm::dvec2(hit.x, hit.y), glm::dvec3(0.0, 0.0, 1.0), -r};
 }
 
-// scenes.md, "Parallax modes": h, h_u, h_v; n' = (h_u, h_v, 1); (u', v') = (u, v) + h (V.x, V.y).
+// The parallax modes (shaders/README.md): h, h_u, h_v; n' = (h_u, h_v, 1); (u', v') = (u, v) + h (V.x, V.y).
 inline Surface parallax(Surface s, Parallax mode, double heightScale) {
     const double u = s.uv.x;
     const double v = s.uv.y;
@@ -66,7 +66,7 @@ inline Surface parallax(Surface s, Parallax mode, double heightScale) {
     return s;
 }
 
-// scenes.md, "Lighting terms".
+// The lighting terms (shaders/README.md).
 inline glm::dvec3 lightDirection() { return glm::normalize(glm::dvec3(0.3, 0.8, 1.0)); }
 
 // max(R . V, 0)^k with R = 2 nDotL N_s - L.

@@ -6,7 +6,7 @@
 namespace blc::frontend {
 namespace {
 
-// Public spirv-opt passes where they do the job (toolchain.md), own steps where they do not.
+// Public spirv-opt passes where they do the job (docs/toolchain.md), own steps where they do not.
 std::vector<std::unique_ptr<Step>> makeSteps() {
     std::vector<std::unique_ptr<Step>> steps;
     auto opt = [&](const char* flag) { steps.push_back(makeOptimizerStep(flag)); };

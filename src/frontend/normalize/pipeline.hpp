@@ -1,4 +1,4 @@
-// Normalization: glslang's module to one straight-line SSA function (architecture.md).
+// Normalization: glslang's module to one straight-line SSA function (docs/architecture.md).
 #pragma once
 
 #include "frontend/normalize/step.hpp"
