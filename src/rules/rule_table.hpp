@@ -1,8 +1,8 @@
 // The rule table: for every instruction that normalization can leave varying, the rule of each
-// rule set that gives the mean and variance of its result from its operands' (docs/rules.md). Keyed by
-// opcode, and by GLSL.std.450 instruction for OpExtInst. Instructions that only ever compute on
-// deterministic values (integer arithmetic, conversions, ...) have no rule: a varying one is
-// reported.
+// rule set that gives the mean and variance of its result from its operands' (docs/rules.md).
+// Keyed by opcode, and by GLSL.std.450 instruction for OpExtInst. Instructions that only ever
+// compute on deterministic values (integer arithmetic, conversions, ...) have no rule: a varying
+// one is reported.
 #pragma once
 
 #include "analysis/ranges.hpp"
