@@ -954,16 +954,6 @@ float blc_sign_slope(float m, float v) {
     return 2.0 * blc_normal_pdf(m / s) / s;
 }
 
-// floor' is the comb of unit deltas at the integers, fract' = 1 - floor'.
-float blc_floor_slope(float m, float v) {
-    if (v == 0.0 || blc_within_one_interval(m, v)) return 0.0;
-    return blc_fract_terms(m, v).z;
-}
-float blc_fract_slope(float m, float v) { return v == 0.0 ? 0.0 : 1.0 - blc_floor_slope(m, v); }
-float blc_ceil_slope(float m, float v) { return blc_floor_slope(-m, v); }
-float blc_round_slope(float m, float v) { return blc_floor_slope(m + 0.5, v); }
-float blc_roundeven_slope(float m, float v) { return blc_floor_slope(m + 0.5, v); }
-
 // The mass between the bounds, where clamp' = 1.
 float blc_clamp_slope(float m, float v, float lo, float hi) {
     if (v == 0.0) return 0.0;
@@ -1102,9 +1092,6 @@ vec2 blc_periodic_interval(float m, float v, float lo, float hi) {
 vec2 blc_periodic_step_moments(float m, float v, float lo, float hi) {
     return blc_bernoulli(blc_periodic_interval(m, v, lo, hi).x);
 }
-float blc_periodic_step_slope(float m, float v, float lo, float hi) {
-    return blc_periodic_interval(m, v, lo, hi).y;
-}
 
 // ---- the square of an affine function of fract: x = a fract(X) + b --------------------------
 // x^2 is a periodic piecewise quadratic of X; its moments are integrated over X's Gaussian in
@@ -1205,13 +1192,12 @@ vec2 blc_square_of_fract_moments(float m, float v, float a, float b) {
     vec3 t = blc_affine_fract_terms(m, v, a, b);
     return vec2(t.x, max(t.y - t.x * t.x, 0.0));
 }
-float blc_square_of_fract_slope(float m, float v, float a, float b) {
-    return v == 0.0 ? 0.0 : blc_affine_fract_terms(m, v, a, b).z;
-}
 
 // ---- moments and slope in one call, where they share their work ------------------------------
-// blc_<f>_linear returns vec3(E[f(X)], Var[f(X)], beta): the transform calls it instead of
-// blc_<f>_moments and blc_<f>_slope where it exists.
+// blc_<f>_linear returns vec3(E[f(X)], Var[f(X)], beta): where it exists the transform calls it
+// instead of blc_<f>_moments and a separate blc_<f>_slope, which these functions therefore lack
+// (fract's slope is 1 - the comb of its terms, floor's the comb; ceil, round and roundeven through
+// floor's).
 vec3 blc_fract_linear(float m, float v) {
     if (v == 0.0) return vec3(fract(m), 0.0, 0.0);
     if (blc_within_one_interval(m, v)) return vec3(fract(m), v, 1.0);

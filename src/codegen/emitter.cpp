@@ -175,14 +175,7 @@ std::vector<Id> Emitter::callParts(const std::string& name, Id resultType,
 }
 
 Id Emitter::callEach(const std::string& name, Id resultType, const std::vector<Id>& args) {
-    const unsigned n = components(resultType);
-    std::vector<Id> results;
-    for (unsigned c = 0; c < n; ++c) {
-        std::vector<Id> scalars;
-        for (const Id a : args) scalars.push_back(components(typeOf(a)) == 1 ? a : extract(a, c));
-        results.push_back(call(name, floatType(), scalars));
-    }
-    return construct(resultType, results);
+    return callParts(name, resultType, args, 1)[0];  // a vec1 is a float
 }
 
 }  // namespace blc::codegen

@@ -5,8 +5,7 @@
 
 namespace blc::rules {
 
-Id covariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
-    if (same) return a.var;
+Id covariance(Emitter& e, const Moments& a, const Moments& b) {
     Id c = 0;
     for (std::size_t i = 0; i < std::min(a.linear.size(), b.linear.size()); ++i)
         c = e.add(c, e.mul(a.linear[i], b.linear[i]));

@@ -20,8 +20,9 @@ using Linear = std::vector<Id>;
 // The i-th coefficient, 0 beyond an empty part.
 inline Id coefficient(const Linear& g, std::size_t i) { return i < g.size() ? g[i] : 0; }
 
-// Cov(a, b) per component: g_a . g_b, and for one and the same value its variance.
-Id covariance(Emitter& e, const Moments& a, const Moments& b, bool same = false);
+// Cov(a, b) per component: g_a . g_b (of two different values: one value's residual is not
+// independent of itself).
+Id covariance(Emitter& e, const Moments& a, const Moments& b);
 
 // |g|^2 per component.
 Id squaredNorm(Emitter& e, const Linear& g);
