@@ -1,5 +1,5 @@
-// The li20 sets: Li et al. 2020's clamped domain (docs/rules.md §5). A function of one argument whose
-// range (from the range analysis) has a finite end takes a density confined to that range, of
+// The li20 sets: Li et al. 2020's clamped domain (docs/rules.md §5). A function of one argument
+// whose range (from the range analysis) has a finite end takes a density confined to that range, of
 // the argument's mean and variance. "li20" is the blc table, which takes Rule #1 with the
 // truncated Gaussian for exp, sin and pow of a bounded base; the others differ from it in:
 // - "li20:box", "li20:tent": exp and sin by Rule #1 with the renormalised box or tent instead

@@ -94,8 +94,7 @@ std::optional<Moments> clampBy(Emitter& e, const ir::Instruction& inst,
     }
     const std::vector<Id> args = {operands[0].mean, operands[0].var, operands[1].mean,
                                   operands[2].mean};
-    Moments r = momentsWithSlope(e, function, inst.type, args, operands[0]);
-    return r;
+    return momentsWithSlope(e, function, inst.type, args, operands[0]);
 }
 
 std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
@@ -107,8 +106,7 @@ std::optional<Moments> smoothstepBy(Emitter& e, const ir::Instruction& inst,
     }
     const std::vector<Id> args = {operands[0].mean, operands[1].mean, operands[2].mean,
                                   operands[2].var};
-    Moments r = momentsWithSlope(e, function, inst.type, args, operands[2]);
-    return r;
+    return momentsWithSlope(e, function, inst.type, args, operands[2]);
 }
 
 std::optional<Moments> linearMap(Emitter& e, const ir::Instruction& inst,
@@ -154,8 +152,7 @@ std::optional<Moments> onRange(Emitter& e, const ir::Instruction& inst,
                   : std::vector<Id>{x.mean, x.var, e.constant(f, static_cast<float>(range.lo)),
                                     e.constant(f, static_cast<float>(range.hi))};
     const char* function = unbounded ? whole : clamped;
-    Moments r = momentsWithSlope(e, function, inst.type, args, x);
-    return r;
+    return momentsWithSlope(e, function, inst.type, args, x);
 }
 
 std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
@@ -176,8 +173,7 @@ std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
                                 e.constant(f, static_cast<float>(std::max(range.lo, 0.0))),
                                 e.constant(f, static_cast<float>(range.hi))};
     const char* function = whole ? "blc_power_moments" : bounded;
-    Moments r = momentsWithSlope(e, function, inst.type, args, x);
-    return r;
+    return momentsWithSlope(e, function, inst.type, args, x);
 }
 
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,

@@ -90,8 +90,7 @@ template <const char* kFunction>
 std::optional<Moments> unary(Emitter& e, const ir::Instruction& inst,
                              const std::vector<Moments>& operands, RuleContext&) {
     const std::vector<Id> args = {operands[0].mean, operands[0].var};
-    Moments r = momentsWithSlope(e, kFunction, inst.type, args, operands[0]);
-    return r;
+    return momentsWithSlope(e, kFunction, inst.type, args, operands[0]);
 }
 
 template <const char* kFract>

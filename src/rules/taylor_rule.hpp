@@ -1,5 +1,5 @@
-// Rule #3 of Li et al. 2020 (docs/rules.md §5): a composite expression g of one varying scalar X, by
-// the Taylor expansion of g about X's mean to second order, integrated against X's Gaussian
+// Rule #3 of Li et al. 2020 (docs/rules.md §5): a composite expression g of one varying scalar X,
+// by the Taylor expansion of g about X's mean to second order, integrated against X's Gaussian
 // confined to X's range [a, b]. The derivatives come by the chain rule, emitted as code beside
 // the expression's values.
 #pragma once

@@ -1,5 +1,5 @@
-// The yb18 rule set: Yang & Barnes 2018's adaptive Gaussian (docs/rules.md §2), as the blc table with
-// these differences:
+// The yb18 rule set: Yang & Barnes 2018's adaptive Gaussian (docs/rules.md §2), as the blc table
+// with these differences:
 // - fract, floor and mod through a tent kernel of the Gaussian's variance, not exactly;
 // - select(c, a, b) as c a + (1 - c) b by the product rule, not as a mixture;
 // - clamp as min(max()) and smoothstep as a cubic of that clamp, each intermediate taken as
