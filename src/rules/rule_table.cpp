@@ -130,11 +130,39 @@ const char* deterministicOnly(const ir::Instruction& inst) {
         {GLSLstd450FaceForward, kGeometry},
         {GLSLstd450Determinant, kMatrix},
         {GLSLstd450MatrixInverse, kMatrix},
+        {GLSLstd450IMix, kPacking},
+        {GLSLstd450SAbs, kPacking},
+        {GLSLstd450SSign, kPacking},
+        {GLSLstd450UMin, kPacking},
+        {GLSLstd450SMin, kPacking},
+        {GLSLstd450UMax, kPacking},
+        {GLSLstd450SMax, kPacking},
+        {GLSLstd450UClamp, kPacking},
+        {GLSLstd450SClamp, kPacking},
+        {GLSLstd450PackSnorm4x8, kPacking},
+        {GLSLstd450PackUnorm4x8, kPacking},
+        {GLSLstd450PackSnorm2x16, kPacking},
+        {GLSLstd450PackUnorm2x16, kPacking},
+        {GLSLstd450PackHalf2x16, kPacking},
+        {GLSLstd450PackDouble2x32, kPacking},
+        {GLSLstd450UnpackSnorm2x16, kPacking},
+        {GLSLstd450UnpackUnorm2x16, kPacking},
+        {GLSLstd450UnpackHalf2x16, kPacking},
+        {GLSLstd450UnpackSnorm4x8, kPacking},
+        {GLSLstd450UnpackUnorm4x8, kPacking},
+        {GLSLstd450UnpackDouble2x32, kPacking},
+        {GLSLstd450FindILsb, kPacking},
+        {GLSLstd450FindSMsb, kPacking},
+        {GLSLstd450FindUMsb, kPacking},
+        {GLSLstd450InterpolateAtCentroid, kPacking},
+        {GLSLstd450InterpolateAtSample, kPacking},
+        {GLSLstd450InterpolateAtOffset, kPacking},
     };
     if (inst.opcode == Op::OpExtInst) {
+        // Listed one by one, so that a float function that loses its rule is caught by the
+        // completeness test instead of being called deterministic only.
         const auto g = glsl.find(inst.operandWord(1));
-        if (g != glsl.end()) return g->second;
-        return blcRules().find(inst) != nullptr ? nullptr : kPacking;  // no float functions
+        return g == glsl.end() ? nullptr : g->second;
     }
     const auto c = core.find(inst.opcode);
     return c == core.end() ? nullptr : c->second;

@@ -23,8 +23,9 @@ TEST_CASE("every instruction has a blc rule or a deterministic-only mark", "[rul
             INFO("Op" << name);
             ir::Instruction inst;
             inst.opcode = static_cast<spv::Op>(op);
-            CHECK((rules::findRule(RuleSet{}, inst) != nullptr ||
-                   rules::deterministicOnly(inst) != nullptr));
+            const bool hasRule = rules::findRule(RuleSet{}, inst) != nullptr;
+            CHECK((hasRule || rules::deterministicOnly(inst) != nullptr));
+            CHECK_FALSE((hasRule && rules::deterministicOnly(inst) != nullptr));  // not both
         }
     for (std::uint32_t i = 1; i < GLSLstd450Count; ++i) {
         INFO("GLSL.std.450 " << i);
