@@ -45,12 +45,15 @@ TEST_CASE("equal error interpolates the samples supersampling needs", "[bench]")
 
 TEST_CASE("equal time picks the supersampling whose time is closest", "[bench]") {
     const std::vector<CurvePoint> curve = powerLaw();
-    // 5 is closer to 4 than to 8 in ratio; 7 is closer to 8.
-    const EqualTime five = equalTime(curve, 5.0, 0.05);
-    CHECK(curve[five.point].spp == 4.0);
-    CHECK(five.errorRatio == Approx(0.1 / 0.05));
-    CHECK(curve[equalTime(curve, 7.0, 0.05).point].spp == 8.0);
-    CHECK(curve[equalTime(curve, 0.5, 0.05).point].spp == 1.0);
+    // Between 4 and 8 the ratio's midpoint is sqrt(32) = 5.66 and the difference's is 6: at 5.8
+    // the ratio picks 8 where |dt| would pick 4, and at 5.5 both pick 4.
+    const EqualTime between = equalTime(curve, 5.8, 0.05);
+    CHECK(curve[between.point].spp == 8.0);
+    CHECK(between.errorRatio == Approx(0.2 / std::sqrt(8.0) / 0.05));
+    CHECK(curve[equalTime(curve, 5.5, 0.05).point].spp == 4.0);
+    // 0.6 is closest to 1 either way; 1.45 is closer to 2 in ratio (sqrt 2 = 1.41), to 1 in |dt|.
+    CHECK(curve[equalTime(curve, 0.6, 0.05).point].spp == 1.0);
+    CHECK(curve[equalTime(curve, 1.45, 0.05).point].spp == 2.0);
 }
 
 TEST_CASE("the Pareto front keeps what nothing beats in both time and error", "[bench]") {
