@@ -346,21 +346,19 @@ vec2 blc_log_moments(float m, float v) {
     // sqrt(3 t) <= 0.866 d, but not in float once t is denormal: keep the box off the pole.
     float r = min(sqrt(3.0 * t), 0.8660254 * d);
     if (r <= 0.0) return vec2(log(m), 0.0);
-    float mean;
-    float second;
     float lm = log(m);
     if (r < 0.05 * d) {
-        float relative = t / m / m;  // not t / (m * m), which underflows for tiny m
-        mean = lm - 0.5 * relative;
-        second = lm * lm + relative * (1.0 - lm);
-    } else {
-        float hi = m + r;
-        float lo = m - r;
-        float lhi = log(hi);
-        float llo = log(lo);
-        mean = (hi * lhi - lo * llo) / (2.0 * r) - 1.0;
-        second = (hi * (lhi * lhi - 2.0 * lhi + 2.0) - lo * (llo * llo - 2.0 * llo + 2.0)) / (2.0 * r);
+        // The box's Taylor form, u = t / m^2: E = log m - u / 2, Var = u + 1.4 u^2 (from the
+        // box's E d^4 = 1.8 t^2), the variance directly: log^2 m - E^2 would cancel.
+        float u = t / m / m;  // not t / (m * m), which underflows for tiny m
+        return vec2(lm - 0.5 * u, u * (1.0 + 1.4 * u));
     }
+    float hi = m + r;
+    float lo = m - r;
+    float lhi = log(hi);
+    float llo = log(lo);
+    float mean = (hi * lhi - lo * llo) / (2.0 * r) - 1.0;
+    float second = (hi * (lhi * lhi - 2.0 * lhi + 2.0) - lo * (llo * llo - 2.0 * llo + 2.0)) / (2.0 * r);
     return blc_from_second_moment(mean, second, v);
 }
 

@@ -76,15 +76,17 @@ std::vector<std::pair<double, double>> grid(double maxVariance) {
     return points;
 }
 
-// Float rounding of a rule's terms (their size is that of the second moment), and the erf
-// approximation's 1.5e-7 for the probabilities.
+// The result's own size: 1 + the root of its second moment. A rule is a sum of at most four
+// float terms of that size, each within 2 ulp (8 ulp = 9.5e-7), and its probabilities carry the
+// erf approximation's 1.5e-7: the mean within 1.1e-6 of the size, the variance, a second moment
+// less a square, within twice that of the size squared.
 void checkExact(const std::pair<float, float>& got, const std::pair<double, double>& expected) {
     const auto [mean, variance] = expected;
     INFO("mean " << got.first << " vs " << mean << ", variance " << got.second << " vs "
                  << variance);
     const double scale = 1.0 + std::sqrt(variance + mean * mean);
-    CHECK(std::abs(got.first - mean) <= 2e-5 * scale);
-    CHECK(std::abs(got.second - variance) <= 4e-5 * scale * scale);
+    CHECK(std::abs(got.first - mean) <= 1.1e-6 * scale);
+    CHECK(std::abs(got.second - variance) <= 2.2e-6 * scale * scale);
 }
 
 void checkExactRules(const char* rules, const std::vector<std::string>& replaced) {
@@ -194,50 +196,117 @@ TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
     checkZeroVariance("mc:2");
 }
 
-TEST_CASE("approximate rules stay within their documented tolerance", "[lavapipe]") {
-    // The box kernel of x^q, log x (Yang & Barnes) and the independence of 1/b from a in a / b
-    // are approximations: where the mean is at least 6 standard deviations from the pole at 0,
-    // within 1% of the result's magnitude plus spread; the variance within 30% (a box has the
-    // Gaussian's variance but not its tails). The reference integrates from 5.9 standard deviations
-    // below the mean, short of the pole (a Gaussian through a pole has no moments; the mass cut is
-    // 2e-9).
-    struct Approximate {
+namespace {
+
+// Float's unit roundoff, 2^-23 relative to the value, and the absolute 2^-21 that Vulkan allows
+// log near 1.
+constexpr double kUlp = 0x1.0p-23;
+constexpr double kLogAbsolute = 0x1.0p-21;
+
+// Points at sigma / m = 1e-3 (the rules' narrow-box Taylor branch) and 0.05, 1/6 (their
+// antiderivatives), where the box of half-width sqrt(3 v) stays clear of the pole at 0.
+std::vector<std::pair<double, double>> positivePoints() {
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {0.5, 1.0, 3.0, 20.0})
+        for (const double relative : {1e-3, 0.05, 1.0 / 6.0})
+            points.emplace_back(static_cast<float>(m),
+                                static_cast<float>((relative * m) * (relative * m)));
+    return points;
+}
+
+}  // namespace
+
+TEST_CASE("the box-kernel rules agree with box quadrature", "[lavapipe]") {
+    // sqrt, inversesqrt, log, pow, 1/x and log2 are x^q or log x under Yang & Barnes' box of
+    // the input's variance (docs/rules.md): exact under that box, so the reference integrates
+    // over it. The bounds are the float error of the rule's formulas:
+    // - antiderivatives F at m +- r, r = sqrt(3 v): (F(m + r) - F(m - r)) / 2r with |F| at most
+    //   2 (m + r)(M + a), M the largest |f| on the box, a = 1.5 for log (log^2 x - 2 log x + 2
+    //   <= (|log x| + 1.5)^2), each F within e = (3 + 2 |p log2(m + r)|) ulp for pow to the
+    //   power p (Vulkan's bound for pow) plus log's 2^-21: the mean within 4 e (1 + m / r)(M + a),
+    //   the second moment within 4 e (1 + m / r)(M + a)^2, the variance within that plus 2 |mean|
+    //   times the mean's;
+    // - the Taylor branch (r < 0.05 m, so u = v / m^2 < 8.3e-4) drops the box's fourth-moment
+    //   terms, relatively below 10 u^2 for the mean and 10 u for the variance for these q (the
+    //   largest, q = -1, has 5.4 u), plus e for each.
+    // The first-order rule (mean f(m), variance f'(m)^2 v) misses the mean by f''(m) v / 2,
+    // far beyond these bounds at sigma / m = 1/6.
+    struct BoxCase {
         const char* glsl;
         std::function<double(double)> f;
+        double power;     // the largest power the rule raises m + r to; 0 for log
+        double absolute;  // a above
+        double scale;     // the result is x^q or log x times it
     };
-    const std::vector<Approximate> cases = {
-        {"return sqrt(x);", [](double x) { return std::sqrt(x); }},
-        {"return inversesqrt(x);", [](double x) { return 1.0 / std::sqrt(x); }},
-        {"return log(x);", [](double x) { return std::log(x); }},
-        {"return pow(x, 2.5);", [](double x) { return std::pow(x, 2.5); }},
-        {"return 1.0 / x;", [](double x) { return 1.0 / x; }},
-        {"return -2.0 / x;", [](double x) { return -2.0 / x; }},
-        {"return log2(x);", [](double x) { return std::log2(x); }},
-        {"return atan(x);", [](double x) { return std::atan(x); }},
+    const std::vector<BoxCase> cases = {
+        {"return sqrt(x);", [](double x) { return std::sqrt(x); }, 2.0, 0.0, 1.0},
+        {"return inversesqrt(x);", [](double x) { return 1.0 / std::sqrt(x); }, 0.5, 0.0, 1.0},
+        {"return log(x);", [](double x) { return std::log(x); }, 0.0, 1.5, 1.0},
+        {"return pow(x, 2.5);", [](double x) { return std::pow(x, 2.5); }, 6.0, 0.0, 1.0},
+        {"return 1.0 / x;", [](double x) { return 1.0 / x; }, 1.0, 0.0, 1.0},
+        {"return -2.0 / x;", [](double x) { return -2.0 / x; }, 1.0, 0.0, 2.0},
+        {"return log2(x);", [](double x) { return std::log2(x); }, 0.0, 1.5,
+         1.0 / std::numbers::ln2},
     };
-    for (const Approximate& c : cases) {
+    const std::vector<std::pair<double, double>> points = positivePoints();
+    for (const BoxCase& c : cases) {
         INFO(c.glsl);
-        const CompileResult kernel = test::compileSourceOrFail(
-            std::string("float shade(float x) { ") + c.glsl + " }", bandlimited());
-        std::vector<float> inputs;
-        std::vector<std::pair<double, double>> points;
-        for (const double m : {0.5, 1.0, 3.0, 20.0})
-            for (const double relative : {1e-3, 0.05, 1.0 / 6.0}) {  // sigma / m
-                const double v = (relative * m) * (relative * m);
-                inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
-                points.emplace_back(static_cast<float>(m), static_cast<float>(v));
-            }
-        const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+        const std::vector<std::pair<float, float>> values = moments(c.glsl, "blc", points);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const auto [m, v] = points[i];
-            const auto [mean, variance] =
-                quadrature(c.f, m, std::sqrt(v), none, m - 5.9 * std::sqrt(v));
-            INFO("m = " << m << ", v = " << v << ": mean " << values[2 * i] << " vs " << mean
-                        << ", variance " << values[2 * i + 1] << " vs " << variance);
-            CHECK(std::abs(values[2 * i] - mean) <= 1e-2 * (std::abs(mean) + std::sqrt(variance)));
-            CHECK(std::abs(values[2 * i + 1] - variance) <=
-                  0.3 * variance + 1e-6 * (1.0 + mean * mean));
+            const auto [mean, variance] = boxQuadrature(c.f, m, v, none);
+            const double r = std::sqrt(3.0 * v);
+            const double u = v / (m * m);
+            const double e =
+                kUlp * (3.0 + 2.0 * std::abs(c.power * std::log2(m + r))) + kLogAbsolute;
+            const double largest =
+                std::max({std::abs(c.f(m - r)), std::abs(c.f(m)), std::abs(c.f(m + r))}) / c.scale;
+            const double size = c.scale * (largest + c.absolute);
+            double meanBound = 0.0;
+            double varianceBound = 0.0;
+            if (r < 0.05 * m) {
+                meanBound = (e + 10.0 * u * u) * size;
+                varianceBound = (4.0 * e + 10.0 * u) * variance;
+            } else {
+                meanBound = 4.0 * e * (1.0 + m / r) * size;
+                varianceBound =
+                    4.0 * e * (1.0 + m / r) * size * size + 2.0 * std::abs(mean) * meanBound;
+            }
+            INFO("m = " << m << ", v = " << v << ": mean " << values[i].first << " vs " << mean
+                        << " +- " << meanBound << ", variance " << values[i].second << " vs "
+                        << variance << " +- " << varianceBound);
+            CHECK(std::abs(values[i].first - mean) <= meanBound);
+            CHECK(std::abs(values[i].second - variance) <= varianceBound);
         }
+    }
+}
+
+TEST_CASE("atan's second-order Taylor rule is within its remainder bounds", "[lavapipe]") {
+    // With d = X - m: atan X = T3(d) + R4, |R4| <= M4 d^4 / 24, M4 = sup |atan''''| = 4.6686, so
+    // |E atan X - (atan m + atan''(m) v / 2)| <= M4 3 v^2 / 24. And atan X = atan m + atan'(m) d
+    // + R2 with |R2| <= M2 d^2 / 2, M2 = sup |atan''| = 3 sqrt(3) / 8: Var atan X - atan'(m)^2 v
+    // = 2 atan'(m) Cov(d, R2) + Var R2, within M2 atan'(m) E|d|^3 + M2^2 3 v^2 / 4, with
+    // E|d|^3 = 2 sqrt(2 / pi) sigma^3. Vulkan allows atan 4096 ulp. The reference is Gaussian
+    // quadrature; a first-order mean atan(m) misses it by atan''(m) v / 2, beyond the bound.
+    constexpr double m4 = 4.669;
+    const double m2 = 3.0 * std::sqrt(3.0) / 8.0;
+    std::vector<std::pair<double, double>> points = positivePoints();
+    for (const double m : {-2.0, 0.0}) points.emplace_back(m, 0.01);
+    const std::vector<std::pair<float, float>> values = moments("return atan(x);", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const double s = std::sqrt(v);
+        const auto [mean, variance] = quadrature([](double x) { return std::atan(x); }, m, s, none);
+        const double slope = 1.0 / (1.0 + m * m);
+        const double meanBound = m4 * v * v / 8.0 + 4096.0 * kUlp * std::abs(std::atan(m));
+        const double varianceBound =
+            m2 * slope * 2.0 * std::sqrt(2.0 / std::numbers::pi) * s * s * s +
+            0.75 * m2 * m2 * v * v + 8.0 * kUlp * variance;
+        INFO("m = " << m << ", v = " << v << ": mean " << values[i].first << " vs " << mean
+                    << " +- " << meanBound << ", variance " << values[i].second << " vs "
+                    << variance << " +- " << varianceBound);
+        CHECK(std::abs(values[i].first - mean) <= meanBound);
+        CHECK(std::abs(values[i].second - variance) <= varianceBound);
     }
 }
 

@@ -63,6 +63,13 @@ std::pair<double, double> tentQuadrature(const std::function<double(double)>& f,
     return integrate(f, density, m - w, m + w, w, points);
 }
 
+std::pair<double, double> boxQuadrature(const std::function<double(double)>& f, double m, double v,
+                                        const Breaks& breaks) {
+    const double w = std::sqrt(3.0 * v);
+    auto density = [&](double) { return 0.5 / w; };
+    return integrate(f, density, m - w, m + w, w, breaks(m - w, m + w));
+}
+
 std::vector<double> none(double, double) { return {}; }
 std::vector<double> integers(double lo, double hi) {
     std::vector<double> points;

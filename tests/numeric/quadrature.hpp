@@ -1,6 +1,6 @@
 // Double-precision references for the band-limiting tests: expectations of a function of a
-// Gaussian (or of Yang & Barnes' tent) by Simpson's rule split at the function's jumps, and the
-// band-limited variant's moments at (mean, variance) points on lavapipe.
+// Gaussian (or of Yang & Barnes' tent, or a box) by Simpson's rule split at the function's
+// jumps, and the band-limited variant's moments at (mean, variance) points on lavapipe.
 #pragma once
 
 #include "blc/compiler.hpp"
@@ -27,6 +27,10 @@ std::pair<double, double> quadrature(const std::function<double(double)>& f, dou
 // The same for X of Yang & Barnes' tent density of variance v around m (half-width sqrt(6 v)).
 std::pair<double, double> tentQuadrature(const std::function<double(double)>& f, double m, double v,
                                          const Breaks& breaks);
+
+// The same for X uniform on m +- sqrt(3 v), the box of variance v.
+std::pair<double, double> boxQuadrature(const std::function<double(double)>& f, double m, double v,
+                                        const Breaks& breaks);
 
 // Options of the band-limited kernel under a rule set.
 CompileOptions bandlimited(const char* rules = "blc");
