@@ -151,9 +151,40 @@ TEST_CASE("the error of ground truth and its estimate shrink at least as 1/sqrt(
     // better). The margin allows for the spread of a 16-batch estimate.
     CHECK(actual1600 <= actual100 / 3.0);
     CHECK(reported1600 <= reported100 / 3.0);
-    // The standard error is a noise floor in earnest: neither far below nor far above the error.
-    CHECK(actual1600 <= 3.0 * reported1600);
-    CHECK(actual1600 >= reported1600 / 3.0);
+}
+
+TEST_CASE("the standard error is the spread of independent estimates", "[lavapipe]") {
+    // 64 seeds give independent estimates at each point (each seed shifts every batch's
+    // quasi-random points anew). With an unbiased estimate of error sigma, the mean square error
+    // over the seeds is sigma^2 chi2(64) / 64 and the mean reported square is sigma^2 chi2(960)
+    // / 960 (16 batches, 15 degrees of freedom per seed): their ratio's root lies in [0.62, 1.49]
+    // but for 1e-4 of cases (Wilson-Hilferty quantiles at 3.9 standard deviations). Points of
+    // sigma 0.05 are left out: their error is near float rounding.
+    const ClosedForm& form = closedForms()[0];
+    const CompileResult kernel = test::compileSourceOrFail(form.glsl, groundTruth());
+    std::vector<std::vector<double>> means;
+    std::vector<std::vector<double>> sigmas;
+    const std::vector<float> inputs = inputsFor(1, &means, &sigmas);
+    std::vector<double> actual(means.size());
+    std::vector<double> reported(means.size());
+    constexpr unsigned seeds = 64;
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
+        const std::vector<float> values =
+            test::evaluateOrFail(kernel, inputs, test::sampling(1600, seed));
+        for (std::size_t i = 0; i < means.size(); ++i) {
+            const double e = values[2 * i] - form.exact(means[i].data(), sigmas[i].data());
+            actual[i] += e * e / seeds;
+            reported[i] += values[2 * i + 1] * values[2 * i + 1] / seeds;
+        }
+    }
+    for (std::size_t i = 0; i < means.size(); ++i) {
+        if (sigmas[i][0] < 0.1) continue;
+        const double ratio = std::sqrt(actual[i] / reported[i]);
+        INFO("mean " << means[i][0] << ", sigma " << sigmas[i][0] << ": rms error "
+                     << std::sqrt(actual[i]) << ", rms standard error " << std::sqrt(reported[i]));
+        CHECK(ratio >= 0.62);
+        CHECK(ratio <= 1.49);
+    }
 }
 
 TEST_CASE("sampled kernels are reproducible and exact at zero variance", "[lavapipe]") {
