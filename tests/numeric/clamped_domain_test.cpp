@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 namespace {
 
@@ -29,58 +30,91 @@ std::vector<float> means(const std::string& glsl, const char* rules, const std::
     return out;
 }
 
+// The integral of g over [a, b] by Simpson's rule on 2000 panels.
+double simpson(const std::function<double(double)>& g, double a, double b) {
+    constexpr int n = 2000;
+    const double h = (b - a) / n;
+    double sum = g(a) + g(b);
+    for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * g(a + i * h);
+    return sum * h / 3.0;
+}
+
+double normalPdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); }
+double normalCdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+
 }  // namespace
 
 TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     // Exact (1 + 2v)^(-1/2) exp(-m^2 / (1 + 2v)) = 0.4192. x^2 has mean 1.25, variance 1.125 and
-    // the range [0, inf): -x^2 lives on (-inf, 0], 1.25 from its bound, within sqrt(3 * 1.125).
-    // The box is cut there, Y2 = 1.25, and widened below, Y1 = 3 * 1.125 / 1.25 = 2.7; its mean
-    // of exp is 0.4215 (docs/rules.md). The Gaussian on the whole line gives exp(-1.25 + 1.125 / 2),
-    // Rule #3 e^-1 (1 + (2 m^2 - 1) v) = 1.25 / e.
+    // the range [0, inf), so -x^2 has mean -1.25 and variance 1.125 on (-inf, 0]. yb18 takes the
+    // Gaussian on the whole line, exp(-1.25 + 1.125 / 2); Rule #3 the second-order expansion
+    // e^-1 (1 + (2 m^2 - 1) v) = 1.25 / e.
     const double exact = std::exp(-1.0 / 1.5) / std::sqrt(1.5);
     CHECK(exact == Approx(gaussianMean([](double x) { return std::exp(-x * x); }, 1.0, 0.25)));
-    const double y1 = 2.7;
-    const double y2 = 1.25;
     const double m = -1.25;
-    const double box = y2 / (y1 * (y1 + y2)) * (std::exp(m) - std::exp(m - y1)) +
-                       y1 / (y2 * (y1 + y2)) * (std::exp(m + y2) - std::exp(m));
-    CHECK(box == Approx(0.4215).margin(1e-4));
+    const double v = 1.125;
     const std::string glsl = "return exp(-(x * x));";
-    CHECK(means(glsl, "li20:box", {1.0}, 0.25)[0] == Approx(box).epsilon(1e-5));
-    CHECK(means(glsl, "yb18", {1.0}, 0.25)[0] == Approx(std::exp(-1.25 + 0.5625)).epsilon(1e-5));
+    CHECK(means(glsl, "yb18", {1.0}, 0.25)[0] == Approx(std::exp(m + 0.5 * v)).epsilon(1e-5));
     CHECK(means(glsl, "li20:taylor", {1.0}, 0.25)[0] == Approx(1.25 / std::exp(1.0)).epsilon(1e-5));
-    // The truncated Gaussian of mean -1.25 and variance 1.125 on (-inf, 0] (measured 0.41897).
+
+    // The renormalised box (docs/rules.md §5): uniform pieces on [m - y1, m] and [m, m + y2]
+    // whose masses put the mean at m, y2 = 1.25 reaching the bound, y1 wherever the variance is v.
+    // Found here by bisection on the variance, integrated by Simpson's rule.
+    const double y2 = -m;
+    auto boxMoment = [&](double y1, const std::function<double(double)>& g) {
+        const double left = y2 / (y1 + y2);  // the mass left of m; the mean is then m
+        return left * simpson(g, m - y1, m) / y1 + (1.0 - left) * simpson(g, m, m + y2) / y2;
+    };
+    auto square = [&](double x) { return (x - m) * (x - m); };
+    double lo = 0.0;
+    double hi = 100.0;
+    while (hi - lo > 1e-12) (boxMoment(0.5 * (lo + hi), square) < v ? lo : hi) = 0.5 * (lo + hi);
+    const double box = boxMoment(lo, [](double x) { return std::exp(x); });
+    CHECK(box == Approx(0.4215).margin(1e-4));  // docs/rules.md's figure
+    // The rule evaluates closed forms in float: a few ulp of e^m and e^(m + y2) over y1 + y2.
+    CHECK(means(glsl, "li20:box", {1.0}, 0.25)[0] == Approx(box).epsilon(1e-5));
+
+    // Rule #1 (blc, li20): the N(mu, s^2) whose truncation to (-inf, 0] has mean m and variance v.
+    // With b = -mu / s and L = phi(b) / Phi(b), that truncation has mean mu - s L and variance
+    // s^2 (1 - b L - L^2): b solves (L + b) / sqrt(1 - b L - L^2) = -m / sqrt(v), by bisection
+    // in double, and E e^X = e^(mu + s^2 / 2) Phi(b - s) / Phi(b).
+    auto ratio = [](double b) {
+        const double l = normalPdf(b) / normalCdf(b);
+        return (l + b) / std::sqrt(1.0 - b * l - l * l);
+    };
+    lo = -8.0;
+    hi = 12.0;
+    while (hi - lo > 1e-12) (ratio(0.5 * (lo + hi)) < -m / std::sqrt(v) ? lo : hi) = 0.5 * (lo + hi);
+    const double l = normalPdf(lo) / normalCdf(lo);
+    const double s = std::sqrt(v / (1.0 - lo * l - l * l));
+    const double truncated = std::exp(-lo * s + 0.5 * s * s) * normalCdf(lo - s) / normalCdf(lo);
+    // The rule's normal masses carry the erf approximation's absolute 1.5e-7 (docs/rules.md),
+    // relative 1.5e-7 / Phi(b - s) = 3.7e-4 on the tail mass Phi(b - s) = 4e-4 that E is
+    // proportional to; its float bisection adds about 1e-5.
+    const double tolerance = 1.5e-7 / normalCdf(lo - s) + 1e-5;
     for (const char* rules : {"blc", "li20"}) {
         INFO(rules);
-        CHECK(means(glsl, rules, {1.0}, 0.25)[0] == Approx(exact).margin(0.001));
+        CHECK(means(glsl, rules, {1.0}, 0.25)[0] == Approx(truncated).epsilon(tolerance));
     }
+    CHECK(std::abs(truncated - exact) < 0.001);  // the truncated Gaussian is close to the truth
 }
 
 TEST_CASE("the supplement's figure 1: exp(-x^2), exp(-2x^2), sin(x^2) at v = 1/4", "[lavapipe]") {
     // The largest error over m in [-3, 3] (steps of 1/4), against quadrature, of Rule #1 with
     // the truncated Gaussian (li20), the renormalised box and tent, and of the Gaussian on the
-    // whole line (yb18). Measured:
-    //                 Gaussian  box     tent    whole line
-    //   exp(-x^2)     0.0165    0.0261  0.0336  0.0914
-    //   exp(-2 x^2)   0.0307    0.0318  0.0826  0.779
-    //   sin(x^2)      0.0767    0.264   0.142   0.162
-    // The bounds leave 20% above the measurement; the whole line's error is asserted to stay
-    // at least 80% of it, so that the clamped domain's gain cannot pass unnoticed.
+    // whole line (yb18). The figures themselves are a benchmark (`blc bench --kernels`,
+    // bench/kernels/kernels.md); asserted here is the paper's claim: knowing that x^2 >= 0, the
+    // truncated Gaussian beats the whole line on all three, and for exp, whose argument is <= 0,
+    // so do the box and the tent.
     struct Curve {
         const char* glsl;
         std::function<double(double)> f;
-        std::array<double, 4> measured;  // Gaussian, box, tent, whole line
+        bool boundedExp;
     };
     const std::vector<Curve> curves = {
-        {"return exp(-(x * x));",
-         [](double x) { return std::exp(-x * x); },
-         {0.0165, 0.0261, 0.0336, 0.0914}},
-        {"return exp(-2.0 * (x * x));",
-         [](double x) { return std::exp(-2.0 * x * x); },
-         {0.0307, 0.0318, 0.0826, 0.779}},
-        {"return sin(x * x);",
-         [](double x) { return std::sin(x * x); },
-         {0.0767, 0.264, 0.142, 0.162}},
+        {"return exp(-(x * x));", [](double x) { return std::exp(-x * x); }, true},
+        {"return exp(-2.0 * (x * x));", [](double x) { return std::exp(-2.0 * x * x); }, true},
+        {"return sin(x * x);", [](double x) { return std::sin(x * x); }, false},
     };
     const std::array<const char*, 4> sets = {"li20", "li20:box", "li20:tent", "yb18"};
     std::vector<double> ms;
@@ -96,9 +130,11 @@ TEST_CASE("the supplement's figure 1: exp(-x^2), exp(-2x^2), sin(x^2) at v = 1/4
         }
         INFO(c.glsl << ": Gaussian " << largest[0] << ", box " << largest[1] << ", tent "
                     << largest[2] << ", whole line " << largest[3]);
-        for (std::size_t k = 0; k < 3; ++k) CHECK(largest[k] <= 1.2 * c.measured[k]);
-        CHECK(largest[3] >= 0.8 * c.measured[3]);
-        CHECK(largest[0] < largest[3]);  // the truncated Gaussian beats the whole line
+        CHECK(largest[0] < largest[3]);
+        if (c.boundedExp) {
+            CHECK(largest[1] < largest[3]);
+            CHECK(largest[2] < largest[3]);
+        }
     }
 }
 
