@@ -84,7 +84,8 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     };
     lo = -8.0;
     hi = 12.0;
-    while (hi - lo > 1e-12) (ratio(0.5 * (lo + hi)) < -m / std::sqrt(v) ? lo : hi) = 0.5 * (lo + hi);
+    while (hi - lo > 1e-12)
+        (ratio(0.5 * (lo + hi)) < -m / std::sqrt(v) ? lo : hi) = 0.5 * (lo + hi);
     const double l = normalPdf(lo) / normalCdf(lo);
     const double s = std::sqrt(v / (1.0 - lo * l - l * l));
     const double truncated = std::exp(-lo * s + 0.5 * s * s) * normalCdf(lo - s) / normalCdf(lo);
@@ -324,8 +325,8 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
         CHECK(bounded[i].first == Approx(expected).epsilon(2e-3).margin(1e-5));
         CHECK(bounded[i].first <= 1.0F);
     }
-    // li20:box: the renormalised box of docs/rules.md §5 on [0, 1] (its upper side cut at 1 - m where
-    // that is nearer than sqrt(3 v)), its mean of x^20 from x^21 / 21. At x = 1.5, v = 0.2, b
+    // li20:box: the renormalised box of docs/rules.md §5 on [0, 1] (its upper side cut at 1 - m
+    // where that is nearer than sqrt(3 v)), its mean of x^20 from x^21 / 21. At x = 1.5, v = 0.2, b
     // has v > (1 - m)^2, where no truncated Gaussian matches: blc takes the same box there.
     std::vector<std::pair<double, double>> boxPoints = points;
     boxPoints.emplace_back(1.5, 0.2);
