@@ -487,8 +487,11 @@ private:
             }
             case GLSLstd450Length: return {{0.0, norm(inst.operandWord(2)) * (1.0 + kRelative)}};
             case GLSLstd450Normalize: return Range(n, {-1.0, 1.0});
-            case GLSLstd450Atan2:
-            case GLSLstd450Atan: return Range(n, {-std::numbers::pi, std::numbers::pi});
+            case GLSLstd450Atan2: return Range(n, {-std::numbers::pi, std::numbers::pi});
+            case GLSLstd450Atan:
+                return each([](Interval a) {
+                    return increasing(a, [](double x) { return std::atan(x); });
+                });
             default: return Range(n, kAll);
         }
     }

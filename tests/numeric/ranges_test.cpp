@@ -164,3 +164,46 @@ TEST_CASE("products of a value with a function of it get its exact range", "[ana
     // The two products, in the order of the source: -x^2, then x (3 - x) <= 2.25, then a b.
     CHECK(ranges["OpFMul"].starts_with("(-inf, 0] (-inf, 2.25] "));
 }
+
+TEST_CASE("the range analysis gives the exact range where it is known", "[analysis]") {
+    // An analysis that answered (-inf, inf) everywhere would pass the soundness test above. For
+    // each expression of an unbounded x, the exact range of its outermost instruction (sin and cos
+    // reach +-1, fract takes [0, 1), a square is >= 0, ...), with the analysis's widening of a
+    // computed end by a relative 1e-6 for float rounding (docs/architecture.md, Analysis): 0.5 -
+    // 0.5 is -5e-7, pi / 2 is 1.5708 as printed.
+    struct Case {
+        const char* expression;
+        const char* instruction;  // the outermost instruction's name in the rule choices
+        const char* range;
+    };
+    const std::vector<Case> cases = {
+        {"sin(x)", "Sin", "[-1, 1]"},
+        {"cos(3.0 * x)", "Cos", "[-1, 1]"},
+        {"fract(x)", "Fract", "[0, 1]"},
+        {"abs(x)", "FAbs", "[0, inf)"},
+        {"exp(x)", "Exp", "[0, inf)"},
+        {"clamp(x, -2.0, 3.0)", "FClamp", "[-2, 3]"},
+        {"max(x, 2.0)", "FMax", "[2, inf)"},
+        {"min(x, 2.0)", "FMin", "(-inf, 2]"},
+        {"step(0.5, x)", "Step", "[0, 1]"},
+        {"smoothstep(0.0, 1.0, x)", "SmoothStep", "[0, 1]"},
+        {"sign(x)", "FSign", "[-1, 1]"},
+        {"x * x", "OpFMul", "[0, inf)"},
+        {"0.5 + 0.5 * sin(x)", "Fma", "[-5e-07, 1]"},
+        {"2.0 * fract(x) - 1.0", "Fma", "[-1, 1]"},
+        {"exp(-x * x)", "Exp", "[0, 1]"},
+        {"min(sin(x), 0.5)", "FMin", "[-1, 0.5]"},
+        {"atan(x)", "Atan", "[-1.5708, 1.5708]"},
+    };
+    CompileOptions options;
+    options.kernel = Kernel::Bandlimited;
+    for (const Case& c : cases) {
+        INFO(c.expression);
+        const CompileResult result = test::compileSourceOrFail(
+            std::string("float shade(float x) { return ") + c.expression + "; }", options);
+        std::string last;
+        for (const RuleChoice& choice : result.rules)
+            if (choice.instruction == c.instruction) last = choice.range;
+        CHECK(last == c.range);
+    }
+}
