@@ -39,6 +39,23 @@ double simpson(const std::function<double(double)>& g, double a, double b) {
     return sum * h / 3.0;
 }
 
+// E[g(X)] under the renormalised box of docs/rules.md §5 on [m - down, m + up]: uniform pieces
+// on each side of m whose masses put the mean at m, `down` wherever the variance is v, found by
+// bisection on the variance integrated by Simpson's rule, but no further than `room`.
+double renormalisedBox(const std::function<double(double)>& g, double m, double v, double up,
+                       double room) {
+    auto moment = [&](double down, const std::function<double(double)>& h) {
+        const double left = up / (down + up);  // the mass left of m; the mean is then m
+        return left * simpson(h, m - down, m) / down + (1.0 - left) * simpson(h, m, m + up) / up;
+    };
+    auto square = [&](double x) { return (x - m) * (x - m); };
+    double lo = 0.0;
+    double hi = room;
+    while (hi - lo > 1e-12 * room)
+        (moment(0.5 * (lo + hi), square) < v ? lo : hi) = 0.5 * (lo + hi);
+    return moment(hi, g);
+}
+
 double normalPdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); }
 double normalCdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
 
@@ -57,19 +74,8 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     CHECK(means(glsl, "yb18", {1.0}, 0.25)[0] == Approx(std::exp(m + 0.5 * v)).epsilon(1e-5));
     CHECK(means(glsl, "li20:taylor", {1.0}, 0.25)[0] == Approx(1.25 / std::exp(1.0)).epsilon(1e-5));
 
-    // The renormalised box (docs/rules.md §5): uniform pieces on [m - y1, m] and [m, m + y2]
-    // whose masses put the mean at m, y2 = 1.25 reaching the bound, y1 wherever the variance is v.
-    // Found here by bisection on the variance, integrated by Simpson's rule.
-    const double y2 = -m;
-    auto boxMoment = [&](double y1, const std::function<double(double)>& g) {
-        const double left = y2 / (y1 + y2);  // the mass left of m; the mean is then m
-        return left * simpson(g, m - y1, m) / y1 + (1.0 - left) * simpson(g, m, m + y2) / y2;
-    };
-    auto square = [&](double x) { return (x - m) * (x - m); };
-    double lo = 0.0;
-    double hi = 100.0;
-    while (hi - lo > 1e-12) (boxMoment(0.5 * (lo + hi), square) < v ? lo : hi) = 0.5 * (lo + hi);
-    const double box = boxMoment(lo, [](double x) { return std::exp(x); });
+    // The renormalised box (docs/rules.md §5), its upper piece reaching the bound at 0.
+    const double box = renormalisedBox([](double x) { return std::exp(x); }, m, v, -m, 100.0);
     CHECK(box == Approx(0.4215).margin(1e-4));  // docs/rules.md's figure
     // The rule evaluates closed forms in float: a few ulp of e^m and e^(m + y2) over y1 + y2.
     CHECK(means(glsl, "li20:box", {1.0}, 0.25)[0] == Approx(box).epsilon(1e-5));
@@ -82,8 +88,8 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
         const double l = normalPdf(b) / normalCdf(b);
         return (l + b) / std::sqrt(1.0 - b * l - l * l);
     };
-    lo = -8.0;
-    hi = 12.0;
+    double lo = -8.0;
+    double hi = 12.0;
     while (hi - lo > 1e-12)
         (ratio(0.5 * (lo + hi)) < -m / std::sqrt(v) ? lo : hi) = 0.5 * (lo + hi);
     const double l = normalPdf(lo) / normalCdf(lo);
@@ -189,14 +195,16 @@ TEST_CASE("Rule #3 is the second-order expansion in the clamped domain", "[lavap
     }
     // On a bounded argument: u = fract(x) lives on [0, 1], and u * (1 - u) is a quadratic of it,
     // so Rule #3 gives its exact moments under the Gaussian of u's moments (from fract's rule)
-    // confined to [0, 1]; here against quadrature of that truncated Gaussian.
+    // confined to [0, 1]; here against quadrature of that truncated Gaussian, u's moments by
+    // quadrature of fract (fract's rule is exact to 1e-6).
     const std::vector<std::pair<double, double>> bounded = {{0.3, 0.01}, {0.05, 0.01}, {2.9, 0.04}};
-    const auto u = test::moments("return fract(x);", "li20:taylor", bounded);
     const auto g =
         test::moments("float u = fract(x); return u * (1.0 - u);", "li20:taylor", bounded);
     for (std::size_t i = 0; i < bounded.size(); ++i) {
-        const double m = u[i].first;
-        const double s = std::sqrt(static_cast<double>(u[i].second));
+        const auto [m, variance] =
+            test::quadrature([](double x) { return x - std::floor(x); }, bounded[i].first,
+                             std::sqrt(bounded[i].second), test::integers);
+        const double s = std::sqrt(variance);
         double mass = 0.0;
         double first = 0.0;
         double second = 0.0;
@@ -225,61 +233,77 @@ TEST_CASE("Rule #3 is the second-order expansion in the clamped domain", "[lavap
 }
 
 TEST_CASE("mod of a sum of floors goes over the integers", "[lavapipe]") {
-    // K = floor(x) + floor(y) only takes integer values. The exact E[mod(K, 2)] = P(K odd) comes
-    // from the cells' normal masses; the rule takes K as a discretized normal of K's mean and
-    // variance. Measured over 400 points in [-5, 5]^2: the mean error at most 0.07 and the
-    // largest 0.134 (at the edges of cells, where K is the sum of two Bernoulli-like parts);
-    // a Gaussian through mod's jumps (yb18) errs by 0.1 to 0.5 on average, up to 1.08.
+    // K = floor(x) + floor(y) only takes integer values. The rule takes K as the normal of K's
+    // mean and variance discretized (P(K = k) its mass within 1/2 of k), so the reference builds
+    // that from K's exact moments (the cells' normal masses) in double. The bound: the erf
+    // approximation's 1.5e-7 on each of at most 33 masses (5e-6 on P), and K's float moments,
+    // within 1e-6 of their size (< 10 here), moving P by at most its slope, the density at the
+    // half-integers: 1 / (s sqrt(2 pi)) <= 14 per unit for s >= 0.028, and for a narrower K, whose
+    // mean then lies within s^2 of an integer, far less: 2e-4 in all. The exact P(K odd) is printed
+    // beside; a Gaussian through mod's jumps (yb18) errs more than this rule on average wherever v
+    // >= 0.0025.
     const std::string source = "float shade(vec2 p) { return mod(floor(p.x) + floor(p.y), 2.0); }";
-    auto oddProbability = [](double mx, double my, double v) {
-        auto cells = [v](double m) {  // P(floor X even), P(floor X odd)
-            const double s = std::sqrt(v);
-            double even = 0.0;
-            double odd = 0.0;
+    auto normalMass = [](double lo, double hi, double m, double s) {
+        return 0.5 * (std::erfc((lo - m) / (s * std::numbers::sqrt2)) -
+                      std::erfc((hi - m) / (s * std::numbers::sqrt2)));
+    };
+    // P(K odd) from the cells' masses, and the discretized normal of K's moments.
+    auto oddProbability = [&](double mx, double my, double v) {
+        const double s = std::sqrt(v);
+        auto cells = [&](double m) {  // P(floor X odd), E floor X, E (floor X)^2
+            std::array<double, 3> out{};
             for (double k = std::floor(m - 10 * s); k <= m + 10 * s; ++k) {
-                const double p = 0.5 * (std::erfc((k - m) / (s * std::sqrt(2.0))) -
-                                        std::erfc((k + 1 - m) / (s * std::sqrt(2.0))));
-                (std::fmod(std::abs(k), 2.0) == 0.0 ? even : odd) += p;
+                const double p = normalMass(k, k + 1, m, s);
+                out[0] += std::fmod(std::abs(k), 2.0) == 1.0 ? p : 0.0;
+                out[1] += p * k;
+                out[2] += p * k * k;
             }
-            return std::pair{even, odd};
+            return out;
         };
-        const auto [ex, ox] = cells(mx);
-        const auto [ey, oy] = cells(my);
-        return ex * oy + ox * ey;
+        const std::array<double, 3> x = cells(mx);
+        const std::array<double, 3> y = cells(my);
+        const double exact = x[0] * (1.0 - y[0]) + (1.0 - x[0]) * y[0];
+        const double mean = x[1] + y[1];
+        const double sk = std::sqrt(std::max(x[2] - x[1] * x[1] + y[2] - y[1] * y[1], 0.0));
+        if (sk < 1e-6) return std::pair{exact, std::fmod(std::abs(std::round(mean)), 2.0)};
+        double mass = 0.0;
+        double odd = 0.0;
+        for (double k = std::floor(mean - 9 * sk); k <= mean + 9 * sk; ++k) {
+            const double p = normalMass(k - 0.5, k + 0.5, mean, sk);
+            mass += p;
+            odd += std::fmod(std::abs(k), 2.0) == 1.0 ? p : 0.0;
+        }
+        return std::pair{exact, odd / mass};
     };
     const std::vector<double> variances = {0.0004, 0.0025, 0.01, 0.04, 0.1, 0.25, 1.0};
-    for (const char* rules : {"blc", "yb18"}) {
-        CompileOptions options = test::bandlimited(rules);
-        const CompileResult kernel = test::compileSourceOrFail(source, options);
-        for (const double v : variances) {
-            INFO(rules << ", v = " << v);
-            std::vector<float> inputs;
-            std::vector<double> expected;
-            for (int i = 0; i < 60; ++i) {
-                const double x = -5.0 + 10.0 * std::fmod(i * 0.6180339887, 1.0);
-                const double y = -5.0 + 10.0 * std::fmod(i * 0.7548776662 + 0.3, 1.0);
-                inputs.insert(inputs.end(), {static_cast<float>(x), static_cast<float>(y),
-                                             static_cast<float>(v), static_cast<float>(v)});
-                expected.push_back(oddProbability(static_cast<float>(x), static_cast<float>(y),
-                                                  static_cast<float>(v)));
-            }
-            const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
-            double sum = 0.0;
-            double largest = 0.0;
-            for (std::size_t i = 0; i < expected.size(); ++i) {
-                const double error = std::abs(values[2 * i] - expected[i]);
-                sum += error;
-                largest = std::max(largest, error);
-            }
-            const double mean = sum / static_cast<double>(expected.size());
-            INFO("mean error " << mean << ", largest " << largest);
-            if (std::string(rules) == "blc") {
-                CHECK(mean <= 0.08);
-                CHECK(largest <= 0.16);
-            } else if (v >= 0.0025) {
-                CHECK(mean >= 0.09);  // what the integer rule is there to avoid
-            }
+    const CompileResult blc = test::compileSourceOrFail(source, test::bandlimited("blc"));
+    const CompileResult yb18 = test::compileSourceOrFail(source, test::bandlimited("yb18"));
+    for (const double v : variances) {
+        INFO("v = " << v);
+        std::vector<float> inputs;
+        std::vector<std::pair<double, double>> expected;
+        for (int i = 0; i < 60; ++i) {
+            const double x = -5.0 + 10.0 * std::fmod(i * 0.6180339887, 1.0);
+            const double y = -5.0 + 10.0 * std::fmod(i * 0.7548776662 + 0.3, 1.0);
+            inputs.insert(inputs.end(), {static_cast<float>(x), static_cast<float>(y),
+                                         static_cast<float>(v), static_cast<float>(v)});
+            expected.push_back(oddProbability(static_cast<float>(x), static_cast<float>(y),
+                                              static_cast<float>(v)));
         }
+        const std::vector<float> values = test::evaluateOrFail(blc, inputs);
+        const std::vector<float> whole = test::evaluateOrFail(yb18, inputs);
+        double error = 0.0;
+        double wholeError = 0.0;
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+            const auto [exact, discretized] = expected[i];
+            INFO("point " << i << ": " << values[2 * i] << " vs " << discretized << ", exact "
+                          << exact);
+            CHECK(std::abs(values[2 * i] - discretized) <= 2e-4);
+            error += std::abs(values[2 * i] - exact) / static_cast<double>(expected.size());
+            wholeError += std::abs(whole[2 * i] - exact) / static_cast<double>(expected.size());
+        }
+        INFO("mean error " << error << ", yb18's " << wholeError);
+        if (v >= 0.0025) CHECK(error < wholeError);
     }
 }
 
@@ -290,7 +314,14 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
     // on the whole line, printed beside, integrates x^20 past 1). The points are where a truncated
     // Gaussian has b's moments ((1 - m)^2 > v near the upper bound).
     const std::vector<std::pair<double, double>> points = {{0.8, 0.05}, {1.0, 0.02}, {0.3, 0.1}};
-    const auto base = test::moments("return 0.5 + 0.5 * sin(x);", "blc", points);
+    // b's moments from sin's closed form: E sin X = sin(m) e^(-v/2), E sin^2 X = (1 - cos(2m)
+    // e^(-2v)) / 2.
+    std::vector<std::pair<double, double>> base;
+    for (const auto& [m, v] : points) {
+        const double mean = std::sin(m) * std::exp(-0.5 * v);
+        const double second = 0.5 * (1.0 - std::cos(2.0 * m) * std::exp(-2.0 * v));
+        base.emplace_back(0.5 + 0.5 * mean, 0.25 * (second - mean * mean));
+    }
     const std::string glsl = "return pow(0.5 + 0.5 * sin(x), 20.0);";
     const auto bounded = test::moments(glsl, "blc", points);
     const auto whole = test::moments(glsl, "yb18", points);
@@ -326,22 +357,24 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
         CHECK(bounded[i].first <= 1.0F);
     }
     // li20:box: the renormalised box of docs/rules.md §5 on [0, 1] (its upper side cut at 1 - m
-    // where that is nearer than sqrt(3 v)), its mean of x^20 from x^21 / 21. At x = 1.5, v = 0.2, b
+    // where that is nearer than sqrt(3 v), its lower side at 0). At x = 1.5, v = 0.2, b
     // has v > (1 - m)^2, where no truncated Gaussian matches: blc takes the same box there.
     std::vector<std::pair<double, double>> boxPoints = points;
     boxPoints.emplace_back(1.5, 0.2);
-    const auto boxBase = test::moments("return 0.5 + 0.5 * sin(x);", "blc", boxPoints);
+    std::vector<std::pair<double, double>> boxBase = base;
+    {
+        const double mean = std::sin(1.5) * std::exp(-0.1);
+        const double second = 0.5 * (1.0 - std::cos(3.0) * std::exp(-0.4));
+        boxBase.emplace_back(0.5 + 0.5 * mean, 0.25 * (second - mean * mean));
+    }
     const auto boxed = test::moments(glsl, "li20:box", boxPoints);
     const auto fallback = test::moments(glsl, "blc", {boxPoints.back()});
     for (std::size_t i = 0; i < boxPoints.size(); ++i) {
         const double m = boxBase[i].first;
         const double v = boxBase[i].second;
-        const double reach = std::sqrt(3.0 * v);
-        const double up = std::min(1.0 + 1e-6 - m, reach);  // b's range ends at 1 + 1e-6
-        const double down = std::min(3.0 * v / up, m);
-        const double box = (up / (down * (down + up)) * (std::pow(m, 21) - std::pow(m - down, 21)) +
-                            down / (up * (down + up)) * (std::pow(m + up, 21) - std::pow(m, 21))) /
-                           21.0;
+        const double up =
+            std::min(1.0 + 1e-6 - m, std::sqrt(3.0 * v));  // b's range ends at 1 + 1e-6
+        const double box = renormalisedBox([](double x) { return std::pow(x, 20.0); }, m, v, up, m);
         INFO("b's moments " << m << ", " << v);
         CHECK(boxed[i].first == Approx(box).epsilon(2e-3));
         if (i + 1 == boxPoints.size()) CHECK(fallback[0].first == Approx(box).epsilon(2e-3));
