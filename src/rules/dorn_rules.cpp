@@ -168,7 +168,14 @@ Result closedFormMean(Emitter& e, const ir::Instruction& inst, const Operands& o
 
 const RuleTables& dornRules() {
     static const RuleTables tables = [] {
-        RuleTables t = blcRules();
+        // Exact in every set: moving components, negation, logic on probabilities; and Dorn's
+        // s(c a) = |c| sa for the constant factors of degrees and radians.
+        RuleTables t =
+            blcRows({Op::OpFNegate, Op::OpCompositeConstruct, Op::OpCompositeExtract,
+                     Op::OpCompositeInsert, Op::OpVectorShuffle, Op::OpCopyObject, Op::OpLogicalAnd,
+                     Op::OpLogicalOr, Op::OpLogicalNot, Op::OpLogicalEqual, Op::OpLogicalNotEqual,
+                     Op::OpFOrdEqual, Op::OpFUnordEqual, Op::OpFOrdNotEqual, Op::OpFUnordNotEqual},
+                    {GLSLstd450Degrees, GLSLstd450Radians});
         auto arithmetic = [](Handler h) { return Rule{"standard deviations", false, 4, h}; };
         auto library = [](Handler h) { return Rule{"closed-form mean", false, 20, h}; };
         t.core[Op::OpFAdd] = arithmetic(sum);
@@ -191,13 +198,16 @@ const RuleTables& dornRules() {
         for (const std::uint32_t f :
              {GLSLstd450Sin, GLSLstd450Cos, GLSLstd450Exp, GLSLstd450FAbs, GLSLstd450FSign,
               GLSLstd450Sqrt, GLSLstd450InverseSqrt, GLSLstd450Fract, GLSLstd450Floor,
-              GLSLstd450FClamp, GLSLstd450SmoothStep, GLSLstd450Pow})
+              GLSLstd450Ceil, GLSLstd450Round, GLSLstd450RoundEven, GLSLstd450Exp2,
+              GLSLstd450FClamp, GLSLstd450NClamp, GLSLstd450SmoothStep, GLSLstd450Pow})
             t.glsl[f] = library(closedFormMean);
         t.glsl[GLSLstd450Step] = library(step);
-        t.glsl[GLSLstd450FMax] = library(extremum);
-        t.glsl[GLSLstd450FMin] = library(extremum);
-        t.glsl[GLSLstd450Log] = arithmetic(atMean);
-        t.glsl[GLSLstd450Atan2] = arithmetic(atMean);
+        for (const std::uint32_t f :
+             {GLSLstd450FMax, GLSLstd450FMin, GLSLstd450NMax, GLSLstd450NMin})
+            t.glsl[f] = library(extremum);
+        for (const std::uint32_t f :
+             {GLSLstd450Log, GLSLstd450Log2, GLSLstd450Atan, GLSLstd450Atan2})
+            t.glsl[f] = arithmetic(atMean);
         t.glsl[GLSLstd450Length] = arithmetic(length);
         t.glsl[GLSLstd450Normalize] = arithmetic(atMean);
         return t;

@@ -1,5 +1,6 @@
-// The tables of the rule sets. Each set other than blc is written as its differences from the
-// blc table, so that what a set changes is listed in one place.
+// The tables of the rule sets. The li20 sets and mc are written as their differences from the
+// blc table; dorn and yb18, whose rules are published, name the blc rows they share, so that a
+// row added to blc does not join them unseen.
 #pragma once
 
 #include "rules/rule_table.hpp"
@@ -7,6 +8,7 @@
 #include <spirv/unified1/spirv.hpp11>
 
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 
 namespace blc::rules {
@@ -19,6 +21,8 @@ struct RuleTables {
 };
 
 const RuleTables& blcRules();
+// The rows of blc's table for these instructions.
+RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<std::uint32_t> glsl);
 const RuleTables& yb18Rules();
 const RuleTables& dornRules();
 const RuleTables& li20Rules(RuleSet::Clamped rule);

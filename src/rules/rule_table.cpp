@@ -16,6 +16,13 @@ const Rule* RuleTables::find(const ir::Instruction& inst) const {
     return r == core.end() ? nullptr : &r->second;
 }
 
+RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<std::uint32_t> glsl) {
+    RuleTables t;
+    for (const spv::Op op : core) t.core.emplace(op, blcRules().core.at(op));
+    for (const std::uint32_t f : glsl) t.glsl.emplace(f, blcRules().glsl.at(f));
+    return t;
+}
+
 const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
     switch (set.kind) {
         case RuleSet::Kind::Blc: return blcRules().find(inst);

@@ -40,19 +40,57 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 
 const RuleTables& yb18Rules() {
     static const RuleTables tables = [] {
-        RuleTables t = blcRules();
+        // blc's rows where Yang & Barnes' closed forms are the same: sums, products and linear
+        // maps of independent operands, comparisons, cos, exp2, abs, sign, sqrt, max and min,
+        // mix, length, step; and the rows that move components, negate or combine
+        // probabilities. Theirs has no rule for log, log2, atan, atan2, ceil or round.
+        RuleTables t =
+            blcRows({Op::OpFNegate,
+                     Op::OpFAdd,
+                     Op::OpFSub,
+                     Op::OpFMul,
+                     Op::OpFDiv,
+                     Op::OpDot,
+                     Op::OpVectorTimesScalar,
+                     Op::OpMatrixTimesVector,
+                     Op::OpVectorTimesMatrix,
+                     Op::OpCompositeConstruct,
+                     Op::OpCompositeExtract,
+                     Op::OpCompositeInsert,
+                     Op::OpVectorShuffle,
+                     Op::OpCopyObject,
+                     Op::OpFOrdLessThan,
+                     Op::OpFOrdGreaterThan,
+                     Op::OpFOrdLessThanEqual,
+                     Op::OpFOrdGreaterThanEqual,
+                     Op::OpFUnordLessThan,
+                     Op::OpFUnordGreaterThan,
+                     Op::OpFUnordLessThanEqual,
+                     Op::OpFUnordGreaterThanEqual,
+                     Op::OpLogicalAnd,
+                     Op::OpLogicalOr,
+                     Op::OpLogicalNot,
+                     Op::OpLogicalEqual,
+                     Op::OpLogicalNotEqual,
+                     Op::OpFOrdEqual,
+                     Op::OpFUnordEqual,
+                     Op::OpFOrdNotEqual,
+                     Op::OpFUnordNotEqual},
+                    {GLSLstd450Cos, GLSLstd450Exp2, GLSLstd450FAbs, GLSLstd450FSign, GLSLstd450Sqrt,
+                     GLSLstd450InverseSqrt, GLSLstd450FMax, GLSLstd450FMin, GLSLstd450NMax,
+                     GLSLstd450NMin, GLSLstd450FMix, GLSLstd450Fma, GLSLstd450Length,
+                     GLSLstd450Normalize, GLSLstd450Step, GLSLstd450Degrees, GLSLstd450Radians});
         t.core[Op::OpFMod] = {"tent kernel", false, 50, modulo<kFract>};
         t.core[Op::OpSelect] = {"product rule", false, 10, select};
         t.glsl[GLSLstd450Fract] = {"tent kernel", false, 40, unary<kFract>};
         t.glsl[GLSLstd450Floor] = {"tent kernel", false, 40, unary<kFloor>};
         t.glsl[GLSLstd450FClamp] = {"Clark's maximum twice", false, 60, clamp<kClamp>};
+        t.glsl[GLSLstd450NClamp] = t.glsl[GLSLstd450FClamp];
         t.glsl[GLSLstd450SmoothStep] = {"Gaussian cubic of the clamp", false, 90,
                                         smoothstep<kSmoothStep>};
         t.glsl[GLSLstd450Exp] = {"log-normal", true, 8, unary<kExp>};  // on the whole line
         t.glsl[GLSLstd450Sin] = {"Gaussian closed form", true, 12, unary<kSin>};
         t.glsl[GLSLstd450Pow] = {"box kernel", false, 20, power<nullptr>};
-        t.glsl.erase(GLSLstd450Log);
-        t.glsl.erase(GLSLstd450Atan2);
         return t;
     }();
     return tables;

@@ -2,11 +2,14 @@
 // function (the arithmetic, conversion, composite, relational, logical and bit opcodes, and
 // every GLSL.std.450 instruction) has a blc rule or is marked deterministic only.
 #include "rules/rule_table.hpp"
+#include "ir/glsl_std_450_names.hpp"
+#include "rules/rule_sets.hpp"
 
 #include <spirv/unified1/GLSL.std.450.h>
 #include <catch2/catch.hpp>
 #include <spirv-tools/libspirv.hpp>
 
+#include <set>
 #include <string>
 
 using namespace blc;
@@ -35,5 +38,68 @@ TEST_CASE("every instruction has a blc rule or a deterministic-only mark", "[rul
         const bool hasRule = rules::findRule(RuleSet{}, inst) != nullptr;
         CHECK((hasRule || rules::deterministicOnly(inst) != nullptr));
         CHECK_FALSE((hasRule && rules::deterministicOnly(inst) != nullptr));  // not both
+    }
+}
+
+namespace {
+
+// The instructions for which `set` has blc's own rule (the same description, cost and
+// exactness), by name.
+std::set<std::string> sharedWithBlc(const char* set) {
+    const RuleSet derived = *ruleSetFromName(set);
+    std::set<std::string> shared;
+    auto same = [](const rules::Rule* a, const rules::Rule* b) {
+        return a != nullptr && b != nullptr && std::string(a->name) == b->name &&
+               a->cost == b->cost && a->exact == b->exact;
+    };
+    for (const auto& [op, rule] : rules::blcRules().core) {
+        ir::Instruction inst;
+        inst.opcode = op;
+        if (same(rules::findRule(derived, inst), &rule))
+            shared.insert(std::string("Op") + spvOpcodeString(static_cast<unsigned>(op)));
+    }
+    for (const auto& [number, rule] : rules::blcRules().glsl) {
+        ir::Instruction inst;
+        inst.opcode = spv::Op::OpExtInst;
+        inst.operands = {ir::id(1), ir::literal(number)};
+        if (same(rules::findRule(derived, inst), &rule)) shared.insert(ir::glslStd450Name(number));
+    }
+    return shared;
+}
+
+}  // namespace
+
+TEST_CASE("dorn and yb18 take blc's rules only where they say so", "[rules]") {
+    // Rows that move components, negate, or combine probabilities are blc's in every set.
+    const std::string structural =
+        "OpCompositeConstruct OpCompositeExtract OpCompositeInsert OpCopyObject OpFNegate "
+        "OpFOrdEqual OpFOrdNotEqual OpFUnordEqual OpFUnordNotEqual OpLogicalAnd OpLogicalEqual "
+        "OpLogicalNot OpLogicalNotEqual OpLogicalOr OpVectorShuffle ";
+    auto joined = [](const std::set<std::string>& names) {
+        std::string all;
+        for (const std::string& n : names) all += n + " ";
+        return all;
+    };
+    // Dorn's s(c a) = |c| sa is blc's scaling; everything else is Dorn's own.
+    CHECK(joined(sharedWithBlc("dorn")) == "Degrees " + structural + "Radians ");
+    // Yang & Barnes' closed forms that coincide with blc's (docs/rules.md §2).
+    CHECK(joined(sharedWithBlc("yb18")) ==
+          "Cos Degrees Exp2 FAbs FMax FMin FMix FSign Fma InverseSqrt Length NMax NMin Normalize "
+          "OpCompositeConstruct OpCompositeExtract OpCompositeInsert OpCopyObject OpDot OpFAdd "
+          "OpFDiv OpFMul OpFNegate OpFOrdEqual OpFOrdGreaterThan OpFOrdGreaterThanEqual "
+          "OpFOrdLessThan OpFOrdLessThanEqual OpFOrdNotEqual OpFSub OpFUnordEqual "
+          "OpFUnordGreaterThan OpFUnordGreaterThanEqual OpFUnordLessThan OpFUnordLessThanEqual "
+          "OpFUnordNotEqual OpLogicalAnd OpLogicalEqual OpLogicalNot OpLogicalNotEqual "
+          "OpLogicalOr OpMatrixTimesVector OpVectorShuffle OpVectorTimesMatrix "
+          "OpVectorTimesScalar Radians Sqrt Step ");
+    // Each of dorn's functions of one argument has a rule of its own.
+    for (const std::uint32_t f :
+         {GLSLstd450Exp2, GLSLstd450Log2, GLSLstd450Atan, GLSLstd450Ceil, GLSLstd450Round,
+          GLSLstd450NMin, GLSLstd450NMax, GLSLstd450NClamp}) {
+        INFO(ir::glslStd450Name(f));
+        ir::Instruction inst;
+        inst.opcode = spv::Op::OpExtInst;
+        inst.operands = {ir::id(1), ir::literal(f)};
+        CHECK(rules::findRule(*ruleSetFromName("dorn"), inst) != nullptr);
     }
 }
