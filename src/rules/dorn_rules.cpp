@@ -198,15 +198,16 @@ const RuleTables& dornRules() {
         for (const std::uint32_t f :
              {GLSLstd450Sin, GLSLstd450Cos, GLSLstd450Exp, GLSLstd450FAbs, GLSLstd450FSign,
               GLSLstd450Sqrt, GLSLstd450InverseSqrt, GLSLstd450Fract, GLSLstd450Floor,
-              GLSLstd450Ceil, GLSLstd450Round, GLSLstd450RoundEven, GLSLstd450Exp2,
-              GLSLstd450FClamp, GLSLstd450NClamp, GLSLstd450SmoothStep, GLSLstd450Pow})
+              GLSLstd450Exp2, GLSLstd450FClamp, GLSLstd450NClamp, GLSLstd450SmoothStep,
+              GLSLstd450Pow})
             t.glsl[f] = library(closedFormMean);
         t.glsl[GLSLstd450Step] = library(step);
         for (const std::uint32_t f :
              {GLSLstd450FMax, GLSLstd450FMin, GLSLstd450NMax, GLSLstd450NMin})
             t.glsl[f] = library(extremum);
         for (const std::uint32_t f :
-             {GLSLstd450Log, GLSLstd450Log2, GLSLstd450Atan, GLSLstd450Atan2})
+             {GLSLstd450Log, GLSLstd450Log2, GLSLstd450Atan, GLSLstd450Atan2, GLSLstd450Ceil,
+              GLSLstd450Round, GLSLstd450RoundEven})
             t.glsl[f] = arithmetic(atMean);
         t.glsl[GLSLstd450Length] = arithmetic(length);
         t.glsl[GLSLstd450Normalize] = arithmetic(atMean);

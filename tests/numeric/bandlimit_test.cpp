@@ -110,9 +110,10 @@ void checkExactRules(const char* rules, const std::vector<std::string>& replaced
 
 TEST_CASE("the exact rules agree with quadrature", "[lavapipe]") { checkExactRules("blc", {}); }
 
-// yb18 shares blc's closed forms except where it has rules of its own.
+// yb18 shares blc's closed forms except where it has rules of its own (fract, floor, clamp,
+// smoothstep, select) or none (ceil, round).
 TEST_CASE("yb18's exact rules agree with quadrature", "[lavapipe]") {
-    checkExactRules("yb18", {"fract", "floor", "clamp", "smoothstep", "?"});
+    checkExactRules("yb18", {"fract", "floor", "ceil", "round", "clamp", "smoothstep", "?"});
 }
 
 TEST_CASE("yb18's tent rules agree with tent quadrature", "[lavapipe]") {
