@@ -17,12 +17,24 @@ float shade(vec2 p) {
 // CHECK-LABEL: ; ---- after eliminate-dead-branches ----
 // CHECK: OpSelectionMerge
 // CHECK-LABEL: ; ---- after flatten-branches ----
+// The function, up to the next step's dump: no branch anywhere in it, and no "and" in any of the
+// gaps between the conditions and the selects that use them, where one would go.
+// CHECK: %main = OpFunction
 // CHECK-NOT: OpBranchConditional
 // CHECK-NOT: OpLogicalAnd
 // CHECK: [[OUTER:%[0-9]+]] = OpFOrdGreaterThan %bool {{%[0-9]+}} %float_1
+// CHECK-NOT: OpBranchConditional
+// CHECK-NOT: OpLogicalAnd
 // CHECK: [[INNER:%[0-9]+]] = OpFOrdGreaterThan %bool {{%[0-9]+}} %float_2
+// CHECK-NOT: OpBranchConditional
+// CHECK-NOT: OpLogicalAnd
 // CHECK: [[IN:%[0-9]+]] = OpSelect %float [[INNER]]
+// CHECK-NOT: OpBranchConditional
+// CHECK-NOT: OpLogicalAnd
 // CHECK: OpSelect %float [[OUTER]] [[IN]]
 // CHECK-NOT: OpLabel
+// CHECK-NOT: OpLogicalAnd
 // CHECK: OpReturn
 // CHECK-NEXT: OpFunctionEnd
+// CHECK-NOT: OpLogicalAnd
+// CHECK-LABEL: ; ---- after simplify-instructions ----
