@@ -1,16 +1,27 @@
 # blc_cli_test(NAME EXIT CODE ARGS a b ... [STDIN file] [STDOUT re] [STDERR re] [LINES n]
 #              [EXISTS file [EXISTS_MATCH re]] [ABSENT file] [FRESH dir] [MAKES fixture]
-#              [NEEDS fixture] [ENV VAR=value])
+#              [NEEDS fixture] [ENV VAR=value] [NUMBERS bound...]
+#              [OTHER a b ... [EQUAL i...|all] [DIFFERENT i...|all] [LESS i...]])
+# NUMBERS bounds the numbers on stdout, one bound each: '*', 'REF+-TOL', 'LO..HI' or the number.
+# OTHER runs blc a second time (same stdin) and compares the numbers of the two stdouts by index
+# (from 0).
 # Commands that run shaders do so with the Vulkan validation layer on.
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_out})
 function(blc_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS;ENV" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS;ENV"
+                        "ARGS;NUMBERS;OTHER;EQUAL;DIFFERENT;LESS" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   set(defs -DBLC=$<TARGET_FILE:blc_cli> -DARGS=${args} -DEXIT=${T_EXIT})
   foreach(key STDIN STDOUT STDERR LINES EXISTS EXISTS_MATCH ABSENT FRESH)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  foreach(key NUMBERS OTHER EQUAL DIFFERENT LESS)
+    if(DEFINED T_${key})
+      string(REPLACE ";" "|" joined "${T_${key}}")
+      list(APPEND defs "-D${key}=${joined}")
     endif()
   endforeach()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake
@@ -191,10 +202,11 @@ add_test(NAME cli.bench_smoke
 # Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
 blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
   STDOUT "lighting.glsl:22: OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n[^\n]*FMax  range \\[0, 1.00001\\][^\n]*\n[^\n]*Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
-# The benchmark's variant names the specular line of the scenes' lighting.
+# The benchmark's variant names the specular line of the scenes' lighting: its three varying
+# instructions (in a row in the report) take li20:taylor, and every other line keeps blc.
 blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
   --variant bench/specular_taylor.json --report
-  STDOUT "shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor")
+  STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions:\n(  [^\n]*' of blc \\([^\n]*\n)+(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)  shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*' of blc \\([^\n]*\n)+$")
 # The kernel figure: Rule #1's truncated Gaussian errs by about 0.016 on exp(-x^2), the whole
 # line's Gaussian by 0.09 (see the clamped-domain test).
 blc_cli_test(bench_kernels EXIT 0 ARGS bench --kernels -o ${cli_out}/kernels
@@ -209,8 +221,14 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
   STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
-# The worked example (exact 0.4192): blc's truncated Gaussian, the renormalised box (0.4215,
-# docs/rules.md), Rules #2 and #3, and the Gaussian of yb18 for line 3 alone.
+# The worked example, exp(-x^2) at m = 1, v = 1/4 (docs/rules.md; exact 0.4192033). Its varying
+# instructions are all on line 3, so --rule-at of line 3 acts as --rules would: blc's truncated
+# Gaussian, the renormalised box (0.4215), the tent and Rules #2 and #3 (0.3856, 0.4044, 0.4598),
+# and yb18, which composes x^2's Gaussian with exp: the log-normal E = e^(-0.6875) = 0.50283158,
+# V = e^(-0.25) - e^(-1.375) = 0.52596119 (float32: a few ulp of exponentials below 1; 1e-6
+# covers them).
+set(yb18_mean 0.50283158+-1e-6)
+set(yb18_var 0.52596119+-1e-6)
 blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   STDIN ${points}/worked_example.txt STDOUT "^0.4189[67][0-9]* ")
 blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
@@ -220,19 +238,59 @@ blc_cli_test(rule_at_tent EXIT 0 ARGS eval ${points}/worked_example.glsl --mode 
 blc_cli_test(rule_at_taylor EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=li20:taylor STDIN ${points}/worked_example.txt STDOUT "^0.45984[0-9]* ")
 blc_cli_test(rule_at_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+  --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var}
+  OTHER eval ${points}/worked_example.glsl --mode bandlimited --rules yb18 EQUAL all)
 blc_cli_test(rule_at_unused EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:9=yb18 STDIN ${points}/worked_example.txt
   STDERR "^worked_example.glsl:9: warning: --rule-at names a line where no instruction varies; it has no effect\n$")
+# FILE matches the end of a source path at a '/' (README): 'ample.glsl' is the end of
+# 'worked_example.glsl' but not at a '/', and names no file.
+blc_cli_test(rule_at_not_at_slash EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at ample.glsl:3=yb18 STDIN ${points}/worked_example.txt
+  STDERR "^ample.glsl:3: warning: --rule-at names a line where no instruction varies; it has no effect\n$"
+  OTHER eval ${points}/worked_example.glsl --mode bandlimited EQUAL all)
 blc_cli_test(rule_at_malformed EXIT 1 ARGS compile ${points}/worked_example.glsl --rule-at line3=yb18
   LINES 1 STDERR "option '--rule-at' takes FILE:LINE=SET")
-# Variant files: one line's rules, the whole shader's, and malformed files.
+# Per line: lines.glsl has exp(-x^2) of three components of equal moments (lines.txt: m = 1,
+# v = 1/4, the worked example) on line 5 and line 6 of lines.glsl and on line 5 of
+# lines_lib.glsl, which it includes; results a, b, c, then their variances. A line that --rule-at
+# names takes yb18's closed form (above); every other line prints what the run without it prints,
+# digit for digit (the same instructions under the same rules). So the set must not reach the
+# other lines, nor the other file's line of the same number, nor be ignored.
+blc_cli_test(rule_at_one_line EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at lines.glsl:5=yb18 STDIN ${points}/lines.txt NUMBERS ${yb18_mean} * * ${yb18_var} * *
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 1 2 4 5)
+blc_cli_test(rule_at_included_file EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at lines_lib.glsl:5=yb18 STDIN ${points}/lines.txt NUMBERS * * ${yb18_mean} * * ${yb18_var}
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 0 1 3 4)
+blc_cli_test(rule_at_directory EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at points/lines.glsl:6=yb18 STDIN ${points}/lines.txt NUMBERS * ${yb18_mean} * * ${yb18_var} *
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 0 2 3 5)
+# The first --rule-at that matches a line decides (README).
+blc_cli_test(rule_at_first_decides EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at lines.glsl:5=yb18 --rule-at points/lines.glsl:5=li20:box STDIN ${points}/lines.txt
+  NUMBERS ${yb18_mean} * * ${yb18_var} * * OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 1 2 4 5)
+# Variant files: one line's rules, the whole shader's, and malformed files. The command line's
+# --rules replaces the file's "rules", and its --rule-at goes before the file's "at" entries
+# (README: "the first entry matching an instruction's line decides, command-line --rule-at
+# first"), so a line that both name takes the command line's set.
 blc_cli_test(variant_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/worked_example_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+  --variant ${points}/worked_example_yb18.json STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var})
 blc_cli_test(variant_shader EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/all_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+  --variant ${points}/all_yb18.json STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var})
 blc_cli_test(variant_overridden EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/all_yb18.json --rules li20:box STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+  --variant ${points}/all_yb18.json --rules li20:box STDIN ${points}/worked_example.txt
+  OTHER eval ${points}/worked_example.glsl --mode bandlimited --rules li20:box EQUAL all)
+blc_cli_test(variant_one_line EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/lines_yb18.json STDIN ${points}/lines.txt NUMBERS ${yb18_mean} * * ${yb18_var} * *
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 1 2 4 5)
+blc_cli_test(variant_rule_at_first EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/lines_yb18.json --rule-at lines.glsl:5=li20:box STDIN ${points}/lines.txt
+  OTHER eval ${points}/lines.glsl --mode bandlimited --rule-at lines.glsl:5=li20:box EQUAL all)
+# lines_mixed.json: yb18 for the shader, blc for line 6; --rule-at gives line 5 blc again.
+blc_cli_test(variant_rules_and_rule_at EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/lines_mixed.json --rule-at lines.glsl:5=blc STDIN ${points}/lines.txt
+  NUMBERS * * ${yb18_mean} * * ${yb18_var} OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 0 1 3 4)
 blc_cli_test(variant_no_line EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_no_line.json
   LINES 2 STDERR "^tests/cli/points/variant_no_line.json: error: entry 1 of \"at\": it needs \"file\" \\(a string\\), \"line\" \\(from 1\\) and \"rules\"\n")
 blc_cli_test(variant_not_json EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_not_json.json
