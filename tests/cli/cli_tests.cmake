@@ -178,23 +178,25 @@ blc_cli_test(render_cache_reads EXIT 0 ARGS render ${demo} --mode groundtruth --
 blc_cli_test(compile_exact EXIT 0 ARGS compile ${demo} --exact -S -o - STDOUT "OpDecorate %[0-9a-z_]+ NoContraction")
 blc_cli_test(smooth_eval EXIT 0 ARGS eval tests/corpus/bandlimit/two_inputs.glsl --mode bandlimited --smooth t
   STDIN ${points}/two_inputs_smooth_t.txt STDOUT "^4.5 2.25\n$")
-# M p: blc's variance through the squared entries (4 vx, vx + 9 vy); Dorn's deviations through
-# |M|: (2 sqrt(vx), sqrt(vx) + 3 sqrt(vy)), squared.
+# M p: blc's variance through the squared entries (4 vx, vx + 9 vy) = (2, 2.75); Dorn's
+# deviations through |M|: (2 sqrt(vx), sqrt(vx) + 3 sqrt(vy)), squared: (2, 4.8713203). blc
+# carries deviations too (sqrt(v)^2 rounds: 1.99999988): float32 rounds the square root, the
+# product and the square each by half an ulp, so within 4 ulp relative (2.4e-7) of the value.
 blc_cli_test(linear_map_blc EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited
-  STDIN ${points}/linear_map.txt STDOUT "^2 4 (2|1.9999998[0-9]*) 2.75\n$")  # sqrt(v)^2 rounds
+  STDIN ${points}/linear_map.txt STDOUT "^[^ ]+ [^ ]+ [^ ]+ [^ ]+\n$" NUMBERS 2 4 2+-5e-7 2.75+-7e-7)
 # Correlated factors: blc's product is exact (m (2 - m) - v, variance 0.033), blc:independent's
 # misses the covariance, and --rule-at switches it for one line. Each value exact to within
 # 5e-6, far below the 0.055 that tells the two apart.
 blc_cli_test(correlated_product EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
-  STDIN ${points}/correlated.txt STDOUT "^0\\.822(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.03(29[5-9][0-9]*|30[0-4][0-9]*|3)\n$")
+  STDIN ${points}/correlated.txt NUMBERS 0.8225+-5e-6 0.033+-5e-6)
 blc_cli_test(independent_product EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
   --rules blc:independent STDIN ${points}/correlated.txt
-  STDOUT "^0\\.877(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.126(49[5-9][0-9]*|50[0-4][0-9]*|5)\n$")
+  NUMBERS 0.8775+-5e-6 0.1265+-5e-6)
 blc_cli_test(independent_at_line EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
   --rule-at correlated.glsl:3=blc:independent STDIN ${points}/correlated.txt
-  STDOUT "^0\\.877(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.126(49[5-9][0-9]*|50[0-4][0-9]*|5)\n$")
+  NUMBERS 0.8775+-5e-6 0.1265+-5e-6)
 blc_cli_test(linear_map_dorn EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited --rules dorn
-  STDIN ${points}/linear_map.txt STDOUT "^2 4 1.9999998[0-9]* 4.871320[0-9]*\n$")
+  STDIN ${points}/linear_map.txt STDOUT "^[^ ]+ [^ ]+ [^ ]+ [^ ]+\n$" NUMBERS 2 4 2+-5e-7 4.8713203+-1.2e-6)
 add_test(NAME cli.bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
@@ -207,10 +209,20 @@ blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.gl
 blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
   --variant bench/specular_taylor.json --report
   STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions:\n(  [^\n]*' of blc \\([^\n]*\n)+(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)  shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*' of blc \\([^\n]*\n)+$")
-# The kernel figure: Rule #1's truncated Gaussian errs by about 0.016 on exp(-x^2), the whole
-# line's Gaussian by 0.09 (see the clamped-domain test).
+# The kernel figure: the largest error over the 121 means m = -3, -2.95, ..., 3 at v = 1/4, printed
+# to 3 significant digits. Computed independently in double precision from the closed forms
+# (yb18: x^2's Gaussian composed with exp or sin; the box: docs/rules.md's renormalised box,
+# cut at the bound and widened on the far side; exact: E[e^(-kX^2)] = (1 + 2kv)^(-1/2)
+# e^(-k m^2 / (1 + 2kv)), E[sin X^2] = Im (1 - 2iv)^(-1/2) e^(i m^2 / (1 - 2iv))), the
+# errors are 0.0914794, 0.778714 and 0.172776 (yb18), 0.0305249, 0.0351778 and 0.270372 (box):
+# each within half a unit in its third significant digit, and float32's 1e-6 more. Rule #1's
+# truncated Gaussian errs by 0.0148664 at m = +-1.8 (the fit computed independently, which the
+# runtime matches to 2e-8 there), so its largest error is at least that; and below yb18's.
 blc_cli_test(bench_kernels EXIT 0 ARGS bench --kernels -o ${cli_out}/kernels
-  STDOUT "\\| function \\| li20 \\| li20:box \\| li20:tent \\| yb18 \\|\n\\|---\\|---\\|---\\|---\\|---\\|\n\\| exp\\(-\\(x \\* x\\)\\) \\| 0.01[5-8][0-9]* \\| [^|]* \\| [^|]* \\| 0.09[0-9]* \\|\n")
+  STDOUT "\\| function \\| li20 \\| li20:box \\| li20:tent \\| yb18 \\|\n\\|---\\|---\\|---\\|---\\|---\\|\n\\| exp\\(-\\(x \\* x\\)\\) \\|[^\n]*\n\\| exp\\(-2.0 \\* \\(x \\* x\\)\\) \\|[^\n]*\n\\| sin\\(x \\* x\\) \\|"
+  NUMBERS 0.0148..0.0915 0.0305249+-6e-5 * 0.0914794+-6e-5
+          * 0.0351778+-6e-5 * 0.778714+-6e-4
+          * 0.270372+-6e-4 * 0.172776+-6e-4)
 blc_cli_test(bench_kernels_no_shaders EXIT 1 ARGS bench --kernels shaders/default.glsl -o ${cli_out}/k
   LINES 1 STDERR "bench --kernels takes no shaders")
 blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
@@ -222,17 +234,25 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
 # The worked example, exp(-x^2) at m = 1, v = 1/4 (docs/rules.md; exact 0.4192033). Its varying
-# instructions are all on line 3, so --rule-at of line 3 acts as --rules would: blc's truncated
-# Gaussian, the renormalised box (0.4215), the tent and Rules #2 and #3 (0.3856, 0.4044, 0.4598),
-# and yb18, which composes x^2's Gaussian with exp: the log-normal E = e^(-0.6875) = 0.50283158,
-# V = e^(-0.25) - e^(-1.375) = 0.52596119 (float32: a few ulp of exponentials below 1; 1e-6
-# covers them).
+# instructions are all on line 3, so --rule-at of line 3 acts as --rules would.
+# - blc's rule is Rule #1's truncated Gaussian (x^2 is bounded below by 0): the N(mu, s^2) whose
+#   truncation to (-inf, 0] has -x^2's moments -1.25 and 1.125, fitted independently in double
+#   precision, has E[e^U] = 0.4189153 (the method errs by -2.9e-4). The runtime's normal tail
+#   (Abramowitz & Stegun 7.1.26, error below 1.5e-7 in erfc) has Phi(-3.35) = 4.0e-4, which the
+#   mean divides by, to 1.9e-4 relative: within 8e-5.
+# - li20:box: the renormalised box on [-1.25 - 2.7, -1.25 + 1.25] (cut at the bound 0, the far
+#   side widened to keep the variance: 2.7 x 1.25 = 3 x 1.125) averages e^x to 0.42148773, its
+#   variance 0.07811101 (float32: a few ulp of exponentials below 1; 1e-6 covers them).
+# - yb18 composes x^2's Gaussian with exp: the log-normal E = e^(-0.6875) = 0.50283158,
+#   V = e^(-0.25) - e^(-1.375) = 0.52596119 (to 1e-6 likewise).
+# - The tent and Rules #2 and #3, as docs/rules.md states them (0.3856, 0.4044, 0.4598).
 set(yb18_mean 0.50283158+-1e-6)
 set(yb18_var 0.52596119+-1e-6)
 blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  STDIN ${points}/worked_example.txt STDOUT "^0.4189[67][0-9]* ")
+  STDIN ${points}/worked_example.txt NUMBERS 0.4189153+-8e-5 *)
 blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+  --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt
+  NUMBERS 0.42148773+-1e-6 0.07811101+-1e-6)
 blc_cli_test(rule_at_tent EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=li20:tent STDIN ${points}/worked_example.txt STDOUT "^0.3856[0-9]* ")
 blc_cli_test(rule_at_taylor EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
