@@ -37,25 +37,77 @@ foreach(row ${rows})
     message(FATAL_ERROR "a row without 16 fields: ${row}")
   endif()
 endforeach()
-# error_over_original is the variant's rms_8bit over the original's in the same scene, and blc
-# is no worse than the unfiltered shader on the smoke scenes (it is 3-5 times better).
+# The values, as the README's table of results.csv states them: rms and rms_8bit are errors of
+# values clamped to [0, 1], so in [0, 1]; psnr_db is 20 log10(1 / rms) (rms printed to 6
+# decimals and psnr to 3: within 0.001 above an rms of 0.01); spp is 1 for the original, N for
+# ssN and 0 for a variant; time_ratio is 1 for the original (its frame time over its own);
+# pareto and equal_error_reached are 0 or 1; error_over_original is empty but for variants,
+# where it is their rms_8bit over the original's in the scene (printed to 3 decimals: within
+# 0.002 of the original's rms_8bit, four times the rounding). blc is no worse than the
+# unfiltered shader on the smoke scenes (it is 3-5 times better), and 64 samples of
+# supersampling are better than none.
 foreach(row ${rows})
+  if(row STREQUAL header)
+    continue()
+  endif()
   string(REPLACE "," ";" fields "${row}")
   list(GET fields 0 scene)
   list(GET fields 1 method)
+  list(GET fields 2 spp)
+  list(GET fields 3 rms)
   list(GET fields 4 error)
+  list(GET fields 5 psnr)
+  list(GET fields 7 time_ratio)
+  list(GET fields 9 pareto)
+  list(GET fields 13 reached)
+  list(GET fields 15 ratio)
+  foreach(value IN ITEMS ${rms} ${error})
+    if(NOT value MATCHES "^(0(\\.[0-9]+)?|1(\\.0+)?)$")
+      message(FATAL_ERROR "${scene} ${method}: error ${value} is not a number in [0, 1]: ${row}")
+    endif()
+  endforeach()
+  execute_process(COMMAND awk "BEGIN { p = 20 * log(1 / ${rms}) / log(10); exit !((p - ${psnr}) ^ 2 < 0.001 ^ 2) }"
+                  RESULT_VARIABLE bad)
+  if(bad)
+    message(FATAL_ERROR "${scene} ${method}: psnr ${psnr} dB is not 20 log10(1 / ${rms})")
+  endif()
+  if(NOT pareto MATCHES "^[01]$")
+    message(FATAL_ERROR "${scene} ${method}: pareto is ${pareto}, not 0 or 1")
+  endif()
   if(method STREQUAL "original")
     set(original_${scene} ${error})
-  elseif(method STREQUAL "blc")
-    list(GET fields 15 ratio)
-    # CMake has no float arithmetic: awk checks ratio <= 1 and ratio x original = error.
+    set(original_rms_${scene} ${rms})
+    if(NOT spp STREQUAL "1" OR NOT time_ratio STREQUAL "1.000" OR NOT ratio STREQUAL "")
+      message(FATAL_ERROR "the original of ${scene}: spp ${spp}, time_ratio ${time_ratio}, "
+                          "error_over_original '${ratio}' (expected 1, 1.000 and none)")
+    endif()
+  elseif(method MATCHES "^ss([0-9]+)$")
+    if(NOT spp STREQUAL CMAKE_MATCH_1 OR NOT ratio STREQUAL "")
+      message(FATAL_ERROR "${scene} ${method}: spp ${spp}, error_over_original '${ratio}'")
+    endif()
+    set(${method}_rms_${scene} ${rms})
+  else()
+    if(NOT spp STREQUAL "0" OR NOT reached MATCHES "^[01]$")
+      message(FATAL_ERROR "${scene} ${method}: spp ${spp}, equal_error_reached ${reached}")
+    endif()
+    # CMake has no float arithmetic: awk checks ratio x original = error, and ratio <= 1 for blc.
+    set(best 1)
+    if(method STREQUAL "blc")
+      set(best "r <= 1.0")
+    endif()
     execute_process(COMMAND awk "BEGIN { r = ${ratio}; o = ${original_${scene}}; e = ${error};
-                                         exit !(r <= 1.0 && (r * o - e) ^ 2 < (0.002 * o) ^ 2) }"
+                                         exit !(${best} && (r * o - e) ^ 2 < (0.002 * o) ^ 2) }"
                     RESULT_VARIABLE bad)
     if(bad)
-      message(FATAL_ERROR "blc on ${scene}: error ${error}, original ${original_${scene}}, "
+      message(FATAL_ERROR "${method} on ${scene}: error ${error}, original ${original_${scene}}, "
                           "error_over_original ${ratio}")
     endif()
+  endif()
+endforeach()
+foreach(scene checkerboard_none checkerboard_ripples)
+  execute_process(COMMAND awk "BEGIN { exit !(${ss64_rms_${scene}} < ${original_rms_${scene}}) }" RESULT_VARIABLE bad)
+  if(bad)
+    message(FATAL_ERROR "${scene}: 64 samples err by ${ss64_rms_${scene}}, the original by ${original_rms_${scene}}")
   endif()
 endforeach()
 

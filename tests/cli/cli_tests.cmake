@@ -59,8 +59,14 @@ blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/in
 blc_cli_test(bandlimit_fallback EXIT 0 ARGS compile tests/corpus/bandlimit/integer_hash.glsl --fallback=mean
   -o ${cli_out}/hash_fallback.spv EXISTS ${cli_out}/hash_fallback.spv
   STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: warning: no band-limiting rule for OpConvertFToS of a varying value; evaluated at the mean \\(--fallback=mean\\)\n")
+# The band-limited checkerboard and its dorn variant, with the original and ground truth to judge
+# them by (compare_bandlimited, compare_rules below).
 blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --size 48x32
-  -o ${cli_out}/bandlimited.png EXISTS ${cli_out}/bandlimited.png)
+  -o ${cli_out}/bandlimited.exr EXISTS ${cli_out}/bandlimited.exr MAKES checker)
+blc_cli_test(render_checker_original EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode original --size 48x32
+  -o ${cli_out}/checker_original.exr EXISTS ${cli_out}/checker_original.exr MAKES checker)
+blc_cli_test(render_checker_truth EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode groundtruth --spp 64
+  --size 48x32 -o ${cli_out}/checker_truth.exr EXISTS ${cli_out}/checker_truth.exr MAKES checker)
 blc_cli_test(write_binary EXIT 0 ARGS compile ${demo} -o ${cli_out}/demo.spv EXISTS ${cli_out}/demo.spv)
 blc_cli_test(write_assembly EXIT 0 ARGS compile ${demo} -S -o ${cli_out}/demo.spvasm
   EXISTS ${cli_out}/demo.spvasm EXISTS_MATCH "OpDecorate %shade_bl LinkageAttributes \"shade_bl\" Export")
@@ -85,7 +91,17 @@ blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_input
 blc_cli_test(smooth_export EXIT 0 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,t -S -o -
   STDOUT "%shade_bl = OpFunction %float None %[0-9]+\n( *OpNoLine\n)? *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpLabel")
 blc_cli_test(render_rules EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --rules dorn
-  --size 48x32 -o ${cli_out}/dorn.png EXISTS ${cli_out}/dorn.png)
+  --size 48x32 -o ${cli_out}/dorn.exr EXISTS ${cli_out}/dorn.exr MAKES checker)
+# Band-limiting filters the checkerboard's aliasing: nearer ground truth than the original in rms,
+# rms_8bit and max_abs (0.15 against 0.35 in rms, with truth's own noise about 0.035).
+blc_cli_test(compare_bandlimited EXIT 0 ARGS compare ${cli_out}/bandlimited.exr ${cli_out}/checker_truth.exr
+  NEEDS checker OTHER compare ${cli_out}/checker_original.exr ${cli_out}/checker_truth.exr LESS 0 1 3)
+# --rules dorn changes the image (were it ignored, the rms would print as 0.000000), and it too
+# is nearer ground truth than the original.
+blc_cli_test(compare_rules EXIT 0 ARGS compare ${cli_out}/dorn.exr ${cli_out}/bandlimited.exr NEEDS checker
+  NUMBERS 0.000001..1 * * *)
+blc_cli_test(compare_rules_truth EXIT 0 ARGS compare ${cli_out}/dorn.exr ${cli_out}/checker_truth.exr
+  NEEDS checker OTHER compare ${cli_out}/checker_original.exr ${cli_out}/checker_truth.exr LESS 0 1 3)
 blc_cli_test(assembly_to_stdout EXIT 0 ARGS compile ${demo} -S -o - STDOUT "OpFunctionEnd\n$")
 blc_cli_test(entry_option EXIT 0 ARGS compile tests/corpus/include/other_entry.glsl --entry pattern
   STDOUT "entry: pattern")
@@ -112,7 +128,12 @@ blc_cli_test(render_small EXIT 0 ARGS render ${demo} --mode supersample --spp 4 
 blc_cli_test(render_time EXIT 0 ARGS render ${demo} --mode supersample --spp 4 --size 32x16 --time -o ${cli_out}/t.png
   STDOUT "^time: [0-9.]+ ms per frame, [0-9.]+ ns per pixel \\(supersample, median of 7 warm dispatches on llvmpipe")
 blc_cli_test(render_scene EXIT 0 ARGS render shaders/circles_ripples.glsl -DHEIGHT_SCALE=3.0 --mode original
-  --size 48x32 -o ${cli_out}/circles.png EXISTS ${cli_out}/circles.png)
+  --size 48x32 -o ${cli_out}/circles.png EXISTS ${cli_out}/circles.png MAKES scene)
+blc_cli_test(render_scene_default EXIT 0 ARGS render shaders/circles_ripples.glsl --mode original
+  --size 48x32 -o ${cli_out}/circles_default.png EXISTS ${cli_out}/circles_default.png MAKES scene)
+# -DHEIGHT_SCALE=3.0 reaches the scene's include (the default is 1): the images differ.
+blc_cli_test(compare_define EXIT 0 ARGS compare ${cli_out}/circles.png ${cli_out}/circles_default.png NEEDS scene
+  NUMBERS 0.000001..1 * * *)
 blc_cli_test(render_bad_size EXIT 1 ARGS render ${demo} --mode original --size 48x0 -o ${cli_out}/x.png
   LINES 1 STDERR "option '--size' needs WIDTHxHEIGHT, such as 480x320, not '48x0'")
 blc_cli_test(render_bad_spp EXIT 1 ARGS render ${demo} --mode supersample --spp 0 -o ${cli_out}/x.png
@@ -152,8 +173,16 @@ blc_cli_test(compile_rejects_render_option EXIT 1 ARGS compile ${demo} --spp 4 L
 
 blc_cli_test(eval_original EXIT 0 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/affine.txt
   STDOUT "^5 2\n-1 -0.375\n0.5 0\n$")
+# Ground truth prints the means, then their standard errors. At (0.5, -0.75) with variances 1/4,
+# x + 2y ~ N(-1, 1.25), and xy has mean -0.375 and variance 0.5^2/4 + 0.75^2/4 + 1/16 = 0.265625.
+# Independent samples would give standard errors sigma / sqrt(256) = 0.0699 and 0.0322 (the
+# Halton points do better): the means lie within 4 of those of the exact values, and each
+# printed standard error is above 0 (the samples differ) and below 1.5 times those (its 16 batches
+# estimate it to about 18%, so 1.5 is 2.8 such errors above; the lower bound and a missing
+# division by sqrt(16), 4 times larger, are far outside).
 blc_cli_test(eval_groundtruth EXIT 0 ARGS eval ${points}/affine.glsl --mode groundtruth --spp 256 STDIN ${points}/affine.txt
-  STDOUT "^5 2 0 0\n[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n0.5 0 0 0\n$")
+  STDOUT "^[^\n]*\n[^\n]*\n[^\n]*\n$"
+  NUMBERS 5 2 0 0  -1+-0.2795 -0.375+-0.1289 0.000001..0.1048 0.000001..0.0483  0.5 0 0 0)
 blc_cli_test(eval_float_input EXIT 0 ARGS eval tests/corpus/normalize/28_scalar_input.glsl --mode supersample STDIN ${points}/scalar.txt
   STDOUT "^[0-9.e-]+\n[0-9.e-]+\n$")
 blc_cli_test(eval_malformed EXIT 1 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/malformed.txt
@@ -163,6 +192,27 @@ blc_cli_test(compare_same EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}
   STDOUT "^rms 0.000000\nrms_8bit 0.000000\npsnr inf dB\nmax_abs 0.000000\n$")
 blc_cli_test(compare_heatmap EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/truth.exr --heatmap ${cli_out}/heat.png
   NEEDS images EXISTS ${cli_out}/heat.png STDOUT "^rms 0.[0-9]+\nrms_8bit 0.[0-9]+\npsnr [0-9.]+ dB\nmax_abs 0.[0-9]+\n$")
+# The heatmap's colours (README: black-red-yellow-white, white at --heatmap-max): black against
+# mid-grey errs by 0.5 in every pixel and channel, which is white at the default 0.25 and, at
+# --heatmap-max 1, halfway along: red and half green. Each heatmap equals a constant image of that
+# colour (both PNG, rounded alike): rms 0.
+blc_cli_test(render_black EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=0.0 --mode original --size 8x4
+  -o ${cli_out}/black.exr EXISTS ${cli_out}/black.exr MAKES colours)
+blc_cli_test(render_grey EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=0.5 --mode original --size 8x4
+  -o ${cli_out}/grey.exr EXISTS ${cli_out}/grey.exr MAKES colours)
+blc_cli_test(render_white EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=1.0 --mode original --size 8x4
+  -o ${cli_out}/white.png EXISTS ${cli_out}/white.png MAKES colours)
+blc_cli_test(render_orange EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=1.0,0.5,0.0 --mode original
+  --size 8x4 -o ${cli_out}/orange.png EXISTS ${cli_out}/orange.png MAKES colours)
+blc_cli_test(compare_heatmap_white EXIT 0 ARGS compare ${cli_out}/black.exr ${cli_out}/grey.exr
+  --heatmap ${cli_out}/heat_white.png EXISTS ${cli_out}/heat_white.png NEEDS colours MAKES heatmaps
+  NUMBERS 0.5 * * 0.5)
+blc_cli_test(compare_heatmap_half EXIT 0 ARGS compare ${cli_out}/black.exr ${cli_out}/grey.exr --heatmap-max 1
+  --heatmap ${cli_out}/heat_half.png EXISTS ${cli_out}/heat_half.png NEEDS colours MAKES heatmaps)
+blc_cli_test(heatmap_white EXIT 0 ARGS compare ${cli_out}/heat_white.png ${cli_out}/white.png NEEDS heatmaps
+  NUMBERS 0 0 * 0)
+blc_cli_test(heatmap_half EXIT 0 ARGS compare ${cli_out}/heat_half.png ${cli_out}/orange.png NEEDS heatmaps
+  NUMBERS 0 0 * 0)
 blc_cli_test(compare_shapes_differ EXIT 1 ARGS compare ${cli_out}/original.png ${cli_out}/small.png NEEDS images
   STDERR "the images differ in shape: 48x32x3 and 24x16x3")
 blc_cli_test(compare_unreadable EXIT 1 ARGS compare no/such.png ${cli_out}/original.png NEEDS images
