@@ -187,6 +187,13 @@ blc_cli_test(eval_float_input EXIT 0 ARGS eval tests/corpus/normalize/28_scalar_
   STDOUT "^[0-9.e-]+\n[0-9.e-]+\n$")
 blc_cli_test(eval_malformed EXIT 1 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/malformed.txt
   STDOUT "^$" STDERR "^<stdin>:2: error: expected 4 numbers \\(2 means, then 2 variances, for vec2 shade\\(vec2\\)\\), found 3\n<stdin>:3: error: not a number in '1 2 x 0'\n<stdin>:4: error: a variance is negative or not a number\n3 errors generated.\n$")
+# --fallback=mean (README): at the means pow(2, 3) = 8 and pow(3, 3) = 27, and Dorn's variance,
+# the square of the varying operands' mean deviation: ((0.2 + 0.3) / 2)^2 = 0.0625 for both
+# operands varying, 0.3^2 = 0.09 for the exponent alone. Float32: pow within a few ulp (4 ulp of
+# 8 and of 27: 4e-6, 8e-6), the variances' square roots and squares 4 ulp (2e-8, 3e-8).
+blc_cli_test(fallback_variance EXIT 0 ARGS eval ${points}/fallback.glsl --mode bandlimited --fallback=mean
+  STDIN ${points}/fallback.txt NUMBERS 8+-4e-6 27+-8e-6 0.0625+-2e-8 0.09+-3e-8
+  STDERR "^tests/cli/points/fallback.glsl:4: warning: no band-limiting rule for pow\\(\\) with a varying exponent")
 
 blc_cli_test(compare_same EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/original.png NEEDS images
   STDOUT "^rms 0.000000\nrms_8bit 0.000000\npsnr inf dB\nmax_abs 0.000000\n$")
