@@ -1,16 +1,27 @@
 # blc_cli_test(NAME EXIT CODE ARGS a b ... [STDIN file] [STDOUT re] [STDERR re] [LINES n]
 #              [EXISTS file [EXISTS_MATCH re]] [ABSENT file] [FRESH dir] [MAKES fixture]
-#              [NEEDS fixture] [ENV VAR=value])
+#              [NEEDS fixture] [ENV VAR=value] [NUMBERS bound...]
+#              [OTHER a b ... [EQUAL i...|all] [DIFFERENT i...|all] [LESS i...]])
+# NUMBERS bounds the numbers on stdout, one bound each: '*', 'REF+-TOL', 'LO..HI' or the number.
+# OTHER runs blc a second time (same stdin) and compares the numbers of the two stdouts by index
+# (from 0).
 # Commands that run shaders do so with the Vulkan validation layer on.
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli)
 file(MAKE_DIRECTORY ${cli_out})
 function(blc_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS;ENV" "ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;STDIN;STDOUT;STDERR;LINES;EXISTS;EXISTS_MATCH;ABSENT;FRESH;MAKES;NEEDS;ENV"
+                        "ARGS;NUMBERS;OTHER;EQUAL;DIFFERENT;LESS" ${ARGN})
   string(REPLACE ";" "|" args "${T_ARGS}")
   set(defs -DBLC=$<TARGET_FILE:blc_cli> -DARGS=${args} -DEXIT=${T_EXIT})
   foreach(key STDIN STDOUT STDERR LINES EXISTS EXISTS_MATCH ABSENT FRESH)
     if(DEFINED T_${key})
       list(APPEND defs "-D${key}=${T_${key}}")
+    endif()
+  endforeach()
+  foreach(key NUMBERS OTHER EQUAL DIFFERENT LESS)
+    if(DEFINED T_${key})
+      string(REPLACE ";" "|" joined "${T_${key}}")
+      list(APPEND defs "-D${key}=${joined}")
     endif()
   endforeach()
   add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.cmake
@@ -48,8 +59,14 @@ blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/in
 blc_cli_test(bandlimit_fallback EXIT 0 ARGS compile tests/corpus/bandlimit/integer_hash.glsl --fallback=mean
   -o ${cli_out}/hash_fallback.spv EXISTS ${cli_out}/hash_fallback.spv
   STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: warning: no band-limiting rule for OpConvertFToS of a varying value; evaluated at the mean \\(--fallback=mean\\)\n")
+# The band-limited checkerboard and its dorn variant, with the original and ground truth to judge
+# them by (compare_bandlimited, compare_rules below).
 blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --size 48x32
-  -o ${cli_out}/bandlimited.png EXISTS ${cli_out}/bandlimited.png)
+  -o ${cli_out}/bandlimited.exr EXISTS ${cli_out}/bandlimited.exr MAKES checker)
+blc_cli_test(render_checker_original EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode original --size 48x32
+  -o ${cli_out}/checker_original.exr EXISTS ${cli_out}/checker_original.exr MAKES checker)
+blc_cli_test(render_checker_truth EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode groundtruth --spp 64
+  --size 48x32 -o ${cli_out}/checker_truth.exr EXISTS ${cli_out}/checker_truth.exr MAKES checker)
 blc_cli_test(write_binary EXIT 0 ARGS compile ${demo} -o ${cli_out}/demo.spv EXISTS ${cli_out}/demo.spv)
 blc_cli_test(write_assembly EXIT 0 ARGS compile ${demo} -S -o ${cli_out}/demo.spvasm
   EXISTS ${cli_out}/demo.spvasm EXISTS_MATCH "OpDecorate %shade_bl LinkageAttributes \"shade_bl\" Export")
@@ -74,7 +91,17 @@ blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_input
 blc_cli_test(smooth_export EXIT 0 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,t -S -o -
   STDOUT "%shade_bl = OpFunction %float None %[0-9]+\n( *OpNoLine\n)? *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpLabel")
 blc_cli_test(render_rules EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --rules dorn
-  --size 48x32 -o ${cli_out}/dorn.png EXISTS ${cli_out}/dorn.png)
+  --size 48x32 -o ${cli_out}/dorn.exr EXISTS ${cli_out}/dorn.exr MAKES checker)
+# Band-limiting filters the checkerboard's aliasing: nearer ground truth than the original in rms,
+# rms_8bit and max_abs (0.15 against 0.35 in rms, with truth's own noise about 0.035).
+blc_cli_test(compare_bandlimited EXIT 0 ARGS compare ${cli_out}/bandlimited.exr ${cli_out}/checker_truth.exr
+  NEEDS checker OTHER compare ${cli_out}/checker_original.exr ${cli_out}/checker_truth.exr LESS 0 1 3)
+# --rules dorn changes the image (were it ignored, the rms would print as 0.000000), and it too
+# is nearer ground truth than the original.
+blc_cli_test(compare_rules EXIT 0 ARGS compare ${cli_out}/dorn.exr ${cli_out}/bandlimited.exr NEEDS checker
+  NUMBERS 0.000001..1 * * *)
+blc_cli_test(compare_rules_truth EXIT 0 ARGS compare ${cli_out}/dorn.exr ${cli_out}/checker_truth.exr
+  NEEDS checker OTHER compare ${cli_out}/checker_original.exr ${cli_out}/checker_truth.exr LESS 0 1 3)
 blc_cli_test(assembly_to_stdout EXIT 0 ARGS compile ${demo} -S -o - STDOUT "OpFunctionEnd\n$")
 blc_cli_test(entry_option EXIT 0 ARGS compile tests/corpus/include/other_entry.glsl --entry pattern
   STDOUT "entry: pattern")
@@ -101,7 +128,12 @@ blc_cli_test(render_small EXIT 0 ARGS render ${demo} --mode supersample --spp 4 
 blc_cli_test(render_time EXIT 0 ARGS render ${demo} --mode supersample --spp 4 --size 32x16 --time -o ${cli_out}/t.png
   STDOUT "^time: [0-9.]+ ms per frame, [0-9.]+ ns per pixel \\(supersample, median of 7 warm dispatches on llvmpipe")
 blc_cli_test(render_scene EXIT 0 ARGS render shaders/circles_ripples.glsl -DHEIGHT_SCALE=3.0 --mode original
-  --size 48x32 -o ${cli_out}/circles.png EXISTS ${cli_out}/circles.png)
+  --size 48x32 -o ${cli_out}/circles.png EXISTS ${cli_out}/circles.png MAKES scene)
+blc_cli_test(render_scene_default EXIT 0 ARGS render shaders/circles_ripples.glsl --mode original
+  --size 48x32 -o ${cli_out}/circles_default.png EXISTS ${cli_out}/circles_default.png MAKES scene)
+# -DHEIGHT_SCALE=3.0 reaches the scene's include (the default is 1): the images differ.
+blc_cli_test(compare_define EXIT 0 ARGS compare ${cli_out}/circles.png ${cli_out}/circles_default.png NEEDS scene
+  NUMBERS 0.000001..1 * * *)
 blc_cli_test(render_bad_size EXIT 1 ARGS render ${demo} --mode original --size 48x0 -o ${cli_out}/x.png
   LINES 1 STDERR "option '--size' needs WIDTHxHEIGHT, such as 480x320, not '48x0'")
 blc_cli_test(render_bad_spp EXIT 1 ARGS render ${demo} --mode supersample --spp 0 -o ${cli_out}/x.png
@@ -141,17 +173,53 @@ blc_cli_test(compile_rejects_render_option EXIT 1 ARGS compile ${demo} --spp 4 L
 
 blc_cli_test(eval_original EXIT 0 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/affine.txt
   STDOUT "^5 2\n-1 -0.375\n0.5 0\n$")
+# Ground truth prints the means, then their standard errors. At (0.5, -0.75) with variances 1/4,
+# x + 2y ~ N(-1, 1.25), and xy has mean -0.375 and variance 0.5^2/4 + 0.75^2/4 + 1/16 = 0.265625.
+# Independent samples would give standard errors sigma / sqrt(256) = 0.0699 and 0.0322 (the
+# Halton points do better): the means lie within 4 of those of the exact values, and each
+# printed standard error is above 0 (the samples differ) and below 1.5 times those (its 16 batches
+# estimate it to about 18%, so 1.5 is 2.8 such errors above; the lower bound and a missing
+# division by sqrt(16), 4 times larger, are far outside).
 blc_cli_test(eval_groundtruth EXIT 0 ARGS eval ${points}/affine.glsl --mode groundtruth --spp 256 STDIN ${points}/affine.txt
-  STDOUT "^5 2 0 0\n[0-9.e-]+ [0-9.e-]+ [0-9.e-]+ [0-9.e-]+\n0.5 0 0 0\n$")
+  STDOUT "^[^\n]*\n[^\n]*\n[^\n]*\n$"
+  NUMBERS 5 2 0 0  -1+-0.2795 -0.375+-0.1289 0.000001..0.1048 0.000001..0.0483  0.5 0 0 0)
 blc_cli_test(eval_float_input EXIT 0 ARGS eval tests/corpus/normalize/28_scalar_input.glsl --mode supersample STDIN ${points}/scalar.txt
   STDOUT "^[0-9.e-]+\n[0-9.e-]+\n$")
 blc_cli_test(eval_malformed EXIT 1 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/malformed.txt
   STDOUT "^$" STDERR "^<stdin>:2: error: expected 4 numbers \\(2 means, then 2 variances, for vec2 shade\\(vec2\\)\\), found 3\n<stdin>:3: error: not a number in '1 2 x 0'\n<stdin>:4: error: a variance is negative or not a number\n3 errors generated.\n$")
+# --fallback=mean (README): at the means pow(2, 3) = 8 and pow(3, 3) = 27, and Dorn's variance,
+# the square of the varying operands' mean deviation: ((0.2 + 0.3) / 2)^2 = 0.0625 for both
+# operands varying, 0.3^2 = 0.09 for the exponent alone. Float32: pow within a few ulp (4 ulp of
+# 8 and of 27: 4e-6, 8e-6), the variances' square roots and squares 4 ulp (2e-8, 3e-8).
+blc_cli_test(fallback_variance EXIT 0 ARGS eval ${points}/fallback.glsl --mode bandlimited --fallback=mean
+  STDIN ${points}/fallback.txt NUMBERS 8+-4e-6 27+-8e-6 0.0625+-2e-8 0.09+-3e-8
+  STDERR "^tests/cli/points/fallback.glsl:4: warning: no band-limiting rule for pow\\(\\) with a varying exponent")
 
 blc_cli_test(compare_same EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/original.png NEEDS images
   STDOUT "^rms 0.000000\nrms_8bit 0.000000\npsnr inf dB\nmax_abs 0.000000\n$")
 blc_cli_test(compare_heatmap EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/truth.exr --heatmap ${cli_out}/heat.png
   NEEDS images EXISTS ${cli_out}/heat.png STDOUT "^rms 0.[0-9]+\nrms_8bit 0.[0-9]+\npsnr [0-9.]+ dB\nmax_abs 0.[0-9]+\n$")
+# The heatmap's colours (README: black-red-yellow-white, white at --heatmap-max): black against
+# mid-grey errs by 0.5 in every pixel and channel, which is white at the default 0.25 and, at
+# --heatmap-max 1, halfway along: red and half green. Each heatmap equals a constant image of that
+# colour (both PNG, rounded alike): rms 0.
+blc_cli_test(render_black EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=0.0 --mode original --size 8x4
+  -o ${cli_out}/black.exr EXISTS ${cli_out}/black.exr MAKES colours)
+blc_cli_test(render_grey EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=0.5 --mode original --size 8x4
+  -o ${cli_out}/grey.exr EXISTS ${cli_out}/grey.exr MAKES colours)
+blc_cli_test(render_white EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=1.0 --mode original --size 8x4
+  -o ${cli_out}/white.png EXISTS ${cli_out}/white.png MAKES colours)
+blc_cli_test(render_orange EXIT 0 ARGS render ${points}/constant.glsl -DCOLOR=1.0,0.5,0.0 --mode original
+  --size 8x4 -o ${cli_out}/orange.png EXISTS ${cli_out}/orange.png MAKES colours)
+blc_cli_test(compare_heatmap_white EXIT 0 ARGS compare ${cli_out}/black.exr ${cli_out}/grey.exr
+  --heatmap ${cli_out}/heat_white.png EXISTS ${cli_out}/heat_white.png NEEDS colours MAKES heatmaps
+  NUMBERS 0.5 * * 0.5)
+blc_cli_test(compare_heatmap_half EXIT 0 ARGS compare ${cli_out}/black.exr ${cli_out}/grey.exr --heatmap-max 1
+  --heatmap ${cli_out}/heat_half.png EXISTS ${cli_out}/heat_half.png NEEDS colours MAKES heatmaps)
+blc_cli_test(heatmap_white EXIT 0 ARGS compare ${cli_out}/heat_white.png ${cli_out}/white.png NEEDS heatmaps
+  NUMBERS 0 0 * 0)
+blc_cli_test(heatmap_half EXIT 0 ARGS compare ${cli_out}/heat_half.png ${cli_out}/orange.png NEEDS heatmaps
+  NUMBERS 0 0 * 0)
 blc_cli_test(compare_shapes_differ EXIT 1 ARGS compare ${cli_out}/original.png ${cli_out}/small.png NEEDS images
   STDERR "the images differ in shape: 48x32x3 and 24x16x3")
 blc_cli_test(compare_unreadable EXIT 1 ARGS compare no/such.png ${cli_out}/original.png NEEDS images
@@ -167,23 +235,25 @@ blc_cli_test(render_cache_reads EXIT 0 ARGS render ${demo} --mode groundtruth --
 blc_cli_test(compile_exact EXIT 0 ARGS compile ${demo} --exact -S -o - STDOUT "OpDecorate %[0-9a-z_]+ NoContraction")
 blc_cli_test(smooth_eval EXIT 0 ARGS eval tests/corpus/bandlimit/two_inputs.glsl --mode bandlimited --smooth t
   STDIN ${points}/two_inputs_smooth_t.txt STDOUT "^4.5 2.25\n$")
-# M p: blc's variance through the squared entries (4 vx, vx + 9 vy); Dorn's deviations through
-# |M|: (2 sqrt(vx), sqrt(vx) + 3 sqrt(vy)), squared.
+# M p: blc's variance through the squared entries (4 vx, vx + 9 vy) = (2, 2.75); Dorn's
+# deviations through |M|: (2 sqrt(vx), sqrt(vx) + 3 sqrt(vy)), squared: (2, 4.8713203). blc
+# carries deviations too (sqrt(v)^2 rounds: 1.99999988): float32 rounds the square root, the
+# product and the square each by half an ulp, so within 4 ulp relative (2.4e-7) of the value.
 blc_cli_test(linear_map_blc EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited
-  STDIN ${points}/linear_map.txt STDOUT "^2 4 (2|1.9999998[0-9]*) 2.75\n$")  # sqrt(v)^2 rounds
+  STDIN ${points}/linear_map.txt STDOUT "^[^ ]+ [^ ]+ [^ ]+ [^ ]+\n$" NUMBERS 2 4 2+-5e-7 2.75+-7e-7)
 # Correlated factors: blc's product is exact (m (2 - m) - v, variance 0.033), blc:independent's
 # misses the covariance, and --rule-at switches it for one line. Each value exact to within
 # 5e-6, far below the 0.055 that tells the two apart.
 blc_cli_test(correlated_product EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
-  STDIN ${points}/correlated.txt STDOUT "^0\\.822(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.03(29[5-9][0-9]*|30[0-4][0-9]*|3)\n$")
+  STDIN ${points}/correlated.txt NUMBERS 0.8225+-5e-6 0.033+-5e-6)
 blc_cli_test(independent_product EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
   --rules blc:independent STDIN ${points}/correlated.txt
-  STDOUT "^0\\.877(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.126(49[5-9][0-9]*|50[0-4][0-9]*|5)\n$")
+  NUMBERS 0.8775+-5e-6 0.1265+-5e-6)
 blc_cli_test(independent_at_line EXIT 0 ARGS eval ${points}/correlated.glsl --mode bandlimited
   --rule-at correlated.glsl:3=blc:independent STDIN ${points}/correlated.txt
-  STDOUT "^0\\.877(49[5-9][0-9]*|50[0-4][0-9]*|5) 0\\.126(49[5-9][0-9]*|50[0-4][0-9]*|5)\n$")
+  NUMBERS 0.8775+-5e-6 0.1265+-5e-6)
 blc_cli_test(linear_map_dorn EXIT 0 ARGS eval ${points}/linear_map.glsl --mode bandlimited --rules dorn
-  STDIN ${points}/linear_map.txt STDOUT "^2 4 1.9999998[0-9]* 4.871320[0-9]*\n$")
+  STDIN ${points}/linear_map.txt STDOUT "^[^ ]+ [^ ]+ [^ ]+ [^ ]+\n$" NUMBERS 2 4 2+-5e-7 4.8713203+-1.2e-6)
 add_test(NAME cli.bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
@@ -191,14 +261,25 @@ add_test(NAME cli.bench_smoke
 # Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
 blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
   STDOUT "lighting.glsl:22: OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n[^\n]*FMax  range \\[0, 1.00001\\][^\n]*\n[^\n]*Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
-# The benchmark's variant names the specular line of the scenes' lighting.
+# The benchmark's variant names the specular line of the scenes' lighting: its three varying
+# instructions (in a row in the report) take li20:taylor, and every other line keeps blc.
 blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
   --variant bench/specular_taylor.json --report
-  STDOUT "shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor")
-# The kernel figure: Rule #1's truncated Gaussian errs by about 0.016 on exp(-x^2), the whole
-# line's Gaussian by 0.09 (see the clamped-domain test).
+  STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions:\n(  [^\n]*' of blc \\([^\n]*\n)+(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)  shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*' of blc \\([^\n]*\n)+$")
+# The kernel figure: the largest error over the 121 means m = -3, -2.95, ..., 3 at v = 1/4, printed
+# to 3 significant digits. Computed independently in double precision from the closed forms
+# (yb18: x^2's Gaussian composed with exp or sin; the box: docs/rules.md's renormalised box,
+# cut at the bound and widened on the far side; exact: E[e^(-kX^2)] = (1 + 2kv)^(-1/2)
+# e^(-k m^2 / (1 + 2kv)), E[sin X^2] = Im (1 - 2iv)^(-1/2) e^(i m^2 / (1 - 2iv))), the
+# errors are 0.0914794, 0.778714 and 0.172776 (yb18), 0.0305249, 0.0351778 and 0.270372 (box):
+# each within half a unit in its third significant digit, and float32's 1e-6 more. Rule #1's
+# truncated Gaussian errs by 0.0148664 at m = +-1.8 (the fit computed independently, which the
+# runtime matches to 2e-8 there), so its largest error is at least that; and below yb18's.
 blc_cli_test(bench_kernels EXIT 0 ARGS bench --kernels -o ${cli_out}/kernels
-  STDOUT "\\| function \\| li20 \\| li20:box \\| li20:tent \\| yb18 \\|\n\\|---\\|---\\|---\\|---\\|---\\|\n\\| exp\\(-\\(x \\* x\\)\\) \\| 0.01[5-8][0-9]* \\| [^|]* \\| [^|]* \\| 0.09[0-9]* \\|\n")
+  STDOUT "\\| function \\| li20 \\| li20:box \\| li20:tent \\| yb18 \\|\n\\|---\\|---\\|---\\|---\\|---\\|\n\\| exp\\(-\\(x \\* x\\)\\) \\|[^\n]*\n\\| exp\\(-2.0 \\* \\(x \\* x\\)\\) \\|[^\n]*\n\\| sin\\(x \\* x\\) \\|"
+  NUMBERS 0.0148..0.0915 0.0305249+-6e-5 * 0.0914794+-6e-5
+          * 0.0351778+-6e-5 * 0.778714+-6e-4
+          * 0.270372+-6e-4 * 0.172776+-6e-4)
 blc_cli_test(bench_kernels_no_shaders EXIT 1 ARGS bench --kernels shaders/default.glsl -o ${cli_out}/k
   LINES 1 STDERR "bench --kernels takes no shaders")
 blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
@@ -209,30 +290,84 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
   STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
-# The worked example (exact 0.4192): blc's truncated Gaussian, the renormalised box (0.4215,
-# docs/rules.md), Rules #2 and #3, and the Gaussian of yb18 for line 3 alone.
+# The worked example, exp(-x^2) at m = 1, v = 1/4 (docs/rules.md; exact 0.4192033). Its varying
+# instructions are all on line 3, so --rule-at of line 3 acts as --rules would.
+# - blc's rule is Rule #1's truncated Gaussian (x^2 is bounded below by 0): the N(mu, s^2) whose
+#   truncation to (-inf, 0] has -x^2's moments -1.25 and 1.125, fitted independently in double
+#   precision, has E[e^U] = 0.4189153 (the method errs by -2.9e-4). The runtime's normal tail
+#   (Abramowitz & Stegun 7.1.26, error below 1.5e-7 in erfc) has Phi(-3.35) = 4.0e-4, which the
+#   mean divides by, to 1.9e-4 relative: within 8e-5.
+# - li20:box: the renormalised box on [-1.25 - 2.7, -1.25 + 1.25] (cut at the bound 0, the far
+#   side widened to keep the variance: 2.7 x 1.25 = 3 x 1.125) averages e^x to 0.42148773, its
+#   variance 0.07811101 (float32: a few ulp of exponentials below 1; 1e-6 covers them).
+# - yb18 composes x^2's Gaussian with exp: the log-normal E = e^(-0.6875) = 0.50283158,
+#   V = e^(-0.25) - e^(-1.375) = 0.52596119 (to 1e-6 likewise).
+# - The tent and Rules #2 and #3, as docs/rules.md states them (0.3856, 0.4044, 0.4598).
+set(yb18_mean 0.50283158+-1e-6)
+set(yb18_var 0.52596119+-1e-6)
 blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  STDIN ${points}/worked_example.txt STDOUT "^0.4189[67][0-9]* ")
+  STDIN ${points}/worked_example.txt NUMBERS 0.4189153+-8e-5 *)
 blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+  --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt
+  NUMBERS 0.42148773+-1e-6 0.07811101+-1e-6)
 blc_cli_test(rule_at_tent EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=li20:tent STDIN ${points}/worked_example.txt STDOUT "^0.3856[0-9]* ")
 blc_cli_test(rule_at_taylor EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=li20:taylor STDIN ${points}/worked_example.txt STDOUT "^0.45984[0-9]* ")
 blc_cli_test(rule_at_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+  --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var}
+  OTHER eval ${points}/worked_example.glsl --mode bandlimited --rules yb18 EQUAL all)
 blc_cli_test(rule_at_unused EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:9=yb18 STDIN ${points}/worked_example.txt
   STDERR "^worked_example.glsl:9: warning: --rule-at names a line where no instruction varies; it has no effect\n$")
+# FILE matches the end of a source path at a '/' (README): 'ample.glsl' is the end of
+# 'worked_example.glsl' but not at a '/', and names no file.
+blc_cli_test(rule_at_not_at_slash EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at ample.glsl:3=yb18 STDIN ${points}/worked_example.txt
+  STDERR "^ample.glsl:3: warning: --rule-at names a line where no instruction varies; it has no effect\n$"
+  OTHER eval ${points}/worked_example.glsl --mode bandlimited EQUAL all)
 blc_cli_test(rule_at_malformed EXIT 1 ARGS compile ${points}/worked_example.glsl --rule-at line3=yb18
   LINES 1 STDERR "option '--rule-at' takes FILE:LINE=SET")
-# Variant files: one line's rules, the whole shader's, and malformed files.
+# Per line: lines.glsl has exp(-x^2) of three components of equal moments (lines.txt: m = 1,
+# v = 1/4, the worked example) on line 5 and line 6 of lines.glsl and on line 5 of
+# lines_lib.glsl, which it includes; results a, b, c, then their variances. A line that --rule-at
+# names takes yb18's closed form (above); every other line prints what the run without it prints,
+# digit for digit (the same instructions under the same rules). So the set must not reach the
+# other lines, nor the other file's line of the same number, nor be ignored.
+blc_cli_test(rule_at_one_line EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at lines.glsl:5=yb18 STDIN ${points}/lines.txt NUMBERS ${yb18_mean} * * ${yb18_var} * *
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 1 2 4 5)
+blc_cli_test(rule_at_included_file EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at lines_lib.glsl:5=yb18 STDIN ${points}/lines.txt NUMBERS * * ${yb18_mean} * * ${yb18_var}
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 0 1 3 4)
+blc_cli_test(rule_at_directory EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at points/lines.glsl:6=yb18 STDIN ${points}/lines.txt NUMBERS * ${yb18_mean} * * ${yb18_var} *
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 0 2 3 5)
+# The first --rule-at that matches a line decides (README).
+blc_cli_test(rule_at_first_decides EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --rule-at lines.glsl:5=yb18 --rule-at points/lines.glsl:5=li20:box STDIN ${points}/lines.txt
+  NUMBERS ${yb18_mean} * * ${yb18_var} * * OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 1 2 4 5)
+# Variant files: one line's rules, the whole shader's, and malformed files. The command line's
+# --rules replaces the file's "rules", and its --rule-at goes before the file's "at" entries
+# (README: "the first entry matching an instruction's line decides, command-line --rule-at
+# first"), so a line that both name takes the command line's set.
 blc_cli_test(variant_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/worked_example_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+  --variant ${points}/worked_example_yb18.json STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var})
 blc_cli_test(variant_shader EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/all_yb18.json STDIN ${points}/worked_example.txt STDOUT "^0.50283[0-9]* ")
+  --variant ${points}/all_yb18.json STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var})
 blc_cli_test(variant_overridden EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --variant ${points}/all_yb18.json --rules li20:box STDIN ${points}/worked_example.txt STDOUT "^0.42148[0-9]* ")
+  --variant ${points}/all_yb18.json --rules li20:box STDIN ${points}/worked_example.txt
+  OTHER eval ${points}/worked_example.glsl --mode bandlimited --rules li20:box EQUAL all)
+blc_cli_test(variant_one_line EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/lines_yb18.json STDIN ${points}/lines.txt NUMBERS ${yb18_mean} * * ${yb18_var} * *
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 1 2 4 5)
+blc_cli_test(variant_rule_at_first EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/lines_yb18.json --rule-at lines.glsl:5=li20:box STDIN ${points}/lines.txt
+  OTHER eval ${points}/lines.glsl --mode bandlimited --rule-at lines.glsl:5=li20:box EQUAL all)
+# lines_mixed.json: yb18 for the shader, blc for line 6; --rule-at gives line 5 blc again.
+blc_cli_test(variant_rules_and_rule_at EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/lines_mixed.json --rule-at lines.glsl:5=blc STDIN ${points}/lines.txt
+  NUMBERS * * ${yb18_mean} * * ${yb18_var} OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL 0 1 3 4)
 blc_cli_test(variant_no_line EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_no_line.json
   LINES 2 STDERR "^tests/cli/points/variant_no_line.json: error: entry 1 of \"at\": it needs \"file\" \\(a string\\), \"line\" \\(from 1\\) and \"rules\"\n")
 blc_cli_test(variant_not_json EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_not_json.json
