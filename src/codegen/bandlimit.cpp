@@ -166,16 +166,14 @@ private:
         }
     }
 
-    // The sum of the integer constants that `index` adds to its base through OpIAdd.
+    // The sum of the integer constants in `index`: itself, or added to its base through OpIAdd
+    // (a kernel's point * stride + k, an exported function's plain k).
     std::uint32_t constantAddend(Emitter& e, Id index) const {
+        const ir::Instruction* c = e.builder().findGlobal(index);
+        if (c != nullptr && c->opcode == Op::OpConstant) return c->operandWord(0);
         const ir::Instruction* def = definition(index);
         if (def == nullptr || def->opcode != Op::OpIAdd) return 0;
-        for (std::size_t side = 0; side < 2; ++side) {
-            const ir::Instruction* c = e.builder().findGlobal(def->operandWord(side));
-            if (c != nullptr && c->opcode == Op::OpConstant)
-                return c->operandWord(0) + constantAddend(e, def->operandWord(1 - side));
-        }
-        return 0;
+        return constantAddend(e, def->operandWord(0)) + constantAddend(e, def->operandWord(1));
     }
 
     // A copy of an access chain with its last index moved on by `offset` elements.

@@ -326,13 +326,10 @@ TEST_CASE("the exported function writes the variance of every component of a vec
     }
 }
 
-// The kernel takes the components of a vector parameter as independent normals; the export
-// numbers them by their buffer index's constant addend, which a constant index (the single
-// point's, 0 and 1) does not have, so both become one normal and p.x p.y gets a covariance
-// sqrt(vx vy): its mean is mx my + sqrt(vx vy), not mx my. Known to fail until that is fixed
-// (src/codegen/bandlimit.cpp, constantAddend): then drop the tag.
+// The kernel takes the components of a vector parameter as independent normals, and so must
+// the export: numbered as one, p.x p.y would get a covariance sqrt(vx vy) in its mean.
 TEST_CASE("the exported function takes the components of a vector parameter as independent",
-          "[lavapipe][!shouldfail]") {
+          "[lavapipe]") {
     const char* const shader = "vec2 shade(vec2 p) { return vec2(p.x * p.y, sin(p.x) * p.y); }";
     const Hosted run = linkAndRun(shader, 2, 2, true, spreadInputs(2));
     for (std::size_t i = 0; i < run.values.size(); ++i) {
