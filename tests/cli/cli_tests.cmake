@@ -364,6 +364,10 @@ blc_cli_test(variant_one_line EXIT 0 ARGS eval ${points}/lines.glsl --mode bandl
 blc_cli_test(variant_rule_at_first EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
   --variant ${points}/lines_yb18.json --rule-at lines.glsl:5=li20:box STDIN ${points}/lines.txt
   OTHER eval ${points}/lines.glsl --mode bandlimited --rule-at lines.glsl:5=li20:box EQUAL all)
+# --rules overrides a variant's "rules", the default set's name included.
+blc_cli_test(variant_rules_given EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
+  --variant ${points}/all_yb18.json --rules blc STDIN ${points}/lines.txt
+  OTHER eval ${points}/lines.glsl --mode bandlimited EQUAL all)
 # lines_mixed.json: yb18 for the shader, blc for line 6; --rule-at gives line 5 blc again.
 blc_cli_test(variant_rules_and_rule_at EXIT 0 ARGS eval ${points}/lines.glsl --mode bandlimited
   --variant ${points}/lines_mixed.json --rule-at lines.glsl:5=blc STDIN ${points}/lines.txt

@@ -211,6 +211,7 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             return false;
         }
         inv.options.rules = *rules;
+        inv.rulesGiven = true;
     } else if (name == "--time")
         inv.time = true;
     else if (name == "-o")
@@ -374,8 +375,7 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("option '--output-variance' needs --mode bandlimited, and no --kernel");
         return std::nullopt;
     }
-    if ((inv.options.rules.kind != RuleSet::Kind::Blc || !inv.options.ruleAt.empty() ||
-         !inv.variant.empty()) &&
+    if ((inv.rulesGiven || !inv.options.ruleAt.empty() || !inv.variant.empty()) &&
         inv.mode != Mode::Bandlimited) {
         usageError("options '--rules', '--rule-at' and '--variant' need --mode bandlimited");
         return std::nullopt;
@@ -394,7 +394,7 @@ bool optionsWithVariant(const Invocation& inv, CompileOptions* options,
     if (inv.variant.empty()) return true;
     const std::optional<Variant> variant = readVariantFile(inv.variant, diagnostics);
     if (!variant) return false;
-    if (inv.options.rules.kind == RuleSet::Kind::Blc) options->rules = variant->rules;
+    if (!inv.rulesGiven) options->rules = variant->rules;
     // The command line's lines first: the first entry that matches a line decides.
     options->ruleAt.insert(options->ruleAt.end(), variant->at.begin(), variant->at.end());
     return true;
