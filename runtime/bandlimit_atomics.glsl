@@ -579,24 +579,32 @@ float blc_log_normal_mass(float alpha, float beta) {
 }
 
 // v / (m - a)^2 of N(mu, s^2) truncated to [a, inf), a function of alpha = (a - mu) / s alone:
-// with lambda = phi(alpha) / Q(alpha), m - a = s (lambda - alpha) and
+// with lambda = phi(alpha) / Q(alpha) and k = lambda - alpha, m - a = s k and
 // v = s^2 (1 + alpha lambda - lambda^2). It rises from 0 (alpha -> -inf) to 1 (the exponential
-// distribution, alpha -> inf).
-float blc_truncated_lambda(float alpha) {
-    return exp(-0.5 * alpha * alpha + log(BLC_INV_SQRT_2PI) - blc_log_upper_tail(alpha));
-}
-float blc_truncated_spread(float alpha) {
-    float lambda = blc_truncated_lambda(alpha);
+// distribution, alpha -> inf). Returned as vec2(k, v / (m - a)^2).
+// - Beyond alpha = 2 the spread's numerator cancels (by 150 times at alpha = 3, where the erfc
+//   approximation's relative error is 5e-5): Laplace's continued fraction
+//   Q / phi = 1 / (alpha + 1 / (alpha + 2 / (alpha + 3 / ...))) gives k = 1 / (alpha + L), with
+//   L = 2 / (alpha + 3 / (alpha + ...)), and the spread L (alpha + L) - 1 without cancellation;
+//   30 terms are within 1e-6 of it for alpha >= 2.
+// - Below, lambda from the normal's tail.
+vec2 blc_truncated_shape(float alpha) {
+    if (alpha >= 2.0) {
+        float l = 0.0;
+        for (int k = 30; k >= 2; --k) l = float(k) / (alpha + l);
+        return vec2(1.0 / (alpha + l), l * (alpha + l) - 1.0);
+    }
+    float lambda = exp(-0.5 * alpha * alpha + log(BLC_INV_SQRT_2PI) - blc_log_upper_tail(alpha));
     float gap = lambda - alpha;
-    return (1.0 + alpha * lambda - lambda * lambda) / (gap * gap);
+    return vec2(gap, (1.0 + alpha * lambda - lambda * lambda) / (gap * gap));
 }
 
 // Rule #1's Gaussian kernel: the N(mu, s^2) whose truncation to [a, b] has mean m and variance
 // v, as vec3(mu, s, 1); vec3(..., 0) where no truncated Gaussian has these moments.
 // - One bound within 8 standard deviations: the truncation's shape depends on alpha alone, found
-//   by 24 steps of bisection of v / (m - a)^2 over alpha in [-8, 12] (about 30 operations a
+//   by 24 steps of bisection of v / (m - a)^2 over alpha in [-8, 12] (30 to 60 operations a
 //   step). No truncated Gaussian matches where v / (m - a)^2 is 1 or more; beyond alpha = 12
-//   float cannot tell.
+//   (0.987) float cannot tell.
 // - Both bounds near: 20 steps of moment matching (mu moved by the mean's miss, s^2 scaled by
 //   the variance's ratio), accepted when within 1% of the standard deviation and 2% of v.
 vec3 blc_truncated_gaussian_fit(float m, float v, float a, float b) {
@@ -605,15 +613,15 @@ vec3 blc_truncated_gaussian_fit(float m, float v, float a, float b) {
     if (lowerNear != (b - m <= reach)) {
         float gap = lowerNear ? m - a : b - m;  // mirrored for an upper bound
         float target = v / (gap * gap);
-        if (!(target < blc_truncated_spread(12.0))) return vec3(m, sqrt(v), 0.0);
+        if (!(target < blc_truncated_shape(12.0).y)) return vec3(m, sqrt(v), 0.0);
         float lo = -8.0;
         float hi = 12.0;
         for (int i = 0; i < 24; ++i) {
             float mid = 0.5 * (lo + hi);
-            if (blc_truncated_spread(mid) < target) lo = mid; else hi = mid;
+            if (blc_truncated_shape(mid).y < target) lo = mid; else hi = mid;
         }
         float alpha = 0.5 * (lo + hi);
-        float s = gap / (blc_truncated_lambda(alpha) - alpha);
+        float s = gap / blc_truncated_shape(alpha).x;
         return vec3(lowerNear ? a - alpha * s : b + alpha * s, s, 1.0);
     }
     float mu = m;

@@ -273,11 +273,11 @@ blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bum
 # e^(-k m^2 / (1 + 2kv)), E[sin X^2] = Im (1 - 2iv)^(-1/2) e^(i m^2 / (1 - 2iv))), the
 # errors are 0.0914794, 0.778714 and 0.172776 (yb18), 0.0305249, 0.0351778 and 0.270372 (box):
 # each within half a unit in its third significant digit, and float32's 1e-6 more. Rule #1's
-# truncated Gaussian errs by 0.0148664 at m = +-1.8 (the fit computed independently, which the
-# runtime matches to 2e-8 there), so its largest error is at least that; and below yb18's.
+# truncated Gaussian's largest error is 0.0148664, at m = +-1.8 (the fit computed independently,
+# which the runtime matches to 2e-8 there).
 blc_cli_test(bench_kernels EXIT 0 ARGS bench --kernels -o ${cli_out}/kernels
   STDOUT "\\| function \\| li20 \\| li20:box \\| li20:tent \\| yb18 \\|\n\\|---\\|---\\|---\\|---\\|---\\|\n\\| exp\\(-\\(x \\* x\\)\\) \\|[^\n]*\n\\| exp\\(-2.0 \\* \\(x \\* x\\)\\) \\|[^\n]*\n\\| sin\\(x \\* x\\) \\|"
-  NUMBERS 0.0148..0.0915 0.0305249+-6e-5 * 0.0914794+-6e-5
+  NUMBERS 0.0148664+-6e-5 0.0305249+-6e-5 * 0.0914794+-6e-5
           * 0.0351778+-6e-5 * 0.778714+-6e-4
           * 0.270372+-6e-4 * 0.172776+-6e-4)
 blc_cli_test(bench_kernels_no_shaders EXIT 1 ARGS bench --kernels shaders/default.glsl -o ${cli_out}/k
