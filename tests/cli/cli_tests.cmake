@@ -310,10 +310,16 @@ blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mo
 blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt
   NUMBERS 0.42148773+-1e-6 0.07811101+-1e-6)
+# The renormalised tent on [m - Y3, m + Y4], Y4 = 1.25 to the bound, Y3 Y4 = 6 v (two linear
+# pieces falling to 0 at the ends, their masses putting the mean at m), integrated by Simpson's
+# rule in double: E = 0.38563403, Var = 0.03907463. Rule #3: e^-1 (1 + (2 m^2 - 1) v) = 1.25 / e.
+# Each within the float error of the rules' closed forms, a few ulp of terms below 1.
 blc_cli_test(rule_at_tent EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --rule-at worked_example.glsl:3=li20:tent STDIN ${points}/worked_example.txt STDOUT "^0.3856[0-9]* ")
+  --rule-at worked_example.glsl:3=li20:tent STDIN ${points}/worked_example.txt
+  NUMBERS 0.38563403+-1e-6 0.03907463+-1e-6)
 blc_cli_test(rule_at_taylor EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  --rule-at worked_example.glsl:3=li20:taylor STDIN ${points}/worked_example.txt STDOUT "^0.45984[0-9]* ")
+  --rule-at worked_example.glsl:3=li20:taylor STDIN ${points}/worked_example.txt
+  NUMBERS 0.45984930+-1e-6 *)
 blc_cli_test(rule_at_line EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=yb18 STDIN ${points}/worked_example.txt NUMBERS ${yb18_mean} ${yb18_var}
   OTHER eval ${points}/worked_example.glsl --mode bandlimited --rules yb18 EQUAL all)
