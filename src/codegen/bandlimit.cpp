@@ -13,6 +13,7 @@
 #include "frontend/normalize/step.hpp"
 #include "ir/binary.hpp"
 #include "ir/glsl_std_450_names.hpp"
+#include "ir/kernel_abi.hpp"
 #include "ir/text.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_table.hpp"
@@ -52,7 +53,7 @@ public:
 
     Status run() {
         ir::Function* main = frontend::entryFunction(module_);
-        results_ = blockVariable(module_, "BlcResults");
+        results_ = blockVariable(module_, ir::abi::kResultsBlock);
         if (main == nullptr || main->blocks.size() != 1 || results_ == 0) {
             sink_({Severity::Error, "", 0, 0, "the band-limited kernel has an unexpected shape"});
             return Status::Internal;
@@ -66,7 +67,7 @@ public:
         const InputLayout layout = inputLayout(entry_);
         std::set<Id> smoothed;
         for (std::size_t k = 0; k < entry_.smoothed.size(); ++k)
-            if (const Id v = blockVariable(module_, "BlcSmoothed" + std::to_string(k))) {
+            if (const Id v = blockVariable(module_, ir::abi::smoothedBlock(k))) {
                 smoothed.insert(v);
                 varianceDelta_[v] = layout.variances[k] - layout.means[entry_.smoothed[k]];
             }

@@ -3,6 +3,7 @@
 #include "codegen/kernel_layout.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/builder.hpp"
+#include "ir/kernel_abi.hpp"
 
 #include <algorithm>
 #include <map>
@@ -24,11 +25,11 @@ public:
     void run() {
         ir::Function* main = frontend::entryFunction(module_);
         if (main == nullptr) throw std::logic_error("no entry point");
-        inputs_.insert(blockVariable(module_, "BlcInputs"));
+        inputs_.insert(blockVariable(module_, ir::abi::kInputsBlock));
         for (std::size_t k = 0; k < entry_.smoothed.size(); ++k)
-            inputs_.insert(blockVariable(module_, "BlcSmoothed" + std::to_string(k)));
+            inputs_.insert(blockVariable(module_, ir::abi::smoothedBlock(k)));
         inputs_.erase(0);  // blocks that the shader does not read
-        results_ = blockVariable(module_, "BlcResults");
+        results_ = blockVariable(module_, ir::abi::kResultsBlock);
         const bool bandlimited = options_.kernel == Kernel::Bandlimited;
 
         // The parameters: each entry parameter's mean, each smoothed one's variance after it,

@@ -1,5 +1,5 @@
-// The buffers of the compute kernels that the composer's wrapper declares (BlcInputs,
-// BlcSmoothed, BlcResults), found in a module by their block names.
+// The buffers of the compute kernels that the composer's wrapper declares, found in a module by
+// their block names (src/ir/kernel_abi.hpp).
 #pragma once
 
 #include "ir/module.hpp"

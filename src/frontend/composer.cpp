@@ -1,6 +1,7 @@
 #include "frontend/composer.hpp"
 
 #include "frontend/runtime_source.hpp"
+#include "ir/kernel_abi.hpp"
 
 #include <algorithm>
 #include <regex>
@@ -8,6 +9,8 @@
 
 namespace blc::frontend {
 namespace {
+
+namespace abi = ir::abi;
 
 std::string lineDirective(const std::string& file) {
     std::string escaped;
@@ -77,22 +80,25 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     // The point's index; for a single point 0, so that every buffer index is a constant.
     const std::string point = singlePoint ? "0u * " : "gl_GlobalInvocationID.x * ";
     std::ostringstream w;
-    w << "layout(local_size_x = 64) in;\n"
-      << "layout(std430, set = 0, binding = 0) readonly buffer BlcInputs { float blc_inputs[]; };\n"
-      << "layout(std430, set = 0, binding = 1) writeonly buffer BlcResults { float blc_results[]; "
-         "};\n";
-    // The band-limited kernel reads each smoothed parameter through an alias of binding 0 of
-    // its own, BlcSmoothedK for the K-th, which marks its loads for the transform.
+    // A storage block of floats (src/ir/kernel_abi.hpp).
+    auto block = [&](const char* access, std::uint32_t binding, const std::string& name,
+                     const std::string& array) {
+        w << "layout(std430, set = 0, binding = " << binding << ") " << access << " buffer " << name
+          << " { float " << array << "[]; };\n";
+    };
+    w << "layout(local_size_x = 64) in;\n";
+    block("readonly", abi::kInputsBinding, abi::kInputsBlock, abi::kInputsArray);
+    block("writeonly", abi::kResultsBinding, abi::kResultsBlock, abi::kResultsArray);
     const std::vector<std::size_t>& smoothed = entry.smoothed;
     if (kernel == Kernel::Bandlimited)
         for (std::size_t k = 0; k < smoothed.size(); ++k)
-            w << "layout(std430, set = 0, binding = 0) readonly buffer BlcSmoothed" << k
-              << " { float blc_smoothed" << k << "[]; };\n";
-    if (sampled)
-        w << "layout(std430, set = 0, binding = 2) readonly buffer BlcOffsets { float "
-             "blc_offsets[]; };\n"
-          << "layout(push_constant) uniform BlcSampling { uint blc_samples; uint blc_batches; "
-             "};\n";
+            block("readonly", abi::kInputsBinding, abi::smoothedBlock(k),
+                  abi::kSmoothedArray + std::to_string(k));
+    if (sampled) {
+        block("readonly", abi::kOffsetsBinding, abi::kOffsetsBlock, abi::kOffsetsArray);
+        w << "layout(push_constant) uniform " << abi::kSamplingBlock
+          << " { uint blc_samples; uint blc_batches; };\n";
+    }
     w << "void main() {\n"
       << "    uint blc_in = " << point << inputStride(entry) << "u;\n";
     // Reads `n` floats from `buffer` at `index + offset` as a float or vector.
@@ -111,8 +117,8 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     for (std::size_t p = 0; p < params.size(); ++p) {
         const int k = smoothedIndex(p);
         const std::string buffer = k >= 0 && kernel == Kernel::Bandlimited
-                                       ? "blc_smoothed" + std::to_string(k)
-                                       : std::string("blc_inputs");
+                                       ? abi::kSmoothedArray + std::to_string(k)
+                                       : std::string(abi::kInputsArray);
         w << "    " << glslType(params[p]) << " blc_arg" << p << " = "
           << load(buffer.c_str(), "blc_in", layout.means[p], params[p]) << ";\n";
     }
@@ -136,7 +142,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
         for (std::size_t k = 0; k < smoothed.size(); ++k) {
             const std::size_t p = smoothed[k];
             w << "    " << glslType(params[p]) << " blc_sigma" << p << " = sqrt("
-              << load("blc_inputs", "blc_in", layout.variances[k], params[p]) << ");\n";
+              << load(abi::kInputsArray, "blc_in", layout.variances[k], params[p]) << ");\n";
         }
         if (error)
             w << "    " << resultType << " blc_batch_sum = " << zero << ";\n"
@@ -150,8 +156,8 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
         unsigned dimension = 0;
         for (const std::size_t p : smoothed) {
             w << "        " << glslType(params[p]) << " blc_x" << p << " = blc_arg" << p
-              << " + blc_sigma" << p << " * " << load("blc_offsets", sampleAt, dimension, params[p])
-              << ";\n";
+              << " + blc_sigma" << p << " * "
+              << load(abi::kOffsetsArray, sampleAt, dimension, params[p]) << ";\n";
             dimension += params[p];
         }
         w << "        " << resultType << " blc_value = " << call(true) << ";\n"
@@ -179,7 +185,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     w << "    uint blc_out = " << point << resultStride(entry, kernel) << "u;\n";
     auto store = [&](const char* value, unsigned first) {
         for (unsigned c = 0; c < results; ++c)
-            w << "    blc_results[blc_out + " << first + c << "u] = " << value
+            w << "    " << abi::kResultsArray << "[blc_out + " << first + c << "u] = " << value
               << (results == 1 ? "" : "[" + std::to_string(c) + "]") << ";\n";
     };
     store("blc_result", 0);

@@ -18,9 +18,9 @@ using namespace blc;
 
 const char* const kShader = "float shade(float x, float t) { return sin(t * x) + fract(x); }";
 
-// A compute kernel with the band-limited kernel's layout (per point x, t, then Var x; results
-// mean, variance) that calls the imported shade_bl(mean, variance, t, out variance).
-const char* const kHost = R"(
+// The host kernels' shared declarations: a compute entry, its input and result buffers, and
+// the import of shade_bl.
+const std::string kHostHeader = R"(
                OpCapability Shader
                OpCapability Linkage
                OpMemoryModel Logical GLSL450
@@ -52,6 +52,11 @@ const char* const kHost = R"(
          %in = OpVariable %inputs_sb StorageBuffer
         %out = OpVariable %results_sb StorageBuffer
    %float_sb = OpTypePointer StorageBuffer %float
+)";
+
+// A compute kernel with the band-limited kernel's layout (per point x, t, then Var x; results
+// mean, variance) that calls the imported shade_bl(mean, variance, t, out variance).
+const std::string kHost = kHostHeader + R"(
    %float_fn = OpTypePointer Function %float
    %smoothed = OpTypeFunction %float %float %float %float %float_fn
      %uint_0 = OpConstant %uint 0
@@ -99,38 +104,7 @@ std::string floats(unsigned n) { return n == 1 ? "%float" : "%v" + std::to_strin
 // shade_bl(S mean, S variance, out T variance). Without it the variances written are 0.
 std::string hostKernel(unsigned in, unsigned out, bool outputVariance) {
     std::ostringstream a;
-    a << R"(
-               OpCapability Shader
-               OpCapability Linkage
-               OpMemoryModel Logical GLSL450
-               OpEntryPoint GLCompute %main "main" %gid
-               OpExecutionMode %main LocalSize 64 1 1
-               OpDecorate %gid BuiltIn GlobalInvocationId
-               OpDecorate %floats ArrayStride 4
-               OpDecorate %Inputs Block
-               OpMemberDecorate %Inputs 0 Offset 0
-               OpDecorate %Results Block
-               OpMemberDecorate %Results 0 Offset 0
-               OpDecorate %in DescriptorSet 0
-               OpDecorate %in Binding 0
-               OpDecorate %out DescriptorSet 0
-               OpDecorate %out Binding 1
-               OpDecorate %shade_bl LinkageAttributes "shade_bl" Import
-       %void = OpTypeVoid
-     %action = OpTypeFunction %void
-      %float = OpTypeFloat 32
-       %uint = OpTypeInt 32 0
-      %uint3 = OpTypeVector %uint 3
-   %uint3_in = OpTypePointer Input %uint3
-        %gid = OpVariable %uint3_in Input
-     %floats = OpTypeRuntimeArray %float
-     %Inputs = OpTypeStruct %floats
-    %Results = OpTypeStruct %floats
-  %inputs_sb = OpTypePointer StorageBuffer %Inputs
- %results_sb = OpTypePointer StorageBuffer %Results
-         %in = OpVariable %inputs_sb StorageBuffer
-        %out = OpVariable %results_sb StorageBuffer
-   %float_sb = OpTypePointer StorageBuffer %float
+    a << kHostHeader << R"(
     %float_0 = OpConstant %float 0
 )";
     for (unsigned n = 2; n <= 4; ++n)

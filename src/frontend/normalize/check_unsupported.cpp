@@ -4,6 +4,7 @@
 #include "frontend/normalize/step.hpp"
 
 #include "ir/def_use.hpp"
+#include "ir/kernel_abi.hpp"
 
 #include <string>
 
@@ -11,9 +12,6 @@ namespace blc::frontend {
 namespace {
 
 using spv::Op;
-
-// The name of the storage buffer block that the compute wrapper writes results into.
-constexpr const char* kResultBlock = "BlcResults";
 
 bool isAtomic(Op op) {
     const auto v = static_cast<unsigned>(op);
@@ -74,7 +72,7 @@ public:
                             storage == spv::StorageClass::Private)
                             continue;
                         const std::string block = pointeeName(module, du, *var);
-                        if (block == kResultBlock) continue;
+                        if (block == ir::abi::kResultsBlock) continue;
                         std::string name = module.nameOf(var->result);
                         if (name.empty()) name = block;  // an anonymous block instance
                         refuse(inst,
