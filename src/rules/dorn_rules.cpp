@@ -168,14 +168,8 @@ Result closedFormMean(Emitter& e, const ir::Instruction& inst, const Operands& o
 
 const RuleTables& dornRules() {
     static const RuleTables tables = [] {
-        // Exact in every set: moving components, negation, logic on probabilities; and Dorn's
-        // s(c a) = |c| sa for the constant factors of degrees and radians.
-        RuleTables t =
-            blcRows({Op::OpFNegate, Op::OpCompositeConstruct, Op::OpCompositeExtract,
-                     Op::OpCompositeInsert, Op::OpVectorShuffle, Op::OpCopyObject, Op::OpLogicalAnd,
-                     Op::OpLogicalOr, Op::OpLogicalNot, Op::OpLogicalEqual, Op::OpLogicalNotEqual,
-                     Op::OpFOrdEqual, Op::OpFUnordEqual, Op::OpFOrdNotEqual, Op::OpFUnordNotEqual},
-                    {GLSLstd450Degrees, GLSLstd450Radians});
+        // Dorn's s(c a) = |c| sa is blc's rule for the constant factors of degrees and radians.
+        RuleTables t = blcRows({}, {GLSLstd450Degrees, GLSLstd450Radians});
         auto arithmetic = [](Handler h) { return Rule{"standard deviations", false, 4, h}; };
         auto library = [](Handler h) { return Rule{"closed-form mean", false, 20, h}; };
         t.core[Op::OpFAdd] = arithmetic(sum);

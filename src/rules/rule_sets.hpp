@@ -21,7 +21,8 @@ struct RuleTables {
 };
 
 const RuleTables& blcRules();
-// The rows of blc's table for these instructions.
+// The rows of blc's table for these instructions, and for those that are the same in every set
+// (moving components, negation, logic and equality on probabilities).
 RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<std::uint32_t> glsl);
 const RuleTables& yb18Rules();
 const RuleTables& dornRules();

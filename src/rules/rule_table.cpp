@@ -17,7 +17,14 @@ const Rule* RuleTables::find(const ir::Instruction& inst) const {
 }
 
 RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<std::uint32_t> glsl) {
+    using spv::Op;
     RuleTables t;
+    for (const Op op :
+         {Op::OpFNegate, Op::OpCompositeConstruct, Op::OpCompositeExtract, Op::OpCompositeInsert,
+          Op::OpVectorShuffle, Op::OpCopyObject, Op::OpLogicalAnd, Op::OpLogicalOr,
+          Op::OpLogicalNot, Op::OpLogicalEqual, Op::OpLogicalNotEqual, Op::OpFOrdEqual,
+          Op::OpFUnordEqual, Op::OpFOrdNotEqual, Op::OpFUnordNotEqual})
+        t.core.emplace(op, blcRules().core.at(op));
     for (const spv::Op op : core) t.core.emplace(op, blcRules().core.at(op));
     for (const std::uint32_t f : glsl) t.glsl.emplace(f, blcRules().glsl.at(f));
     return t;
