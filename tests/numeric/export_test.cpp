@@ -160,6 +160,28 @@ std::string hostKernel(unsigned in, unsigned out, bool outputVariance) {
     return a.str();
 }
 
+// `library` (an exported function) linked into the host kernel `hostText`, validated.
+std::vector<std::uint32_t> linkIntoHost(const std::string& hostText, const CompileResult& library) {
+    std::string error;
+    const std::optional<std::vector<std::uint32_t>> host = ir::assemble(hostText, &error);
+    INFO(hostText << error);
+    REQUIRE(host);
+    // spirv-link does not renumber the ids in OpLine (SPIRV-Tools issue 5747): the library's
+    // line information goes first, as `spirv-opt --strip-debug` does.
+    std::vector<std::uint32_t> stripped;
+    spvtools::Optimizer strip(SPV_ENV_UNIVERSAL_1_3);
+    strip.RegisterPass(spvtools::CreateStripDebugInfoPass());
+    REQUIRE(strip.Run(library.spirv.data(), library.spirv.size(), &stripped));
+    std::vector<std::uint32_t> linked;
+    const spvtools::Context context(SPV_ENV_VULKAN_1_1);
+    REQUIRE(spvtools::Link(context, {*host, stripped}, &linked) == SPV_SUCCESS);
+    INFO(ir::disassemble(linked));
+    const std::string invalid = ir::validate(linked);
+    INFO(invalid);
+    REQUIRE(invalid.empty());
+    return linked;
+}
+
 // The exported function of `shader`, linked into hostKernel(in, out, outputVariance), on the
 // band-limited kernel's inputs: its values, and the kernel's own.
 struct Hosted {
@@ -175,25 +197,8 @@ Hosted linkAndRun(const char* shader, unsigned in, unsigned out, bool outputVari
     options.exportFunction = true;
     options.outputVariance = outputVariance;
     const CompileResult library = test::compileSourceOrFail(shader, options);
-    std::string error;
-    const std::string hostText = hostKernel(in, out, outputVariance);
-    const std::optional<std::vector<std::uint32_t>> host = ir::assemble(hostText, &error);
-    INFO(hostText << error);
-    REQUIRE(host);
-    // As below: the library's line information goes first (SPIRV-Tools issue 5747).
-    std::vector<std::uint32_t> stripped;
-    spvtools::Optimizer strip(SPV_ENV_UNIVERSAL_1_3);
-    strip.RegisterPass(spvtools::CreateStripDebugInfoPass());
-    REQUIRE(strip.Run(library.spirv.data(), library.spirv.size(), &stripped));
-    std::vector<std::uint32_t> linked;
-    const spvtools::Context context(SPV_ENV_VULKAN_1_1);
-    REQUIRE(spvtools::Link(context, {*host, stripped}, &linked) == SPV_SUCCESS);
-    INFO(ir::disassemble(linked));
-    const std::string invalid = ir::validate(linked);
-    INFO(invalid);
-    REQUIRE(invalid.empty());
     CompileResult hosted = kernel;
-    hosted.spirv = linked;
+    hosted.spirv = linkIntoHost(hostKernel(in, out, outputVariance), library);
     Hosted result;
     result.expected = test::evaluateOrFail(kernel, inputs);
     result.values = test::evaluateOrFail(hosted, inputs);
@@ -226,29 +231,12 @@ TEST_CASE("the exported function linked into a host computes the band-limited ke
     options.outputVariance = true;
     const CompileResult library = test::compileSourceOrFail(kShader, options);
 
-    std::string error;
-    const std::optional<std::vector<std::uint32_t>> host = ir::assemble(kHost, &error);
-    REQUIRE(host);
-    // spirv-link does not renumber the ids in OpLine (SPIRV-Tools issue 5747): the library's
-    // line information goes first, as `spirv-opt --strip-debug` does.
-    std::vector<std::uint32_t> stripped;
-    spvtools::Optimizer strip(SPV_ENV_UNIVERSAL_1_3);
-    strip.RegisterPass(spvtools::CreateStripDebugInfoPass());
-    REQUIRE(strip.Run(library.spirv.data(), library.spirv.size(), &stripped));
-    std::vector<std::uint32_t> linked;
-    const spvtools::Context context(SPV_ENV_VULKAN_1_1);
-    REQUIRE(spvtools::Link(context, {*host, stripped}, &linked) == SPV_SUCCESS);
-    INFO(ir::disassemble(linked));
-    const std::string invalid = ir::validate(linked);
-    INFO(invalid);
-    REQUIRE(invalid.empty());
-
     std::vector<float> inputs;
     for (int i = 0; i < 64; ++i)
         inputs.insert(inputs.end(), {0.37F * static_cast<float>(i) - 5.0F, 1.5F,
                                      static_cast<float>(std::pow(10.0, i % 8 - 5))});
     CompileResult hosted = kernel;
-    hosted.spirv = linked;
+    hosted.spirv = linkIntoHost(kHost, library);
     const std::vector<float> expected = test::evaluateOrFail(kernel, inputs);
     const std::vector<float> values = test::evaluateOrFail(hosted, inputs);
     REQUIRE(values.size() == expected.size());
