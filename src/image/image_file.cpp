@@ -10,7 +10,11 @@ namespace blc {
 
 bool writeImage(const std::string& path, const Image& image,
                 const DiagnosticConsumer& diagnostics) {
-    const std::filesystem::path target(path);
+    // A link is written through: its target is replaced, the link kept.
+    std::error_code linkError;
+    const std::filesystem::path target = std::filesystem::is_symlink(path, linkError)
+                                             ? std::filesystem::weakly_canonical(path, linkError)
+                                             : std::filesystem::path(path);
     // OpenImageIO picks the format by extension, so the temporary keeps it.
     const std::filesystem::path temporary =
         target.parent_path() / (target.stem().string() + ".tmp" + std::to_string(::getpid()) +

@@ -44,6 +44,10 @@ blc_cli_test(unknown_option EXIT 1 ARGS compile ${demo} --entyr=shade LINES 1
   STDERR "^blc: error: unknown option '--entyr=shade'; did you mean '--entry'\\? \\(see 'blc --help'\\)\n$")
 blc_cli_test(unknown_command EXIT 1 ARGS compiel ${demo} LINES 1 STDERR "^blc: error: unknown command 'compiel'")
 blc_cli_test(missing_input EXIT 1 ARGS compile LINES 1 STDERR "missing input files; usage: blc compile SHADER.glsl")
+# -o may not name the shader, by any path to it. (An empty -o '' is refused too, but a CMake list
+# cannot pass an empty argument.)
+blc_cli_test(output_is_input EXIT 1 ARGS compile ${demo} -o shaders/../${demo} LINES 1
+  STDERR "^blc: error: option '-o' names the input 'shaders/default.glsl': it would be overwritten")
 blc_cli_test(missing_value EXIT 1 ARGS compile ${demo} -o LINES 1 STDERR "option '-o' needs a value")
 blc_cli_test(bad_max_unrolled EXIT 1 ARGS compile ${demo} --max-unrolled=many LINES 1 STDERR "option .--max-unrolled. needs a number from 1 to [0-9]+, not .many.")
 blc_cli_test(missing_file EXIT 1 ARGS compile no/such/file.glsl

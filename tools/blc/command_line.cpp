@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <regex>
@@ -214,9 +215,13 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         inv.rulesGiven = true;
     } else if (name == "--time")
         inv.time = true;
-    else if (name == "-o")
+    else if (name == "-o") {
+        if (v.empty()) {
+            usageError("option '-o' needs a path ('-' for standard output)");
+            return false;
+        }
         inv.output = v;
-    else if (name == "-I")
+    } else if (name == "-I")
         inv.options.includeDirs.push_back(v);
     else if (name == "--entry")
         inv.options.entry = v;
@@ -354,6 +359,15 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError(std::string(inv.inputs.size() < wanted ? "missing" : "too many") +
                    " input files; usage: " + usage);
         return std::nullopt;
+    }
+    // The output must not replace a shader it was made from, whatever path leads to it.
+    if (!inv.output.empty() && inv.output != "-" && inv.command != Command::Bench) {
+        std::error_code ec;
+        for (const std::string& input : inv.inputs)
+            if (std::filesystem::equivalent(input, inv.output, ec)) {
+                usageError("option '-o' names the input '" + input + "': it would be overwritten");
+                return std::nullopt;
+            }
     }
     if (inv.command == Command::Bench && inv.output.empty()) {
         usageError("bench needs a directory for its report: -o DIR");

@@ -14,12 +14,16 @@ bool writeOutput(const std::string& path, const std::string& bytes) {
         return static_cast<bool>(std::cout.flush());
     }
     std::error_code ec;
-    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-        std::ofstream out(path, std::ios::binary);
+    // A link is written through: its target is replaced, the link kept.
+    const std::string target = std::filesystem::is_symlink(path, ec)
+                                   ? std::filesystem::weakly_canonical(path, ec).string()
+                                   : path;
+    if (std::filesystem::exists(target, ec) && !std::filesystem::is_regular_file(target, ec)) {
+        std::ofstream out(target, std::ios::binary);
         return static_cast<bool>(
             out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())));
     }
-    const std::string temporary = path + ".tmp" + std::to_string(::getpid());
+    const std::string temporary = target + ".tmp" + std::to_string(::getpid());
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         if (!out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())) || !out.flush()) {
@@ -28,7 +32,7 @@ bool writeOutput(const std::string& path, const std::string& bytes) {
             return false;
         }
     }
-    std::filesystem::rename(temporary, path, ec);
+    std::filesystem::rename(temporary, target, ec);
     if (ec) std::filesystem::remove(temporary, ec);
     return !ec;
 }
