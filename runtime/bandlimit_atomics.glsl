@@ -173,6 +173,10 @@ vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
     float scale = 1.0 / (e1 - e0);
     float mt = (m - e0) * scale;
     float st = sqrt(v) * abs(scale);
+    // All the mass beyond one end (8 standard deviations): the polynomial's partial moments
+    // would take powers of a huge mean to inf * 0.
+    if (mt - 1.0 > 8.0 * st) return vec2(1.0, 0.0);
+    if (-mt > 8.0 * st) return vec2(0.0, 0.0);
     float above = 1.0 - blc_normal_cdf((1.0 - mt) / st);
     float cubic[7] = float[7](0.0, 0.0, 3.0, -2.0, 0.0, 0.0, 0.0);
     float sextic[7] = float[7](0.0, 0.0, 0.0, 0.0, 9.0, -12.0, 4.0);
@@ -363,12 +367,20 @@ vec2 blc_log_moments(float m, float v) {
 }
 
 // atan2(y, x) by its second-order Taylor expansion about the means (approximate).
+// In units of the larger |mean| s, so that neither r^2 nor r^4 overflows (x = mx / s, u = v / s^2:
+// mx my (vx - vy) / r^4 = x y (ux - uy) / (x^2 + y^2)^2); held to atan2's range [-pi, pi], whose
+// variance is at most pi^2.
 vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
     float angle = atan(my, mx);
-    float r2 = mx * mx + my * my;
-    if (vx + vy == 0.0 || r2 == 0.0) return vec2(angle, 0.0);
-    float r4 = r2 * r2;
-    return vec2(angle + mx * my * (vx - vy) / r4, (mx * mx * vy + my * my * vx) / r4);
+    float s = max(abs(mx), abs(my));
+    if (vx + vy == 0.0 || s == 0.0) return vec2(angle, 0.0);
+    float x = mx / s;
+    float y = my / s;
+    float ux = vx / s / s;
+    float uy = vy / s / s;
+    float r4 = (x * x + y * y) * (x * x + y * y);  // in [1, 4]
+    return vec2(clamp(angle + x * y * (ux - uy) / r4, -BLC_PI, BLC_PI),
+                min((x * x * uy + y * y * ux) / r4, BLC_PI * BLC_PI));
 }
 
 // ---- Yang & Barnes 2018 (the yb18 and dorn rule sets) ---------------------------------------

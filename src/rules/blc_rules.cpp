@@ -144,15 +144,22 @@ std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id
     return exactAtZero(e, original, rule, {t.var});
 }
 
+// X^2 (+ c, already in `original`): E = original + v, Var = 4 m^2 v + 2 v^2, g = 2 m g. At
+// v = 0 exactly the original and 0, where 4 m^2 v would be inf * 0 for an m whose square
+// overflows (exp(-x * x) at x = 1e30 is then 0, as in the original, not a NaN's 3.4e38).
+Moments square(Emitter& e, Id original, const Moments& x) {
+    const Moments rule{e.add(original, x.var), productVariance(e, x, x, true),
+                       scaled(e, x.linear, e.scale(x.mean, 2.0F))};
+    return exactAtZero(e, original, rule, {x.var});
+}
+
 Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                 RuleContext& context) {
     e.keep(inst);
     const bool same = inst.operandWord(0) == inst.operandWord(1);
     if (same) {
         if (Result square = squareOfFract(e, inst, inst.result, 0, context)) return square;
-        // E[X^2] = m^2 + v, g = 2 m g
-        return Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
-                       scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))};
+        return square(e, inst.result, ops[0]);
     }
     return product(e, inst.result, ops[0], ops[1]);
 }
@@ -429,13 +436,11 @@ Result equality(Emitter& e, const ir::Instruction& inst, const Operands& ops, Ru
 Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     e.keep(inst);
     const bool same = argument(inst, 0) == argument(inst, 1);
-    std::optional<Moments> square;
-    if (same) square = squareOfFract(e, inst, inst.result, ops[2].mean, context);  // a a + c
-    const Moments ab =
-        square ? *square
-        : same ? Moments{e.add(inst.result, ops[0].var), productVariance(e, ops[0], ops[1], true),
-                         scaled(e, ops[0].linear, e.scale(ops[0].mean, 2.0F))}
-               : product(e, inst.result, ops[0], ops[1]);
+    std::optional<Moments> ofFract;
+    if (same) ofFract = squareOfFract(e, inst, inst.result, ops[2].mean, context);  // a a + c
+    const Moments ab = ofFract ? *ofFract
+                       : same  ? square(e, inst.result, ops[0])
+                               : product(e, inst.result, ops[0], ops[1]);
     const Id twice = e.scale(covariance(e, ab, ops[2]), 2.0F);
     Id var = e.add(ab.var, ops[2].var);
     if (twice != 0) var = nonNegative(e, e.add(var, twice));

@@ -191,6 +191,10 @@ blc_cli_test(eval_float_input EXIT 0 ARGS eval tests/corpus/normalize/28_scalar_
   STDOUT "^[0-9.e-]+\n[0-9.e-]+\n$")
 blc_cli_test(eval_malformed EXIT 1 ARGS eval ${points}/affine.glsl --mode original STDIN ${points}/malformed.txt
   STDOUT "^$" STDERR "^<stdin>:2: error: expected 4 numbers \\(2 means, then 2 variances, for vec2 shade\\(vec2\\)\\), found 3\n<stdin>:3: error: not a number in '1 2 x 0'\n<stdin>:4: error: a variance is negative or not a number\n3 errors generated.\n$")
+# A finite number beyond float's range would read as inf: refused with its line.
+blc_cli_test(eval_beyond_float EXIT 1 ARGS eval ${points}/worked_example.glsl --mode original
+  STDIN ${points}/beyond_float.txt STDOUT "^$"
+  STDERR "^<stdin>:2: error: '1e39' is beyond float's range \\(3.4e38\\); write inf for infinity\n1 error generated.\n$")
 # --fallback=mean (README): at the means pow(2, 3) = 8 and pow(3, 3) = 27, and Dorn's variance,
 # the square of the varying operands' mean deviation: ((0.2 + 0.3) / 2)^2 = 0.0625 for both
 # operands varying, 0.3^2 = 0.09 for the exponent alone. Float32: pow within a few ulp (4 ulp of

@@ -334,12 +334,12 @@ void checkExtremes(const char* rules) {
         {"return clamp(x, -1.0, 1.0);", -1e30, 1e30},
         {"return smoothstep(-1.0, 1.0, x);", -1e30, 1e30},
         {"return max(x, 0.0);", -1e30, 1e30},
-        {"return x * x;", -1e30, 1e15},
+        {"return x * x;", -1e15, 1e15, 1e15},
         {"return x < 0.5 ? 1.0 : 0.0;", -1e30, 1e30},
         {"return sqrt(x);", 0.0, 1e30},
         {"return inversesqrt(x);", 1e-30, 1e30},
         {"return log(x);", 1e-30, 1e30},
-        {"return pow(x, 3.0);", 0.0, 1e10},
+        {"return pow(x, 3.0);", 0.0, 1e10, 1e10},
         {"return 1.0 / x;", 1e-30, 1e30},
         {"return atan(x, 1.0);", -1e30, 1e30},
         {"return atan(x);", -1e30, 1e30},
@@ -355,8 +355,8 @@ void checkExtremes(const char* rules) {
         {"return pow(0.5 + 0.5 * sin(x), 20.0);", -1e30, 1e30},
         {"return pow(clamp(x, 0.0, 1.0), 50.0);", -1e30, 1e30},
     };
-    const std::vector<double> means = {-1e4, -1.0,       -1e-6, 0.0,        1e-30, 1e-6,
-                                       0.5,  1.0 - 1e-6, 1.0,   1.0 + 1e-6, 1e4};
+    const std::vector<double> means = {-1e30, -1e4, -1.0,       -1e-6,      0.0, 1e-30, 1e-6,
+                                       0.5,   1.0,  1.0 - 1e-6, 1.0 + 1e-6, 1e4, 1e30};
     const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1.0, 1e4, 1e12, 1e30};
     for (const Sweep& sweep : sweeps) {
         INFO(rules << ": " << sweep.glsl);
@@ -370,12 +370,18 @@ void checkExtremes(const char* rules) {
                 if (m >= sweep.lowest && m <= sweep.highest && v <= sweep.maxVariance)
                     inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
         const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
+        // At v = 0 the original's value, up to the rounding of a fused multiply-add (1e-6).
+        const CompileResult plain = test::compileSourceOrFail(
+            std::string("float shade(float x) { ") + sweep.glsl + " }", CompileOptions{});
+        const std::vector<float> original = test::evaluateOrFail(plain, inputs);
         for (std::size_t i = 0; i < inputs.size() / 2; ++i) {
             INFO("m = " << inputs[2 * i] << ", v = " << inputs[2 * i + 1] << ": " << values[2 * i]
-                        << ", " << values[2 * i + 1]);
+                        << ", " << values[2 * i + 1] << "; original " << original[i]);
             CHECK(std::isfinite(values[2 * i]));
             CHECK(std::isfinite(values[2 * i + 1]));
             CHECK(values[2 * i + 1] >= 0.0F);
+            if (inputs[2 * i + 1] == 0.0F)
+                CHECK(std::abs(values[2 * i] - original[i]) <= 1e-6F * std::abs(original[i]));
         }
     }
 }

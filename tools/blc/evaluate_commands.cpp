@@ -4,6 +4,7 @@
 #include "blc/image.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -63,16 +64,21 @@ bool readPoints(std::istream& in, const EntrySignature& entry, std::vector<float
         std::vector<float> values;
         std::string field;
         bool numeric = true;
+        std::string beyond;  // a finite number that float cannot hold (it would read as inf)
         while (fields >> field) {
             char* end = nullptr;
+            errno = 0;
             const float v = std::strtof(field.c_str(), &end);
             numeric = numeric && end == field.c_str() + field.size();
+            if (errno == ERANGE && std::isinf(v) && beyond.empty()) beyond = field;
             values.push_back(v);
         }
         if (values.empty()) continue;
         std::string problem;
         if (!numeric)
             problem = "not a number in '" + line + "'";
+        else if (!beyond.empty())
+            problem = "'" + beyond + "' is beyond float's range (3.4e38); write inf for infinity";
         else if (values.size() != stride)
             problem = "expected " + std::to_string(stride) + " numbers (" +
                       std::to_string(stride - variances) + " means, then " +
