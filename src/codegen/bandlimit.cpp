@@ -87,8 +87,15 @@ public:
                 e.keep(inst);
             } else if (inst.opcode == Op::OpAccessChain) {
                 e.keep(inst);
-                variancePointers_[inst.result] =
-                    offsetChain(e, inst, varianceDelta_.at(inst.operandWord(0)));
+                const auto delta = varianceDelta_.find(inst.operandWord(0));
+                if (delta != varianceDelta_.end())
+                    variancePointers_[inst.result] = offsetChain(e, inst, delta->second);
+                else  // an element of a local array at a varying index
+                    report(inst, "indexing an array with a varying index", rules_);
+            } else if (inst.opcode == Op::OpLoad &&
+                       variancePointers_.count(inst.operandWord(0)) == 0) {
+                e.keep(inst);  // through a varying index (reported above): at the mean
+                moments_[inst.result] = {inst.result, 0, {}};
             } else if (inst.opcode == Op::OpLoad) {
                 e.keep(inst);
                 const Id var =
