@@ -1,9 +1,11 @@
-// After unrolling, no loop may remain, and the unrolled function must stay within the size
-// limit. A remaining loop is refused at its header's line, with the reason spirv-opt's unroller
-// gives up on such loops.
+// Before anything else, no loop may be endless (spirv-opt would drop it and compute what follows
+// it, as if it ended). After unrolling, no loop may remain, and the unrolled function must stay
+// within the size limit. A remaining loop is refused at its header's line, with the reason
+// spirv-opt's unroller gives up on such loops.
 #include "frontend/normalize/cfg.hpp"
 #include "frontend/normalize/step.hpp"
 
+#include <map>
 #include <set>
 
 namespace blc::frontend {
@@ -32,6 +34,50 @@ std::size_t exitEdges(const Cfg& cfg, const std::set<std::size_t>& loop) {
     return exits;
 }
 
+// Where a loop is reported: its OpLoopMerge, else its header.
+ir::SourceLoc loopLocation(const Cfg& cfg, std::size_t header) {
+    const ir::Block& h = *cfg.blocks[header];
+    ir::SourceLoc loc = h.label.loc;
+    for (const ir::Instruction& inst : h.body)
+        if (inst.opcode == spv::Op::OpLoopMerge) loc = inst.loc;
+    return loc;
+}
+
+class CheckLoopsEnd : public Step {
+public:
+    std::string name() const override { return "check-loops-end"; }
+
+    Status run(ir::Module& module, NormalizeContext& context) override {
+        // A branch on a constant takes one side only: while (true) leaves through no edge.
+        std::map<ir::Id, bool> constants;
+        for (const ir::Instruction& g : module.section(ir::Section::Global))
+            if (g.opcode == spv::Op::OpConstantTrue || g.opcode == spv::Op::OpConstantFalse)
+                constants[g.result] = g.opcode == spv::Op::OpConstantTrue;
+        auto taken = [&](const ir::Block& block) {
+            const ir::Instruction& t = block.terminator();
+            if (t.opcode == spv::Op::OpBranchConditional) {
+                const auto c = constants.find(t.operandWord(0));
+                if (c != constants.end())
+                    return std::vector<ir::Id>{t.operandWord(c->second ? 1 : 2)};
+            }
+            return branchTargets(block);
+        };
+        Status status = Status::Ok;
+        for (ir::Function& function : module.functions) {
+            const Cfg cfg = buildCfg(function, taken);
+            for (auto [latch, header] : cfg.backEdges) {
+                if (exitEdges(cfg, loopBlocks(cfg, latch, header)) != 0) continue;
+                reportAt(module, loopLocation(cfg, header),
+                         "this loop never ends: nothing leaves it (its condition is always true "
+                         "and no 'break' or 'return' is reached); give it a bound",
+                         context);
+                status = Status::Unsupported;
+            }
+        }
+        return status;
+    }
+};
+
 class CheckLoopsUnrolled : public Step {
 public:
     std::string name() const override { return "check-loops-unrolled"; }
@@ -41,10 +87,7 @@ public:
         const Cfg cfg = buildCfg(*entry);
         Status status = Status::Ok;
         for (auto [latch, header] : cfg.backEdges) {
-            const ir::Block& h = *cfg.blocks[header];
-            ir::SourceLoc loc = h.label.loc;
-            for (const ir::Instruction& inst : h.body)
-                if (inst.opcode == spv::Op::OpLoopMerge) loc = inst.loc;
+            const ir::SourceLoc loc = loopLocation(cfg, header);
             const bool hasExits = exitEdges(cfg, loopBlocks(cfg, latch, header)) > 1;
             reportAt(module, loc,
                      hasExits ? "loops that exit early ('break', or 'return' inside the loop) "
@@ -76,6 +119,8 @@ public:
 };
 
 }  // namespace
+
+std::unique_ptr<Step> makeCheckLoopsEndStep() { return std::make_unique<CheckLoopsEnd>(); }
 
 std::unique_ptr<Step> makeCheckLoopsUnrolledStep() {
     return std::make_unique<CheckLoopsUnrolled>();

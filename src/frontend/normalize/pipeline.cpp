@@ -21,6 +21,7 @@ std::vector<std::unique_ptr<Step>> makeSteps() {
         opt("--ccp");
     };
     steps.push_back(makeCheckUnsupportedStep());
+    steps.push_back(makeCheckLoopsEndStep());  // before spirv-opt removes an endless loop
     opt("--merge-return");  // early returns, so that every function can be inlined
     opt("--inline-entry-points-exhaustive");
     steps.push_back(makeCheckCallsInlinedStep());

@@ -35,6 +35,7 @@ std::unique_ptr<Step> makeOptimizerStep(const std::string& flag);
 std::unique_ptr<Step> makeCheckUnsupportedStep();
 std::unique_ptr<Step> makeCheckCallsInlinedStep();
 std::unique_ptr<Step> makeMarkLoopsForUnrollStep();
+std::unique_ptr<Step> makeCheckLoopsEndStep();
 std::unique_ptr<Step> makeCheckLoopsUnrolledStep();
 std::unique_ptr<Step> makeFlattenBranchesStep();
 
