@@ -625,18 +625,20 @@ vec3 blc_truncated_gaussian_fit(float m, float v, float a, float b) {
     if (lowerNear != (b - m <= reach)) {
         float gap = lowerNear ? m - a : b - m;  // mirrored for an upper bound
         float target = v / (gap * gap);
-        if (!(target < blc_truncated_shape(12.0).y)) return vec3(m, sqrt(v), 0.0);
-        // The Illinois variant of regula falsi on [-8, 12] (spread 0.0156 to 0.987): 12 steps
-        // reach the root to 1e-10 where bisection needs 34.
         float lo = -8.0;
         float hi = 12.0;
-        float below = blc_truncated_shape(lo).y - target;
         float above = blc_truncated_shape(hi).y - target;
+        if (!(above > 0.0)) return vec3(m, sqrt(v), 0.0);
+        // The Illinois variant of regula falsi on [-8, 12] (spread 0.0156 to 0.987): 12 steps
+        // reach the root to 1e-10 where bisection needs 34.
+        vec2 shape = blc_truncated_shape(lo);
+        float below = shape.y - target;
         float alpha = lo;
         int kept = 0;  // which end the last step kept: halving its value keeps the steps short
         for (int i = 0; i < 12 && above != below; ++i) {
             alpha = clamp((lo * above - hi * below) / (above - below), lo, hi);
-            float miss = blc_truncated_shape(alpha).y - target;
+            shape = blc_truncated_shape(alpha);
+            float miss = shape.y - target;
             if ((miss > 0.0) == (above > 0.0)) {
                 hi = alpha;
                 above = miss;
@@ -649,7 +651,7 @@ vec3 blc_truncated_gaussian_fit(float m, float v, float a, float b) {
                 kept = -1;
             }
         }
-        float s = gap / blc_truncated_shape(alpha).x;
+        float s = gap / shape.x;
         return vec3(lowerNear ? a - alpha * s : b + alpha * s, s, 1.0);
     }
     float mu = m;
