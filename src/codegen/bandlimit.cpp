@@ -92,14 +92,14 @@ public:
                     variancePointers_[inst.result] = offsetChain(e, inst, delta->second);
                 else  // an element of a local array at a varying index
                     report(inst, "indexing an array with a varying index", rules_);
-            } else if (inst.opcode == Op::OpLoad &&
-                       variancePointers_.count(inst.operandWord(0)) == 0) {
-                e.keep(inst);  // through a varying index (reported above): at the mean
-                moments_[inst.result] = {inst.result, 0, {}};
             } else if (inst.opcode == Op::OpLoad) {
                 e.keep(inst);
-                const Id var =
-                    e.op(Op::OpLoad, inst.type, {variancePointers_.at(inst.operandWord(0))});
+                const auto pointer = variancePointers_.find(inst.operandWord(0));
+                if (pointer == variancePointers_.end()) {
+                    moments_[inst.result] = {inst.result, 0, {}};  // a varying index: at the mean
+                    continue;
+                }
+                const Id var = e.op(Op::OpLoad, inst.type, {pointer->second});
                 // An input component is mean + sqrt(var) z_i for its own standard normal z_i.
                 std::vector<Id> linear(inputComponents_, 0);
                 linear.at(inputComponent_.at(inst.result)) =
