@@ -30,23 +30,19 @@ std::vector<float> means(const std::string& glsl, const char* rules, const std::
     return out;
 }
 
-// The integral of g over [a, b] by Simpson's rule on 2000 panels.
-double simpson(const std::function<double(double)>& g, double a, double b) {
-    constexpr int n = 2000;
-    const double h = (b - a) / n;
-    double sum = g(a) + g(b);
-    for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * g(a + i * h);
-    return sum * h / 3.0;
-}
-
 // E[g(X)] under the renormalised box of docs/rules.md §5 on [m - down, m + up]: uniform pieces
 // on each side of m whose masses put the mean at m, `down` wherever the variance is v, found by
-// bisection on the variance integrated by Simpson's rule, but no further than `room`.
+// bisection on the variance (each piece's average by box quadrature), but no further than `room`.
 double renormalisedBox(const std::function<double(double)>& g, double m, double v, double up,
                        double room) {
     auto moment = [&](double down, const std::function<double(double)>& h) {
         const double left = up / (down + up);  // the mass left of m; the mean is then m
-        return left * simpson(h, m - down, m) / down + (1.0 - left) * simpson(h, m, m + up) / up;
+        // A piece [c - w, c + w] is the box of variance w^2 / 3 about c.
+        auto average = [&](double a, double b) {
+            return test::boxQuadrature(h, 0.5 * (a + b), (b - a) * (b - a) / 12.0, test::none)
+                .first;
+        };
+        return left * average(m - down, m) + (1.0 - left) * average(m, m + up);
     };
     auto square = [&](double x) { return (x - m) * (x - m); };
     double lo = 0.0;
@@ -55,9 +51,6 @@ double renormalisedBox(const std::function<double(double)>& g, double m, double 
         (moment(0.5 * (lo + hi), square) < v ? lo : hi) = 0.5 * (lo + hi);
     return moment(hi, g);
 }
-
-double normalPdf(double x) { return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi); }
-double normalCdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
 
 }  // namespace
 
@@ -85,20 +78,21 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     // s^2 (1 - b L - L^2): b solves (L + b) / sqrt(1 - b L - L^2) = -m / sqrt(v), by bisection
     // in double, and E e^X = e^(mu + s^2 / 2) Phi(b - s) / Phi(b).
     auto ratio = [](double b) {
-        const double l = normalPdf(b) / normalCdf(b);
+        const double l = test::normalPdf(b) / test::normalCdf(b);
         return (l + b) / std::sqrt(1.0 - b * l - l * l);
     };
     double lo = -8.0;
     double hi = 12.0;
     while (hi - lo > 1e-12)
         (ratio(0.5 * (lo + hi)) < -m / std::sqrt(v) ? lo : hi) = 0.5 * (lo + hi);
-    const double l = normalPdf(lo) / normalCdf(lo);
+    const double l = test::normalPdf(lo) / test::normalCdf(lo);
     const double s = std::sqrt(v / (1.0 - lo * l - l * l));
-    const double truncated = std::exp(-lo * s + 0.5 * s * s) * normalCdf(lo - s) / normalCdf(lo);
+    const double truncated =
+        std::exp(-lo * s + 0.5 * s * s) * test::normalCdf(lo - s) / test::normalCdf(lo);
     // The rule's normal masses carry the erf approximation's absolute 1.5e-7 (docs/rules.md),
     // relative 1.5e-7 / Phi(b - s) = 3.7e-4 on the tail mass Phi(b - s) = 4e-4 that E is
     // proportional to; its float bisection adds about 1e-5.
-    const double tolerance = 1.5e-7 / normalCdf(lo - s) + 1e-5;
+    const double tolerance = 1.5e-7 / test::normalCdf(lo - s) + 1e-5;
     for (const char* rules : {"blc", "li20"}) {
         INFO(rules);
         CHECK(means(glsl, rules, {1.0}, 0.25)[0] == Approx(truncated).epsilon(tolerance));

@@ -182,14 +182,14 @@ std::vector<std::uint32_t> linkIntoHost(const std::string& hostText, const Compi
     return linked;
 }
 
-// The exported function of `shader`, linked into hostKernel(in, out, outputVariance), on the
+// The exported function of `shader`, linked into the host kernel `hostText`, on the
 // band-limited kernel's inputs: its values, and the kernel's own.
 struct Hosted {
     std::vector<float> values;
     std::vector<float> expected;
 };
-Hosted linkAndRun(const char* shader, unsigned in, unsigned out, bool outputVariance,
-                  const std::vector<float>& inputs) {
+Hosted runHosted(const char* shader, const std::string& hostText, bool outputVariance,
+                 const std::vector<float>& inputs) {
     CompileOptions options;
     options.kernel = Kernel::Bandlimited;
     options.exactArithmetic = true;  // the same arithmetic, whatever the driver fuses
@@ -198,12 +198,18 @@ Hosted linkAndRun(const char* shader, unsigned in, unsigned out, bool outputVari
     options.outputVariance = outputVariance;
     const CompileResult library = test::compileSourceOrFail(shader, options);
     CompileResult hosted = kernel;
-    hosted.spirv = linkIntoHost(hostKernel(in, out, outputVariance), library);
+    hosted.spirv = linkIntoHost(hostText, library);
     Hosted result;
     result.expected = test::evaluateOrFail(kernel, inputs);
     result.values = test::evaluateOrFail(hosted, inputs);
     REQUIRE(result.values.size() == result.expected.size());
     return result;
+}
+
+// The same through hostKernel(in, out, outputVariance).
+Hosted linkAndRun(const char* shader, unsigned in, unsigned out, bool outputVariance,
+                  const std::vector<float>& inputs) {
+    return runHosted(shader, hostKernel(in, out, outputVariance), outputVariance, inputs);
 }
 
 // 64 points of `in` components: means spread over several periods, variances from 1e-5 to 100.
@@ -223,26 +229,14 @@ std::vector<float> spreadInputs(unsigned in) {
 
 TEST_CASE("the exported function linked into a host computes the band-limited kernel",
           "[lavapipe]") {
-    CompileOptions options;
-    options.kernel = Kernel::Bandlimited;
-    options.exactArithmetic = true;  // the same arithmetic, whatever the driver fuses
-    const CompileResult kernel = test::compileSourceOrFail(kShader, options);
-    options.exportFunction = true;
-    options.outputVariance = true;
-    const CompileResult library = test::compileSourceOrFail(kShader, options);
-
     std::vector<float> inputs;
     for (int i = 0; i < 64; ++i)
         inputs.insert(inputs.end(), {0.37F * static_cast<float>(i) - 5.0F, 1.5F,
                                      static_cast<float>(std::pow(10.0, i % 8 - 5))});
-    CompileResult hosted = kernel;
-    hosted.spirv = linkIntoHost(kHost, library);
-    const std::vector<float> expected = test::evaluateOrFail(kernel, inputs);
-    const std::vector<float> values = test::evaluateOrFail(hosted, inputs);
-    REQUIRE(values.size() == expected.size());
-    for (std::size_t i = 0; i < values.size(); ++i) {
+    const Hosted run = runHosted(kShader, kHost, true, inputs);
+    for (std::size_t i = 0; i < run.values.size(); ++i) {
         INFO(i);
-        CHECK(values[i] == expected[i]);
+        CHECK(run.values[i] == run.expected[i]);
     }
 }
 

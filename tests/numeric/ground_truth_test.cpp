@@ -2,6 +2,7 @@
 // groundtruth kernel agrees with it within 5 of its own standard errors, its error and standard
 // error shrink at least as 1/sqrt(N), and runs are reproducible.
 #include "lavapipe.hpp"
+#include "quadrature.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,8 +16,6 @@
 namespace {
 
 using namespace blc;
-
-double normalCdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
 
 // A test program: GLSL of the entry function and the exact mean of its result when each
 // component of the input is independently N(mean[i], sigma[i]^2).
@@ -43,12 +42,12 @@ const std::vector<ClosedForm>& closedForms() {
              return m[0] * m[0] * m[0] + 3.0 * m[0] * v - 2.0 * (m[0] * m[0] + v) + m[0];
          }},
         {"step(t, x)", 1, "float shade(float x) { return step(0.25, x); }", 1.0,
-         [](const double* m, const double* s) { return normalCdf((m[0] - 0.25) / s[0]); }},
+         [](const double* m, const double* s) { return test::normalCdf((m[0] - 0.25) / s[0]); }},
         {"abs(x)", 1, "float shade(float x) { return abs(x); }", 0.0,
          [](const double* m, const double* s) {
              return s[0] * std::sqrt(2.0 / std::numbers::pi) *
                         exp(-0.5 * m[0] * m[0] / (s[0] * s[0])) +
-                    m[0] * (1.0 - 2.0 * normalCdf(-m[0] / s[0]));
+                    m[0] * (1.0 - 2.0 * test::normalCdf(-m[0] / s[0]));
          }},
         {"sin(x) cos(2y)", 2, "float shade(vec2 p) { return sin(p.x) * cos(2.0 * p.y); }", 0.0,
          [](const double* m, const double* s) {
@@ -58,7 +57,7 @@ const std::vector<ClosedForm>& closedForms() {
         {"step(x) step(y)", 2, "float shade(vec2 p) { return step(0.3, p.x) * step(-0.2, p.y); }",
          1.0,
          [](const double* m, const double* s) {
-             return normalCdf((m[0] - 0.3) / s[0]) * normalCdf((m[1] + 0.2) / s[1]);
+             return test::normalCdf((m[0] - 0.3) / s[0]) * test::normalCdf((m[1] + 0.2) / s[1]);
          }},
         {"x y + x^2", 2, "float shade(vec2 p) { return p.x * p.y + p.x * p.x; }", 0.0,
          [](const double* m, const double* s) { return m[0] * m[1] + m[0] * m[0] + s[0] * s[0]; }},

@@ -7,11 +7,18 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace blc::test {
+
+// The standard normal density and distribution function.
+inline double normalPdf(double x) {
+    return std::exp(-0.5 * x * x) / std::sqrt(2.0 * std::numbers::pi);
+}
+inline double normalCdf(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
 
 // Where a function jumps or kinks within [lo, hi].
 using Breaks = std::function<std::vector<double>(double, double)>;
