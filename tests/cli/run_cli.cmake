@@ -2,6 +2,8 @@
 # numbers it prints against bounds or against those of a second run (OTHER).
 cmake_minimum_required(VERSION 3.25)  # quoted arguments of if() are strings (CMP0054)
 string(REPLACE "|" ";" args "${ARGS}")
+# A number as blc prints it.
+set(number_pattern "^[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?$")
 
 # X as an integer count of 1e-12 in OUT, for CMake's integer math(): decimal notation with an
 # optional exponent, |X| below 9e6; anything else (inf, nan, a word) fails the test.
@@ -48,7 +50,7 @@ function(numbers_in text out)
   string(REGEX MATCHALL "[^ \t\n]+" words "${text}")
   set(numbers)
   foreach(word IN LISTS words)
-    if(word MATCHES "^[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?$" OR word MATCHES "^[-+]?(inf|nan)$")
+    if(word MATCHES "${number_pattern}" OR word MATCHES "^[-+]?(inf|nan)$")
       list(APPEND numbers ${word})
     endif()
   endforeach()
@@ -60,7 +62,7 @@ endfunction()
 function(check_number x spec)
   if(spec STREQUAL "*")
     return()
-  elseif(spec MATCHES "^[-+]?([0-9]+\\.?[0-9]*|\\.[0-9]+)([eE][-+]?[0-9]+)?$")
+  elseif(spec MATCHES "${number_pattern}")
     to_fixed(${x} fx)
     to_fixed(${spec} lo)
     set(hi ${lo})
