@@ -52,6 +52,8 @@ add_library(blc STATIC
   bench/report.cpp
   bench/svg_plot.cpp
   bench/kernel_figure.cpp
+  tune/kernel_cost.cpp
+  tune/tune.cpp
   image/image_file.cpp
   image/image_difference.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/runtime_source.cpp

@@ -55,6 +55,8 @@ struct RuleSet {
         Yb18,        // Yang & Barnes 2018's adaptive Gaussian
         Li20,        // Li et al. 2020's clamped domain
         MonteCarlo,  // each instruction averaged over `samples` draws of its operands
+        Mean,        // each instruction at its operands' means, with no variance: the cheapest
+                     // choice, for a line whose variance does not matter (blc tune)
     };
     // Li20 only: which of Li et al.'s rules a function of a value with a bounded range takes.
     enum class Clamped {
@@ -75,7 +77,7 @@ struct RuleSet {
 };
 
 // "blc", "blc:independent", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode",
-// "li20:taylor" or "mc:N" (N from 1 to 1024); nothing for any other name.
+// "li20:taylor", "mc:N" (N from 1 to 1024) or "mean"; nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 
@@ -181,6 +183,8 @@ struct Variant {
 // cannot be read or is not one.
 std::optional<Variant> readVariantFile(const std::string& path,
                                        const DiagnosticConsumer& diagnostics);
+// The text of a variant file for `variant`, as readVariantFile reads it.
+std::string variantFileText(const Variant& variant);
 
 // Where a kernel's inputs lie within a point's floats: every parameter's mean, then the
 // variances of the smoothed parameters.

@@ -63,6 +63,7 @@ std::optional<RuleSet> ruleSetFromName(std::string_view name) {
     if (name == "blc:independent") return RuleSet{Kind::Blc, 0, RuleSet::Clamped::Gaussian, false};
     if (name == "dorn") return RuleSet{Kind::Dorn, 0};
     if (name == "yb18") return RuleSet{Kind::Yb18, 0};
+    if (name == "mean") return RuleSet{Kind::Mean, 0};
     using Clamped = RuleSet::Clamped;
     if (name == "li20") return RuleSet{Kind::Li20, 0, Clamped::Gaussian};
     if (name == "li20:box") return RuleSet{Kind::Li20, 0, Clamped::Box};
@@ -94,6 +95,7 @@ std::string ruleSetName(const RuleSet& rules) {
             }
             return "li20";
         case RuleSet::Kind::MonteCarlo: return "mc:" + std::to_string(rules.samples);
+        case RuleSet::Kind::Mean: return "mean";
     }
     return "blc";
 }

@@ -55,4 +55,14 @@ std::optional<Variant> readVariantFile(const std::string& path,
     return variant;
 }
 
+std::string variantFileText(const Variant& variant) {
+    nlohmann::ordered_json json = {{"blc_variant", 1}, {"rules", ruleSetName(variant.rules)}};
+    nlohmann::ordered_json at = nlohmann::ordered_json::array();
+    for (const RuleAt& entry : variant.at)
+        at.push_back(
+            {{"file", entry.file}, {"line", entry.line}, {"rules", ruleSetName(entry.rules)}});
+    json["at"] = at;
+    return json.dump(2) + "\n";
+}
+
 }  // namespace blc

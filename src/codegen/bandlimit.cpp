@@ -39,6 +39,8 @@ std::string instructionName(const ir::Instruction& inst) {
     return std::string("Op") + spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
 }
 
+const rules::Rule kNoOperandVaries{"none: no operand varies", true, 0, nullptr};
+
 class Transform : public rules::Values {
 public:
     Transform(ir::Module& module, const EntrySignature& entry, const CompileOptions& options,
@@ -223,6 +225,15 @@ private:
             if (!correlated) m.linear.clear();
             operands.push_back(m);
             w.value = m.mean;
+        }
+        // Where no operand varies any more (each is at the mean, under the "mean" set or a
+        // load at a varying index), the instruction is exact as it is.
+        if (std::none_of(operands.begin(), operands.end(),
+                         [](const Moments& m) { return m.varying(); })) {
+            e.keep(remapped);
+            moments_[inst.result] = {inst.result, 0};
+            record(inst, &kNoOperandVaries, set);
+            return;
         }
         rules::RuleContext context{set.samples, {}, {}, {}, this, correlated};
         for (std::size_t i = first; i < inst.operands.size(); ++i)

@@ -30,6 +30,20 @@ RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<st
     return t;
 }
 
+namespace {
+
+// The "mean" set's one rule: the instruction on its operands' means (as `inst` already is), its
+// result taken as deterministic, so nothing after it pays for its variance.
+std::optional<Moments> atTheMean(Emitter& e, const ir::Instruction& inst,
+                                 const std::vector<Moments>&, RuleContext&) {
+    e.keep(inst);
+    return Moments{inst.result, 0};
+}
+
+const Rule kAtTheMean{"at the mean", false, 0, atTheMean};
+
+}  // namespace
+
 const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
     switch (set.kind) {
         case RuleSet::Kind::Blc: return blcRules().find(inst);
@@ -37,6 +51,7 @@ const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
         case RuleSet::Kind::Yb18: return yb18Rules().find(inst);
         case RuleSet::Kind::Li20: return li20Rules(set.clamped).find(inst);
         case RuleSet::Kind::MonteCarlo: return monteCarloRules().find(inst);
+        case RuleSet::Kind::Mean: return &kAtTheMean;
     }
     return nullptr;
 }

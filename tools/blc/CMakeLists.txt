@@ -7,6 +7,7 @@ add_executable(blc_cli
   evaluate_commands.cpp
   compare_command.cpp
   bench_command.cpp
+  tune_command.cpp
   kernel_figure_command.cpp)
 set_target_properties(blc_cli PROPERTIES OUTPUT_NAME blc RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(blc_cli PRIVATE blc::blc)

@@ -18,11 +18,9 @@ using Command = Invocation::Command;
 // 4096 x 1024: the points of one dispatch on lavapipe (65535 workgroups of 64), in round numbers.
 constexpr std::size_t kMaxPixels = std::size_t{1} << 22;
 
-const std::map<std::string, Command> kCommands = {{"compile", Command::Compile},
-                                                  {"render", Command::Render},
-                                                  {"eval", Command::Eval},
-                                                  {"compare", Command::Compare},
-                                                  {"bench", Command::Bench}};
+const std::map<std::string, Command> kCommands = {
+    {"compile", Command::Compile}, {"render", Command::Render}, {"eval", Command::Eval},
+    {"compare", Command::Compare}, {"bench", Command::Bench},   {"tune", Command::Tune}};
 
 // Every option, whether it takes a value, and the commands it applies to.
 struct OptionSpec {
@@ -31,11 +29,11 @@ struct OptionSpec {
     std::vector<Command> commands;
 };
 const std::vector<Command> kShaderCommands = {Command::Compile, Command::Render, Command::Eval,
-                                              Command::Bench};
+                                              Command::Bench, Command::Tune};
 const std::vector<Command> kEvalCommands = {Command::Render, Command::Eval};
-const std::vector<Command> kImageCommands = {Command::Render, Command::Bench};
+const std::vector<Command> kImageCommands = {Command::Render, Command::Bench, Command::Tune};
 const std::vector<OptionSpec> kOptions = {
-    {"-o", true, {Command::Compile, Command::Render, Command::Bench}},
+    {"-o", true, {Command::Compile, Command::Render, Command::Bench, Command::Tune}},
     {"-I", true, kShaderCommands},
     {"-D", true, kShaderCommands},
     {"--entry", true, kShaderCommands},
@@ -44,9 +42,13 @@ const std::vector<OptionSpec> kOptions = {
     {"--fallback", true, kShaderCommands},
     {"--methods", true, {Command::Bench}},
     {"--kernels", false, {Command::Bench}},
-    {"--gt-spp", true, {Command::Bench}},
+    {"--gt-spp", true, {Command::Bench, Command::Tune}},
+    {"--budget", true, {Command::Tune}},
+    {"--target-error", true, {Command::Tune}},
+    {"--seconds", true, {Command::Tune}},
+    {"--choices", true, {Command::Tune}},
     {"--rules", true, {Command::Compile, Command::Render, Command::Eval}},
-    {"--smooth", true, {Command::Compile, Command::Render, Command::Eval}},
+    {"--smooth", true, {Command::Compile, Command::Render, Command::Eval, Command::Tune}},
     {"--rule-at", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--variant", true, {Command::Compile, Command::Render, Command::Eval}},
     {"-S", false, {Command::Compile}},
@@ -57,13 +59,13 @@ const std::vector<OptionSpec> kOptions = {
     {"--output-variance", false, {Command::Compile}},
     {"--mode", true, {Command::Compile, Command::Render, Command::Eval}},
     {"--spp", true, kEvalCommands},
-    {"--seed", true, kEvalCommands},
+    {"--seed", true, {Command::Render, Command::Eval, Command::Tune}},
     {"--sigma", true, kImageCommands},
     {"--size", true, kImageCommands},
     {"--time", false, {Command::Render}},
     {"--error-image", true, {Command::Render}},
-    {"--device", true, {Command::Render, Command::Eval, Command::Bench}},
-    {"--cache", true, {Command::Render, Command::Eval, Command::Bench}},
+    {"--device", true, {Command::Render, Command::Eval, Command::Bench, Command::Tune}},
+    {"--cache", true, {Command::Render, Command::Eval, Command::Bench, Command::Tune}},
     {"--heatmap", true, {Command::Compare}},
     {"--heatmap-max", true, {Command::Compare}},
 };
@@ -187,6 +189,27 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             }
     } else if (name == "--gt-spp") {
         return parseNumber<unsigned>(name, v, 16, 1U << 20, &inv.samples);
+    } else if (name == "--budget") {
+        std::string ratio = v;
+        if (ratio.ends_with('x')) ratio.pop_back();
+        return parseNumber<double>(name, ratio, 1.0, 1e6, &inv.tune.budget);
+    } else if (name == "--target-error") {
+        return parseNumber<double>(name, v, 1e-6, 1.0, &inv.tune.targetError);
+    } else if (name == "--seconds") {
+        return parseNumber<double>(name, v, 0.0, 1e6, &inv.tune.seconds);
+    } else if (name == "--choices") {
+        inv.tune.choices.clear();
+        for (const std::string& part : splitAtCommas(v)) {
+            const std::optional<RuleSet> rules = ruleSetFromName(part);
+            if (!rules) {
+                usageError(
+                    "option '--choices' takes rule sets separated by commas (blc, "
+                    "blc:independent, li20:box, yb18, mean, ...), not '" +
+                    v + "'");
+                return false;
+            }
+            inv.tune.choices.push_back(*rules);
+        }
     } else if (name == "--variant") {
         inv.variant = v;
     } else if (name == "--rule-at") {
@@ -373,6 +396,10 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("bench needs a directory for its report: -o DIR");
         return std::nullopt;
     }
+    if (inv.command == Command::Tune && (inv.output.empty() || inv.output == "-")) {
+        usageError("tune needs a file for the chosen variant: -o VARIANT.json");
+        return std::nullopt;
+    }
     if (inv.command == Command::Render && inv.output.empty()) {
         usageError("render needs an output image: -o OUT.png or -o OUT.exr");
         return std::nullopt;
@@ -394,8 +421,8 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         usageError("options '--rules', '--rule-at' and '--variant' need --mode bandlimited");
         return std::nullopt;
     }
-    if (inv.samples != 0 && inv.command != Command::Bench && inv.mode != Mode::Supersample &&
-        inv.mode != Mode::GroundTruth) {
+    if (inv.samples != 0 && inv.command != Command::Bench && inv.command != Command::Tune &&
+        inv.mode != Mode::Supersample && inv.mode != Mode::GroundTruth) {
         usageError("option '--spp' needs --mode supersample or --mode groundtruth");
         return std::nullopt;
     }

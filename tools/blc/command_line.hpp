@@ -4,6 +4,7 @@
 
 #include "blc/compiler.hpp"
 #include "blc/evaluate.hpp"
+#include "blc/tune.hpp"
 
 #include <optional>
 #include <string>
@@ -19,7 +20,8 @@ struct Invocation {
         Render,
         Eval,
         Compare,
-        Bench
+        Bench,
+        Tune
     } command = Command::Help;
     std::vector<std::string> inputs;  // the shader, or compare's two images
     std::string output;               // "" none, "-" stdout
@@ -45,6 +47,8 @@ struct Invocation {
     std::string cacheDir;
     // bench: the band-limited variants to measure; `samples` is ground truth's
     std::vector<std::string> methods = {"blc"};  // rule set names and variant files
+    // tune: the goal and the choices (the image, the seed and the cache come from above)
+    TuneOptions tune;
     // compare
     std::string heatmap;
     double heatmapScale = 0.25;

@@ -12,6 +12,7 @@ Status runRender(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runEval(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runCompare(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics);
+Status runTune(const Invocation& inv, const DiagnosticConsumer& diagnostics);
 Status runKernelFigure(const Invocation& inv, Evaluator& evaluator,
                        const DiagnosticConsumer& diagnostics);
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
         case Command::Eval: return reporter.finish(blc::cli::runEval(*inv, diagnostics));
         case Command::Compare: return reporter.finish(blc::cli::runCompare(*inv, diagnostics));
         case Command::Bench: return reporter.finish(blc::cli::runBench(*inv, diagnostics));
+        case Command::Tune: return reporter.finish(blc::cli::runTune(*inv, diagnostics));
     }
     return reporter.finish(blc::Status::Internal);
 }

@@ -1,0 +1,403 @@
+// The per-line search of blc tune (docs/tune.md): every line starts at the most accurate choice;
+// the change of error and cost when one line alone takes each other choice is measured; the
+// lines' choices are combined by a sweep over the price of error in cost (each line taking the
+// choice that minimises its error plus the price times its cost); a local search from the best
+// combination changes one line at a time while that helps. Every variant is compiled and its
+// error measured on the whole image; compiled kernels that come out the same are measured once.
+#include "blc/tune.hpp"
+
+#include "blc/bench.hpp"
+#include "tune/kernel_cost.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace blc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Assignment = std::vector<std::size_t>;  // per line, an index into the choices
+
+constexpr unsigned kTimedRuns = 7;
+
+struct Line {
+    std::string file;
+    unsigned line = 0;
+    bool operator<(const Line& o) const { return std::tie(file, line) < std::tie(o.file, o.line); }
+};
+
+struct Trial {
+    bool compiled = false;  // false: a choice has no rule for an instruction of its line
+    double cost = 0.0;
+    double error = 0.0;
+    double time = 0.0;  // measured, over the original's; 0: not measured
+};
+
+class Search {
+public:
+    Search(const std::string& shader, const CompileOptions& options, const TuneOptions& tune,
+           Evaluator& evaluator, const DiagnosticConsumer& diagnostics)
+        : shader_(shader),
+          options_(options),
+          tune_(tune),
+          evaluator_(evaluator),
+          diagnostics_(diagnostics),
+          start_(Clock::now()),
+          deadline_(start_ + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(tune.seconds))) {
+        choices_ = tune.choices;
+        if (choices_.empty())
+            for (const char* name : {"blc", "blc:independent", "li20:box", "yb18", "mean"})
+                choices_.push_back(*ruleSetFromName(name));
+    }
+
+    TuneResult run() {
+        TuneResult result;
+        result.status = prepare(&result);
+        if (result.status != Status::Ok) return result;
+        // Every line at one choice: the fixed sets, measured for the cost model's calibration.
+        for (std::size_t c = 0; c < choices_.size(); ++c) {
+            say("every line " + ruleSetName(choices_[c]));
+            if (!measure(Assignment(lines_.size(), c), true)) return failed(result);
+        }
+        calibrate(&result);
+        attribute();
+        combine();
+        localSearch();
+        result.status = confirm(&result);
+        result.tried = trials_.size();
+        result.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+        return result;
+    }
+
+private:
+    TuneResult& failed(TuneResult& result) {
+        result.status = status_;
+        return result;
+    }
+
+    void say(const std::string& what) const {
+        if (tune_.progress) tune_.progress(what);
+    }
+    bool timeLeft() const { return Clock::now() < deadline_; }
+
+    // Ground truth, the original's error and time, and the lines the choices apply to.
+    Status prepare(TuneResult* result) {
+        inputs_ = pixelInputs(tune_.width, tune_.height, tune_.sigma);
+        CompileOptions o = options_;
+        o.kernel = Kernel::Bandlimited;
+        o.rules = choices_.front();
+        o.ruleAt.clear();
+        const CompileResult first = compileFile(shader_, o, diagnostics_);
+        if (first.status != Status::Ok) return first.status;
+        if (!takesPixelPosition(first.entry)) {
+            diagnostics_({Severity::Error, shader_, 0, 0,
+                          "tune measures images: the entry must take one vec2, the pixel "
+                          "position, such as 'vec3 " +
+                              first.entry.name + "(vec2 p)'"});
+            return Status::GlslError;
+        }
+        std::set<Line> seen;
+        for (const RuleChoice& c : first.rules)
+            if (c.line != 0 && seen.insert({c.file, c.line}).second)
+                lines_.push_back({c.file, c.line});
+        result->lines = lines_.size();
+
+        say("ground truth");
+        o.kernel = Kernel::SampleMeanAndError;
+        const CompileResult truthKernel = compileFile(shader_, o, diagnostics_);
+        if (truthKernel.status != Status::Ok) return truthKernel.status;
+        EvalOptions truthOptions;
+        truthOptions.samples = tune_.truthSamples;
+        truthOptions.seed = tune_.seed;
+        truthOptions.cacheDir = tune_.cacheDir;
+        const Evaluation truth =
+            evaluator_.evaluate(truthKernel, inputs_, truthOptions, diagnostics_);
+        if (truth.status != Status::Ok) return truth.status;
+        truth_ = resultImage(truth.values, truthKernel, tune_.width, tune_.height);
+        const Image errors =
+            resultImage(truth.values, truthKernel, tune_.width, tune_.height, true);
+        double sum = 0.0;
+        for (const float e : errors.pixels) sum += e;
+        result->truthError = sum / static_cast<double>(errors.pixels.size());
+        // Differences of error below a quarter of ground truth's own are not told apart.
+        tie_ = result->truthError / 4.0;
+
+        say("the original");
+        o.kernel = Kernel::Point;
+        original_ = compileFile(shader_, o, diagnostics_);
+        if (original_.status != Status::Ok) return original_.status;
+        originalCost_ = search::kernelCost(original_.spirv);
+        EvalOptions timed;
+        timed.timedRuns = kTimedRuns;
+        const Evaluation run = evaluator_.evaluate(original_, inputs_, timed, diagnostics_);
+        if (run.status != Status::Ok) return run.status;
+        originalSeconds_ = run.medianSeconds;
+        const std::optional<double> error = errorOf(run, original_);
+        if (!error) return Status::Internal;
+        result->originalError = *error;
+        return Status::Ok;
+    }
+
+    std::optional<double> errorOf(const Evaluation& run, const CompileResult& kernel) const {
+        const Image image = resultImage(run.values, kernel, tune_.width, tune_.height);
+        const std::optional<ImageDifference> d = compareImages(image, truth_, diagnostics_);
+        if (!d) return std::nullopt;
+        return d->rms8Bit;
+    }
+
+    // The variant file of an assignment: the first choice for the shader, the others by line.
+    Variant variantOf(const Assignment& a) const {
+        Variant v{choices_.front(), {}};
+        for (std::size_t l = 0; l < lines_.size(); ++l)
+            if (a[l] != 0) v.at.push_back({lines_[l].file, lines_[l].line, choices_[a[l]]});
+        return v;
+    }
+
+    // Compiles and measures an assignment once; nullptr after an error that ends the search
+    // (an assignment some choice cannot compile is kept as not compiled).
+    const Trial* measure(const Assignment& a, bool timed) {
+        auto known = trials_.find(a);
+        if (known != trials_.end() &&
+            (!timed || known->second.time > 0.0 || !known->second.compiled))
+            return &known->second;
+        CompileOptions o = options_;
+        o.kernel = Kernel::Bandlimited;
+        const Variant v = variantOf(a);
+        o.rules = v.rules;
+        o.ruleAt = v.at;
+        std::vector<Diagnostic> messages;
+        const CompileResult kernel =
+            compileFile(shader_, o, [&](const Diagnostic& d) { messages.push_back(d); });
+        Trial trial;
+        if (kernel.status == Status::Unsupported) return &(trials_[a] = trial);
+        if (kernel.status != Status::Ok) {
+            for (const Diagnostic& d : messages) diagnostics_(d);
+            status_ = kernel.status;
+            return nullptr;
+        }
+        trial.compiled = true;
+        trial.cost = search::kernelCost(kernel.spirv);
+        const auto same = bySpirv_.find(kernel.spirv);
+        if (same != bySpirv_.end() && !timed) {
+            trial.error = same->second;
+            return &(trials_[a] = trial);
+        }
+        EvalOptions e;
+        e.timedRuns = timed ? kTimedRuns : 0;
+        const Evaluation run = evaluator_.evaluate(kernel, inputs_, e, diagnostics_);
+        const std::optional<double> error =
+            run.status == Status::Ok ? errorOf(run, kernel) : std::nullopt;
+        if (!error) {
+            status_ = run.status != Status::Ok ? run.status : Status::Internal;
+            return nullptr;
+        }
+        trial.error = *error;
+        if (timed) trial.time = run.medianSeconds / originalSeconds_;
+        bySpirv_[kernel.spirv] = trial.error;
+        return &(trials_[a] = trial);
+    }
+
+    // The cost model's time: a least-squares line through the original (cost, 1) and every
+    // measured variant; R² says how well the instruction count predicts the time.
+    void calibrate(TuneResult* result) {
+        std::vector<std::pair<double, double>> points = {{originalCost_, 1.0}};
+        for (const auto& [a, t] : trials_)
+            if (t.compiled && t.time > 0.0) points.push_back({t.cost, t.time});
+        double mx = 0.0;
+        double my = 0.0;
+        for (const auto& [x, y] : points) {
+            mx += x / static_cast<double>(points.size());
+            my += y / static_cast<double>(points.size());
+        }
+        double sxx = 0.0;
+        double sxy = 0.0;
+        double syy = 0.0;
+        for (const auto& [x, y] : points) {
+            sxx += (x - mx) * (x - mx);
+            sxy += (x - mx) * (y - my);
+            syy += (y - my) * (y - my);
+        }
+        slope_ = sxx > 0.0 && sxy > 0.0 ? sxy / sxx : 1.0 / originalCost_;
+        intercept_ = sxx > 0.0 && sxy > 0.0 ? my - slope_ * mx : 0.0;
+        result->calibration = sxx > 0.0 && syy > 0.0 ? sxy * sxy / (sxx * syy) : 0.0;
+    }
+    double modelTime(const Trial& t) const { return std::max(intercept_ + slope_ * t.cost, 0.0); }
+
+    // Whether trial a serves the goal better than b: within the budget (or the target error)
+    // first, then the lower error (or cost), differences of error below the noise aside.
+    bool better(const Trial& a, const Trial& b) const {
+        if (!a.compiled || !b.compiled) return a.compiled && !b.compiled;
+        const bool targeting = tune_.targetError > 0.0;
+        auto fits = [&](const Trial& t) {
+            return targeting ? t.error <= tune_.targetError : modelTime(t) <= tune_.budget;
+        };
+        if (fits(a) != fits(b)) return fits(a);
+        if (!fits(a)) return targeting ? a.error < b.error : modelTime(a) < modelTime(b);
+        if (!targeting && std::abs(a.error - b.error) > tie_) return a.error < b.error;
+        return a.cost < b.cost;
+    }
+
+    // Each line alone at each other choice; lines whose cheapest choice saves nothing are left
+    // at the first. The lines that save most are measured first, while time is left.
+    void attribute() {
+        const Assignment base(lines_.size(), 0);
+        const Trial baseTrial = *measure(base, false);
+        const std::size_t cheapest = choices_.size() - 1;
+        std::vector<std::pair<double, std::size_t>> savings;
+        for (std::size_t l = 0; l < lines_.size() && timeLeft(); ++l) {
+            say("line " + std::to_string(l + 1) + " of " + std::to_string(lines_.size()) + ": " +
+                lines_[l].file + ":" + std::to_string(lines_[l].line));
+            Assignment a = base;
+            a[l] = cheapest;
+            const Trial* t = measure(a, false);
+            if (t == nullptr) return;
+            record(l, cheapest, *t, baseTrial);
+            if (t->compiled && baseTrial.cost - t->cost > 0.0)
+                savings.push_back({baseTrial.cost - t->cost, l});
+        }
+        std::sort(savings.begin(), savings.end(), std::greater<>());
+        for (const auto& [saved, l] : savings) {
+            // A line that costs nothing in error at its cheapest needs nothing dearer.
+            if (deltas_[l][cheapest].first <= tie_) continue;
+            for (std::size_t c = 1; c < cheapest && timeLeft(); ++c) {
+                Assignment a = base;
+                a[l] = c;
+                const Trial* t = measure(a, false);
+                if (t == nullptr) return;
+                record(l, c, *t, baseTrial);
+            }
+        }
+    }
+    void record(std::size_t line, std::size_t choice, const Trial& t, const Trial& base) {
+        if (t.compiled) deltas_[line][choice] = {t.error - base.error, t.cost - base.cost};
+    }
+
+    // For each price of error in cost, every line takes the choice that minimises its change of
+    // error plus the price times its change of cost, as if the lines' changes added up.
+    void combine() {
+        std::set<double> prices = {0.0};
+        for (const auto& [l, byChoice] : deltas_)
+            for (const auto& [c, d] : byChoice)
+                if (d.second < 0.0 && d.first > 0.0) prices.insert(d.first / -d.second);
+        std::vector<double> sweep(prices.begin(), prices.end());
+        sweep.push_back(INFINITY);
+        constexpr std::size_t kPrices = 16;
+        const std::size_t step = std::max<std::size_t>(1, sweep.size() / kPrices);
+        for (std::size_t i = 0; i < sweep.size() && timeLeft(); i += step) {
+            say("combining the lines, price " + std::to_string(i + 1) + " of " +
+                std::to_string(sweep.size()));
+            Assignment a(lines_.size(), 0);
+            for (const auto& [l, byChoice] : deltas_) {
+                double best = 0.0;
+                for (const auto& [c, d] : byChoice) {
+                    const double value =
+                        std::isinf(sweep[i]) ? d.second : d.first + sweep[i] * d.second;
+                    if (value < best || (value == best && d.second < 0.0)) {
+                        best = value;
+                        a[l] = c;
+                    }
+                }
+            }
+            if (measure(a, false) == nullptr) return;
+        }
+    }
+
+    const Assignment& best() const {
+        auto it = trials_.begin();
+        for (auto t = trials_.begin(); t != trials_.end(); ++t)
+            if (better(t->second, it->second)) it = t;
+        return it->first;
+    }
+
+    // One line at a time to another choice, from the best so far, while that helps.
+    void localSearch() {
+        Assignment current = best();
+        bool improved = true;
+        while (improved && timeLeft()) {
+            improved = false;
+            for (std::size_t l = 0; l < lines_.size() && timeLeft(); ++l) {
+                if (deltas_.count(l) == 0) continue;  // a line whose choice changes nothing
+                for (std::size_t c = 0; c < choices_.size() && timeLeft(); ++c) {
+                    if (c == current[l]) continue;
+                    say("local search, line " + std::to_string(l + 1));
+                    Assignment a = current;
+                    a[l] = c;
+                    const Trial* t = measure(a, false);
+                    if (t == nullptr) return;
+                    if (better(*t, trials_.at(current))) {
+                        current = a;
+                        improved = true;
+                    }
+                }
+            }
+        }
+    }
+
+    // The Pareto front of everything tried, by the model's time, and the best of it; its members'
+    // frame times are measured to show how far the model is right, not to choose (a choice by
+    // measured times would change from run to run).
+    Status confirm(TuneResult* result) {
+        if (status_ != Status::Ok) return status_;
+        std::vector<Assignment> tried;
+        std::vector<std::pair<double, double>> points;
+        for (const auto& [a, t] : trials_)
+            if (t.compiled) {
+                tried.push_back(a);
+                points.push_back({modelTime(t), t.error});
+            }
+        std::vector<Assignment> front;
+        for (const std::size_t i : bench::paretoFront(points)) front.push_back(tried[i]);
+        std::sort(front.begin(), front.end(), [&](const Assignment& a, const Assignment& b) {
+            return trials_.at(a).cost < trials_.at(b).cost;
+        });
+        for (std::size_t i = 0; i < front.size(); ++i) {
+            say("timing the front, " + std::to_string(i + 1) + " of " +
+                std::to_string(front.size()));
+            if (measure(front[i], true) == nullptr) return status_;
+        }
+        for (std::size_t i = 0; i < front.size(); ++i) {
+            const Trial& t = trials_.at(front[i]);
+            if (better(t, trials_.at(front[result->chosen]))) result->chosen = i;
+            result->front.push_back({variantOf(front[i]), t.cost, modelTime(t), t.time, t.error});
+        }
+        return Status::Ok;
+    }
+
+    const std::string& shader_;
+    const CompileOptions& options_;
+    const TuneOptions& tune_;
+    Evaluator& evaluator_;
+    const DiagnosticConsumer& diagnostics_;
+    const Clock::time_point start_;
+    const Clock::time_point deadline_;
+    std::vector<RuleSet> choices_;
+    std::vector<Line> lines_;
+    std::vector<float> inputs_;
+    Image truth_;
+    double tie_ = 0.0;
+    CompileResult original_;
+    double originalCost_ = 1.0;
+    double originalSeconds_ = 1.0;
+    double slope_ = 1.0;
+    double intercept_ = 0.0;
+    Status status_ = Status::Ok;
+    std::map<Assignment, Trial> trials_;
+    std::map<std::vector<std::uint32_t>, double> bySpirv_;  // a compiled kernel -> its error
+    // Per line and choice, the change of (error, cost) when that line alone takes it.
+    std::map<std::size_t, std::map<std::size_t, std::pair<double, double>>> deltas_;
+};
+
+}  // namespace
+
+TuneResult tune(const std::string& shader, const CompileOptions& options,
+                const TuneOptions& tuneOptions, Evaluator& evaluator,
+                const DiagnosticConsumer& diagnostics) {
+    return Search(shader, options, tuneOptions, evaluator, diagnostics).run();
+}
+
+}  // namespace blc
