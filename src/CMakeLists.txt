@@ -34,6 +34,7 @@ add_library(blc STATIC
   rules/rule_helpers.cpp
   rules/linear_part.cpp
   rules/blc_rules.cpp
+  rules/first_order_rules.cpp
   rules/yb18_rules.cpp
   rules/dorn_rules.cpp
   rules/li20_rules.cpp

@@ -73,11 +73,14 @@ struct RuleSet {
     // the rules see the covariance of their operands ("blc"); off, the operands are taken as
     // independent as in the published sets ("blc:independent").
     bool correlated = true;
+    // Blc only: smooth functions to first order at the mean, f(m) + f'(m) (X - m), instead of
+    // their exact or kernel rules ("blc:linear"; docs/rules.md).
+    bool firstOrder = false;
     bool tracksCorrelation() const { return kind == Kind::Blc && correlated; }
 };
 
-// "blc", "blc:independent", "dorn", "yb18", "li20", "li20:box", "li20:tent", "li20:mode",
-// "li20:taylor", "mc:N" (N from 1 to 1024) or "mean"; nothing for any other name.
+// "blc", "blc:independent", "blc:linear", "dorn", "yb18", "li20", "li20:box", "li20:tent",
+// "li20:mode", "li20:taylor", "mc:N" (N from 1 to 1024) or "mean"; nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 

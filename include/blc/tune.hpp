@@ -26,7 +26,7 @@ struct TuneOptions {
     double targetError = 0.0;      // when above 0: the cheapest variant within this error instead
     double seconds = 60.0;         // the search stops trying variants after this long
     // The rule sets a line may take, the first also the variant's default for lines it does
-    // not name; empty: blc, blc:independent, li20:box, yb18, mean.
+    // not name; empty: blc, blc:independent, li20:box, blc:linear, yb18, mean.
     std::vector<RuleSet> choices;
     // Told what the search does, one short line at a time.
     std::function<void(const std::string&)> progress;

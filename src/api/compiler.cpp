@@ -61,6 +61,7 @@ std::optional<RuleSet> ruleSetFromName(std::string_view name) {
     using Kind = RuleSet::Kind;
     if (name == "blc") return RuleSet{Kind::Blc, 0};
     if (name == "blc:independent") return RuleSet{Kind::Blc, 0, RuleSet::Clamped::Gaussian, false};
+    if (name == "blc:linear") return RuleSet{Kind::Blc, 0, RuleSet::Clamped::Gaussian, true, true};
     if (name == "dorn") return RuleSet{Kind::Dorn, 0};
     if (name == "yb18") return RuleSet{Kind::Yb18, 0};
     if (name == "mean") return RuleSet{Kind::Mean, 0};
@@ -82,7 +83,9 @@ std::optional<RuleSet> ruleSetFromName(std::string_view name) {
 
 std::string ruleSetName(const RuleSet& rules) {
     switch (rules.kind) {
-        case RuleSet::Kind::Blc: return rules.correlated ? "blc" : "blc:independent";
+        case RuleSet::Kind::Blc:
+            if (rules.firstOrder) return "blc:linear";
+            return rules.correlated ? "blc" : "blc:independent";
         case RuleSet::Kind::Dorn: return "dorn";
         case RuleSet::Kind::Yb18: return "yb18";
         case RuleSet::Kind::Li20:

@@ -24,6 +24,8 @@ const RuleTables& blcRules();
 // The rows of blc's table for these instructions, and for those that are the same in every set
 // (moving components, negation, logic and equality on probabilities).
 RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<std::uint32_t> glsl);
+// blc's table with the smooth functions to first order at the mean ("blc:linear").
+const RuleTables& firstOrderRules();
 const RuleTables& yb18Rules();
 const RuleTables& dornRules();
 const RuleTables& li20Rules(RuleSet::Clamped rule);

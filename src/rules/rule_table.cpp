@@ -46,7 +46,8 @@ const Rule kAtTheMean{"at the mean", false, 0, atTheMean};
 
 const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
     switch (set.kind) {
-        case RuleSet::Kind::Blc: return blcRules().find(inst);
+        case RuleSet::Kind::Blc:
+            return set.firstOrder ? firstOrderRules().find(inst) : blcRules().find(inst);
         case RuleSet::Kind::Dorn: return dornRules().find(inst);
         case RuleSet::Kind::Yb18: return yb18Rules().find(inst);
         case RuleSet::Kind::Li20: return li20Rules(set.clamped).find(inst);

@@ -51,7 +51,8 @@ public:
                                  std::chrono::duration<double>(tune.seconds))) {
         choices_ = tune.choices;
         if (choices_.empty())
-            for (const char* name : {"blc", "blc:independent", "li20:box", "yb18", "mean"})
+            for (const char* name :
+                 {"blc", "blc:independent", "li20:box", "blc:linear", "yb18", "mean"})
                 choices_.push_back(*ruleSetFromName(name));
     }
 

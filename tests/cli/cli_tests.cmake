@@ -58,7 +58,7 @@ blc_cli_test(stats_bandlimited EXIT 0 ARGS compile ${demo}
   STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nbandlimited: [0-9]+ blocks?, [0-9]+ instructions")
 blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/integer_hash.glsl -o ${cli_out}/hash.spv
   ABSENT ${cli_out}/hash.spv
-  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: error: no band-limiting rule for OpConvertFToS of a varying value.*\n4 errors generated.\n$")
+  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:4: error: no band-limiting rule for OpConvertFToS of a varying value.*\n1 error generated.\n$")
 # Its own output path: bandlimit_unsupported checks that hash.spv is not written, in parallel.
 blc_cli_test(bandlimit_fallback EXIT 0 ARGS compile tests/corpus/bandlimit/integer_hash.glsl --fallback=mean
   -o ${cli_out}/hash_fallback.spv EXISTS ${cli_out}/hash_fallback.spv
@@ -85,7 +85,7 @@ blc_cli_test(write_kernel EXIT 0 ARGS compile ${demo} --kernel -S -o -
 blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel --output-variance LINES 1
   STDERR "option '--output-variance' needs --mode bandlimited, and no --kernel")
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
-  STDERR "option '--rules' takes blc, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor or mc:N \\(N from 1 to 1024\\), not 'mc:0'")
+  STDERR "option '--rules' takes blc, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor, mc:N \\(N from 1 to 1024\\) or mean, not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18

@@ -57,24 +57,32 @@ struct Method {
     Kernel kernel;
     unsigned spp;  // 1 for the original, the sample count for supersampling, else 0
     Variant rules;
+    std::string variants;  // a directory of variant files, one per scene (blc tune's)
 };
 
-// The original, supersampling, then each --methods entry: a rule set, or a variant file named
-// by its file's stem. Nothing after a diagnostic for a bad variant file.
+// The original, supersampling, then each --methods entry: a rule set, a variant file named by
+// its file's stem, or a directory DIR/ of variant files named SCENE.json, named by the directory.
+// Nothing after a diagnostic for a bad variant file.
 std::optional<std::vector<Method>> methodsOf(const Invocation& inv,
                                              const DiagnosticConsumer& diagnostics) {
-    std::vector<Method> methods = {{"original", Kernel::Point, 1, {}}};
+    std::vector<Method> methods = {{"original", Kernel::Point, 1, {}, ""}};
     for (const unsigned spp : kSupersampling)
-        methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}});
+        methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}, ""});
     for (const std::string& name : inv.methods) {
         if (const std::optional<RuleSet> rules = ruleSetFromName(name)) {
-            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}});
+            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}, ""});
+            continue;
+        }
+        if (name.ends_with('/')) {
+            const std::filesystem::path dir(name);
+            methods.push_back(
+                {dir.parent_path().filename().string(), Kernel::Bandlimited, 0, {}, name});
             continue;
         }
         const std::optional<Variant> variant = readVariantFile(name, diagnostics);
         if (!variant) return std::nullopt;
         methods.push_back(
-            {std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0, *variant});
+            {std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0, *variant, ""});
     }
     return methods;
 }
@@ -136,8 +144,16 @@ public:
             progress.step(name, index, inv_.inputs.size(), method.name);
             CompileOptions o = inv_.options;
             o.kernel = method.kernel;
-            o.rules = method.rules.rules;
-            o.ruleAt = method.rules.at;
+            Variant rules = method.rules;
+            if (!method.variants.empty()) {
+                const std::optional<Variant> v = readVariantFile(
+                    (std::filesystem::path(method.variants) / (name + ".json")).string(),
+                    diagnostics_);
+                if (!v) return Status::UsageOrIo;
+                rules = *v;
+            }
+            o.rules = rules.rules;
+            o.ruleAt = rules.at;
             const Clock::time_point start = Clock::now();
             const CompileResult kernel = compileFile(shader, o, diagnostics_);
             const double compileSeconds = secondsSince(start);

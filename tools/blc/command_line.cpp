@@ -180,10 +180,11 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
     } else if (name == "--methods") {
         inv.methods = splitAtCommas(v);
         for (const std::string& method : inv.methods)
-            if (!ruleSetFromName(method) && !method.ends_with(".json")) {
+            if (!ruleSetFromName(method) && !method.ends_with(".json") && !method.ends_with('/')) {
                 usageError(
-                    "option '--methods' takes rule sets (blc, dorn, yb18, li20, mc:N) and "
-                    "variant files (.json) separated by commas, not '" +
+                    "option '--methods' takes rule sets (blc, dorn, yb18, li20, mc:N), variant "
+                    "files (.json) and directories of them per scene (DIR/) separated by commas, "
+                    "not '" +
                     v + "'");
                 return false;
             }
@@ -204,7 +205,7 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
             if (!rules) {
                 usageError(
                     "option '--choices' takes rule sets separated by commas (blc, "
-                    "blc:independent, li20:box, yb18, mean, ...), not '" +
+                    "blc:independent, li20:box, blc:linear, yb18, mean, ...), not '" +
                     v + "'");
                 return false;
             }
@@ -230,7 +231,7 @@ bool apply(const std::string& name, const std::string& v, Invocation& inv) {
         if (!rules) {
             usageError(
                 "option '--rules' takes blc, dorn, yb18, li20, li20:box, li20:tent, li20:mode, "
-                "li20:taylor or mc:N (N from 1 to 1024), not '" +
+                "li20:taylor, mc:N (N from 1 to 1024) or mean, not '" +
                 v + "'");
             return false;
         }
@@ -450,6 +451,8 @@ Usage:
   blc eval SHADER.glsl --mode M < POINTS    evaluate it at input points read from stdin
   blc compare A B [--heatmap OUT.png]       error metrics between two images
   blc bench SHADER.glsl... -o DIR           measure every method against ground truth: a report
+  blc tune SHADER.glsl -o VARIANT.json      search a rule set per line: the cheapest variant that
+                                            keeps the accuracy, within a time budget
   blc --version | --help
 
 The shader is GLSL 450 defining an entry function, e.g. 'vec3 shade(vec2 p)'.
@@ -471,12 +474,14 @@ Options of compile, render and eval:
                       --rule-at override it
   --rules SET         the band-limiting rules: blc (the default, the most accurate known,
                       with the correlations of the operands), blc:independent (the same with
-                      independent operands), dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
+                      independent operands), blc:linear (smooth functions to first order
+                      at the mean), dorn (Dorn et al. 2015), yb18 (Yang & Barnes 2018), li20 (Li et al.
                       2020's clamped domain: Rule #1, the truncated Gaussian), li20:box and
                       li20:tent (Rule #1's renormalised box and tent), li20:mode (Rule #2,
                       mode matching), li20:taylor (Rule #3, the Taylor expansion of the
-                      expression), or mc:N (each instruction averaged over N samples of its
-                      operands, N from 1 to 1024)
+                      expression), mc:N (each instruction averaged over N samples of its
+                      operands, N from 1 to 1024), or mean (each instruction at its operands'
+                      means, no variance: the original's values)
 
 Options of compile:
   --mode M            bandlimited (the default) or original (the normalized shader), or a
@@ -519,7 +524,8 @@ variances for bandlimited).
 Options of bench (and -I, -D, --entry, --exact, --fallback of compile):
   -o DIR              the report: index.html, results.md, results.csv, the images
   --methods LIST      the band-limited rule sets and variant files (.json) to measure,
-                      comma-separated (default: blc);
+                      comma-separated (default: blc); DIR/ takes DIR/SCENE.json for each
+                      scene (blc tune's variants, named by the directory);
                       the original and supersampling at 2 to 64 samples are always measured
   --gt-spp N          ground truth's samples per pixel (default: 1000)
   --kernels           instead of scenes, Li et al.'s clamped-domain kernels on the functions
@@ -527,6 +533,17 @@ Options of bench (and -I, -D, --entry, --exact, --fallback of compile):
                       kernels.md and kernels.csv
   --size WxH, --sigma S, --device NAME   as for render
   --cache DIR         where ground truth is cached (default: DIR/cache)
+
+Options of tune (and -I, -D, --entry, --smooth, --exact, --fallback of compile; docs/tune.md):
+  -o VARIANT.json     the chosen variant; VARIANT.front.json beside it, the front it was
+                      chosen from (each member's time, modelled time, error and variant)
+  --budget Rx         the lowest error within R times the original's frame time (default: 3x)
+  --target-error E    instead, the cheapest variant whose rms_8bit error is at most E
+  --seconds S         stop trying variants after S seconds (default: 60)
+  --choices LIST      the rule sets a line may take, comma-separated, the first also the
+                      default (default: blc,blc:independent,li20:box,blc:linear,yb18,mean)
+  --size WxH, --sigma S, --device NAME, --seed N   as for render
+  --gt-spp N, --cache DIR   ground truth's samples (default: 1000) and cache (default: none)
 
 Options of compare:
   --heatmap OUT.png   write the per-pixel error as a heat map
