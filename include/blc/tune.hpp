@@ -46,11 +46,12 @@ struct TuneResult {
     std::vector<TunedVariant> front;  // the Pareto front of what was tried, by time
     std::size_t chosen = 0;           // in `front`
     double originalError = 0.0;
-    double truthError = 0.0;   // ground truth's mean standard error: differences below it are noise
-    std::size_t lines = 0;     // source lines with varying instructions
-    std::size_t tried = 0;     // variants compiled and evaluated
-    double seconds = 0.0;      // the whole search, ground truth included
-    double calibration = 0.0;  // R² of the cost model's fit to the measured times
+    double truthError = 0.0;  // ground truth's mean standard error: differences below it are noise
+    std::size_t lines = 0;    // source lines with varying instructions
+    std::size_t tried = 0;    // variants compiled and evaluated
+    std::size_t nonFinite = 0;  // of them, those with a NaN in the image: kept out of the front
+    double seconds = 0.0;       // the whole search, ground truth included
+    double calibration = 0.0;   // R² of the cost model's fit to the measured times
 };
 
 TuneResult tune(const std::string& shader, const CompileOptions& options,

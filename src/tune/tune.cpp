@@ -68,7 +68,16 @@ public:
         calibrate(&result);
         attribute();
         combine();
+        descend();
         localSearch();
+        // The model again with the front's members timed (mixtures of choices, which the fixed
+        // sets do not sample), and the search again on it: a budget is only as good as the model.
+        if (tune_.targetError == 0.0 && timeLeft()) {
+            if (!timeAll(front())) return failed(result);
+            calibrate(&result);
+            descend();
+            localSearch();
+        }
         result.status = confirm(&result);
         result.tried = trials_.size();
         result.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
@@ -197,18 +206,23 @@ private:
             status_ = run.status != Status::Ok ? run.status : Status::Internal;
             return nullptr;
         }
+        // A variant whose image has a NaN (a rule off its domain under another line's choice)
+        // is kept out of the front, and counted.
+        trial.compiled = !std::isnan(*error);
+        nonFinite_ += trial.compiled ? 0 : 1;
         trial.error = *error;
         if (timed) trial.time = run.medianSeconds / originalSeconds_;
         bySpirv_[kernel.spirv] = trial.error;
         return &(trials_[a] = trial);
     }
 
-    // The cost model's time: a least-squares line through the original (cost, 1) and every
-    // measured variant; R² says how well the instruction count predicts the time.
+    // The cost model's time: a least-squares line in (log cost, log time) through the original
+    // (its cost, 1) and every timed variant, so that the cheap variants, whose times are small,
+    // weigh as much as the dear ones; R² says how well the instruction count predicts the time.
     void calibrate(TuneResult* result) {
-        std::vector<std::pair<double, double>> points = {{originalCost_, 1.0}};
+        std::vector<std::pair<double, double>> points = {{std::log(originalCost_), 0.0}};
         for (const auto& [a, t] : trials_)
-            if (t.compiled && t.time > 0.0) points.push_back({t.cost, t.time});
+            if (t.compiled && t.time > 0.0) points.push_back({std::log(t.cost), std::log(t.time)});
         double mx = 0.0;
         double my = 0.0;
         for (const auto& [x, y] : points) {
@@ -223,11 +237,21 @@ private:
             sxy += (x - mx) * (y - my);
             syy += (y - my) * (y - my);
         }
-        slope_ = sxx > 0.0 && sxy > 0.0 ? sxy / sxx : 1.0 / originalCost_;
-        intercept_ = sxx > 0.0 && sxy > 0.0 ? my - slope_ * mx : 0.0;
+        // Without a usable fit, time in proportion to the instructions.
+        const bool fits = sxx > 0.0 && sxy > 0.0;
+        exponent_ = fits ? sxy / sxx : 1.0;
+        intercept_ = fits ? my - exponent_ * mx : -std::log(originalCost_);
         result->calibration = sxx > 0.0 && syy > 0.0 ? sxy * sxy / (sxx * syy) : 0.0;
     }
-    double modelTime(const Trial& t) const { return std::max(intercept_ + slope_ * t.cost, 0.0); }
+    double modelTime(const Trial& t) const {
+        return std::exp(intercept_ + exponent_ * std::log(t.cost));
+    }
+
+    // The time a budget is held to: the model's while searching, the measured one for the
+    // front's members once they are timed.
+    double timeOf(const Trial& t) const {
+        return measuredChoice_ && t.time > 0.0 ? t.time : modelTime(t);
+    }
 
     // Whether trial a serves the goal better than b: within the budget (or the target error)
     // first, then the lower error (or cost), differences of error below the noise aside.
@@ -235,10 +259,10 @@ private:
         if (!a.compiled || !b.compiled) return a.compiled && !b.compiled;
         const bool targeting = tune_.targetError > 0.0;
         auto fits = [&](const Trial& t) {
-            return targeting ? t.error <= tune_.targetError : modelTime(t) <= tune_.budget;
+            return targeting ? t.error <= tune_.targetError : timeOf(t) <= tune_.budget;
         };
         if (fits(a) != fits(b)) return fits(a);
-        if (!fits(a)) return targeting ? a.error < b.error : modelTime(a) < modelTime(b);
+        if (!fits(a)) return targeting ? a.error < b.error : timeOf(a) < timeOf(b);
         if (!targeting && std::abs(a.error - b.error) > tie_) return a.error < b.error;
         return a.cost < b.cost;
     }
@@ -315,6 +339,43 @@ private:
         return it->first;
     }
 
+    // Under a budget that only the unfiltered variants meet, the combinations may jump from above
+    // the budget to the original: from the cheapest variant more accurate than the best, one line
+    // at a time to the choice that the attribution says costs least error per cost saved, each
+    // step measured, until the variant fits the budget.
+    void descend() {
+        if (tune_.targetError > 0.0) return;
+        const Trial& bestTrial = trials_.at(best());
+        const Assignment* start = nullptr;
+        for (const auto& [a, t] : trials_)
+            if (t.compiled && t.error < bestTrial.error - tie_ &&
+                (start == nullptr || t.cost < trials_.at(*start).cost))
+                start = &a;
+        if (start == nullptr) return;
+        Assignment current = *start;
+        while (modelTime(trials_.at(current)) > tune_.budget && timeLeft()) {
+            say("descending to the budget, " + std::to_string(trials_.size()) + " variants tried");
+            double bestRatio = INFINITY;
+            std::optional<std::pair<std::size_t, std::size_t>> move;
+            for (const auto& [l, byChoice] : deltas_) {
+                const std::pair<double, double> from =
+                    current[l] == 0 ? std::pair{0.0, 0.0} : byChoice.at(current[l]);
+                for (const auto& [c, d] : byChoice) {
+                    const double saved = from.second - d.second;
+                    if (saved <= 0.0) continue;
+                    const double ratio = std::max(d.first - from.first, 0.0) / saved;
+                    if (ratio < bestRatio) {
+                        bestRatio = ratio;
+                        move = {l, c};
+                    }
+                }
+            }
+            if (!move) return;
+            current[move->first] = move->second;
+            if (measure(current, false) == nullptr) return;
+        }
+    }
+
     // One line at a time to another choice, from the best so far, while that helps.
     void localSearch() {
         Assignment current = best();
@@ -339,11 +400,8 @@ private:
         }
     }
 
-    // The Pareto front of everything tried, by the model's time, and the best of it; its members'
-    // frame times are measured to show how far the model is right, not to choose (a choice by
-    // measured times would change from run to run).
-    Status confirm(TuneResult* result) {
-        if (status_ != Status::Ok) return status_;
+    // The Pareto front of everything tried by the model's time and error, cheapest first.
+    std::vector<Assignment> front() const {
         std::vector<Assignment> tried;
         std::vector<std::pair<double, double>> points;
         for (const auto& [a, t] : trials_)
@@ -351,20 +409,38 @@ private:
                 tried.push_back(a);
                 points.push_back({modelTime(t), t.error});
             }
-        std::vector<Assignment> front;
-        for (const std::size_t i : bench::paretoFront(points)) front.push_back(tried[i]);
-        std::sort(front.begin(), front.end(), [&](const Assignment& a, const Assignment& b) {
+        // Of variants with the same cost and error (lines whose choices compile alike), one.
+        std::vector<Assignment> members;
+        std::set<std::pair<double, double>> seen;
+        for (const std::size_t i : bench::paretoFront(points))
+            if (seen.insert({trials_.at(tried[i]).cost, points[i].second}).second)
+                members.push_back(tried[i]);
+        std::sort(members.begin(), members.end(), [&](const Assignment& a, const Assignment& b) {
             return trials_.at(a).cost < trials_.at(b).cost;
         });
-        for (std::size_t i = 0; i < front.size(); ++i) {
+        return members;
+    }
+
+    bool timeAll(const std::vector<Assignment>& members) {
+        for (std::size_t i = 0; i < members.size(); ++i) {
             say("timing the front, " + std::to_string(i + 1) + " of " +
-                std::to_string(front.size()));
-            if (measure(front[i], true) == nullptr) return status_;
+                std::to_string(members.size()));
+            if (measure(members[i], true) == nullptr) return false;
         }
-        for (std::size_t i = 0; i < front.size(); ++i) {
-            const Trial& t = trials_.at(front[i]);
-            if (better(t, trials_.at(front[result->chosen]))) result->chosen = i;
-            result->front.push_back({variantOf(front[i]), t.cost, modelTime(t), t.time, t.error});
+        return true;
+    }
+
+    // The front, its members timed, and the best of them by those times (under --budget; a
+    // target error needs no time).
+    Status confirm(TuneResult* result) {
+        if (status_ != Status::Ok) return status_;
+        const std::vector<Assignment> members = front();
+        if (!timeAll(members)) return status_;
+        measuredChoice_ = true;
+        for (std::size_t i = 0; i < members.size(); ++i) {
+            const Trial& t = trials_.at(members[i]);
+            if (better(t, trials_.at(members[result->chosen]))) result->chosen = i;
+            result->front.push_back({variantOf(members[i]), t.cost, modelTime(t), t.time, t.error});
         }
         return Status::Ok;
     }
@@ -384,9 +460,11 @@ private:
     CompileResult original_;
     double originalCost_ = 1.0;
     double originalSeconds_ = 1.0;
-    double slope_ = 1.0;
+    double exponent_ = 1.0;  // the cost model: time = exp(intercept) cost^exponent
     double intercept_ = 0.0;
     Status status_ = Status::Ok;
+    std::size_t nonFinite_ = 0;
+    bool measuredChoice_ = false;
     std::map<Assignment, Trial> trials_;
     std::map<std::vector<std::uint32_t>, double> bySpirv_;  // a compiled kernel -> its error
     // Per line and choice, the change of (error, cost) when that line alone takes it.

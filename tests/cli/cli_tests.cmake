@@ -390,3 +390,19 @@ blc_cli_test(variant_no_line EXIT 1 ARGS compile ${points}/worked_example.glsl -
   LINES 2 STDERR "^tests/cli/points/variant_no_line.json: error: entry 1 of \"at\": it needs \"file\" \\(a string\\), \"line\" \\(from 1\\) and \"rules\"\n")
 blc_cli_test(variant_not_json EXIT 1 ARGS compile ${points}/worked_example.glsl --variant ${points}/variant_not_json.json
   LINES 2 STDERR "^tests/cli/points/variant_not_json.json: error: not JSON")
+# blc tune (docs/tune.md): its usage errors, and a search on the program whose best assignment is
+# known (tests/numeric/tune_test.cpp checks the assignment): both files written, the variant
+# readable by compile, with line 6 at the mean.
+blc_cli_test(tune_needs_output EXIT 1 ARGS tune tests/tune/known_best.glsl LINES 1
+  STDERR "^blc: error: tune needs a file for the chosen variant: -o VARIANT.json")
+blc_cli_test(tune_bad_choices EXIT 1 ARGS tune tests/tune/known_best.glsl --choices blc,nope -o ${cli_out}/never.json
+  LINES 1 STDERR "^blc: error: option '--choices' takes rule sets separated by commas")
+blc_cli_test(tune_bad_budget EXIT 1 ARGS tune tests/tune/known_best.glsl --budget 0.5x -o ${cli_out}/never.json
+  LINES 1 STDERR "^blc: error: option '--budget' needs a number from 1 to")
+blc_cli_test(tune_known_best EXIT 0 ARGS tune tests/tune/known_best.glsl --size 64x16 --gt-spp 256
+  --target-error 0.1 -o ${cli_out}/tune_known.json
+  EXISTS ${cli_out}/tune_known.front.json EXISTS_MATCH "\"blc_front\": 1.*\"chosen\": true"
+  STDOUT "\\(3 lines, [0-9]+ variants tried in [0-9]+ s.*\\(chosen\\).*wrote [^\n]*tune_known.json and [^\n]*tune_known.front.json\n$"
+  MAKES tuned_variant)
+blc_cli_test(tune_variant_compiles EXIT 0 ARGS compile tests/tune/known_best.glsl --variant ${cli_out}/tune_known.json --report
+  NEEDS tuned_variant STDOUT "known_best.glsl:6: [^\n]*' of mean \\(")

@@ -37,6 +37,7 @@ std::string frontFileText(const std::string& shader, const TuneResult& result) {
                                          {"ground_truth_error", result.truthError},
                                          {"lines", result.lines},
                                          {"tried", result.tried},
+                                         {"non_finite", result.nonFinite},
                                          {"seconds", result.seconds},
                                          {"cost_model_r2", result.calibration},
                                          {"members", members}};
@@ -85,6 +86,9 @@ Status runTune(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     }
     std::printf("the original: error %.4f; ground truth's standard error %.4f\n",
                 result.originalError, result.truthError);
+    if (result.nonFinite != 0)
+        std::printf("%zu variants tried had a NaN in the image and are left out\n",
+                    result.nonFinite);
     std::printf("wrote %s and %s\n", inv.output.c_str(), front.c_str());
     return Status::Ok;
 }
