@@ -88,6 +88,9 @@ std::string cacheKey(const CompileResult& kernel, std::span<const float> inputs,
                      std::string_view blcVersion = version());
 
 bool takesPixelPosition(const EntrySignature& entry);
+// The same, with a diagnostic at `shader` when not: "`what` (bench, tune) renders images: ...".
+bool requirePixelPosition(const EntrySignature& entry, const std::string& shader,
+                          const std::string& what, const DiagnosticConsumer& diagnostics);
 // Inputs for an image: pixel (x, y) at p = (x + 0.5, y + 0.5), row 0 first, variance sigma² in
 // both components.
 std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma);

@@ -184,6 +184,15 @@ bool takesPixelPosition(const EntrySignature& entry) {
     return entry.parameterComponents.size() == 1 && entry.parameterComponents[0] == 2;
 }
 
+bool requirePixelPosition(const EntrySignature& entry, const std::string& shader,
+                          const std::string& what, const DiagnosticConsumer& diagnostics) {
+    if (takesPixelPosition(entry)) return true;
+    diagnostics({Severity::Error, shader, 0, 0,
+                 what + " renders images: the entry must take one vec2, the pixel position, " +
+                     "such as 'vec3 " + entry.name + "(vec2 p)'"});
+    return false;
+}
+
 std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma) {
     std::vector<float> inputs;
     inputs.reserve(std::size_t{width} * height * 4);

@@ -1,9 +1,11 @@
 // The per-line search of blc tune (docs/tune.md): every line starts at the most accurate choice;
 // the change of error and cost when one line alone takes each other choice is measured; the
 // lines' choices are combined by a sweep over the price of error in cost (each line taking the
-// choice that minimises its error plus the price times its cost); a local search from the best
-// combination changes one line at a time while that helps. Every variant is compiled and its
-// error measured on the whole image; compiled kernels that come out the same are measured once.
+// choice that minimises its error plus the price times its cost); under a budget a descent
+// walks down to it; a local search from the best changes one line at a time while that helps;
+// the cost model is fitted again on the timed front and the last two steps repeated. Every
+// variant is compiled and its error measured on the whole image; compiled kernels that come out
+// the same are measured once.
 #include "blc/tune.hpp"
 
 #include "blc/bench.hpp"
@@ -31,7 +33,8 @@ struct Line {
 };
 
 struct Trial {
-    bool compiled = false;  // false: a choice has no rule for an instruction of its line
+    // false: a choice has no rule for an instruction of its line, or the image has a NaN
+    bool compiled = false;
     double cost = 0.0;
     double error = 0.0;
     double time = 0.0;  // measured, over the original's; 0: not measured
@@ -104,13 +107,8 @@ private:
         o.ruleAt.clear();
         const CompileResult first = compileFile(shader_, o, diagnostics_);
         if (first.status != Status::Ok) return first.status;
-        if (!takesPixelPosition(first.entry)) {
-            diagnostics_({Severity::Error, shader_, 0, 0,
-                          "tune measures images: the entry must take one vec2, the pixel "
-                          "position, such as 'vec3 " +
-                              first.entry.name + "(vec2 p)'"});
+        if (!requirePixelPosition(first.entry, shader_, "tune", diagnostics_))
             return Status::GlslError;
-        }
         std::set<Line> seen;
         for (const RuleChoice& c : first.rules)
             if (c.line != 0 && seen.insert({c.file, c.line}).second)

@@ -18,26 +18,9 @@ using namespace blc;
 using namespace blc::test;
 
 // A point of a vec2 input: means and (unequal) variances of its two components.
-struct Point {
-    double mx, my, vx, vy;
-};
+using Point = Point2;
 const std::vector<Point> kPoints = {
     {0.3, 0.7, 0.05, 0.02}, {-1.2, 2.5, 0.7, 1.3}, {4.0, -0.5, 2e-3, 0.3}, {0.0, 0.0, 1.0, 0.25}};
-
-// (mean, variance) of `body` (of float shade(vec2 p)) at each point under `rules`.
-std::vector<std::pair<double, double>> moments2(const std::string& body, const char* rules,
-                                                const std::vector<Point>& points) {
-    const CompileResult kernel =
-        compileSourceOrFail("float shade(vec2 p) { " + body + " }", bandlimited(rules));
-    std::vector<float> inputs;
-    for (const Point& p : points)
-        for (const double x : {p.mx, p.my, p.vx, p.vy}) inputs.push_back(static_cast<float>(x));
-    const std::vector<float> values = evaluateOrFail(kernel, inputs);
-    std::vector<std::pair<double, double>> out;
-    for (std::size_t i = 0; i < points.size(); ++i)
-        out.emplace_back(values[2 * i], values[2 * i + 1]);
-    return out;
-}
 
 // An affine form c + gx x + gy y of the input.
 struct Affine {
@@ -70,16 +53,15 @@ void checkClose(const std::pair<double, double>& got, const std::pair<double, do
 
 // E and Var of f(x, y) for the point's independent Gaussian components, by nested quadrature;
 // `breaks` gives, for a fixed x, where f jumps in y.
-std::pair<double, double> quadrature2(const std::function<double(double, double)>& f,
-                                      const Point& p,
-                                      const std::function<std::vector<double>(double, double,
-                                                                              double)>& breaks) {
+std::pair<double, double> quadrature2(
+    const std::function<double(double, double)>& f, const Point& p,
+    const std::function<std::vector<double>(double, double, double)>& breaks) {
     auto inner = [&](double x) {
         return quadrature([&](double y) { return f(x, y); }, p.my, std::sqrt(p.vy),
                           [&](double lo, double hi) { return breaks(x, lo, hi); });
     };
-    const auto [mean, unused] = quadrature([&](double x) { return inner(x).first; }, p.mx,
-                                           std::sqrt(p.vx), none);
+    const auto [mean, unused] =
+        quadrature([&](double x) { return inner(x).first; }, p.mx, std::sqrt(p.vx), none);
     const auto [secondMean, unused2] = quadrature(
         [&](double x) {
             const auto [m, v] = inner(x);
@@ -169,7 +151,8 @@ TEST_CASE("correlated nonlinear terms agree with 2-D quadrature", "[lavapipe]") 
             // The float rounding of the closed forms and of the erf approximation (1.5e-7).
             const double scale = std::abs(mean) + std::sqrt(variance);
             CHECK(std::abs(got[i].first - mean) <= 2e-5 * scale + 1e-6);
-            if (c.varianceExact) CHECK(std::abs(got[i].second - variance) <= 1e-4 * variance + 1e-6);
+            if (c.varianceExact)
+                CHECK(std::abs(got[i].second - variance) <= 1e-4 * variance + 1e-6);
         }
     }
 }
@@ -214,8 +197,8 @@ TEST_CASE("the checker of correlated coordinates is far nearer quadrature than i
     double errorIndependent = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
         const double mean = quadrature2(f, points[i], breaks).first;
-        UNSCOPED_INFO("point " << i << ": " << correlated[i].first << " and " << independent[i].first
-                      << " vs " << mean);
+        UNSCOPED_INFO("point " << i << ": " << correlated[i].first << " and "
+                               << independent[i].first << " vs " << mean);
         errorCorrelated += std::pow(correlated[i].first - mean, 2);
         errorIndependent += std::pow(independent[i].first - mean, 2);
     }
@@ -258,8 +241,8 @@ void checkExactly(const char* glsl, const std::function<double(double)>& f, cons
     for (std::size_t i = 0; i < points.size(); ++i) {
         const auto [m, v] = points[i];
         const auto [mean, variance] = quadrature(f, m, std::sqrt(v), breaks);
-        INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
-                    << " vs " << mean << ", " << variance);
+        INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second << " vs "
+                    << mean << ", " << variance);
         const double second = variance + mean * mean;
         CHECK(std::abs(got[i].first - mean) <= 2e-5 * (1.0 + std::sqrt(second)));
         CHECK(std::abs(got[i].second - variance) <= 4e-5 * (1.0 + second));
@@ -268,7 +251,8 @@ void checkExactly(const char* glsl, const std::function<double(double)>& f, cons
 
 }  // namespace
 
-TEST_CASE("a step of a periodic function is exactly the probability of its intervals", "[lavapipe]") {
+TEST_CASE("a step of a periodic function is exactly the probability of its intervals",
+          "[lavapipe]") {
     // blc integrates step(c, f(x)) for a periodic f against x's Gaussian itself: exact, as the
     // closed forms of bandlimit_test's checkExact (within the erf approximation and rounding).
     struct Case {
@@ -277,10 +261,10 @@ TEST_CASE("a step of a periodic function is exactly the probability of its inter
         Breaks breaks;
     };
     const std::vector<Case> cases = {
-        {"return step(0.5, fract(x));", [](double x) { return x - std::floor(x) >= 0.5 ? 1.0 : 0.0; },
-         halves},
-        {"return step(fract(x), 0.25);", [](double x) { return x - std::floor(x) <= 0.25 ? 1.0 : 0.0; },
-         quarters},
+        {"return step(0.5, fract(x));",
+         [](double x) { return x - std::floor(x) >= 0.5 ? 1.0 : 0.0; }, halves},
+        {"return step(fract(x), 0.25);",
+         [](double x) { return x - std::floor(x) <= 0.25 ? 1.0 : 0.0; }, quarters},
         {"return 1.0 - step(sin(x), 0.0);", [](double x) { return std::sin(x) > 0.0 ? 1.0 : 0.0; },
          multiplesOfPi},
         {"return step(0.3, cos(x));", [](double x) { return std::cos(x) >= 0.3 ? 1.0 : 0.0; },
@@ -342,8 +326,8 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
         {"ceil(x)", [](double x) { return std::ceil(x); }, integers, 1e2},
         {"step(0.25, x)", [](double x) { return x < 0.25 ? 0.0 : 1.0; }, at({0.25}), 1e2},
         {"(x < 0.7 ? 2.0 : -1.0)", [](double x) { return x < 0.7 ? 2.0 : -1.0; }, at({0.7}), 1e2},
-        {"clamp(x, -0.5, 1.5)", [](double x) { return std::clamp(x, -0.5, 1.5); },
-         at({-0.5, 1.5}), 1e2},
+        {"clamp(x, -0.5, 1.5)", [](double x) { return std::clamp(x, -0.5, 1.5); }, at({-0.5, 1.5}),
+         1e2},
         {"smoothstep(-1.0, 2.0, x)",
          [](double x) {
              const double t = std::clamp((x + 1.0) / 3.0, 0.0, 1.0);
@@ -388,14 +372,13 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
             INFO("m = " << m << ", v = " << v);
             const double s = std::sqrt(v);
             const auto [fm, fv] = quadrature(c.reference, m, s, c.breaks);
-            const double xf = quadrature([&](double x) { return x * c.reference(x); }, m, s,
-                                         c.breaks)
-                                  .first;
+            const double xf =
+                quadrature([&](double x) { return x * c.reference(x); }, m, s, c.breaks).first;
             const double sumVariance =
                 quadrature([&](double x) { return c.reference(x) + 2.0 * x; }, m, s, c.breaks)
                     .second;
-            INFO("E[x f] " << product[i].first << " vs " << xf << "; Var(f + 2x) "
-                           << sum[i].second << " vs " << sumVariance);
+            INFO("E[x f] " << product[i].first << " vs " << xf << "; Var(f + 2x) " << sum[i].second
+                           << " vs " << sumVariance);
             // As checkExact: the float rounding of terms the size of the second moments, here
             // of x f (its scale (|m| + s)(1 + |E f| + sd f)) and of f + 2x. Where v is small the
             // slope's share beta v is below that, and larger v tests it.
@@ -457,9 +440,13 @@ TEST_CASE("extreme inputs through correlated expressions stay finite", "[lavapip
     // Sums and products of a value with functions of itself carry the linear parts; at any mean
     // and variance the result is finite with a variance of at least 0.
     const std::vector<const char*> bodies = {
-        "return x * (1.0 - x);", "return sin(x) + x;", "return x * fract(x);",
-        "return max(x, 0.0) * x;", "return step(0.5, fract(x)) * step(0.5, fract(x * 0.5));",
-        "return (x < 0.5 && x > -0.5) ? 1.0 : 0.0;", "return mix(x, 1.0 - x, clamp(x, 0.0, 1.0));",
+        "return x * (1.0 - x);",
+        "return sin(x) + x;",
+        "return x * fract(x);",
+        "return max(x, 0.0) * x;",
+        "return step(0.5, fract(x)) * step(0.5, fract(x * 0.5));",
+        "return (x < 0.5 && x > -0.5) ? 1.0 : 0.0;",
+        "return mix(x, 1.0 - x, clamp(x, 0.0, 1.0));",
         "return exp(-x * x);"};
     const std::vector<double> means = {-1e4, -1.0, 0.0, 1e-6, 0.5, 1.0, 1e4};
     const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1.0, 1e4, 1e12};

@@ -3,6 +3,7 @@
 // precision, Var = sum_i (df/dx_i)^2 v_i for independent input components, or J Sigma J^T
 // through the Jacobian of normalize where a product's variance enters as a residual.
 #include "lavapipe.hpp"
+#include "quadrature.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,27 +16,7 @@ namespace {
 using namespace blc;
 using namespace blc::test;
 
-struct Point {
-    double mx, my, vx, vy;
-};
-
-// (mean, variance) of `body` (of float shade(vec2 p)) under blc:linear at each point.
-std::vector<std::pair<double, double>> firstOrder(const std::string& body,
-                                                  const std::vector<Point>& points) {
-    CompileOptions options;
-    options.kernel = Kernel::Bandlimited;
-    options.rules = *ruleSetFromName("blc:linear");
-    const CompileResult kernel =
-        compileSourceOrFail("#version 450\nfloat shade(vec2 p) { " + body + " }", options);
-    std::vector<float> inputs;
-    for (const Point& p : points)
-        for (const double x : {p.mx, p.my, p.vx, p.vy}) inputs.push_back(static_cast<float>(x));
-    const std::vector<float> values = evaluateOrFail(kernel, inputs);
-    std::vector<std::pair<double, double>> out;
-    for (std::size_t i = 0; i < points.size(); ++i)
-        out.emplace_back(values[2 * i], values[2 * i + 1]);
-    return out;
-}
+using Point = Point2;
 
 // The central difference's truncation, h^2 f''' / 6 with h = 1e-5, is far below float rounding.
 double partial(const std::function<double(double, double)>& f, double x, double y, int axis) {
@@ -85,7 +66,7 @@ TEST_CASE("first order: compositions of smooth functions give the delta method's
         {0.7, 1.3, 0.01, 0.02}, {2.0, 0.4, 0.3, 1e-3}, {1.1, 3.0, 0.0, 0.5}, {0.3, 0.9, 0.0, 0.0}};
     for (const Case& c : cases) {
         INFO(c.body);
-        const auto got = firstOrder(c.body, points);
+        const auto got = moments2(c.body, "blc:linear", points);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const Point& p = points[i];
             const double dx = partial(c.f, p.mx, p.my, 0);
@@ -104,7 +85,7 @@ TEST_CASE("first order: normalize carries a product's residual variance through 
         const std::string body =
             "return normalize(vec3(p.x * p.x, p.y, 1.0))[" + std::to_string(component) + "];";
         INFO(body);
-        const auto got = firstOrder(body, points);
+        const auto got = moments2(body, "blc:linear", points);
         for (std::size_t i = 0; i < points.size(); ++i) {
             const Point& p = points[i];
             const std::array<double, 3> w = {p.mx * p.mx + p.vx, p.my, 1.0};

@@ -29,7 +29,8 @@ struct Surface {
     glm::dvec3 view;
 };
 
-// The camera (shaders/README.md): W = 480, eye (0, 0, 50), ground plane z = 0, T/B/N the world axes.
+// The camera (shaders/README.md): W = 480, eye (0, 0, 50), ground plane z = 0, T/B/N the world
+// axes.
 inline Surface camera(glm::dvec2 p) {
     const double width = 480.0;
     const glm::dvec3 d(p.x - 0.5 - width / 2.0, p.y - 0.5 + 1.0, width / 2.0);
@@ -39,7 +40,8 @@ inline Surface camera(glm::dvec2 p) {
     return Surface{glm::dvec2(hit.x, hit.y), glm::dvec3(0.0, 0.0, 1.0), -r};
 }
 
-// The parallax modes (shaders/README.md): h, h_u, h_v; n' = (h_u, h_v, 1); (u', v') = (u, v) + h (V.x, V.y).
+// The parallax modes (shaders/README.md): h, h_u, h_v; n' = (h_u, h_v, 1); (u', v') = (u, v) + h
+// (V.x, V.y).
 inline Surface parallax(Surface s, Parallax mode, double heightScale) {
     const double u = s.uv.x;
     const double v = s.uv.y;

@@ -101,4 +101,18 @@ std::vector<std::pair<float, float>> moments(const std::string& glsl, const char
     return out;
 }
 
+std::vector<std::pair<double, double>> moments2(const std::string& body, const char* rules,
+                                                const std::vector<Point2>& points) {
+    const CompileResult kernel =
+        compileSourceOrFail("float shade(vec2 p) { " + body + " }", bandlimited(rules));
+    std::vector<float> inputs;
+    for (const Point2& p : points)
+        for (const double x : {p.mx, p.my, p.vx, p.vy}) inputs.push_back(static_cast<float>(x));
+    const std::vector<float> values = evaluateOrFail(kernel, inputs);
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        out.emplace_back(values[2 * i], values[2 * i + 1]);
+    return out;
+}
+
 }  // namespace blc::test

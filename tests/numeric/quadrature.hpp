@@ -47,4 +47,13 @@ CompileOptions bandlimited(const char* rules = "blc");
 std::vector<std::pair<float, float>> moments(const std::string& glsl, const char* rules,
                                              const std::vector<std::pair<double, double>>& points);
 
+// A point of a vec2 input: its components' means and (independent) variances.
+struct Point2 {
+    double mx, my, vx, vy;
+};
+
+// The same for `body`, the body of float shade(vec2 p).
+std::vector<std::pair<double, double>> moments2(const std::string& body, const char* rules,
+                                                const std::vector<Point2>& points);
+
 }  // namespace blc::test

@@ -116,13 +116,8 @@ public:
         options.kernel = Kernel::SampleMeanAndError;
         const CompileResult truthKernel = compileFile(shader, options, diagnostics_);
         if (truthKernel.status != Status::Ok) return truthKernel.status;
-        if (!takesPixelPosition(truthKernel.entry)) {
-            diagnostics_({Severity::Error, shader, 0, 0,
-                          "bench renders images: the entry must take one vec2, the pixel "
-                          "position, such as 'vec3 " +
-                              truthKernel.entry.name + "(vec2 p)'"});
+        if (!requirePixelPosition(truthKernel.entry, shader, "bench", diagnostics_))
             return Status::GlslError;
-        }
         EvalOptions truthOptions;
         truthOptions.samples = inv_.samples != 0 ? inv_.samples : 1000;
         truthOptions.cacheDir = inv_.cacheDir.empty()
