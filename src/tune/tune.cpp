@@ -9,6 +9,7 @@
 #include "blc/tune.hpp"
 
 #include "blc/bench.hpp"
+#include "frontend/composer.hpp"
 #include "tune/kernel_cost.hpp"
 
 #include <algorithm>
@@ -32,6 +33,13 @@ struct Line {
     bool operator<(const Line& o) const { return std::tie(file, line) < std::tie(o.file, o.line); }
 };
 
+// What a variant is chosen for: the lowest error within a time budget, or (a target error
+// above 0) the lowest cost within that error.
+struct Goal {
+    double budget = 0.0;
+    double targetError = 0.0;
+};
+
 struct Trial {
     // false: a choice has no rule for an instruction of its line, or the image has a NaN
     bool compiled = false;
@@ -51,7 +59,8 @@ public:
           diagnostics_(diagnostics),
           start_(Clock::now()),
           deadline_(start_ + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(tune.seconds))) {
+                                 std::chrono::duration<double>(tune.seconds))),
+          goal_{tune.budget, tune.targetError} {
         choices_ = tune.choices;
         if (choices_.empty())
             for (const char* name :
@@ -72,14 +81,15 @@ public:
         attribute();
         combine();
         descend();
-        localSearch();
+        localSearch(best(goal_), goal_);
         // The model again with the front's members timed (mixtures of choices, which the fixed
         // sets do not sample), and the search again on it: a budget is only as good as the model.
-        if (tune_.targetError == 0.0 && timeLeft()) {
+        if (goal_.targetError == 0.0 && timeLeft()) {
             if (!timeAll(front())) return failed(result);
             calibrate(&result);
             descend();
-            localSearch();
+            tighten();
+            localSearch(best(goal_), goal_);
         }
         result.status = confirm(&result);
         result.tried = trials_.size();
@@ -110,8 +120,10 @@ private:
         if (!requirePixelPosition(first.entry, shader_, "tune", diagnostics_))
             return Status::GlslError;
         std::set<Line> seen;
+        // The kernel's own wrapper around the entry is no line of the user's.
         for (const RuleChoice& c : first.rules)
-            if (c.line != 0 && seen.insert({c.file, c.line}).second)
+            if (c.line != 0 && c.file != frontend::kWrapperName &&
+                seen.insert({c.file, c.line}).second)
                 lines_.push_back({c.file, c.line});
         result->lines = lines_.size();
 
@@ -253,11 +265,11 @@ private:
 
     // Whether trial a serves the goal better than b: within the budget (or the target error)
     // first, then the lower error (or cost), differences of error below the noise aside.
-    bool better(const Trial& a, const Trial& b) const {
+    bool better(const Trial& a, const Trial& b, const Goal& goal) const {
         if (!a.compiled || !b.compiled) return a.compiled && !b.compiled;
-        const bool targeting = tune_.targetError > 0.0;
+        const bool targeting = goal.targetError > 0.0;
         auto fits = [&](const Trial& t) {
-            return targeting ? t.error <= tune_.targetError : timeOf(t) <= tune_.budget;
+            return targeting ? t.error <= goal.targetError : timeOf(t) <= goal.budget;
         };
         if (fits(a) != fits(b)) return fits(a);
         if (!fits(a)) return targeting ? a.error < b.error : timeOf(a) < timeOf(b);
@@ -330,10 +342,10 @@ private:
         }
     }
 
-    const Assignment& best() const {
+    Assignment best(const Goal& goal) const {
         auto it = trials_.begin();
         for (auto t = trials_.begin(); t != trials_.end(); ++t)
-            if (better(t->second, it->second)) it = t;
+            if (better(t->second, it->second, goal)) it = t;
         return it->first;
     }
 
@@ -342,8 +354,8 @@ private:
     // at a time to the choice that the attribution says costs least error per cost saved, each
     // step measured, until the variant fits the budget.
     void descend() {
-        if (tune_.targetError > 0.0) return;
-        const Trial& bestTrial = trials_.at(best());
+        if (goal_.targetError > 0.0) return;
+        const Trial& bestTrial = trials_.at(best(goal_));
         const Assignment* start = nullptr;
         for (const auto& [a, t] : trials_)
             if (t.compiled && t.error < bestTrial.error - tie_ &&
@@ -351,13 +363,15 @@ private:
                 start = &a;
         if (start == nullptr) return;
         Assignment current = *start;
-        while (modelTime(trials_.at(current)) > tune_.budget && timeLeft()) {
+        while (modelTime(trials_.at(current)) > goal_.budget && timeLeft()) {
             say("descending to the budget, " + std::to_string(trials_.size()) + " variants tried");
             double bestRatio = INFINITY;
             std::optional<std::pair<std::size_t, std::size_t>> move;
             for (const auto& [l, byChoice] : deltas_) {
+                const auto known = byChoice.find(current[l]);
+                if (current[l] != 0 && known == byChoice.end()) continue;  // not attributed
                 const std::pair<double, double> from =
-                    current[l] == 0 ? std::pair{0.0, 0.0} : byChoice.at(current[l]);
+                    current[l] == 0 ? std::pair{0.0, 0.0} : known->second;
                 for (const auto& [c, d] : byChoice) {
                     const double saved = from.second - d.second;
                     if (saved <= 0.0) continue;
@@ -374,9 +388,21 @@ private:
         }
     }
 
-    // One line at a time to another choice, from the best so far, while that helps.
-    void localSearch() {
-        Assignment current = best();
+    // The budget's search can stay at the original when every single change from it is worse:
+    // the cheapest variant on the front that is above the budget but more accurate than the best
+    // within it is made cheaper by the target's search, within its error and a quarter more.
+    void tighten() {
+        const Trial& within = trials_.at(best(goal_));
+        for (const Assignment& member : front()) {
+            const Trial& t = trials_.at(member);
+            if (modelTime(t) <= goal_.budget || t.error >= within.error - tie_) continue;
+            localSearch(member, Goal{0.0, t.error * 1.25});
+            return;
+        }
+    }
+
+    // One line at a time to another choice, from `current`, while that serves the goal better.
+    void localSearch(Assignment current, const Goal& goal) {
         bool improved = true;
         while (improved && timeLeft()) {
             improved = false;
@@ -389,7 +415,7 @@ private:
                     a[l] = c;
                     const Trial* t = measure(a, false);
                     if (t == nullptr) return;
-                    if (better(*t, trials_.at(current))) {
+                    if (better(*t, trials_.at(current), goal)) {
                         current = a;
                         improved = true;
                     }
@@ -437,7 +463,7 @@ private:
         measuredChoice_ = true;
         for (std::size_t i = 0; i < members.size(); ++i) {
             const Trial& t = trials_.at(members[i]);
-            if (better(t, trials_.at(members[result->chosen]))) result->chosen = i;
+            if (better(t, trials_.at(members[result->chosen]), goal_)) result->chosen = i;
             result->front.push_back({variantOf(members[i]), t.cost, modelTime(t), t.time, t.error});
         }
         return Status::Ok;
@@ -450,6 +476,7 @@ private:
     const DiagnosticConsumer& diagnostics_;
     const Clock::time_point start_;
     const Clock::time_point deadline_;
+    const Goal goal_;
     std::vector<RuleSet> choices_;
     std::vector<Line> lines_;
     std::vector<float> inputs_;
