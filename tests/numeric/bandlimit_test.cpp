@@ -196,6 +196,12 @@ TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
 TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
     checkZeroVariance("mc:2");
 }
+// blc:linear keeps each instruction for its mean and scales the variance by a slope held finite,
+// so v = 0 gives 0 by construction; its rules are checked at v = 0 by the extremes sweep and the
+// first-order test (the corpus sweep under it takes minutes).
+TEST_CASE("zero variance gives the original shader under mean", "[lavapipe]") {
+    checkZeroVariance("mean");
+}
 
 namespace {
 
@@ -393,6 +399,9 @@ TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lav
 }
 TEST_CASE("extreme inputs under yb18, dorn, li20 and mc:8", "[lavapipe]") {
     for (const char* rules : {"yb18", "dorn", "li20", "mc:8"}) checkExtremes(rules);
+}
+TEST_CASE("extreme inputs under blc:linear and mean", "[lavapipe]") {
+    for (const char* rules : {"blc:linear", "mean"}) checkExtremes(rules);
 }
 TEST_CASE("extreme inputs under Li et al.'s box, tent, Rule #2 and Rule #3", "[lavapipe]") {
     for (const char* rules : {"li20:box", "li20:tent", "li20:mode", "li20:taylor"})
