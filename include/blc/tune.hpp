@@ -49,6 +49,7 @@ struct TuneResult {
     double truthError = 0.0;  // ground truth's mean standard error: differences below it are noise
     std::size_t lines = 0;    // source lines with varying instructions
     std::size_t tried = 0;    // variants compiled and evaluated
+    std::size_t failed = 0;   // of them, those blc failed to compile (an internal error)
     std::size_t nonFinite = 0;  // of them, those with a NaN in the image: kept out of the front
     double seconds = 0.0;       // the whole search, ground truth included
     double calibration = 0.0;   // R² of the cost model's fit to the measured times

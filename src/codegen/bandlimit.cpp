@@ -228,8 +228,10 @@ private:
         }
         // Where no operand varies any more (each is at the mean, under the "mean" set or a
         // load at a varying index), the instruction is exact as it is.
-        if (std::none_of(operands.begin(), operands.end(),
-                         [](const Moments& m) { return m.varying(); })) {
+        const bool atMeans = std::none_of(operands.begin(), operands.end(),
+                                          [](const Moments& m) { return m.varying(); });
+        if (atMeans || set.kind == RuleSet::Kind::Mean) asOriginalOperands(e, inst, &remapped);
+        if (atMeans) {
             e.keep(remapped);
             moments_[inst.result] = {inst.result, 0};
             record(inst, &kNoOperandVaries, set);
@@ -253,6 +255,21 @@ private:
                         fallbackToMean_ ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
         moments_[inst.result] = *result;
+    }
+
+    // An instruction kept at its operands' means takes them with their original types: a varying
+    // bool's mean is its probability, which becomes the more likely value, p > 1/2 (at zero
+    // variance, p is 0 or 1 and this is the original value).
+    void asOriginalOperands(Emitter& e, const ir::Instruction& inst, ir::Instruction* remapped) {
+        for (std::size_t i = 0; i < inst.operands.size(); ++i) {
+            if (!inst.operands[i].isId) continue;
+            const ir::Instruction* original = definition(inst.operands[i].value);
+            const Id mean = remapped->operands[i].value;
+            if (original == nullptr || original->type == 0 || e.typeOf(mean) == original->type)
+                continue;
+            remapped->operands[i].value = e.op(Op::OpFOrdGreaterThan, original->type,
+                                               {mean, e.constant(e.typeOf(mean), 0.5F)});
+        }
     }
 
     void record(const ir::Instruction& inst, const rules::Rule* rule, const RuleSet& set) {

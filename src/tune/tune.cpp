@@ -41,7 +41,8 @@ struct Goal {
 };
 
 struct Trial {
-    // false: a choice has no rule for an instruction of its line, or the image has a NaN
+    // false: a choice has no rule for an instruction of its line, blc failed to compile it, or
+    // the image has a NaN
     bool compiled = false;
     double cost = 0.0;
     double error = 0.0;
@@ -195,6 +196,15 @@ private:
             compileFile(shader_, o, [&](const Diagnostic& d) { messages.push_back(d); });
         Trial trial;
         if (kernel.status == Status::Unsupported) return &(trials_[a] = trial);
+        // A bug in blc for one mixture of choices: reported once, and the search goes on
+        // without that variant.
+        if (kernel.status == Status::Internal && !messages.empty()) {
+            if (failed_++ == 0)
+                diagnostics_({Severity::Warning, messages.front().file, messages.front().line, 0,
+                              messages.front().message + " (an internal error, in a variant the "
+                                                         "search tried: it is left out)"});
+            return &(trials_[a] = trial);
+        }
         if (kernel.status != Status::Ok) {
             for (const Diagnostic& d : messages) diagnostics_(d);
             status_ = kernel.status;
@@ -489,6 +499,7 @@ private:
     double intercept_ = 0.0;
     Status status_ = Status::Ok;
     std::size_t nonFinite_ = 0;
+    std::size_t failed_ = 0;
     bool measuredChoice_ = false;
     std::map<Assignment, Trial> trials_;
     std::map<std::vector<std::uint32_t>, double> bySpirv_;  // a compiled kernel -> its error

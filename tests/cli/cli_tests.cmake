@@ -406,3 +406,8 @@ blc_cli_test(tune_known_best EXIT 0 ARGS tune tests/tune/known_best.glsl --size 
   MAKES tuned_variant)
 blc_cli_test(tune_variant_compiles EXIT 0 ARGS compile tests/tune/known_best.glsl --variant ${cli_out}/tune_known.json --report
   NEEDS tuned_variant STDOUT "known_best.glsl:6: [^\n]*' of mean \\(")
+# A line at the mean that combines band-limited conditions: && takes each probability as its
+# likelier value (p > 1/2), so (4, 1) is 1 and (2, 1) is 0 with no variance, and at zero variance
+# the original. It used to keep the && on the probabilities, a module that does not validate.
+blc_cli_test(mean_line_of_conditions EXIT 0 ARGS eval tests/cli/points/mixed_bool.glsl --mode bandlimited
+  --rule-at mixed_bool.glsl:7=mean STDIN tests/cli/points/mixed_bool.txt NUMBERS 1 0 0 0 1 0)

@@ -38,6 +38,7 @@ std::string frontFileText(const std::string& shader, const TuneResult& result) {
                                          {"lines", result.lines},
                                          {"tried", result.tried},
                                          {"non_finite", result.nonFinite},
+                                         {"failed", result.failed},
                                          {"seconds", result.seconds},
                                          {"cost_model_r2", result.calibration},
                                          {"members", members}};
@@ -86,6 +87,9 @@ Status runTune(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     }
     std::printf("the original: error %.4f; ground truth's standard error %.4f\n",
                 result.originalError, result.truthError);
+    if (result.failed != 0)
+        std::printf("%zu variants tried failed to compile (an internal error) and are left out\n",
+                    result.failed);
     if (result.nonFinite != 0)
         std::printf("%zu variants tried had a NaN in the image and are left out\n",
                     result.nonFinite);
