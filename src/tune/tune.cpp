@@ -73,8 +73,11 @@ public:
         TuneResult result;
         result.status = prepare(&result);
         if (result.status != Status::Ok) return result;
-        // Every line at one choice: the fixed sets, measured for the cost model's calibration.
+        // Every line at one choice: the fixed sets, measured for the cost model's calibration
+        // (past the time allowed, the first and the last alone: a program whose variants compile
+        // slowly still has the most accurate and the cheapest, the original under "mean").
         for (std::size_t c = 0; c < choices_.size(); ++c) {
+            if (c != 0 && c + 1 != choices_.size() && !timeLeft()) continue;
             say("every line " + ruleSetName(choices_[c]));
             if (!measure(Assignment(lines_.size(), c), true)) return failed(result);
         }
