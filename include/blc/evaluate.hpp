@@ -99,4 +99,17 @@ std::vector<float> pixelInputs(unsigned width, unsigned height, float sigma);
 Image resultImage(const std::vector<float>& values, const CompileResult& kernel, unsigned width,
                   unsigned height, bool standardErrors = false);
 
+// Ground truth of an image (bench, tune): the mean per pixel, and the standard error of a pixel
+// averaged over pixels and components, from a SampleMeanAndError kernel run over `inputs`
+// (pixelInputs(width, height, sigma)).
+struct ImageGroundTruth {
+    Status status = Status::Internal;
+    Image image;
+    double standardError = 0.0;
+};
+ImageGroundTruth imageGroundTruth(Evaluator& evaluator, const CompileResult& kernel,
+                                  std::span<const float> inputs, unsigned width, unsigned height,
+                                  const EvalOptions& options,
+                                  const DiagnosticConsumer& diagnostics);
+
 }  // namespace blc

@@ -217,4 +217,20 @@ Image resultImage(const std::vector<float>& values, const CompileResult& kernel,
     return image;
 }
 
+ImageGroundTruth imageGroundTruth(Evaluator& evaluator, const CompileResult& kernel,
+                                  std::span<const float> inputs, unsigned width, unsigned height,
+                                  const EvalOptions& options,
+                                  const DiagnosticConsumer& diagnostics) {
+    ImageGroundTruth truth;
+    const Evaluation run = evaluator.evaluate(kernel, inputs, options, diagnostics);
+    truth.status = run.status;
+    if (run.status != Status::Ok) return truth;
+    truth.image = resultImage(run.values, kernel, width, height);
+    const Image errors = resultImage(run.values, kernel, width, height, true);
+    double sum = 0.0;
+    for (const float e : errors.pixels) sum += e;
+    truth.standardError = sum / static_cast<double>(errors.pixels.size());
+    return truth;
+}
+
 }  // namespace blc

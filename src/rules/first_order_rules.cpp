@@ -26,6 +26,11 @@ Id finite(Emitter& e, Id slope, Id type) {
                  {slope, e.constant(type, -1e18F), e.constant(type, 1e18F)});
 }
 
+// 1/x, held finite as a slope is (1/0 is a pole's slope).
+Id finiteInverse(Emitter& e, Id x, Id type) {
+    return finite(e, e.op(Op::OpFDiv, type, {e.constant(type, 1.0F), x}), type);
+}
+
 // A variance held to the largest float: a steep slope times a huge variance overflows.
 Id held(Emitter& e, Id var) {
     if (var == 0) return 0;
@@ -82,8 +87,7 @@ Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     if (!ops[1].varying()) return blcRules().core.at(Op::OpFDiv).emit(e, inst, ops, context);
     e.keep(inst);
     const Id type = inst.type;
-    const Id inverse =
-        finite(e, e.op(Op::OpFDiv, type, {e.constant(type, 1.0F), ops[1].mean}), type);
+    const Id inverse = finiteInverse(e, ops[1].mean, type);
     const Id ratio = inst.result;
     const Linear linear =
         combine(e, inverse, ops[0].linear, e.scale(e.mul(ratio, inverse), -1.0F), ops[1].linear);
@@ -104,8 +108,7 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
         return blcRules().glsl.at(GLSLstd450Length).emit(e, inst, ops, context);
     e.keep(inst);
     const Id f = e.floatType();
-    const Id n = timesScalar(e, ops[0].mean,
-                             finite(e, e.op(Op::OpFDiv, f, {e.constant(f, 1.0F), inst.result}), f));
+    const Id n = timesScalar(e, ops[0].mean, finiteInverse(e, inst.result, f));
     const Linear linear = eachCoefficient(ops[0].linear, [&](Id g) { return dotOf(e, n, g); });
     const Id rest = dotOf(e, e.mul(n, n), residual(e, ops[0]));
     return Moments{inst.result, held(e, e.add(squaredNorm(e, linear), rest)), linear};
@@ -121,9 +124,7 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     e.keep(inst);
     const Id f = e.floatType();
     const Id n = inst.result;
-    const Id inverse = finite(
-        e, e.op(Op::OpFDiv, f, {e.constant(f, 1.0F), e.ext(GLSLstd450Length, f, {ops[0].mean})}),
-        f);
+    const Id inverse = finiteInverse(e, e.ext(GLSLstd450Length, f, {ops[0].mean}), f);
     const Linear linear = eachCoefficient(ops[0].linear, [&](Id g) {
         return timesScalar(e, e.sub(g, timesScalar(e, n, dotOf(e, n, g))), inverse);
     });
@@ -135,9 +136,7 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
         rest = timesScalar(e, e.add(e.sub(r, e.scale(e.mul(squares, r), 2.0F)), across),
                            e.square(inverse));
     }
-    Id var = rest;
-    for (const Id g : linear) var = e.add(var, e.square(g));
-    return Moments{inst.result, held(e, var), linear};
+    return Moments{inst.result, held(e, e.add(squaredNorm(e, linear), rest)), linear};
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <utility>
 
 namespace blc {
 namespace {
@@ -139,29 +140,25 @@ private:
         truthOptions.samples = tune_.truthSamples;
         truthOptions.seed = tune_.seed;
         truthOptions.cacheDir = tune_.cacheDir;
-        const Evaluation truth =
-            evaluator_.evaluate(truthKernel, inputs_, truthOptions, diagnostics_);
+        ImageGroundTruth truth = imageGroundTruth(evaluator_, truthKernel, inputs_, tune_.width,
+                                                  tune_.height, truthOptions, diagnostics_);
         if (truth.status != Status::Ok) return truth.status;
-        truth_ = resultImage(truth.values, truthKernel, tune_.width, tune_.height);
-        const Image errors =
-            resultImage(truth.values, truthKernel, tune_.width, tune_.height, true);
-        double sum = 0.0;
-        for (const float e : errors.pixels) sum += e;
-        result->truthError = sum / static_cast<double>(errors.pixels.size());
+        truth_ = std::move(truth.image);
+        result->truthError = truth.standardError;
         // Differences of error below a quarter of ground truth's own are not told apart.
         tie_ = result->truthError / 4.0;
 
         say("the original");
         o.kernel = Kernel::Point;
-        original_ = compileFile(shader_, o, diagnostics_);
-        if (original_.status != Status::Ok) return original_.status;
-        originalCost_ = search::kernelCost(original_.spirv);
+        const CompileResult original = compileFile(shader_, o, diagnostics_);
+        if (original.status != Status::Ok) return original.status;
+        originalCost_ = search::kernelCost(original.spirv);
         EvalOptions timed;
         timed.timedRuns = kTimedRuns;
-        const Evaluation run = evaluator_.evaluate(original_, inputs_, timed, diagnostics_);
+        const Evaluation run = evaluator_.evaluate(original, inputs_, timed, diagnostics_);
         if (run.status != Status::Ok) return run.status;
         originalSeconds_ = run.medianSeconds;
-        const std::optional<double> error = errorOf(run, original_);
+        const std::optional<double> error = errorOf(run, original);
         if (!error) return Status::Internal;
         result->originalError = *error;
         return Status::Ok;
@@ -495,7 +492,6 @@ private:
     std::vector<float> inputs_;
     Image truth_;
     double tie_ = 0.0;
-    CompileResult original_;
     double originalCost_ = 1.0;
     double originalSeconds_ = 1.0;
     double exponent_ = 1.0;  // the cost model: time = exp(intercept) cost^exponent

@@ -123,14 +123,11 @@ public:
         truthOptions.cacheDir = inv_.cacheDir.empty()
                                     ? (std::filesystem::path(inv_.output) / "cache").string()
                                     : inv_.cacheDir;
-        const Evaluation truth =
-            evaluator_.evaluate(truthKernel, inputs, truthOptions, diagnostics_);
+        const ImageGroundTruth truth = imageGroundTruth(evaluator_, truthKernel, inputs, inv_.width,
+                                                        inv_.height, truthOptions, diagnostics_);
         if (truth.status != Status::Ok) return truth.status;
-        const Image truthImage = resultImage(truth.values, truthKernel, inv_.width, inv_.height);
-        const Image errors = resultImage(truth.values, truthKernel, inv_.width, inv_.height, true);
-        double sum = 0.0;
-        for (const float e : errors.pixels) sum += e;
-        out->groundTruthError = sum / static_cast<double>(errors.pixels.size());
+        const Image& truthImage = truth.image;
+        out->groundTruthError = truth.standardError;
         out->groundTruthImage = name + "/groundtruth.png";
         if (!writeImage((dir / "groundtruth.png").string(), truthImage, diagnostics_))
             return Status::UsageOrIo;
