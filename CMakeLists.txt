@@ -24,6 +24,7 @@ find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
 find_package(SPIRV-Tools-link CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(CLI11 2 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
 # OpenImageIO's CMake config names /usr/include/opencv4, which Debian does not install with it;
 # its pkg-config file is sound.

@@ -14,6 +14,7 @@ packages=(
   libopenimageio-dev libglm-dev     # images; double-precision references in tests
   catch2 llvm-14-tools              # unit tests, FileCheck
   nlohmann-json3-dev                # variant files
+  libcli11-dev                      # the command line
   clang-format clang-tidy           # formatting and lint checks (ctest runs them)
 )
 missing=()

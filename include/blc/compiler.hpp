@@ -83,6 +83,10 @@ struct RuleSet {
 // "li20:mode", "li20:taylor", "mc:N" (N from 1 to 1024) or "mean"; nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
+// The names ruleSetFromName takes, as a message lists them.
+constexpr std::string_view kRuleSetNames =
+    "blc, blc:independent, blc:linear, dorn, yb18, li20, li20:box, li20:tent, li20:mode, "
+    "li20:taylor, mc:N (N from 1 to 1024) or mean";
 
 // A rule set for the varying instructions of one source line (--rule-at FILE:LINE=SET).
 struct RuleAt {

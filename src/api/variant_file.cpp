@@ -27,7 +27,7 @@ std::optional<Variant> readVariantFile(const std::string& path,
         if (name.is_string()) rules = ruleSetFromName(name.get<std::string>());
         if (!rules)
             diagnostics({Severity::Error, path, 0, 0,
-                         where + " \"rules\" must name blc, dorn, yb18, li20, mc:N or mean"});
+                         where + " \"rules\" must name " + std::string(kRuleSetNames)});
         return rules;
     };
     Variant variant;

@@ -85,7 +85,7 @@ blc_cli_test(write_kernel EXIT 0 ARGS compile ${demo} --kernel -S -o -
 blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel --output-variance LINES 1
   STDERR "option '--output-variance' needs --mode bandlimited, and no --kernel")
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
-  STDERR "option '--rules' takes blc, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor, mc:N \\(N from 1 to 1024\\) or mean, not 'mc:0'")
+  STDERR "option '--rules' takes blc, blc:independent, blc:linear, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor, mc:N \\(N from 1 to 1024\\) or mean, not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
@@ -396,7 +396,7 @@ blc_cli_test(variant_not_json EXIT 1 ARGS compile ${points}/worked_example.glsl 
 blc_cli_test(tune_needs_output EXIT 1 ARGS tune tests/tune/known_best.glsl LINES 1
   STDERR "^blc: error: tune needs a file for the chosen variant: -o VARIANT.json")
 blc_cli_test(tune_bad_choices EXIT 1 ARGS tune tests/tune/known_best.glsl --choices blc,nope -o ${cli_out}/never.json
-  LINES 1 STDERR "^blc: error: option '--choices' takes rule sets separated by commas")
+  LINES 1 STDERR "^blc: error: option '--choices' takes blc, blc:independent, .* or mean, not 'nope'")
 blc_cli_test(tune_bad_budget EXIT 1 ARGS tune tests/tune/known_best.glsl --budget 0.5x -o ${cli_out}/never.json
   LINES 1 STDERR "^blc: error: option '--budget' needs a number from 1 to")
 blc_cli_test(tune_known_best EXIT 0 ARGS tune tests/tune/known_best.glsl --size 64x16 --gt-spp 256

@@ -10,4 +10,4 @@ add_executable(blc_cli
   tune_command.cpp
   kernel_figure_command.cpp)
 set_target_properties(blc_cli PROPERTIES OUTPUT_NAME blc RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(blc_cli PRIVATE blc::blc)
+target_link_libraries(blc_cli PRIVATE blc::blc CLI11::CLI11)

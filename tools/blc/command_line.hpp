@@ -1,5 +1,6 @@
-// The blc command line: a hand-written parser, because the options follow glslc (-DNAME=V,
-// -IDIR, -o -) and an unknown option must be one line with a hint, not a usage dump.
+// The blc command line, read by CLI11: one subcommand per command, each option declared once
+// with its help. Options follow glslc (-DNAME=V, -IDIR, -o -); a usage error is one line with a
+// "did you mean" hint, not a usage dump, and exit code 1.
 #pragma once
 
 #include "blc/compiler.hpp"
@@ -52,6 +53,7 @@ struct Invocation {
     // compare
     std::string heatmap;
     double heatmapScale = 0.25;
+    std::string help;  // Help: what to print (the whole command line's or one command's)
 };
 
 // The invocation's compile options with its variant file's rule sets applied; --rules and
@@ -62,7 +64,5 @@ bool optionsWithVariant(const Invocation& inv, CompileOptions* options,
 
 // Parses argv; on a usage error prints one line to stderr and returns nothing.
 std::optional<Invocation> parse(const std::vector<std::string>& args);
-
-std::string helpText();
 
 }  // namespace blc::cli

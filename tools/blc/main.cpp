@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
     blc::cli::Reporter reporter;
     const blc::DiagnosticConsumer diagnostics = reporter.consumer();
     switch (inv->command) {
-        case Command::Help: std::cout << blc::cli::helpText(); return 0;
+        case Command::Help: std::cout << inv->help; return 0;
         case Command::Version: std::cout << "blc " << blc::version() << '\n'; return 0;
         case Command::Compile: return reporter.finish(blc::cli::runCompile(*inv, diagnostics));
         case Command::Render: return reporter.finish(blc::cli::runRender(*inv, diagnostics));
