@@ -33,6 +33,7 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(glm CONFIG REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(tools/compile_runtime)
 add_subdirectory(tools/blc)
 
 if(BLC_BUILD_TESTS)

@@ -2,9 +2,9 @@
 #include "blc/evaluate.hpp"
 
 #include "eval/compute_dispatch.hpp"
-#include "eval/gaussian_samples.hpp"
 #include "eval/result_cache.hpp"
 #include "eval/vulkan_device.hpp"
+#include "numeric/gaussian_samples.hpp"
 
 #include <algorithm>
 #include <array>
@@ -128,8 +128,8 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
         kernel.kernel == Kernel::SampleMeanAndError ? std::min(options.samples, 16U) : 1;
     std::vector<float> offsets;
     if (sampled)
-        offsets = eval::gaussianOffsets(options.samples, smoothedComponents(kernel.entry),
-                                        options.seed, batches);
+        offsets = numeric::gaussianOffsets(options.samples, smoothedComponents(kernel.entry),
+                                           options.seed, batches);
 
     eval::DispatchRequest request;
     request.spirv = kernel.spirv;

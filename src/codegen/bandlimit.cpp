@@ -7,16 +7,16 @@
 
 #include "analysis/dependence.hpp"
 #include "analysis/ranges.hpp"
-#include "codegen/emitter.hpp"
 #include "codegen/kernel_layout.hpp"
-#include "codegen/runtime_library.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/binary.hpp"
 #include "ir/glsl_std_450_names.hpp"
 #include "ir/kernel_abi.hpp"
 #include "ir/text.hpp"
+#include "rules/emitter.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_table.hpp"
+#include "rules/runtime_library.hpp"
 
 #include <spirv-tools/libspirv.hpp>
 
@@ -26,6 +26,11 @@
 #include <stdexcept>
 
 namespace blc::codegen {
+
+using rules::Emitter;
+using rules::Moments;
+using rules::runtimeLibrary;
+using rules::RuntimeLinker;
 namespace {
 
 using ir::Id;

@@ -1,6 +1,5 @@
 #include "frontend/composer.hpp"
 
-#include "frontend/runtime_source.hpp"
 #include "ir/kernel_abi.hpp"
 
 #include <algorithm>
@@ -63,7 +62,6 @@ bool composeSource(const std::string& userText, const std::string& userName,
         text << "#define " << d.name << ' ' << (d.value.empty() ? "1" : d.value) << '\n';
     text << lineDirective(userName) << body;
     if (!body.empty() && body.back() != '\n') text << '\n';
-    text << lineDirective(std::string(kRuntimeFileName)) << runtimeSource();
     out->text = text.str();
     return true;
 }

@@ -1,7 +1,8 @@
-// Composes the one translation unit glslang sees: the user's shader, the runtime atomics and
-// a generated compute wrapper, joined with #line directives so that every diagnostic and every
+// Composes the one translation unit glslang sees: the user's shader and a generated compute
+// wrapper, joined with #line directives so that every diagnostic and every
 // OpLine still names the file and line it came from. (One string, because glslang 12 crashes
-// on debug info from several strings.)
+// on debug info from several strings.) The runtime atomics are compiled on their own and
+// linked into the band-limited module (rules/runtime_library.hpp).
 #pragma once
 
 #include "blc/compiler.hpp"

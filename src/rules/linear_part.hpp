@@ -5,15 +5,13 @@
 // a rule written with them emits, for untracked operands, exactly its independent form.
 #pragma once
 
-#include "codegen/emitter.hpp"
+#include "rules/emitter.hpp"
 
 #include <functional>
 #include <vector>
 
 namespace blc::rules {
 
-using codegen::Emitter;
-using codegen::Moments;
 using ir::Id;
 using Linear = std::vector<Id>;
 

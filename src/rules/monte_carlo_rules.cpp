@@ -6,7 +6,7 @@
 // not correlated. Unlike supersampling, every instruction draws afresh: the dependence between
 // operands computed from the same input is lost. Points where the instruction is not finite
 // are left out: the Gaussian of a bounded operand reaches outside its range.
-#include "eval/gaussian_samples.hpp"
+#include "numeric/gaussian_samples.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
 
@@ -121,7 +121,7 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
             for (unsigned k = 0; k < components; ++k) {
                 const float u = level(i, dimension++, n);
                 points.push_back(e.builder().constantFloat(
-                    d.probability ? u : static_cast<float>(eval::inverseNormalCdf(u))));
+                    d.probability ? u : static_cast<float>(numeric::inverseNormalCdf(u))));
             }
             const Id point =
                 components == 1 ? points[0] : e.builder().constantComposite(operandType, points);

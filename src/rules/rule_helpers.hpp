@@ -3,8 +3,8 @@
 // variance.
 #pragma once
 
-#include "codegen/emitter.hpp"
 #include "ir/module.hpp"
+#include "rules/emitter.hpp"
 #include "rules/linear_part.hpp"
 #include "rules/rule_table.hpp"
 
@@ -14,8 +14,6 @@
 
 namespace blc::rules {
 
-using codegen::Emitter;
-using codegen::Moments;
 using ir::Id;
 
 // The sum of a value's components (0 when it is 0).

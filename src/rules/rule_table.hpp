@@ -7,17 +7,14 @@
 
 #include "analysis/ranges.hpp"
 #include "blc/compiler.hpp"
-#include "codegen/emitter.hpp"
 #include "ir/module.hpp"
+#include "rules/emitter.hpp"
 
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace blc::rules {
-
-using codegen::Emitter;
-using codegen::Moments;
 
 // What the transform knows of the entry's values, for a rule over more than one instruction.
 class Values {

@@ -1,8 +1,8 @@
 // Every runtime function a rule names exists in the compiled runtime, under one name: the linker
 // finds functions by their GLSL name, so an overload would make one of them unreachable, and a
 // misspelt name would only fail when a shader happened to use the rule.
-#include "codegen/runtime_library.hpp"
 #include "ir/module.hpp"
+#include "rules/runtime_library.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -22,7 +22,7 @@ namespace {
 std::map<std::string, int> runtimeFunctions() {
     std::string diagnostics;
     const ir::Module* library =
-        codegen::runtimeLibrary([&](const Diagnostic& d) { diagnostics += d.message + "\n"; });
+        rules::runtimeLibrary([&](const Diagnostic& d) { diagnostics += d.message + "\n"; });
     INFO(diagnostics);
     REQUIRE(library != nullptr);
     std::set<ir::Id> functions;

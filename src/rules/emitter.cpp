@@ -1,8 +1,8 @@
-#include "codegen/emitter.hpp"
+#include "rules/emitter.hpp"
 
 #include <stdexcept>
 
-namespace blc::codegen {
+namespace blc::rules {
 
 using ir::Id;
 using spv::Op;
@@ -178,4 +178,4 @@ Id Emitter::callEach(const std::string& name, Id resultType, const std::vector<I
     return callParts(name, resultType, args, 1)[0];  // a vec1 is a float
 }
 
-}  // namespace blc::codegen
+}  // namespace blc::rules

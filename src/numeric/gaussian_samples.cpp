@@ -1,11 +1,11 @@
-#include "eval/gaussian_samples.hpp"
+#include "numeric/gaussian_samples.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 
-namespace blc::eval {
+namespace blc::numeric {
 namespace {
 
 // The radical inverse of `index` in `base`: its digits mirrored about the radix point.
@@ -84,4 +84,4 @@ std::vector<float> gaussianOffsets(unsigned count, unsigned dimensions, std::uin
     return offsets;
 }
 
-}  // namespace blc::eval
+}  // namespace blc::numeric

@@ -1,6 +1,6 @@
 // The runtime atomics (runtime/bandlimit_atomics.glsl) as a library of SPIR-V functions:
-// compiled once, and linked function by function into a band-limited module, with their types
-// and constants merged into the module's own.
+// compiled when blc is built (rules/runtime_spirv.hpp), and linked function by function into a
+// band-limited module, with their types and constants merged into the module's own.
 #pragma once
 
 #include "blc/diagnostic.hpp"
@@ -9,7 +9,7 @@
 #include <map>
 #include <string>
 
-namespace blc::codegen {
+namespace blc::rules {
 
 // The compiled runtime, or nullptr after a diagnostic (an error in the runtime is a bug of blc).
 const ir::Module* runtimeLibrary(const DiagnosticConsumer& sink);
@@ -35,4 +35,4 @@ private:
     std::map<ir::Id, ir::Id> functions_;   // library function id -> target function id
 };
 
-}  // namespace blc::codegen
+}  // namespace blc::rules

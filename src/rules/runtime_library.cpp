@@ -1,35 +1,21 @@
-#include "codegen/runtime_library.hpp"
+#include "rules/runtime_library.hpp"
 
-#include "frontend/glsl_compiler.hpp"
-#include "frontend/runtime_source.hpp"
 #include "ir/binary.hpp"
 #include "ir/builder.hpp"
+#include "rules/runtime_spirv.hpp"
 
 #include <memory>
 #include <mutex>
 
-namespace blc::codegen {
+namespace blc::rules {
 
 const ir::Module* runtimeLibrary(const DiagnosticConsumer& sink) {
     static std::once_flag once;
     static std::unique_ptr<ir::Module> library;
     static std::string failure;
     std::call_once(once, [] {
-        const CompileOptions options;
-        frontend::GlslInput input;
-        input.text =
-            "#version 450\n#extension GL_GOOGLE_cpp_style_line_directive : require\n"
-            "#line 1 \"" +
-            std::string(frontend::kRuntimeFileName) + "\"\n" +
-            std::string(frontend::runtimeSource()) +
-            "\nlayout(local_size_x = 1) in;\nvoid main() {}\n";
-        input.userFile = std::string(frontend::kRuntimeFileName);
-        input.options = &options;
-        input.keepUncalled = true;
-        std::vector<std::uint32_t> words;
-        const DiagnosticConsumer collect = [](const Diagnostic& d) { failure += format(d) + "\n"; };
-        if (frontend::generateSpirv(input, &words, collect) != Status::Ok) return;
-        ir::ReadResult read = ir::readModule(words);
+        const std::span<const std::uint32_t> words = runtimeSpirv();
+        ir::ReadResult read = ir::readModule({words.begin(), words.end()});
         if (!read.module) {
             failure = read.error;
             return;
@@ -37,7 +23,7 @@ const ir::Module* runtimeLibrary(const DiagnosticConsumer& sink) {
         library = std::make_unique<ir::Module>(std::move(*read.module));
     });
     if (!library)
-        sink({Severity::Error, "", 0, 0, "the runtime library does not compile: " + failure});
+        sink({Severity::Error, "", 0, 0, "the compiled runtime library does not read: " + failure});
     return library.get();
 }
 
@@ -139,4 +125,4 @@ ir::Id RuntimeLinker::link(const ir::Function& function) {
     return functions_.at(function.def.result);
 }
 
-}  // namespace blc::codegen
+}  // namespace blc::rules

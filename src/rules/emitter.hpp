@@ -3,8 +3,8 @@
 // library with glslang's calling convention (arguments through Function variables).
 #pragma once
 
-#include "codegen/runtime_library.hpp"
 #include "ir/builder.hpp"
+#include "rules/runtime_library.hpp"
 
 #include <spirv/unified1/GLSL.std.450.h>
 
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace blc::codegen {
+namespace blc::rules {
 
 // The mean and variance of a value. var == 0 means exactly zero: the value is deterministic.
 // `linear` holds, where correlations are tracked, the value's coefficients g on the k
@@ -98,4 +98,4 @@ private:
     ir::Id glsl_ = 0;
 };
 
-}  // namespace blc::codegen
+}  // namespace blc::rules

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace blc::eval {
+namespace blc::numeric {
 
 // `count` points of N(0, I) in `dimensions` (1 to 4) dimensions, point after point, in
 // `batches` consecutive batches (sample i is in batch i * batches / count). Each batch is the
@@ -19,4 +19,4 @@ std::vector<float> gaussianOffsets(unsigned count, unsigned dimensions, std::uin
 // The inverse of the standard normal distribution function, to double precision, for u in (0, 1).
 double inverseNormalCdf(double u);
 
-}  // namespace blc::eval
+}  // namespace blc::numeric
