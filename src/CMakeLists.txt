@@ -86,7 +86,9 @@ blc_layer(blc FOLDERS api bench tune image eval codegen rules analysis frontend 
     api/compiler.cpp
     api/diagnostic.cpp
     api/evaluate.cpp
+    api/output_file.cpp
     api/variant_file.cpp
+    bench/bench_run.cpp
     bench/tradeoff.cpp
     bench/report.cpp
     bench/svg_plot.cpp

@@ -5,7 +5,11 @@
 // written from it: results.csv, results.md and index.html with an SVG plot per scene.
 #pragma once
 
+#include "blc/compiler.hpp"
+#include "blc/evaluate.hpp"
+
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,6 +93,36 @@ void compare(SceneResult& scene);
 std::string csvReport(const std::vector<SceneResult>& scenes);
 std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings);
 std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings);
+
+// What one run of blc bench measures, and where its report goes.
+struct BenchRun {
+    std::vector<std::string> shaders;            // the scenes
+    std::vector<std::string> methods = {"blc"};  // rule sets, variant files, DIR/ of them per scene
+    std::string reportDir;
+    CompileOptions options;  // -I, -D, --entry, --exact, --fallback
+    unsigned width = 480;
+    unsigned height = 320;
+    float sigma = 0.5F;
+    unsigned groundTruthSamples = 1000;
+    std::string cacheDir;  // where ground truth is cached; "" for reportDir/cache
+    // Told before each step of each scene: "ground truth", then each method's name.
+    std::function<void(std::size_t scene, const std::string& name, const std::string& step)>
+        progress;
+};
+
+// The original, supersampling at 2 to 64 samples and each of run.methods on every scene against
+// ground truth, side by side in one run: each scene's images, heat maps and plot under
+// run.reportDir, and its results in *scenes. The first failure's status after a diagnostic.
+Status measureScenes(const BenchRun& run, Evaluator& evaluator, std::vector<SceneResult>* scenes,
+                     const DiagnosticConsumer& diagnostics);
+
+// `dir` and the folders above it, made if missing; UsageOrIo after a diagnostic.
+Status createReportDir(const std::string& dir, const DiagnosticConsumer& diagnostics);
+
+// results.csv, results.md and index.html in `dir`; *markdown is results.md's text.
+Status writeReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings,
+                   const std::string& dir, std::string* markdown,
+                   const DiagnosticConsumer& diagnostics);
 
 // The error-versus-time plot of one scene as an SVG element: supersampling as a curve, the
 // variants as points.

@@ -2,7 +2,6 @@ add_executable(blc_cli
   main.cpp
   command_line.cpp
   reporter.cpp
-  output_file.cpp
   compile_command.cpp
   evaluate_commands.cpp
   compare_command.cpp

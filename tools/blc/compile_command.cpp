@@ -1,7 +1,7 @@
 // blc compile: compile a shader for a mode (band-limited by default), write the module or
 // print its statistics.
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "blc/output_file.hpp"
 
 #include <iostream>
 

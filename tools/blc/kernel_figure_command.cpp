@@ -3,7 +3,7 @@
 // truncated Gaussian (li20), the renormalised box and tent, and the Gaussian on the whole line
 // (yb18); kernels.svg, kernels.md and kernels.csv in -o DIR.
 #include "commands.hpp"
-#include "output_file.hpp"
+#include "blc/output_file.hpp"
 
 #include "blc/bench.hpp"
 

@@ -1,4 +1,4 @@
-#include "output_file.hpp"
+#include "blc/output_file.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <iostream>
 
-namespace blc::cli {
+namespace blc {
 
 bool writeOutput(const std::string& path, const std::string& bytes) {
     if (path == "-") {
@@ -37,4 +37,4 @@ bool writeOutput(const std::string& path, const std::string& bytes) {
     return !ec;
 }
 
-}  // namespace blc::cli
+}  // namespace blc

@@ -3,10 +3,10 @@
 
 #include <string>
 
-namespace blc::cli {
+namespace blc {
 
 // Writes `bytes` to `path` through a temporary file renamed into place; "-" is stdout, and a
 // device such as /dev/null is written directly.
 bool writeOutput(const std::string& path, const std::string& bytes);
 
-}  // namespace blc::cli
+}  // namespace blc

@@ -1,0 +1,211 @@
+// blc bench's measurements: every method on every scene against ground truth, side by side in
+// one run, and the report written from them (include/blc/bench.hpp).
+#include "blc/bench.hpp"
+#include "blc/image.hpp"
+#include "blc/output_file.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+namespace blc::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr unsigned kTimedRuns = 7;
+const unsigned kSupersampling[] = {2, 4, 8, 16, 32, 64};
+
+struct Method {
+    std::string name;
+    Kernel kernel;
+    unsigned spp;  // 1 for the original, the sample count for supersampling, else 0
+    Variant rules;
+    std::string variants;  // a directory of variant files, one per scene (blc tune's)
+};
+
+// The original, supersampling, then each method named: a rule set, a variant file named by its
+// file's stem, or a directory DIR/ of variant files named SCENE.json, named by the directory.
+// Nothing after a diagnostic for a bad variant file.
+std::optional<std::vector<Method>> methodsOf(const std::vector<std::string>& names,
+                                             const DiagnosticConsumer& diagnostics) {
+    std::vector<Method> methods = {{"original", Kernel::Point, 1, {}, ""}};
+    for (const unsigned spp : kSupersampling)
+        methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}, ""});
+    for (const std::string& name : names) {
+        if (const std::optional<RuleSet> rules = ruleSetFromName(name)) {
+            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}, ""});
+            continue;
+        }
+        if (name.ends_with('/')) {
+            const std::filesystem::path dir(name);
+            methods.push_back(
+                {dir.parent_path().filename().string(), Kernel::Bandlimited, 0, {}, name});
+            continue;
+        }
+        const std::optional<Variant> variant = readVariantFile(name, diagnostics);
+        if (!variant) return std::nullopt;
+        methods.push_back(
+            {std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0, *variant, ""});
+    }
+    return methods;
+}
+
+// A file name for a method ("mc:16" -> "mc-16").
+std::string fileName(std::string name) {
+    for (char& c : name)
+        if (c == ':') c = '-';
+    return name;
+}
+
+bool write(const std::filesystem::path& path, const std::string& text,
+           const DiagnosticConsumer& diagnostics) {
+    if (writeOutput(path.string(), text)) return true;
+    diagnostics({Severity::Error, "", 0, 0, "cannot write '" + path.string() + "'"});
+    return false;
+}
+
+}  // namespace
+
+Status createReportDir(const std::string& dir, const DiagnosticConsumer& diagnostics) {
+    std::error_code error;
+    std::filesystem::create_directories(dir, error);
+    if (!error) return Status::Ok;
+    diagnostics({Severity::Error, "", 0, 0,
+                 "cannot create the report directory '" + dir + "': " + error.message()});
+    return Status::UsageOrIo;
+}
+
+namespace {
+
+class Scenes {
+public:
+    Scenes(const BenchRun& run, std::vector<Method> methods, Evaluator& evaluator,
+           const DiagnosticConsumer& diagnostics)
+        : run_(run),
+          methods_(std::move(methods)),
+          evaluator_(evaluator),
+          diagnostics_(diagnostics) {}
+
+    Status measure(std::size_t index, SceneResult* out) {
+        const std::string& shader = run_.shaders[index];
+        const std::string name = std::filesystem::path(shader).stem().string();
+        const std::filesystem::path report(run_.reportDir);
+        const std::filesystem::path dir = report / name;
+        std::filesystem::create_directories(dir);
+        out->name = name;
+        const std::vector<float> inputs = pixelInputs(run_.width, run_.height, run_.sigma);
+        auto progress = [&](const std::string& step) {
+            if (run_.progress) run_.progress(index, name, step);
+        };
+
+        progress("ground truth");
+        CompileOptions options = run_.options;
+        options.kernel = Kernel::SampleMeanAndError;
+        const CompileResult truthKernel = compileFile(shader, options, diagnostics_);
+        if (truthKernel.status != Status::Ok) return truthKernel.status;
+        if (!requirePixelPosition(truthKernel.entry, shader, "bench", diagnostics_))
+            return Status::GlslError;
+        EvalOptions truthOptions;
+        truthOptions.samples = run_.groundTruthSamples;
+        truthOptions.cacheDir = run_.cacheDir.empty() ? (report / "cache").string() : run_.cacheDir;
+        const ImageGroundTruth truth = imageGroundTruth(evaluator_, truthKernel, inputs, run_.width,
+                                                        run_.height, truthOptions, diagnostics_);
+        if (truth.status != Status::Ok) return truth.status;
+        out->groundTruthError = truth.standardError;
+        out->groundTruthImage = name + "/groundtruth.png";
+        if (!writeImage((dir / "groundtruth.png").string(), truth.image, diagnostics_))
+            return Status::UsageOrIo;
+
+        for (const Method& method : methods_) {
+            progress(method.name);
+            bench::MethodResult m;
+            if (const Status s = measureMethod(method, shader, name, inputs, truth.image, &m);
+                s != Status::Ok)
+                return s;
+            out->methods.push_back(m);
+        }
+        for (bench::MethodResult& m : out->methods)
+            m.timeRatio = m.frameSeconds / out->methods.front().frameSeconds;
+        bench::compare(*out);
+        return write(dir / "plot.svg", bench::errorTimePlot(*out) + "\n", diagnostics_)
+                   ? Status::Ok
+                   : Status::UsageOrIo;
+    }
+
+private:
+    Status measureMethod(const Method& method, const std::string& shader, const std::string& name,
+                         const std::vector<float>& inputs, const Image& truth, MethodResult* m) {
+        CompileOptions o = run_.options;
+        o.kernel = method.kernel;
+        Variant rules = method.rules;
+        if (!method.variants.empty()) {
+            const std::optional<Variant> v = readVariantFile(
+                (std::filesystem::path(method.variants) / (name + ".json")).string(), diagnostics_);
+            if (!v) return Status::UsageOrIo;
+            rules = *v;
+        }
+        o.rules = rules.rules;
+        o.ruleAt = rules.at;
+        const Clock::time_point start = Clock::now();
+        const CompileResult kernel = compileFile(shader, o, diagnostics_);
+        const double compileSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+        if (kernel.status != Status::Ok) return kernel.status;
+        EvalOptions e;
+        e.samples = method.spp;
+        e.timedRuns = kTimedRuns;
+        const Evaluation run = evaluator_.evaluate(kernel, inputs, e, diagnostics_);
+        if (run.status != Status::Ok) return run.status;
+        const Image image = resultImage(run.values, kernel, run_.width, run_.height);
+        const std::optional<ImageDifference> d = compareImages(image, truth, diagnostics_);
+        if (!d) return Status::Internal;
+        m->method = method.name;
+        m->spp = method.spp;
+        m->rms = d->rms;
+        m->rms8 = d->rms8Bit;
+        m->psnr = d->psnr;
+        m->frameSeconds = run.medianSeconds;
+        m->compileSeconds = compileSeconds;
+        m->image = name + "/" + fileName(method.name) + ".png";
+        m->heatmap = name + "/" + fileName(method.name) + "_error.png";
+        const std::filesystem::path report(run_.reportDir);
+        if (!writeImage((report / m->image).string(), image, diagnostics_) ||
+            !writeImage((report / m->heatmap).string(), errorHeatmap(image, truth, 0.25),
+                        diagnostics_))
+            return Status::UsageOrIo;
+        return Status::Ok;
+    }
+
+    const BenchRun& run_;
+    const std::vector<Method> methods_;
+    Evaluator& evaluator_;
+    const DiagnosticConsumer& diagnostics_;
+};
+
+}  // namespace
+
+Status measureScenes(const BenchRun& run, Evaluator& evaluator, std::vector<SceneResult>* scenes,
+                     const DiagnosticConsumer& diagnostics) {
+    std::optional<std::vector<Method>> methods = methodsOf(run.methods, diagnostics);
+    if (!methods) return Status::UsageOrIo;
+    if (const Status s = createReportDir(run.reportDir, diagnostics); s != Status::Ok) return s;
+    Scenes measured(run, std::move(*methods), evaluator, diagnostics);
+    for (std::size_t i = 0; i < run.shaders.size(); ++i) {
+        scenes->emplace_back();
+        if (const Status s = measured.measure(i, &scenes->back()); s != Status::Ok) return s;
+    }
+    return Status::Ok;
+}
+
+Status writeReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings,
+                   const std::string& dir, std::string* markdown,
+                   const DiagnosticConsumer& diagnostics) {
+    *markdown = markdownReport(scenes, settings);
+    const std::filesystem::path report(dir);
+    for (const auto& [file, text] :
+         {std::pair{"results.csv", csvReport(scenes)}, std::pair{"results.md", *markdown},
+          std::pair{"index.html", htmlReport(scenes, settings)}})
+        if (!write(report / file, text, diagnostics)) return Status::UsageOrIo;
+    return Status::Ok;
+}
+
+}  // namespace blc::bench
