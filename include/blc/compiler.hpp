@@ -130,6 +130,9 @@ struct CompileOptions {
     // When set, called after every normalization step with the step's name and the module as
     // SPIR-V assembly.
     std::function<void(std::string_view step, const std::string& assembly)> afterStep;
+    // When set, called after every step of the compilation (glslang, each normalization and
+    // band-limiting step, validation) with its name and wall-clock seconds (`--time-report`).
+    std::function<void(std::string_view step, double seconds)> stepTime;
 };
 
 // The entry function's signature: components of the result and of each parameter (1 = float).

@@ -11,6 +11,7 @@
 #include "ir/glsl_std_450_names.hpp"
 #include "ir/text.hpp"
 
+#include <chrono>
 #include <spirv-tools/libspirv.hpp>
 
 namespace blc {
@@ -104,9 +105,21 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         CompileResult checked = compileSource(source, name, point, diagnostics);
         if (checked.status != Status::Ok) return checked;
     }
+    // The step's wall-clock time to options.stepTime, when asked.
+    auto timed = [&](std::string_view step, auto&& work) {
+        const auto start = std::chrono::steady_clock::now();
+        work();
+        if (options.stepTime)
+            options.stepTime(
+                step,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    };
     CompileResult result;
     frontend::FrontEndOutput glsl;
-    result.status = frontend::compileGlsl(std::string(source), name, options, &glsl, diagnostics);
+    timed("glslang", [&] {
+        result.status =
+            frontend::compileGlsl(std::string(source), name, options, &glsl, diagnostics);
+    });
     result.entry = glsl.entry;
     result.dependencies = glsl.dependencies;
     if (result.status != Status::Ok) return result;
@@ -141,12 +154,18 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         if (result.status != Status::Ok) return result;
     }
     if (options.exportFunction) {
-        result.status = codegen::exportFunction(*read.module, options, glsl.entry, diagnostics);
+        timed("export", [&] {
+            result.status = codegen::exportFunction(*read.module, options, glsl.entry, diagnostics);
+        });
         if (result.status != Status::Ok) return result;
     }
 
-    std::vector<std::uint32_t> normalized = ir::writeModule(*read.module);
-    const std::string invalid = ir::validate(normalized, options.exportFunction);
+    std::vector<std::uint32_t> normalized;
+    std::string invalid;
+    timed("write and validate", [&] {
+        normalized = ir::writeModule(*read.module);
+        invalid = ir::validate(normalized, options.exportFunction);
+    });
     if (!invalid.empty()) {
         diagnostics({Severity::Error, "", 0, 0, "the module does not validate: " + invalid});
         result.status = Status::Internal;

@@ -389,12 +389,7 @@ Status bandlimit(ir::Module& module, const CompileOptions& options, const EntryS
           "--eliminate-dead-code-aggressive"})
         steps.push_back(frontend::makeOptimizerStep(flag));
     frontend::NormalizeContext context{options, sink, {}};
-    for (const auto& step : steps) {
-        if (const Status s = step->run(module, context); s != Status::Ok) return s;
-        if (options.afterStep)
-            options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
-    }
-    return Status::Ok;
+    return frontend::runSteps(steps, module, context);
 }
 
 }  // namespace blc::codegen

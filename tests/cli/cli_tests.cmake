@@ -298,6 +298,10 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
   STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
+# --time-report: the loader, then glslang, a normalization step, the band-limiting step and the
+# validation, each with a time.
+blc_cli_test(time_report EXIT 0 ARGS compile ${points}/worked_example.glsl --time-report -o ${cli_out}/timed.spv
+  STDERR "before main: loading blc.*compiling, all steps:.*[0-9]    glslang\n.*[0-9]    ssa-rewrite \\([0-9]+ runs\\)\n.*[0-9]    bandlimit\n.*[0-9]    write and validate\n")
 # The worked example, exp(-x^2) at m = 1, v = 1/4 (docs/rules.md; exact 0.4192033). Its varying
 # instructions are all on line 3, so --rule-at of line 3 acts as --rules would.
 # - blc's rule is Rule #1's truncated Gaussian (x^2 is bounded below by 0): the N(mu, s^2) whose

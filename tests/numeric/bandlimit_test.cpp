@@ -189,9 +189,21 @@ TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe]") {
 TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe]") {
     checkZeroVariance("dorn");
 }
+// One test per li20 kernel, so that ctest runs them side by side (each takes about 40 s).
 TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
-    for (const char* rules : {"li20", "li20:box", "li20:tent", "li20:mode", "li20:taylor"})
-        checkZeroVariance(rules);
+    checkZeroVariance("li20");
+}
+TEST_CASE("zero variance gives the original shader under li20:box", "[lavapipe]") {
+    checkZeroVariance("li20:box");
+}
+TEST_CASE("zero variance gives the original shader under li20:tent", "[lavapipe]") {
+    checkZeroVariance("li20:tent");
+}
+TEST_CASE("zero variance gives the original shader under li20:mode", "[lavapipe]") {
+    checkZeroVariance("li20:mode");
+}
+TEST_CASE("zero variance gives the original shader under li20:taylor", "[lavapipe]") {
+    checkZeroVariance("li20:taylor");
 }
 TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
     checkZeroVariance("mc:2");

@@ -289,6 +289,9 @@ void defineCompile(CLI::App* app, Invocation& inv) {
                   "print the module after every normalization step to stderr");
     app->add_flag("--stats", inv.stats,
                   "print statistics of the module's main function (default without -o)");
+    app->add_flag("--time-report", inv.timeReport,
+                  "print to stderr the wall-clock time of each compilation step, and of\n"
+                  "loading blc before it");
     app->add_flag("--report", inv.report,
                   "print, per varying instruction, its line, its value's interval (and its\n"
                   "argument's within the instruction's domain), the rule chosen and its cost");

@@ -31,6 +31,7 @@ struct Invocation {
     bool stats = false;
     bool kernel = false;      // compile: the compute kernel, not the exported function
     bool report = false;      // compile: the rule chosen for each varying instruction
+    bool timeReport = false;  // compile: the time each step took
     bool rulesGiven = false;  // --rules was given (it then overrides a variant file's "rules")
     bool kernels = false;     // bench: the clamped-domain kernels' figure, not scenes
     std::string variant;      // a variant file, read when the command runs

@@ -2,8 +2,8 @@
 // with X ~ N(m, sigma^2) and m over [-3, 3], E[f(X)] by quadrature and by Rule #1 with the
 // truncated Gaussian (li20), the renormalised box and tent, and the Gaussian on the whole line
 // (yb18); kernels.svg, kernels.md and kernels.csv in -o DIR.
-#include "commands.hpp"
 #include "blc/output_file.hpp"
+#include "commands.hpp"
 
 #include "blc/bench.hpp"
 

@@ -1,7 +1,7 @@
 // blc tune: the per-line search for the cheapest variant of a scene (docs/tune.md); writes the
 // chosen variant to -o and the front it was chosen from beside it, and prints the front.
-#include "commands.hpp"
 #include "blc/output_file.hpp"
+#include "commands.hpp"
 
 #include "blc/tune.hpp"
 

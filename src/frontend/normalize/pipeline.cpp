@@ -3,6 +3,8 @@
 #include "ir/binary.hpp"
 #include "ir/text.hpp"
 
+#include <chrono>
+
 namespace blc::frontend {
 namespace {
 
@@ -61,20 +63,32 @@ ir::Function* entryFunction(ir::Module& module) {
     return module.findFunction(entryPoints.front().operandWord(1));
 }
 
-Status normalize(ir::Module& module, const CompileOptions& options,
-                 const DiagnosticConsumer& sink) {
-    NormalizeContext context{options, sink, {}};
-    for (const auto& step : makeSteps()) {
+Status runSteps(const std::vector<std::unique_ptr<Step>>& steps, ir::Module& module,
+                NormalizeContext& context) {
+    const CompileOptions& options = context.options;
+    for (const auto& step : steps) {
+        const auto start = std::chrono::steady_clock::now();
         const Status status = step->run(module, context);
+        if (options.stepTime)
+            options.stepTime(
+                step->name(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         if (status != Status::Ok) return status;
         if (entryFunction(module) == nullptr) {
-            sink({Severity::Error, "", 0, 0, "step " + step->name() + " lost the entry point"});
+            context.sink(
+                {Severity::Error, "", 0, 0, "step " + step->name() + " lost the entry point"});
             return Status::Internal;
         }
         if (options.afterStep)
             options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
     }
     return Status::Ok;
+}
+
+Status normalize(ir::Module& module, const CompileOptions& options,
+                 const DiagnosticConsumer& sink) {
+    NormalizeContext context{options, sink, {}};
+    return runSteps(makeSteps(), module, context);
 }
 
 }  // namespace blc::frontend

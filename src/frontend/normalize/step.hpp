@@ -24,6 +24,11 @@ public:
     virtual Status run(ir::Module& module, NormalizeContext& context) = 0;
 };
 
+// Runs the steps in order, stopping at the first that fails or loses the entry point; each is
+// timed and printed as the options ask (stepTime, afterStep).
+Status runSteps(const std::vector<std::unique_ptr<Step>>& steps, ir::Module& module,
+                NormalizeContext& context);
+
 // Sends an error at an instruction's source position (OpLine), or at the user's file.
 void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::string& message,
               const NormalizeContext& context);
