@@ -265,11 +265,16 @@ void shaderInputs(CLI::App* app, Invocation& inv, const std::string& name) {
     app->add_option("shaders", inv.inputs, "the shaders (GLSL 450)")->type_name(name);
 }
 
-void defineCompile(CLI::App* app, Invocation& inv) {
+// compile, render and eval: one shader, its smoothed parameters and its rule sets.
+void variantOptions(CLI::App* app, Invocation& inv) {
     shaderInputs(app, inv, "SHADER.glsl");
     sourceOptions(app, inv);
     smoothOption(app, inv);
     ruleOptions(app, inv);
+}
+
+void defineCompile(CLI::App* app, Invocation& inv) {
+    variantOptions(app, inv);
     modeOption(app, inv,
                "bandlimited (the default) or original (the normalized shader), or a\n"
                "sampled kernel (supersample, groundtruth)");
@@ -299,10 +304,7 @@ void defineCompile(CLI::App* app, Invocation& inv) {
 
 // render and eval.
 void defineEvaluate(CLI::App* app, Invocation& inv) {
-    shaderInputs(app, inv, "SHADER.glsl");
-    sourceOptions(app, inv);
-    smoothOption(app, inv);
-    ruleOptions(app, inv);
+    variantOptions(app, inv);
     modeOption(app, inv,
                "original: the shader once at the input's mean\n"
                "supersample: the mean of N samples drawn from N(mean, variance)\n"
