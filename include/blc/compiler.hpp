@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -216,6 +217,35 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
 // The same for source text held in memory; `name` is used in diagnostics and for includes.
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& diagnostics);
+
+// A shader through the front end and normalization for the band-limited kernel, once, so that
+// its variants under other rules (what blc tune tries) are compiled without repeating them.
+class NormalizedShader {
+public:
+    struct State;
+    explicit NormalizedShader(std::unique_ptr<State> state);
+    ~NormalizedShader();
+    NormalizedShader(const NormalizedShader&) = delete;
+    NormalizedShader& operator=(const NormalizedShader&) = delete;
+    const EntrySignature& entry() const;
+
+private:
+    friend CompileResult compileNormalized(const NormalizedShader&, const CompileOptions&,
+                                           const DiagnosticConsumer&);
+    std::unique_ptr<State> state_;
+};
+
+// The file at `path` normalized as compileFile would for Kernel::Bandlimited (options.kernel is
+// ignored); nothing, with the status in *status, after a diagnostic.
+std::unique_ptr<NormalizedShader> normalizeFile(const std::string& path,
+                                                const CompileOptions& options,
+                                                const DiagnosticConsumer& diagnostics,
+                                                Status* status);
+// The band-limited kernel of a normalized shader under the rule choices of `rules` (rules,
+// ruleAt, fallbackToMean, and its stepTime and afterStep); every other option is the one it was
+// normalized with. The same result as compileFile with those options.
+CompileResult compileNormalized(const NormalizedShader& shader, const CompileOptions& rules,
+                                const DiagnosticConsumer& diagnostics);
 
 // SPIR-V assembly of a module.
 std::string disassemble(const std::vector<std::uint32_t>& spirv);

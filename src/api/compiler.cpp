@@ -84,9 +84,23 @@ unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
     return entry.resultComponents * (twice ? 2 : 1);
 }
 
-CompileResult compileSource(std::string_view source, const std::string& name,
-                            const CompileOptions& options, const DiagnosticConsumer& consumer) {
-    const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
+namespace {
+
+// The step's wall-clock time to options.stepTime, when asked.
+template <typename Work>
+void timed(const CompileOptions& options, std::string_view step, Work&& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    if (options.stepTime)
+        options.stepTime(
+            step, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+// The front end and, where the kernel takes it, normalization: the module in *module, and the
+// result's status, entry, dependencies and kernel.
+CompileResult frontEnd(std::string_view source, const std::string& name,
+                       const CompileOptions& options, const DiagnosticConsumer& diagnostics,
+                       std::optional<ir::Module>* module) {
     if (options.exportFunction && (isSampled(options.kernel) || !options.normalize)) {
         diagnostics({Severity::Error, "", 0, 0,
                      "only the original and the band-limited shader can be exported as a "
@@ -105,23 +119,15 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         CompileResult checked = compileSource(source, name, point, diagnostics);
         if (checked.status != Status::Ok) return checked;
     }
-    // The step's wall-clock time to options.stepTime, when asked.
-    auto timed = [&](std::string_view step, auto&& work) {
-        const auto start = std::chrono::steady_clock::now();
-        work();
-        if (options.stepTime)
-            options.stepTime(
-                step,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    };
     CompileResult result;
     frontend::FrontEndOutput glsl;
-    timed("glslang", [&] {
+    timed(options, "glslang", [&] {
         result.status =
             frontend::compileGlsl(std::string(source), name, options, &glsl, diagnostics);
     });
     result.entry = glsl.entry;
     result.dependencies = glsl.dependencies;
+    result.kernel = options.kernel;
     if (result.status != Status::Ok) return result;
     if (isSampled(options.kernel) && smoothedComponents(glsl.entry) > 4) {
         diagnostics({Severity::Error, name, 0, 0,
@@ -142,28 +148,34 @@ CompileResult compileSource(std::string_view source, const std::string& name,
     if (options.exactArithmetic) frontend::forbidContraction(*read.module);
     if (options.afterStep)
         options.afterStep("glslang", ir::disassemble(ir::writeModule(*read.module)));
-    result.kernel = options.kernel;
-    const bool bandlimited = options.kernel == Kernel::Bandlimited;
-    if ((options.normalize && options.kernel == Kernel::Point) || bandlimited) {
+    if ((options.normalize && options.kernel == Kernel::Point) ||
+        options.kernel == Kernel::Bandlimited) {
         result.status = frontend::normalize(*read.module, options, diagnostics);
         if (result.status != Status::Ok) return result;
     }
-    if (bandlimited) {
+    *module = std::move(*read.module);
+    return result;
+}
+
+// Band-limiting where the kernel asks for it, the export, validation: `result` from frontEnd
+// completed with the module.
+CompileResult finish(ir::Module& module, CompileResult result, const CompileOptions& options,
+                     const DiagnosticConsumer& diagnostics) {
+    if (options.kernel == Kernel::Bandlimited) {
         result.status =
-            codegen::bandlimit(*read.module, options, glsl.entry, diagnostics, &result.rules);
+            codegen::bandlimit(module, options, result.entry, diagnostics, &result.rules);
         if (result.status != Status::Ok) return result;
     }
     if (options.exportFunction) {
-        timed("export", [&] {
-            result.status = codegen::exportFunction(*read.module, options, glsl.entry, diagnostics);
+        timed(options, "export", [&] {
+            result.status = codegen::exportFunction(module, options, result.entry, diagnostics);
         });
         if (result.status != Status::Ok) return result;
     }
-
     std::vector<std::uint32_t> normalized;
     std::string invalid;
-    timed("write and validate", [&] {
-        normalized = ir::writeModule(*read.module);
+    timed(options, "write and validate", [&] {
+        normalized = ir::writeModule(module);
         invalid = ir::validate(normalized, options.exportFunction);
     });
     if (!invalid.empty()) {
@@ -171,14 +183,73 @@ CompileResult compileSource(std::string_view source, const std::string& name,
         result.status = Status::Internal;
         return result;
     }
-    result.stats = statistics(*read.module);
+    result.stats = statistics(module);
     result.spirv = std::move(normalized);
     return result;
 }
 
+DiagnosticConsumer orDiscard(const DiagnosticConsumer& consumer) {
+    return consumer ? consumer : [](const Diagnostic&) {};
+}
+
+}  // namespace
+
+CompileResult compileSource(std::string_view source, const std::string& name,
+                            const CompileOptions& options, const DiagnosticConsumer& consumer) {
+    const DiagnosticConsumer diagnostics = orDiscard(consumer);
+    std::optional<ir::Module> module;
+    CompileResult result = frontEnd(source, name, options, diagnostics, &module);
+    if (result.status != Status::Ok) return result;
+    return finish(*module, std::move(result), options, diagnostics);
+}
+
+struct NormalizedShader::State {
+    CompileOptions options;
+    CompileResult result;  // the front end's: status, entry, dependencies
+    ir::Module module;
+};
+
+NormalizedShader::NormalizedShader(std::unique_ptr<State> state) : state_(std::move(state)) {}
+NormalizedShader::~NormalizedShader() = default;
+const EntrySignature& NormalizedShader::entry() const { return state_->result.entry; }
+
+std::unique_ptr<NormalizedShader> normalizeFile(const std::string& path,
+                                                const CompileOptions& options,
+                                                const DiagnosticConsumer& consumer,
+                                                Status* status) {
+    const DiagnosticConsumer diagnostics = orDiscard(consumer);
+    std::optional<std::string> text = frontend::readSourceFile(path, diagnostics);
+    if (!text) {
+        *status = Status::UsageOrIo;
+        return nullptr;
+    }
+    auto state = std::make_unique<NormalizedShader::State>();
+    state->options = options;
+    state->options.kernel = Kernel::Bandlimited;
+    std::optional<ir::Module> module;
+    state->result = frontEnd(*text, path, state->options, diagnostics, &module);
+    *status = state->result.status;
+    if (*status != Status::Ok) return nullptr;
+    state->module = std::move(*module);
+    return std::unique_ptr<NormalizedShader>(new NormalizedShader(std::move(state)));
+}
+
+CompileResult compileNormalized(const NormalizedShader& shader, const CompileOptions& rules,
+                                const DiagnosticConsumer& consumer) {
+    const NormalizedShader::State& state = *shader.state_;
+    CompileOptions options = state.options;
+    options.rules = rules.rules;
+    options.ruleAt = rules.ruleAt;
+    options.fallbackToMean = rules.fallbackToMean;
+    options.stepTime = rules.stepTime;
+    options.afterStep = rules.afterStep;
+    ir::Module module = state.module;
+    return finish(module, state.result, options, orDiscard(consumer));
+}
+
 CompileResult compileFile(const std::string& path, const CompileOptions& options,
                           const DiagnosticConsumer& consumer) {
-    const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
+    const DiagnosticConsumer diagnostics = orDiscard(consumer);
     std::optional<std::string> text = frontend::readSourceFile(path, diagnostics);
     if (!text) {
         CompileResult result;

@@ -120,7 +120,11 @@ private:
         o.kernel = Kernel::Bandlimited;
         o.rules = choices_.front();
         o.ruleAt.clear();
-        const CompileResult first = compileFile(shader_, o, diagnostics_);
+        // The front end and normalization once; each variant is then band-limited only.
+        Status normalized = Status::Ok;
+        normalized_ = normalizeFile(shader_, o, diagnostics_, &normalized);
+        if (!normalized_) return normalized;
+        const CompileResult first = compileNormalized(*normalized_, o, diagnostics_);
         if (first.status != Status::Ok) return first.status;
         if (!requirePixelPosition(first.entry, shader_, "tune", diagnostics_))
             return Status::GlslError;
@@ -187,13 +191,12 @@ private:
             (!timed || known->second.time > 0.0 || !known->second.compiled))
             return &known->second;
         CompileOptions o = options_;
-        o.kernel = Kernel::Bandlimited;
         const Variant v = variantOf(a);
         o.rules = v.rules;
         o.ruleAt = v.at;
         std::vector<Diagnostic> messages;
         const CompileResult kernel =
-            compileFile(shader_, o, [&](const Diagnostic& d) { messages.push_back(d); });
+            compileNormalized(*normalized_, o, [&](const Diagnostic& d) { messages.push_back(d); });
         Trial trial;
         if (kernel.status == Status::Unsupported) return &(trials_[a] = trial);
         // A bug in blc for one mixture of choices: reported once, and the search goes on
@@ -481,6 +484,7 @@ private:
 
     const std::string& shader_;
     const CompileOptions& options_;
+    std::unique_ptr<NormalizedShader> normalized_;  // the shader before band-limiting
     const TuneOptions& tune_;
     Evaluator& evaluator_;
     const DiagnosticConsumer& diagnostics_;

@@ -104,3 +104,38 @@ TEST_CASE("the step callback sees every normalization step in order", "[normaliz
     CHECK(std::find(steps.begin(), steps.end(), "flatten-branches") != steps.end());
     CHECK(std::find(steps.begin(), steps.end(), "loop-unroll") != steps.end());
 }
+
+TEST_CASE("a normalized shader band-limits to the module compileFile makes", "[bandlimit]") {
+    // blc tune normalizes once and band-limits each variant; the kernels must be the ones a
+    // compile from the file gives, under every kind of rule choice.
+    const std::vector<std::string> files = {BLC_SOURCE_DIR "/shaders/default.glsl",
+                                            BLC_SOURCE_DIR "/shaders/circles_ripples.glsl",
+                                            BLC_SOURCE_DIR "/tests/tune/known_best.glsl"};
+    for (const std::string& file : files) {
+        INFO(file);
+        CompileOptions options;
+        options.kernel = Kernel::Bandlimited;
+        Status status = Status::Internal;
+        const std::unique_ptr<NormalizedShader> normalized =
+            normalizeFile(file, options, nullptr, &status);
+        REQUIRE(normalized != nullptr);
+        CHECK(normalized->entry().name == "shade");
+        // A line with varying instructions, for one --rule-at.
+        const CompileResult plain = compileQuietly(file, options);
+        REQUIRE(!plain.rules.empty());
+        const RuleChoice& line = plain.rules.back();
+        for (const char* set : {"blc", "yb18", "li20:box", "blc:linear", "mean", "mc:4"}) {
+            INFO(set);
+            CompileOptions o = options;
+            o.rules = *ruleSetFromName(set);
+            // And one line under another set, as a variant file gives it.
+            o.ruleAt = {{line.file, line.line, *ruleSetFromName("yb18")}};
+            const CompileResult direct = compileQuietly(file, o);
+            REQUIRE(direct.status == Status::Ok);
+            const CompileResult fromNormalized = compileNormalized(*normalized, o, nullptr);
+            REQUIRE(fromNormalized.status == Status::Ok);
+            CHECK(fromNormalized.spirv == direct.spirv);
+            CHECK(fromNormalized.rules.size() == direct.rules.size());
+        }
+    }
+}
