@@ -7,8 +7,11 @@
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
 
+#include <pthread.h>
+
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <regex>
@@ -22,6 +25,31 @@ namespace fs = std::filesystem;
 void initializeGlslang() {
     static std::once_flag once;
     std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+// glslang walks its syntax tree recursively, a frame pair per operand: a sum of 30,000 terms
+// overflowed the usual 8 MiB stack. Its calls run on a thread with this much stack (reserved
+// address space; only what is used is backed), enough for a few hundred thousand terms.
+constexpr std::size_t kGlslangStack = std::size_t{1} << 30;
+
+// Runs `work` on a thread with kGlslangStack of stack, and waits for it; on this thread if no
+// such thread can be made.
+void onLargeStack(const std::function<void()>& work) {
+    pthread_attr_t attributes;
+    pthread_t thread;
+    auto run = [](void* w) -> void* {
+        (*static_cast<const std::function<void()>*>(w))();
+        return nullptr;
+    };
+    const bool made =
+        pthread_attr_init(&attributes) == 0 &&
+        pthread_attr_setstacksize(&attributes, kGlslangStack) == 0 &&
+        pthread_create(&thread, &attributes, run, const_cast<std::function<void()>*>(&work)) == 0;
+    pthread_attr_destroy(&attributes);
+    if (made)
+        pthread_join(thread, nullptr);
+    else
+        work();
 }
 
 // Resolves #include "x" next to the including file, then in the -I directories, and
@@ -136,10 +164,8 @@ std::unique_ptr<glslang::TShader> makeShader(const char** text) {
 constexpr auto kMessages =
     static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules | EShMsgDebugInfo);
 
-}  // namespace
-
-Status findEntry(const GlslInput& input, EntrySignature* entry,
-                 std::vector<std::string>* dependencies, const DiagnosticConsumer& sink) {
+Status findEntryHere(const GlslInput& input, EntrySignature* entry,
+                     std::vector<std::string>* dependencies, const DiagnosticConsumer& sink) {
     initializeGlslang();
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
@@ -151,8 +177,8 @@ Status findEntry(const GlslInput& input, EntrySignature* entry,
                         input.options->smooth, entry, sink);
 }
 
-Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
-                     const DiagnosticConsumer& sink) {
+Status generateSpirvHere(const GlslInput& input, std::vector<std::uint32_t>* spirv,
+                         const DiagnosticConsumer& sink) {
     initializeGlslang();
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
@@ -185,6 +211,22 @@ Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
         return Status::Internal;
     }
     return Status::Ok;
+}
+
+}  // namespace
+
+Status findEntry(const GlslInput& input, EntrySignature* entry,
+                 std::vector<std::string>* dependencies, const DiagnosticConsumer& sink) {
+    Status status = Status::Internal;
+    onLargeStack([&] { status = findEntryHere(input, entry, dependencies, sink); });
+    return status;
+}
+
+Status generateSpirv(const GlslInput& input, std::vector<std::uint32_t>* spirv,
+                     const DiagnosticConsumer& sink) {
+    Status status = Status::Internal;
+    onLargeStack([&] { status = generateSpirvHere(input, spirv, sink); });
+    return status;
 }
 
 }  // namespace blc::frontend

@@ -298,6 +298,12 @@ blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.gls
   STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
+# A sum of 30,000 terms: glslang's recursive walk of it overflowed an 8 MiB stack (SIGSEGV, no
+# message); its calls now run on a thread with a larger stack.
+string(REPEAT "x + " 29999 terms)
+file(WRITE ${cli_out}/long_sum.glsl "#version 450\nfloat shade(float x) {\n    return ${terms}x;\n}\n")
+blc_cli_test(long_sum EXIT 0 ARGS compile ${cli_out}/long_sum.glsl --mode original --stats
+  STDOUT "entry: shade \\(1 parameter, 1 result component\\)")
 # --time-report: the loader, then glslang, a normalization step, the band-limiting step and the
 # validation, each with a time.
 blc_cli_test(time_report EXIT 0 ARGS compile ${points}/worked_example.glsl --time-report -o ${cli_out}/timed.spv
