@@ -1,5 +1,6 @@
 #include "frontend/glsl_compiler.hpp"
 
+#include "frontend/composer.hpp"
 #include "frontend/entry_point.hpp"
 #include "frontend/source_file.hpp"
 
@@ -113,27 +114,61 @@ const std::vector<std::pair<std::string, std::string>>& refusedConstructs() {
 }
 
 // Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
+// glslang's messages that need blc's words: the recursion it found, with the calls from the
+// lines after it ("    f(f1; calling f(f1;"); the wrapper's workgroup size that the shader's own
+// layout(local_size_x = ...) contradicts.
+void explain(Diagnostic& d, const std::vector<std::string>& log, std::size_t at,
+             const std::string& userFile) {
+    if (d.message.find("Recursion detected") != std::string::npos) {
+        static const std::regex call(R"(^ +(\w+)\([^ ]* calling (\w+)\()");
+        std::string calls;
+        std::smatch m;
+        for (std::size_t i = at + 1; i < log.size() && std::regex_search(log[i], m, call); ++i)
+            calls += (calls.empty() ? "" : ", ") + m[1].str() + " calls " + m[2].str();
+        d.file = userFile;
+        d.message = "recursion" + (calls.empty() ? std::string() : ": " + calls) +
+                    " (GLSL allows none, not even in a function the entry does not call)";
+    } else if (d.file == kWrapperName && d.message.find("local_size") != std::string::npos) {
+        d.file = userFile;
+        d.line = 0;
+        d.message =
+            "the shader declares a workgroup size (layout(local_size_x = ...) in;): blc's "
+            "kernels declare their own, remove it";
+    }
+}
+
 Status reportLog(const std::string& log, const std::string& userFile,
                  const DiagnosticConsumer& sink) {
-    static const std::regex located(R"(^(ERROR|WARNING): (.+?):(\d+): (.*)$)");
+    static const std::regex located(R"(^(ERROR|WARNING): (.+?):(-?\d+): (.*)$)");
+    static const std::regex sourceNumber(R"(^\d+$)");
     static const std::regex unlocated(R"(^(ERROR|WARNING): (.*)$)");
     static const std::regex summary(R"(^\d+ compilation errors?\.|^'' : compilation terminated)");
     Status status = Status::Ok;
     std::istringstream lines(log);
     std::string line;
     std::smatch m;
+    std::vector<std::string> all;
     while (std::getline(lines, line)) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
+        all.push_back(line);
+    }
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        line = all[i];
         Diagnostic d;
         if (std::regex_match(line, m, located)) {
-            d = {Severity::Error, m[2].str(), static_cast<unsigned>(std::stoul(m[3].str())), 0,
-                 m[4].str()};
+            // A line glslang counted past 2^31 after a #line directive is unknown (0); a
+            // "#line N S" names source string S, which can only be the user's file.
+            const long number = std::stol(m[3].str());
+            const std::string file = m[2].str();
+            d = {Severity::Error, std::regex_match(file, sourceNumber) ? userFile : file,
+                 number > 0 ? static_cast<unsigned>(number) : 0U, 0, m[4].str()};
         } else if (std::regex_match(line, m, unlocated)) {
             d = {Severity::Error, userFile, 0, 0, m[2].str()};
         } else {
             continue;  // summaries and continuation lines of multi-line messages
         }
         if (std::regex_search(d.message, summary)) continue;
+        explain(d, all, i, userFile);
         // "'' :  syntax error" has no token to name; glslang pads some messages with blanks.
         if (d.message.rfind("'' : ", 0) == 0) d.message.erase(0, 5);
         static const std::regex padding("^ +| +$");
