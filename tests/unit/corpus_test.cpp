@@ -85,7 +85,7 @@ TEST_CASE("the unroll limit is enforced at the loop's line", "[normalize]") {
                     [&](const Diagnostic& d) { diagnostics.push_back(d); });
     CHECK(r.status == Status::Unsupported);
     REQUIRE(diagnostics.size() == 1);
-    CHECK(diagnostics[0].message.find("more than the limit of 100") != std::string::npos);
+    CHECK(diagnostics[0].message.find("than the limit of 100") != std::string::npos);
     CHECK(diagnostics[0].line > 0);
     CHECK(r.spirv.empty());
 }

@@ -1,11 +1,15 @@
 // Before anything else, no loop may be endless (spirv-opt would drop it and compute what follows
-// it, as if it ended). After unrolling, no loop may remain, and the unrolled function must stay
-// within the size limit. A remaining loop is refused at its header's line, with the reason
-// spirv-opt's unroller gives up on such loops.
+// it, as if it ended). Before unrolling, the unrolled size each loop's trip count promises must
+// stay within the limit (unrolling first could take minutes and gigabytes). After unrolling, no
+// loop may remain, and the unrolled function must stay within the size limit. A remaining loop is
+// refused at its header's line, with the reason spirv-opt's unroller gives up on such loops.
 #include "frontend/normalize/cfg.hpp"
 #include "frontend/normalize/step.hpp"
+#include "ir/def_use.hpp"
 
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace blc::frontend {
@@ -78,6 +82,124 @@ public:
     }
 };
 
+// A 32-bit integer constant's value.
+std::optional<std::int64_t> integerConstant(const ir::DefUse& defs, ir::Id id) {
+    const ir::Instruction* c = defs.def(id);
+    if (c == nullptr || c->opcode != spv::Op::OpConstant || c->operands.size() != 1)
+        return std::nullopt;
+    const ir::Instruction* type = defs.def(c->type);
+    if (type == nullptr || type->opcode != spv::Op::OpTypeInt || type->operandWord(0) != 32)
+        return std::nullopt;
+    const std::uint32_t word = c->operandWord(0);
+    return type->operandWord(1) == 1 ? std::int64_t{static_cast<std::int32_t>(word)}
+                                     : std::int64_t{word};
+}
+
+// The trip count of a loop whose header holds a counter phi(init, counter + step) compared with
+// a constant by the branch that leaves the loop, counted up to `cap`; nothing for any other
+// loop (spirv-opt will not unroll it, and check-loops-unrolled says so).
+std::optional<std::uint64_t> tripCount(const Cfg& cfg, const std::set<std::size_t>& loop,
+                                       std::size_t header, const ir::DefUse& defs,
+                                       std::uint64_t cap) {
+    using spv::Op;
+    for (const ir::Instruction& phi : cfg.blocks[header]->body) {
+        if (phi.opcode != Op::OpPhi || phi.operands.size() != 4) continue;
+        std::optional<std::int64_t> init;
+        std::optional<std::int64_t> step;
+        for (std::size_t i = 0; i < 4; i += 2) {
+            const bool inside = loop.count(cfg.index.at(phi.operandWord(i + 1))) != 0;
+            const ir::Id value = phi.operandWord(i);
+            if (!inside) init = integerConstant(defs, value);
+            const ir::Instruction* update = defs.def(value);
+            if (inside && update != nullptr &&
+                (update->opcode == Op::OpIAdd || update->opcode == Op::OpISub) &&
+                update->operandWord(0) == phi.result) {
+                step = integerConstant(defs, update->operandWord(1));
+                if (step && update->opcode == Op::OpISub) step = -*step;
+            }
+        }
+        if (!init || !step || *step == 0) continue;
+        // The comparison of the counter with a constant that a branch out of the loop tests.
+        for (std::size_t b : loop) {
+            const ir::Instruction& branch = cfg.blocks[b]->body.back();
+            if (branch.opcode != Op::OpBranchConditional) continue;
+            const ir::Instruction* test = defs.def(branch.operandWord(0));
+            if (test == nullptr || test->operands.size() != 2 || test->operandWord(0) != phi.result)
+                continue;
+            const std::optional<std::int64_t> limit = integerConstant(defs, test->operandWord(1));
+            if (!limit) continue;
+            auto holds = [&](std::int64_t v) {
+                switch (test->opcode) {
+                    case Op::OpSLessThan:
+                    case Op::OpULessThan: return v < *limit;
+                    case Op::OpSLessThanEqual:
+                    case Op::OpULessThanEqual: return v <= *limit;
+                    case Op::OpSGreaterThan:
+                    case Op::OpUGreaterThan: return v > *limit;
+                    case Op::OpSGreaterThanEqual:
+                    case Op::OpUGreaterThanEqual: return v >= *limit;
+                    case Op::OpINotEqual: return v != *limit;
+                    default: return false;
+                }
+            };
+            std::uint64_t trips = 0;
+            for (std::int64_t v = *init; holds(v) && trips <= cap; v += *step) ++trips;
+            return trips;
+        }
+    }
+    return std::nullopt;
+}
+
+class CheckUnrolledSize : public Step {
+public:
+    std::string name() const override { return "check-unrolled-size"; }
+
+    Status run(ir::Module& module, NormalizeContext& context) override {
+        ir::Function* entry = entryFunction(module);
+        const Cfg cfg = buildCfg(*entry);
+        const ir::DefUse defs(module);
+        const std::uint64_t limit = context.options.maxUnrolledInstructions;
+        // Each block counts once per iteration of every loop around it.
+        std::vector<std::uint64_t> copies(cfg.blocks.size(), 1);
+        std::vector<std::size_t> outermost(cfg.blocks.size(), cfg.blocks.size());
+        for (auto [latch, header] : cfg.backEdges) {
+            const std::set<std::size_t> loop = loopBlocks(cfg, latch, header);
+            const std::optional<std::uint64_t> trips = tripCount(cfg, loop, header, defs, limit);
+            if (!trips) continue;
+            for (std::size_t b : loop) {
+                copies[b] = std::min(copies[b] * std::max<std::uint64_t>(*trips, 1), limit + 1);
+                if (outermost[b] == cfg.blocks.size() || loop.count(outermost[b]) != 0)
+                    outermost[b] = header;
+            }
+        }
+        // A lower bound of the unrolled size: the loops' control (labels, phis, merges,
+        // branches) goes with unrolling, so only the rest counts; the exact size is checked
+        // after unrolling (check-loops-unrolled).
+        std::uint64_t size = 0;
+        std::size_t blame = cfg.blocks.size();
+        for (std::size_t b = 0; b < cfg.blocks.size(); ++b) {
+            const auto& body = cfg.blocks[b]->body;
+            const auto kept = static_cast<std::uint64_t>(
+                std::ranges::count_if(body, [](const ir::Instruction& i) {
+                    using spv::Op;
+                    return i.opcode != Op::OpPhi && i.opcode != Op::OpLoopMerge &&
+                           i.opcode != Op::OpSelectionMerge && i.opcode != Op::OpBranch &&
+                           i.opcode != Op::OpBranchConditional;
+                }));
+            size = std::min(size + copies[b] * kept, limit + 1);
+            if (copies[b] > 1 && blame == cfg.blocks.size()) blame = outermost[b];
+        }
+        if (size <= limit || blame == cfg.blocks.size()) return Status::Ok;
+        reportAt(module, loopLocation(cfg, blame),
+                 "unrolling this loop would give more instructions than the limit of " +
+                     std::to_string(limit) +
+                     " (its trip count times its body); use fewer iterations or raise the "
+                     "limit with --max-unrolled N",
+                 context);
+        return Status::Unsupported;
+    }
+};
+
 class CheckLoopsUnrolled : public Step {
 public:
     std::string name() const override { return "check-loops-unrolled"; }
@@ -121,6 +243,8 @@ public:
 }  // namespace
 
 std::unique_ptr<Step> makeCheckLoopsEndStep() { return std::make_unique<CheckLoopsEnd>(); }
+
+std::unique_ptr<Step> makeCheckUnrolledSizeStep() { return std::make_unique<CheckUnrolledSize>(); }
 
 std::unique_ptr<Step> makeCheckLoopsUnrolledStep() {
     return std::make_unique<CheckLoopsUnrolled>();

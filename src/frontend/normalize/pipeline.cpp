@@ -31,6 +31,7 @@ std::vector<std::unique_ptr<Step>> makeSteps() {
     opt("--private-to-local");
     promoteLocals();
     steps.push_back(makeMarkLoopsForUnrollStep());
+    steps.push_back(makeCheckUnrolledSizeStep());  // before unrolling does the work it bounds
     opt("--loop-unroll");
     opt("--ccp");  // the unrolled counters become constants, and so do array indices
     promoteLocals();

@@ -41,6 +41,7 @@ std::unique_ptr<Step> makeCheckUnsupportedStep();
 std::unique_ptr<Step> makeCheckCallsInlinedStep();
 std::unique_ptr<Step> makeMarkLoopsForUnrollStep();
 std::unique_ptr<Step> makeCheckLoopsEndStep();
+std::unique_ptr<Step> makeCheckUnrolledSizeStep();
 std::unique_ptr<Step> makeCheckLoopsUnrolledStep();
 std::unique_ptr<Step> makeFlattenBranchesStep();
 
