@@ -38,6 +38,7 @@ blc_layer(blc_frontend FOLDERS frontend ir
     frontend/normalize/mark_loops_for_unroll.cpp
     frontend/normalize/cfg.cpp
     frontend/normalize/check_unsupported.cpp
+    frontend/normalize/check_inlined_size.cpp
     frontend/normalize/check_loops.cpp
     frontend/normalize/flatten_branches.cpp
   BELOW blc_ir

@@ -25,6 +25,7 @@ std::vector<std::unique_ptr<Step>> makeSteps() {
     steps.push_back(makeCheckUnsupportedStep());
     steps.push_back(makeCheckLoopsEndStep());  // before spirv-opt removes an endless loop
     opt("--merge-return");  // early returns, so that every function can be inlined
+    steps.push_back(makeCheckInlinedSizeStep());  // before inlining does the work it bounds
     opt("--inline-entry-points-exhaustive");
     steps.push_back(makeCheckCallsInlinedStep());
     opt("--eliminate-dead-functions");

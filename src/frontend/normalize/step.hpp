@@ -38,6 +38,7 @@ ir::Function* entryFunction(ir::Module& module);
 
 std::unique_ptr<Step> makeOptimizerStep(const std::string& flag);
 std::unique_ptr<Step> makeCheckUnsupportedStep();
+std::unique_ptr<Step> makeCheckInlinedSizeStep();
 std::unique_ptr<Step> makeCheckCallsInlinedStep();
 std::unique_ptr<Step> makeMarkLoopsForUnrollStep();
 std::unique_ptr<Step> makeCheckLoopsEndStep();

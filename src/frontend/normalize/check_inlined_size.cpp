@@ -1,0 +1,82 @@
+// Before spirv-opt inlines every call, the size the inlined entry will have is held to the
+// limit on the function's size (--max-unrolled): 25 helpers each calling the next twice make
+// 2^25 copies, which inlining would build for minutes and gigabytes before any check saw them.
+#include "frontend/composer.hpp"
+#include "frontend/normalize/step.hpp"
+
+#include <algorithm>
+#include <map>
+
+namespace blc::frontend {
+namespace {
+
+using spv::Op;
+
+class CheckInlinedSize : public Step {
+public:
+    std::string name() const override { return "check-inlined-size"; }
+
+    Status run(ir::Module& module, NormalizeContext& context) override {
+        limit_ = context.options.maxUnrolledInstructions;
+        for (const ir::Function& f : module.functions) functions_[f.def.result] = &f;
+        const ir::Function* entry = entryFunction(module);
+        if (inlinedSize(*entry) <= limit_) return Status::Ok;
+        // The call to blame: from the entry down, the largest call, first in the user's code.
+        const ir::Instruction* blame = nullptr;
+        for (const ir::Function* f = entry; f != nullptr && blame == nullptr;) {
+            const ir::Instruction* largest = nullptr;
+            for (const ir::Block& b : f->blocks)
+                for (const ir::Instruction& inst : b.body)
+                    if (inst.opcode == Op::OpFunctionCall &&
+                        (largest == nullptr || calleeSize(inst) > calleeSize(*largest)))
+                        largest = &inst;
+            if (largest == nullptr) break;
+            const bool user =
+                largest->loc.valid() && module.stringOf(largest->loc.file) != kWrapperName;
+            if (user) blame = largest;
+            const auto callee = functions_.find(largest->operandWord(0));
+            f = callee == functions_.end() ? nullptr : callee->second;
+        }
+        std::string callee = blame != nullptr ? module.nameOf(blame->operandWord(0)) : "";
+        callee = callee.substr(0, callee.find('('));
+        reportAt(module, blame != nullptr ? blame->loc : ir::SourceLoc{},
+                 "inlining every call would give more instructions than the limit of " +
+                     std::to_string(limit_) +
+                     (callee.empty() ? "" : " (most of it from this call to '" + callee + "')") +
+                     "; call fewer functions, or raise the limit with --max-unrolled N",
+                 context);
+        return Status::Unsupported;
+    }
+
+private:
+    std::uint64_t calleeSize(const ir::Instruction& call) {
+        const auto callee = functions_.find(call.operandWord(0));
+        return callee == functions_.end() ? 0 : inlinedSize(*callee->second);
+    }
+
+    // A function's instructions with its calls replaced by their callees', held to just above
+    // the limit so that it cannot overflow.
+    std::uint64_t inlinedSize(const ir::Function& f) {
+        const auto known = sizes_.find(f.def.result);
+        if (known != sizes_.end()) return known->second;
+        sizes_[f.def.result] = 0;  // a recursive call (glslang refuses them) counts nothing
+        std::uint64_t size = 0;
+        for (const ir::Block& b : f.blocks) {
+            size += b.body.size() + 1;
+            for (const ir::Instruction& inst : b.body)
+                if (inst.opcode == Op::OpFunctionCall) size += calleeSize(inst);
+            size = std::min(size, limit_ + 1);
+        }
+        return sizes_[f.def.result] = size;
+    }
+
+    std::uint64_t limit_ = 0;
+    std::map<ir::Id, const ir::Function*> functions_;
+    std::map<ir::Id, std::uint64_t> sizes_;
+};
+
+}  // namespace
+
+std::unique_ptr<Step> makeCheckInlinedSizeStep() { return std::make_unique<CheckInlinedSize>(); }
+
+}  // namespace blc::frontend
