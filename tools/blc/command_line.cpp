@@ -135,8 +135,8 @@ void sourceOptions(CLI::App* app, Invocation& inv) {
         "the entry function (default: shade)");
     numberOption<std::size_t>(app, "--max-unrolled", "N", &inv.options.maxUnrolledInstructions, 1,
                               SIZE_MAX,
-                              "limit on the instructions of the unrolled function (default: "
-                              "200000)");
+                              "limit on the instructions of the inlined and unrolled function,\n"
+                              "checked before inlining and unrolling (default: 200000)");
     app->add_flag("--exact", inv.options.exactArithmetic,
                   "forbid fusing and reordering float operations (NoContraction on each,\n"
                   "as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower");
