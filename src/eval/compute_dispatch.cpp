@@ -2,152 +2,82 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
+#include <stdexcept>
 
 namespace blc::eval {
 namespace {
 
+// A host-visible storage buffer, mapped.
 struct Buffer {
-    VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    void* mapped = nullptr;
-    VkDeviceSize size = 0;
+    vk::raii::Buffer buffer;
+    vk::raii::DeviceMemory memory;
+    void* mapped;
 };
 
-// Every object of one dispatch, destroyed together whatever path leaves the function.
-struct Objects {
-    VkDevice device;
-    std::vector<Buffer> buffers;
-    VkShaderModule shader = VK_NULL_HANDLE;
-    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-    VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-    VkPipeline pipeline = VK_NULL_HANDLE;
-    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
-    VkCommandPool commandPool = VK_NULL_HANDLE;
-    VkQueryPool queryPool = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-
-    explicit Objects(VkDevice d) : device(d) {}
-    Objects(const Objects&) = delete;
-    Objects& operator=(const Objects&) = delete;
-    ~Objects() {
-        vkDestroyFence(device, fence, nullptr);
-        vkDestroyQueryPool(device, queryPool, nullptr);
-        vkDestroyCommandPool(device, commandPool, nullptr);
-        vkDestroyDescriptorPool(device, descriptorPool, nullptr);
-        vkDestroyPipeline(device, pipeline, nullptr);
-        vkDestroyPipelineLayout(device, pipelineLayout, nullptr);
-        vkDestroyDescriptorSetLayout(device, setLayout, nullptr);
-        vkDestroyShaderModule(device, shader, nullptr);
-        for (Buffer& b : buffers) {
-            vkDestroyBuffer(device, b.buffer, nullptr);
-            vkFreeMemory(device, b.memory, nullptr);
-        }
-    }
-};
-
-bool createBuffer(VulkanDevice& device, Objects& objects, std::size_t floats, Buffer* out) {
+Buffer makeBuffer(const VulkanDevice& device, std::size_t floats) {
+    const vk::raii::Device& d = device.device();
     // A zero-sized buffer is invalid; an unused binding still gets one float.
-    out->size = std::max<VkDeviceSize>(floats, 1) * sizeof(float);
-    VkBufferCreateInfo info{};
-    info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
-    info.size = out->size;
-    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    if (vkCreateBuffer(objects.device, &info, nullptr, &out->buffer) != VK_SUCCESS) return false;
-    objects.buffers.push_back(*out);
-    VkMemoryRequirements needs;
-    vkGetBufferMemoryRequirements(objects.device, out->buffer, &needs);
+    const vk::DeviceSize size = std::max<vk::DeviceSize>(floats, 1) * sizeof(float);
+    vk::raii::Buffer buffer(
+        d, vk::BufferCreateInfo({}, size, vk::BufferUsageFlagBits::eStorageBuffer));
+    const vk::MemoryRequirements needs = buffer.getMemoryRequirements();
     const int type = device.hostVisibleMemoryType(needs.memoryTypeBits);
-    if (type < 0) return false;
-    VkMemoryAllocateInfo alloc{};
-    alloc.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO;
-    alloc.allocationSize = needs.size;
-    alloc.memoryTypeIndex = static_cast<std::uint32_t>(type);
-    if (vkAllocateMemory(objects.device, &alloc, nullptr, &out->memory) != VK_SUCCESS) return false;
-    objects.buffers.back().memory = out->memory;
-    return vkBindBufferMemory(objects.device, out->buffer, out->memory, 0) == VK_SUCCESS &&
-           vkMapMemory(objects.device, out->memory, 0, VK_WHOLE_SIZE, 0, &out->mapped) ==
-               VK_SUCCESS;
+    if (type < 0) throw std::runtime_error("no host-visible memory");
+    vk::raii::DeviceMemory memory(
+        d, vk::MemoryAllocateInfo(needs.size, static_cast<std::uint32_t>(type)));
+    buffer.bindMemory(*memory, 0);
+    void* mapped = memory.mapMemory(0, VK_WHOLE_SIZE);
+    return {std::move(buffer), std::move(memory), mapped};
 }
 
-bool createPipeline(Objects& o, std::span<const std::uint32_t> spirv, std::uint32_t bindings,
-                    std::uint32_t pushConstantBytes) {
-    VkShaderModuleCreateInfo shaderInfo{};
-    shaderInfo.sType = VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO;
-    shaderInfo.codeSize = spirv.size() * sizeof(std::uint32_t);
-    shaderInfo.pCode = spirv.data();
-    if (vkCreateShaderModule(o.device, &shaderInfo, nullptr, &o.shader) != VK_SUCCESS) return false;
+// The compute pipeline of one kernel with `bindings` storage buffers.
+struct Pipeline {
+    vk::raii::ShaderModule shader;
+    vk::raii::DescriptorSetLayout setLayout;
+    vk::raii::PipelineLayout layout;
+    vk::raii::Pipeline pipeline;
+};
 
-    std::vector<VkDescriptorSetLayoutBinding> layoutBindings(bindings);
-    for (std::uint32_t b = 0; b < bindings; ++b) {
-        layoutBindings[b].binding = b;
-        layoutBindings[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        layoutBindings[b].descriptorCount = 1;
-        layoutBindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
-    }
-    VkDescriptorSetLayoutCreateInfo setInfo{};
-    setInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-    setInfo.bindingCount = bindings;
-    setInfo.pBindings = layoutBindings.data();
-    if (vkCreateDescriptorSetLayout(o.device, &setInfo, nullptr, &o.setLayout) != VK_SUCCESS)
-        return false;
-
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
-    VkPipelineLayoutCreateInfo layoutInfo{};
-    layoutInfo.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO;
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &o.setLayout;
-    layoutInfo.pushConstantRangeCount = pushConstantBytes > 0 ? 1 : 0;
-    layoutInfo.pPushConstantRanges = &range;
-    if (vkCreatePipelineLayout(o.device, &layoutInfo, nullptr, &o.pipelineLayout) != VK_SUCCESS)
-        return false;
-
-    VkComputePipelineCreateInfo pipelineInfo{};
-    pipelineInfo.sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO;
-    pipelineInfo.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
-    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-    pipelineInfo.stage.module = o.shader;
-    pipelineInfo.stage.pName = "main";
-    pipelineInfo.layout = o.pipelineLayout;
-    return vkCreateComputePipelines(o.device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr,
-                                    &o.pipeline) == VK_SUCCESS;
+Pipeline makePipeline(const vk::raii::Device& d, std::span<const std::uint32_t> spirv,
+                      std::uint32_t bindings, std::uint32_t pushConstantBytes) {
+    vk::raii::ShaderModule shader(
+        d, vk::ShaderModuleCreateInfo({}, spirv.size() * sizeof(std::uint32_t), spirv.data()));
+    std::vector<vk::DescriptorSetLayoutBinding> layoutBindings;
+    for (std::uint32_t b = 0; b < bindings; ++b)
+        layoutBindings.emplace_back(b, vk::DescriptorType::eStorageBuffer, 1,
+                                    vk::ShaderStageFlagBits::eCompute);
+    vk::raii::DescriptorSetLayout setLayout(d,
+                                            vk::DescriptorSetLayoutCreateInfo({}, layoutBindings));
+    const vk::PushConstantRange range(vk::ShaderStageFlagBits::eCompute, 0, pushConstantBytes);
+    const vk::DescriptorSetLayout setLayouts[] = {*setLayout};
+    vk::PipelineLayoutCreateInfo layoutInfo({}, setLayouts);
+    if (pushConstantBytes > 0) layoutInfo.setPushConstantRanges(range);
+    vk::raii::PipelineLayout layout(d, layoutInfo);
+    const vk::ComputePipelineCreateInfo pipelineInfo(
+        {},
+        vk::PipelineShaderStageCreateInfo({}, vk::ShaderStageFlagBits::eCompute, *shader, "main"),
+        *layout);
+    vk::raii::Pipeline pipeline(d, nullptr, pipelineInfo);
+    return {std::move(shader), std::move(setLayout), std::move(layout), std::move(pipeline)};
 }
 
-bool bindBuffers(Objects& o, VkDescriptorSet* set) {
-    const auto count = static_cast<std::uint32_t>(o.buffers.size());
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, count};
-    VkDescriptorPoolCreateInfo poolInfo{};
-    poolInfo.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
-    poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
-    if (vkCreateDescriptorPool(o.device, &poolInfo, nullptr, &o.descriptorPool) != VK_SUCCESS)
+// The steps of a dispatch, in order, each named for the message if it fails.
+template <typename Step>
+bool attempt(const char* what, const VulkanDevice& device, std::string* error, Step&& step) {
+    try {
+        step();
+        return true;
+    } catch (const std::exception&) {
+        *error = std::string(what) + " failed on the Vulkan device '" + device.name() + "'";
         return false;
-    VkDescriptorSetAllocateInfo setAlloc{};
-    setAlloc.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO;
-    setAlloc.descriptorPool = o.descriptorPool;
-    setAlloc.descriptorSetCount = 1;
-    setAlloc.pSetLayouts = &o.setLayout;
-    if (vkAllocateDescriptorSets(o.device, &setAlloc, set) != VK_SUCCESS) return false;
-    std::vector<VkDescriptorBufferInfo> infos(count);
-    std::vector<VkWriteDescriptorSet> writes(count);
-    for (std::uint32_t b = 0; b < count; ++b) {
-        infos[b] = {o.buffers[b].buffer, 0, VK_WHOLE_SIZE};
-        writes[b].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        writes[b].dstSet = *set;
-        writes[b].dstBinding = b;
-        writes[b].descriptorCount = 1;
-        writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[b].pBufferInfo = &infos[b];
     }
-    vkUpdateDescriptorSets(o.device, count, writes.data(), 0, nullptr);
-    return true;
 }
 
 }  // namespace
 
 bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std::string* error) {
-    const VkPhysicalDeviceLimits& limits = device.limits();
+    const vk::PhysicalDeviceLimits& limits = device.limits();
     if (request.workgroups > limits.maxComputeWorkGroupCount[0]) {
         *error =
             "too many points for one dispatch: at most " +
@@ -169,106 +99,111 @@ bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std:
 
 bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
               std::string* error) {
-    Objects o(device.device());
-    auto fail = [&](const std::string& what) {
-        *error = what + " failed on the Vulkan device '" + device.name() + "'";
-        return false;
-    };
+    const vk::raii::Device& d = device.device();
     const bool sampled = !request.offsets.empty();
-    Buffer inputs;
-    Buffer results;
-    Buffer offsets;
-    if (!createBuffer(device, o, request.inputs.size(), &inputs) ||
-        !createBuffer(device, o, request.resultFloats, &results) ||
-        (sampled && !createBuffer(device, o, request.offsets.size(), &offsets)))
-        return fail("allocating host-visible storage buffers");
-    std::memcpy(inputs.mapped, request.inputs.data(), request.inputs.size_bytes());
-    if (sampled) std::memcpy(offsets.mapped, request.offsets.data(), request.offsets.size_bytes());
+    std::vector<Buffer> buffers;
+    if (!attempt("allocating host-visible storage buffers", device, error, [&] {
+            buffers.push_back(makeBuffer(device, request.inputs.size()));
+            buffers.push_back(makeBuffer(device, request.resultFloats));
+            if (sampled) buffers.push_back(makeBuffer(device, request.offsets.size()));
+        }))
+        return false;
+    std::memcpy(buffers[0].mapped, request.inputs.data(), request.inputs.size_bytes());
+    if (sampled)
+        std::memcpy(buffers[2].mapped, request.offsets.data(), request.offsets.size_bytes());
 
     const auto pushBytes =
         static_cast<std::uint32_t>(request.pushConstants.size() * sizeof(std::uint32_t));
-    if (!createPipeline(o, request.spirv, sampled ? 3 : 2, pushBytes))
-        return fail("creating the compute pipeline");
-    VkDescriptorSet set = VK_NULL_HANDLE;
-    if (!bindBuffers(o, &set)) return fail("binding the storage buffers");
+    std::optional<Pipeline> pipeline;
+    if (!attempt("creating the compute pipeline", device, error, [&] {
+            pipeline.emplace(makePipeline(d, request.spirv, sampled ? 3 : 2, pushBytes));
+        }))
+        return false;
+
+    std::optional<vk::raii::DescriptorPool> descriptorPool;
+    std::optional<vk::raii::DescriptorSets> sets;
+    if (!attempt("binding the storage buffers", device, error, [&] {
+            const auto count = static_cast<std::uint32_t>(buffers.size());
+            const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageBuffer, count);
+            descriptorPool.emplace(
+                d, vk::DescriptorPoolCreateInfo(
+                       vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
+            const vk::DescriptorSetLayout layouts[] = {*pipeline->setLayout};
+            sets.emplace(d, vk::DescriptorSetAllocateInfo(**descriptorPool, layouts));
+            std::vector<vk::DescriptorBufferInfo> infos;
+            for (const Buffer& b : buffers) infos.emplace_back(*b.buffer, 0, VK_WHOLE_SIZE);
+            std::vector<vk::WriteDescriptorSet> writes;
+            for (std::uint32_t b = 0; b < count; ++b)
+                writes.emplace_back(*(*sets)[0], b, 0, 1, vk::DescriptorType::eStorageBuffer,
+                                    nullptr, &infos[b]);
+            d.updateDescriptorSets(writes, nullptr);
+        }))
+        return false;
 
     const bool timed = request.timedRuns > 0;
     if (timed && !device.hasTimestamps()) {
         *error = "the Vulkan device '" + device.name() + "' has no timestamps to time with";
         return false;
     }
-    if (timed) {
-        VkQueryPoolCreateInfo queryInfo{};
-        queryInfo.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO;
-        queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        queryInfo.queryCount = 2;
-        if (vkCreateQueryPool(o.device, &queryInfo, nullptr, &o.queryPool) != VK_SUCCESS)
-            return fail("creating a timestamp query pool");
-    }
+    std::optional<vk::raii::QueryPool> queries;
+    if (timed && !attempt("creating a timestamp query pool", device, error, [&] {
+            queries.emplace(d, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 2));
+        }))
+        return false;
 
-    VkCommandPoolCreateInfo poolInfo{};
-    poolInfo.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO;
-    poolInfo.queueFamilyIndex = device.queueFamily();
-    if (vkCreateCommandPool(o.device, &poolInfo, nullptr, &o.commandPool) != VK_SUCCESS)
-        return fail("creating a command pool");
-    VkCommandBuffer commands = VK_NULL_HANDLE;
-    VkCommandBufferAllocateInfo commandAlloc{};
-    commandAlloc.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-    commandAlloc.commandPool = o.commandPool;
-    commandAlloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    commandAlloc.commandBufferCount = 1;
-    if (vkAllocateCommandBuffers(o.device, &commandAlloc, &commands) != VK_SUCCESS)
-        return fail("allocating a command buffer");
+    std::optional<vk::raii::CommandPool> commandPool;
+    std::optional<vk::raii::CommandBuffers> commandBuffers;
+    if (!attempt("recording the dispatch", device, error, [&] {
+            commandPool.emplace(d, vk::CommandPoolCreateInfo({}, device.queueFamily()));
+            commandBuffers.emplace(d, vk::CommandBufferAllocateInfo(
+                                          **commandPool, vk::CommandBufferLevel::ePrimary, 1));
+            const vk::raii::CommandBuffer& commands = (*commandBuffers)[0];
+            commands.begin(vk::CommandBufferBeginInfo());
+            if (timed) {
+                commands.resetQueryPool(**queries, 0, 2);
+                commands.writeTimestamp(vk::PipelineStageFlagBits::eTopOfPipe, **queries, 0);
+            }
+            commands.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline->pipeline);
+            commands.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline->layout, 0,
+                                        *(*sets)[0], nullptr);
+            if (pushBytes > 0)
+                commands.pushConstants<std::uint32_t>(
+                    *pipeline->layout, vk::ShaderStageFlagBits::eCompute, 0, request.pushConstants);
+            commands.dispatch(request.workgroups, 1, 1);
+            if (timed)
+                commands.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, **queries, 1);
+            const vk::MemoryBarrier toHost(vk::AccessFlagBits::eShaderWrite,
+                                           vk::AccessFlagBits::eHostRead);
+            commands.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
+                                     vk::PipelineStageFlagBits::eHost, {}, toHost, nullptr,
+                                     nullptr);
+            commands.end();
+        }))
+        return false;
 
-    VkCommandBufferBeginInfo begin{};
-    begin.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    vkBeginCommandBuffer(commands, &begin);
-    if (timed) {
-        vkCmdResetQueryPool(commands, o.queryPool, 0, 2);
-        vkCmdWriteTimestamp(commands, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, o.queryPool, 0);
-    }
-    vkCmdBindPipeline(commands, VK_PIPELINE_BIND_POINT_COMPUTE, o.pipeline);
-    vkCmdBindDescriptorSets(commands, VK_PIPELINE_BIND_POINT_COMPUTE, o.pipelineLayout, 0, 1, &set,
-                            0, nullptr);
-    if (pushBytes > 0)
-        vkCmdPushConstants(commands, o.pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes,
-                           request.pushConstants.data());
-    vkCmdDispatch(commands, request.workgroups, 1, 1);
-    if (timed) vkCmdWriteTimestamp(commands, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, o.queryPool, 1);
-    VkMemoryBarrier toHost{};
-    toHost.sType = VK_STRUCTURE_TYPE_MEMORY_BARRIER;
-    toHost.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-    vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
-                         0, 1, &toHost, 0, nullptr, 0, nullptr);
-    if (vkEndCommandBuffer(commands) != VK_SUCCESS) return fail("recording the dispatch");
-
-    VkFenceCreateInfo fenceInfo{};
-    fenceInfo.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-    if (vkCreateFence(o.device, &fenceInfo, nullptr, &o.fence) != VK_SUCCESS)
-        return fail("creating a fence");
-    VkSubmitInfo submit{};
-    submit.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &commands;
     out->seconds.clear();
-    // The first run warms the driver up and is not timed.
-    for (unsigned run = 0; run <= request.timedRuns; ++run) {
-        if (vkQueueSubmit(device.queue(), 1, &submit, o.fence) != VK_SUCCESS ||
-            vkWaitForFences(o.device, 1, &o.fence, VK_TRUE, UINT64_MAX) != VK_SUCCESS ||
-            vkResetFences(o.device, 1, &o.fence) != VK_SUCCESS)
-            return fail("running the dispatch");
-        if (timed && run > 0) {
-            std::uint64_t stamps[2] = {0, 0};
-            if (vkGetQueryPoolResults(
-                    o.device, o.queryPool, 0, 2, sizeof(stamps), stamps, sizeof(std::uint64_t),
-                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) != VK_SUCCESS)
-                return fail("reading the timestamps");
-            out->seconds.push_back(static_cast<double>(stamps[1] - stamps[0]) *
-                                   device.limits().timestampPeriod * 1e-9);
-        }
-    }
-    const auto* values = static_cast<const float*>(results.mapped);
+    if (!attempt("running the dispatch", device, error, [&] {
+            const vk::raii::Fence fence(d, vk::FenceCreateInfo());
+            const vk::CommandBuffer commands[] = {*(*commandBuffers)[0]};
+            const vk::SubmitInfo submit({}, {}, commands);
+            // The first run warms the driver up and is not timed.
+            for (unsigned run = 0; run <= request.timedRuns; ++run) {
+                device.queue().submit(submit, *fence);
+                if (d.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+                    throw std::runtime_error("wait");
+                d.resetFences(*fence);
+                if (timed && run > 0) {
+                    const auto [result, stamps] = queries->getResults<std::uint64_t>(
+                        0, 2, 2 * sizeof(std::uint64_t), sizeof(std::uint64_t),
+                        vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+                    if (result != vk::Result::eSuccess) throw std::runtime_error("timestamps");
+                    out->seconds.push_back(static_cast<double>(stamps[1] - stamps[0]) *
+                                           device.limits().timestampPeriod * 1e-9);
+                }
+            }
+        }))
+        return false;
+    const auto* values = static_cast<const float*>(buffers[1].mapped);
     out->results.assign(values, values + request.resultFloats);
     return true;
 }

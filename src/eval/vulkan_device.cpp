@@ -2,6 +2,7 @@
 
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -31,165 +32,126 @@ bool preferLavapipeDriver() {
     return false;
 }
 
-bool hasLayer(const char* name) {
-    std::uint32_t count = 0;
-    vkEnumerateInstanceLayerProperties(&count, nullptr);
-    std::vector<VkLayerProperties> layers(count);
-    vkEnumerateInstanceLayerProperties(&count, layers.data());
-    for (const VkLayerProperties& l : layers)
+bool hasLayer(const vk::raii::Context& context, const char* name) {
+    for (const vk::LayerProperties& l : context.enumerateInstanceLayerProperties())
         if (std::strcmp(l.layerName, name) == 0) return true;
     return false;
 }
 
-bool isLavapipe(VkPhysicalDevice device) {
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(device, &props);
+bool isLavapipe(const vk::raii::PhysicalDevice& device) {
+    const vk::PhysicalDeviceProperties props = device.getProperties();
     if (props.apiVersion >= VK_API_VERSION_1_2) {
-        VkPhysicalDeviceDriverProperties driver{};
-        driver.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES;
-        VkPhysicalDeviceProperties2 props2{};
-        props2.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2;
-        props2.pNext = &driver;
-        vkGetPhysicalDeviceProperties2(device, &props2);
-        return driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE;
+        const auto chain = device.getProperties2<vk::PhysicalDeviceProperties2,
+                                                 vk::PhysicalDeviceDriverProperties>();
+        return chain.get<vk::PhysicalDeviceDriverProperties>().driverID ==
+               vk::DriverId::eMesaLlvmpipe;
     }
-    return props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+    return props.deviceType == vk::PhysicalDeviceType::eCpu &&
            std::strncmp(props.deviceName, "llvmpipe", 8) == 0;
 }
 
 }  // namespace
 
 std::unique_ptr<VulkanDevice> VulkanDevice::open(const DeviceChoice& choice, std::string* error) {
-    const bool pointed = choice.name.empty() && preferLavapipeDriver();
     std::unique_ptr<VulkanDevice> self(new VulkanDevice());
-
-    VkApplicationInfo app{};
-    app.sType = VK_STRUCTURE_TYPE_APPLICATION_INFO;
-    app.pApplicationName = "blc";
-    app.apiVersion = VK_API_VERSION_1_2;
+    if (choice.validation && !hasLayer(self->context_, kValidationLayer)) {
+        *error = std::string("validation was asked for, but ") + kValidationLayer +
+                 " is not installed (Debian package vulkan-validationlayers)";
+        return nullptr;
+    }
     std::vector<const char*> layers;
     std::vector<const char*> extensions;
     if (choice.validation) {
-        if (!hasLayer(kValidationLayer)) {
-            *error = std::string("validation was asked for, but ") + kValidationLayer +
-                     " is not installed (Debian package vulkan-validationlayers)";
-            return nullptr;
-        }
         layers.push_back(kValidationLayer);
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
     // The messenger is also chained to the instance, for messages of its creation and end.
-    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{};
-    messengerInfo.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT;
-    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                                    VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT;
-    messengerInfo.pfnUserCallback = &VulkanDevice::onMessage;
-    messengerInfo.pUserData = self.get();
-    VkInstanceCreateInfo instanceInfo{};
-    instanceInfo.sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO;
-    instanceInfo.pNext = choice.validation ? &messengerInfo : nullptr;
-    instanceInfo.pApplicationInfo = &app;
-    instanceInfo.enabledLayerCount = static_cast<std::uint32_t>(layers.size());
-    instanceInfo.ppEnabledLayerNames = layers.data();
-    instanceInfo.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
-    instanceInfo.ppEnabledExtensionNames = extensions.data();
-    const VkResult created = vkCreateInstance(&instanceInfo, nullptr, &self->instance_);
-    if (pointed) ::unsetenv("VK_DRIVER_FILES");
-    if (created != VK_SUCCESS) {
-        *error = "cannot create a Vulkan instance (VkResult " + std::to_string(created) +
+    const vk::DebugUtilsMessengerCreateInfoEXT messengerInfo(
+        {},
+        vk::DebugUtilsMessageSeverityFlagBitsEXT::eWarning |
+            vk::DebugUtilsMessageSeverityFlagBitsEXT::eError,
+        vk::DebugUtilsMessageTypeFlagBitsEXT::eGeneral |
+            vk::DebugUtilsMessageTypeFlagBitsEXT::eValidation,
+        &VulkanDevice::onMessage, self.get());
+    const vk::ApplicationInfo app("blc", 0, nullptr, 0, VK_API_VERSION_1_2);
+    vk::InstanceCreateInfo instanceInfo({}, &app, layers, extensions);
+    if (choice.validation) instanceInfo.pNext = &messengerInfo;
+    const bool pointed = choice.name.empty() && preferLavapipeDriver();
+    try {
+        self->instance_.emplace(self->context_, instanceInfo);
+    } catch (const vk::SystemError& e) {
+        if (pointed) ::unsetenv("VK_DRIVER_FILES");
+        const auto result = static_cast<vk::Result>(e.code().value());
+        *error = "cannot create a Vulkan instance (VkResult " + std::to_string(e.code().value()) +
+                 ", " + vk::to_string(result) +
                  "): is a Vulkan driver installed? (Debian package mesa-vulkan-drivers provides "
                  "lavapipe)";
         return nullptr;
     }
-    if (choice.validation) {
-        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(self->instance_, "vkCreateDebugUtilsMessengerEXT"));
-        if (create == nullptr ||
-            create(self->instance_, &messengerInfo, nullptr, &self->messenger_) != VK_SUCCESS) {
-            *error = "cannot install the validation message callback";
-            return nullptr;
-        }
+    if (pointed) ::unsetenv("VK_DRIVER_FILES");
+    try {
+        if (choice.validation) self->messenger_.emplace(*self->instance_, messengerInfo);
+    } catch (const vk::SystemError&) {
+        *error = "cannot install the validation message callback";
+        return nullptr;
     }
 
-    std::uint32_t count = 0;
-    vkEnumeratePhysicalDevices(self->instance_, &count, nullptr);
-    std::vector<VkPhysicalDevice> devices(count);
-    vkEnumeratePhysicalDevices(self->instance_, &count, devices.data());
-    for (VkPhysicalDevice d : devices) {
-        VkPhysicalDeviceProperties props;
-        vkGetPhysicalDeviceProperties(d, &props);
+    std::optional<vk::raii::PhysicalDevice> physical;
+    for (vk::raii::PhysicalDevice& d : vk::raii::PhysicalDevices(*self->instance_)) {
+        const vk::PhysicalDeviceProperties props = d.getProperties();
         const bool wanted = choice.name.empty()
                                 ? isLavapipe(d)
                                 : std::strstr(props.deviceName, choice.name.c_str()) != nullptr;
         if (wanted) {
-            self->physical_ = d;
-            self->name_ = props.deviceName;
+            self->name_ = props.deviceName.data();
             self->limits_ = props.limits;
+            physical.emplace(std::move(d));
             break;
         }
     }
-    if (self->physical_ == VK_NULL_HANDLE) {
+    if (!physical) {
         *error = choice.name.empty() ? "no lavapipe Vulkan device found (Debian package "
                                        "mesa-vulkan-drivers provides it)"
                                      : "no Vulkan device named '" + choice.name + "' found";
         return nullptr;
     }
-    vkGetPhysicalDeviceMemoryProperties(self->physical_, &self->memory_);
+    self->memory_ = physical->getMemoryProperties();
 
-    std::uint32_t familyCount = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(self->physical_, &familyCount, nullptr);
-    std::vector<VkQueueFamilyProperties> families(familyCount);
-    vkGetPhysicalDeviceQueueFamilyProperties(self->physical_, &familyCount, families.data());
-    bool found = false;
-    for (std::uint32_t f = 0; f < familyCount && !found; ++f)
-        if ((families[f].queueFlags & VK_QUEUE_COMPUTE_BIT) != 0) {
-            self->family_ = f;
-            self->timestampBits_ = families[f].timestampValidBits;
-            found = true;
-        }
-    if (!found) {
+    const std::vector<vk::QueueFamilyProperties> families = physical->getQueueFamilyProperties();
+    const auto compute = std::ranges::find_if(families, [](const vk::QueueFamilyProperties& f) {
+        return (f.queueFlags & vk::QueueFlagBits::eCompute) == vk::QueueFlagBits::eCompute;
+    });
+    if (compute == families.end()) {
         *error = "the Vulkan device '" + self->name_ + "' has no compute queue";
         return nullptr;
     }
+    self->family_ = static_cast<std::uint32_t>(compute - families.begin());
+    self->timestampBits_ = compute->timestampValidBits;
     const float priority = 1.0F;
-    VkDeviceQueueCreateInfo queueInfo{};
-    queueInfo.sType = VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO;
-    queueInfo.queueFamilyIndex = self->family_;
-    queueInfo.queueCount = 1;
-    queueInfo.pQueuePriorities = &priority;
-    VkDeviceCreateInfo deviceInfo{};
-    deviceInfo.sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO;
-    deviceInfo.queueCreateInfoCount = 1;
-    deviceInfo.pQueueCreateInfos = &queueInfo;
-    if (vkCreateDevice(self->physical_, &deviceInfo, nullptr, &self->device_) != VK_SUCCESS) {
+    const vk::DeviceQueueCreateInfo queueInfo({}, self->family_, 1, &priority);
+    try {
+        self->device_.emplace(*physical, vk::DeviceCreateInfo({}, queueInfo));
+    } catch (const vk::SystemError&) {
         *error = "cannot create the Vulkan device '" + self->name_ + "'";
         return nullptr;
     }
-    vkGetDeviceQueue(self->device_, self->family_, 0, &self->queue_);
+    self->queue_.emplace(*self->device_, self->family_, 0);
     return self;
 }
 
 VulkanDevice::~VulkanDevice() { close(); }
 
 std::vector<std::string> VulkanDevice::close() {
-    if (device_ != VK_NULL_HANDLE) vkDestroyDevice(device_, nullptr);
-    if (messenger_ != VK_NULL_HANDLE) {
-        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-            vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-        if (destroy != nullptr) destroy(instance_, messenger_, nullptr);
-    }
-    if (instance_ != VK_NULL_HANDLE) vkDestroyInstance(instance_, nullptr);
-    device_ = VK_NULL_HANDLE;
-    messenger_ = VK_NULL_HANDLE;
-    instance_ = VK_NULL_HANDLE;
+    queue_.reset();
+    device_.reset();
+    messenger_.reset();
+    instance_.reset();
     return takeValidationMessages();
 }
 
 int VulkanDevice::hostVisibleMemoryType(std::uint32_t typeBits) const {
-    const VkMemoryPropertyFlags wanted =
-        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    const vk::MemoryPropertyFlags wanted =
+        vk::MemoryPropertyFlagBits::eHostVisible | vk::MemoryPropertyFlagBits::eHostCoherent;
     for (std::uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
         if ((typeBits & (1U << i)) != 0 &&
             (memory_.memoryTypes[i].propertyFlags & wanted) == wanted)

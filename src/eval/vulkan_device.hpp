@@ -1,10 +1,12 @@
 // A headless Vulkan device for compute: instance, the chosen physical device, one compute queue,
-// and (when asked) the validation layer, whose messages are collected rather than printed.
+// and (when asked) the validation layer, whose messages are collected rather than printed. The
+// handles are vulkan_raii.hpp's, destroyed in reverse order of creation.
 #pragma once
 
-#include <vulkan/vulkan.h>
+#include <vulkan/vulkan_raii.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,11 +26,11 @@ public:
     VulkanDevice(const VulkanDevice&) = delete;
     VulkanDevice& operator=(const VulkanDevice&) = delete;
 
-    VkDevice device() const { return device_; }
-    VkQueue queue() const { return queue_; }
+    const vk::raii::Device& device() const { return *device_; }
+    const vk::raii::Queue& queue() const { return *queue_; }
     std::uint32_t queueFamily() const { return family_; }
     const std::string& name() const { return name_; }
-    const VkPhysicalDeviceLimits& limits() const { return limits_; }
+    const vk::PhysicalDeviceLimits& limits() const { return limits_; }
     bool hasTimestamps() const { return timestampBits_ > 0; }
     // A memory type that is host visible and coherent among `typeBits`, or -1.
     int hostVisibleMemoryType(std::uint32_t typeBits) const;
@@ -44,15 +46,16 @@ private:
     onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT type,
               const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
 
-    VkInstance instance_ = VK_NULL_HANDLE;
-    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-    VkDevice device_ = VK_NULL_HANDLE;
-    VkQueue queue_ = VK_NULL_HANDLE;
+    // Declared in the order of creation, so that they are destroyed in reverse.
+    vk::raii::Context context_;
+    std::optional<vk::raii::Instance> instance_;
+    std::optional<vk::raii::DebugUtilsMessengerEXT> messenger_;
+    std::optional<vk::raii::Device> device_;
+    std::optional<vk::raii::Queue> queue_;
     std::uint32_t family_ = 0;
     std::uint32_t timestampBits_ = 0;
-    VkPhysicalDeviceLimits limits_{};
-    VkPhysicalDeviceMemoryProperties memory_{};
+    vk::PhysicalDeviceLimits limits_{};
+    vk::PhysicalDeviceMemoryProperties memory_{};
     std::string name_;
     std::vector<std::string> messages_;
 };

@@ -157,7 +157,7 @@ blc_cli_test(render_no_such_device EXIT 5 ARGS render ${demo} --mode original --
   STDERR "^blc: error: no Vulkan device named 'no such GPU' found\n")
 blc_cli_test(render_no_lavapipe EXIT 5 ARGS render ${demo} --mode original -o ${cli_out}/x.png
   ENV VK_DRIVER_FILES=/nonexistent/lvp_icd.json ABSENT ${cli_out}/x.png
-  STDERR "^blc: error: cannot create a Vulkan instance \\(VkResult -9\\): is a Vulkan driver installed\\?")
+  STDERR "^blc: error: cannot create a Vulkan instance \\(VkResult -9, ErrorIncompatibleDriver\\): is a Vulkan driver installed\\?")
 blc_cli_test(render_nan_sigma EXIT 1 ARGS render ${demo} --mode original --sigma nan -o ${cli_out}/x.png
   LINES 1 STDERR "option '--sigma' needs a number from 0 to 1e\\+06, not 'nan'")
 blc_cli_test(render_too_large EXIT 1 ARGS render ${demo} --mode original --size 99999x99999 -o ${cli_out}/x.png
