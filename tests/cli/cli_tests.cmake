@@ -115,6 +115,12 @@ blc_cli_test(define_missing EXIT 2 ARGS compile tests/corpus/include/needs_defin
   STDERR "^tests/corpus/include/needs_define.glsl:5: error: 'BLC_TEST_SCALE' : undeclared identifier")
 blc_cli_test(include_dir EXIT 0 ARGS compile tests/corpus/include/uses_include.glsl -I ${inc}/lib
   --mode original STDOUT "normalized: 1 block")
+# -MD -MF: a make rule naming the output, the shader and its include.
+blc_cli_test(depfile EXIT 0 ARGS compile tests/corpus/include/uses_include.glsl -I ${inc}/lib -MD -MF ${cli_out}/uses_include.d
+  -o ${cli_out}/uses_include.spv EXISTS ${cli_out}/uses_include.d
+  EXISTS_MATCH "^[^\n]*/uses_include.spv: tests/corpus/include/uses_include.glsl tests/corpus/include/lib/stripes.glsl\n$")
+blc_cli_test(depfile_needs_output EXIT 1 ARGS compile tests/corpus/include/uses_include.glsl -MD LINES 1
+  STDERR "options '-MD' and '-MF' need an output file")
 blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/uses_broken_include.glsl -I${inc}/lib
   STDERR "^tests/corpus/include/lib/broken.glsl:4: error: ")
 blc_cli_test(print_after_all EXIT 0 ARGS compile ${demo} --print-after-all -o ${cli_out}/p.spv

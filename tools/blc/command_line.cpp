@@ -294,6 +294,12 @@ void defineCompile(CLI::App* app, Invocation& inv) {
                   "print the module after every normalization step to stderr");
     app->add_flag("--stats", inv.stats,
                   "print statistics of the module's main function (default without -o)");
+    app->add_flag("--MD", inv.writeDepfile,
+                  "-MD: also write a make rule 'OUT: SHADER INCLUDES...' to OUT.d (or -MF's\n"
+                  "file), for a build to recompile when an include changes");
+    option(
+        app, "--MF", "FILE", [&inv](const std::string& v) { inv.depfile = v; },
+        "-MF FILE: the file -MD writes (-MF alone implies -MD)");
     app->add_flag("--time-report", inv.timeReport,
                   "print to stderr the wall-clock time of each compilation step, and of\n"
                   "loading blc before it");
@@ -521,6 +527,8 @@ bool consistent(const Invocation& inv, const std::string& commandName) {
         return fail("render needs an output image: -o OUT.png or -o OUT.exr");
     if (!inv.errorImage.empty() && inv.mode != Mode::GroundTruth)
         return fail("option '--error-image' needs --mode groundtruth");
+    if ((inv.writeDepfile || !inv.depfile.empty()) && (inv.output.empty() || inv.output == "-"))
+        return fail("options '-MD' and '-MF' need an output file: -o FILE");
     if (inv.report && inv.mode != Mode::Bandlimited)
         return fail("option '--report' needs --mode bandlimited");
     if (inv.options.outputVariance && (inv.mode != Mode::Bandlimited || inv.kernel))
@@ -568,7 +576,11 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
         if (inv.command == Command::Compile) inv.mode = Mode::Bandlimited;  // what blc is for
     }
     const std::unique_ptr<CLI::App> app = application(inv);
-    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
+    // CLI11 takes them reversed; glslc's -MD and -MF, which CLI11 cannot name (a single dash
+    // takes one letter), as --MD and --MF.
+    std::vector<std::string> reversed;
+    for (auto a = args.rbegin(); a != args.rend(); ++a)
+        reversed.push_back(*a == "-MD" || a->starts_with("-MF") ? "-" + *a : *a);
     try {
         app->parse(reversed);
     } catch (const CLI::CallForHelp&) {

@@ -29,12 +29,14 @@ struct Invocation {
     bool assembly = false;
     bool printAfterAll = false;
     bool stats = false;
-    bool kernel = false;      // compile: the compute kernel, not the exported function
-    bool report = false;      // compile: the rule chosen for each varying instruction
-    bool timeReport = false;  // compile: the time each step took
-    bool rulesGiven = false;  // --rules was given (it then overrides a variant file's "rules")
-    bool kernels = false;     // bench: the clamped-domain kernels' figure, not scenes
-    std::string variant;      // a variant file, read when the command runs
+    bool kernel = false;        // compile: the compute kernel, not the exported function
+    bool report = false;        // compile: the rule chosen for each varying instruction
+    bool timeReport = false;    // compile: the time each step took
+    bool writeDepfile = false;  // compile -MD: a make rule naming every file the output needs
+    std::string depfile;        // compile -MF: where (default: the output's path + ".d")
+    bool rulesGiven = false;    // --rules was given (it then overrides a variant file's "rules")
+    bool kernels = false;       // bench: the clamped-domain kernels' figure, not scenes
+    std::string variant;        // a variant file, read when the command runs
     CompileOptions options;
     // render and eval
     Mode mode = Mode::Original;

@@ -97,6 +97,27 @@ void printReport(const CompileResult& r, const RuleSet& rules) {
     }
 }
 
+// A make rule: the output, then the shader and every file it includes (the runtime is part of
+// blc itself), with spaces escaped as make reads them.
+bool writeDepfile(const Invocation& inv, const CompileResult& result,
+                  const DiagnosticConsumer& diagnostics) {
+    auto escaped = [](const std::string& path) {
+        std::string out;
+        for (const char c : path) {
+            if (c == ' ' || c == '#') out += '\\';
+            if (c == '$') out += '$';
+            out += c;
+        }
+        return out;
+    };
+    std::string rule = escaped(inv.output) + ":";
+    for (const std::string& file : result.dependencies) rule += " " + escaped(file);
+    const std::string path = inv.depfile.empty() ? inv.output + ".d" : inv.depfile;
+    if (writeOutput(path, rule + "\n")) return true;
+    diagnostics({Severity::Error, "", 0, 0, "cannot write '" + path + "'"});
+    return false;
+}
+
 }  // namespace
 
 Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
@@ -127,6 +148,8 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) 
             return Status::UsageOrIo;
         }
     }
+    if ((inv.writeDepfile || !inv.depfile.empty()) && !writeDepfile(inv, result, diagnostics))
+        return Status::UsageOrIo;
     if (inv.report) printReport(result, options.rules);
     if (inv.stats || (inv.output.empty() && !inv.report)) printStats(result, inv.mode);
     return Status::Ok;
