@@ -190,14 +190,17 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
 }
 
 std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings) {
+    // Images at their own size, or enlarged by a whole factor up to 480 px wide, each pixel a
+    // square block: scaling by any other factor adds a moire of its own to the patterns.
+    const unsigned zoom = std::max(1U, 480U / std::max(1U, settings.width));
     std::ostringstream out;
     out << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>blc bench</title>\n"
         << "<style>body{font-family:sans-serif;margin:2em;max-width:80em}"
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
            "padding:2px 8px;text-align:right}th{background:#eee}figure{display:inline-block;"
-           "margin:4px;text-align:center}figure "
-           "img{display:block;width:320px;image-rendering:pixelated}"
-           "figcaption{font-size:small}</style></head><body>\n"
+           "margin:4px;text-align:center}figure img{display:block}"
+           "figcaption{font-size:small;max-width:"
+        << zoom * settings.width << "px}</style></head><body>\n"
         << "<h1>blc bench</h1>\n<p>" << escapeHtml(settings.device) << ", " << settings.width
         << " &times; " << settings.height << " pixels, &sigma; = " << settings.sigma
         << " px; error rms_8bit against " << settings.groundTruthSamples
@@ -206,7 +209,10 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
         out << "<h2>" << escapeHtml(scene.name) << "</h2>\n";
         auto figure = [&](const std::string& image, const std::string& caption) {
             out << "<figure><img src=\"" << escapeHtml(image) << "\" alt=\"" << escapeHtml(caption)
-                << "\"><figcaption>" << escapeHtml(caption) << "</figcaption></figure>";
+                << "\" width=\"" << zoom * settings.width << "\" height=\""
+                << zoom * settings.height << "\""
+                << (zoom > 1 ? " style=\"image-rendering:pixelated\"" : "") << "><figcaption>"
+                << escapeHtml(caption) << "</figcaption></figure>";
         };
         // The original, supersampling at the first variant's equal time, the variants, truth.
         std::vector<std::size_t> shown = {scene.curve.front()};
@@ -217,8 +223,8 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
         out << "<div>";
         for (const std::size_t i : shown) {
             const MethodResult& m = scene.methods[i];
-            figure(m.image,
-                   m.method + ": " + format("%.4f", m.rms8) + ", " + format("%.1fx", m.timeRatio));
+            figure(m.image, m.method + ": error " + format("%.4f", m.rms8) + " (rms_8bit), " +
+                                format("%.1fx", m.timeRatio) + " the original's time");
         }
         figure(scene.groundTruthImage,
                "ground truth (standard error " + format("%.4f", scene.groundTruthError) + ")");

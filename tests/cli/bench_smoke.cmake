@@ -1,7 +1,8 @@
 # A small blc bench run (two checkerboard scenes, a tiny image, few samples, two rule sets and a
 # variant file for a line of their pattern): the report's files are written
 # and well formed. results.csv has its header and one row of 16 fields per scene and method;
-# every image index.html shows exists; index.html has a plot per scene; results.md starts with
+# every image index.html shows exists, at a whole multiple of its size; index.html has a plot per
+# scene; results.md starts with
 # the summary table, which the command also prints.
 cmake_minimum_required(VERSION 3.25)  # lists keep their empty elements (CMP0007)
 set(dir ${OUT_DIR}/bench)
@@ -126,6 +127,13 @@ foreach(image ${images})
   string(REGEX REPLACE "src=\"([^\"]+)\"" "\\1" path "${image}")
   if(NOT EXISTS ${dir}/${path})
     message(FATAL_ERROR "index.html shows ${path}, which is not there")
+  endif()
+endforeach()
+# Each image at a whole multiple of its 24 x 16 pixels (480 / 24 = 20): another scale adds moire.
+string(REGEX MATCHALL "<img [^>]+>" tags "${html}")
+foreach(tag ${tags})
+  if(NOT tag MATCHES "width=\"480\" height=\"320\"")
+    message(FATAL_ERROR "an image not shown at 20 times its size: ${tag}")
   endif()
 endforeach()
 file(READ ${dir}/results.md md)

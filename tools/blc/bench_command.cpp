@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 namespace blc::cli {
@@ -92,8 +93,10 @@ Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     if (const Status s = bench::writeReport(scenes, settings, inv.output, &markdown, diagnostics);
         s != Status::Ok)
         return s;
-    // The summary: the report's first table.
-    std::cout << markdown.substr(0, markdown.find("\n\n", markdown.find("| variant")) + 1);
+    // The summary: the report's first table, and where the rest is.
+    std::cout << markdown.substr(0, markdown.find("\n\n", markdown.find("| variant")) + 1)
+              << "\nthe report: " << (std::filesystem::path(inv.output) / "index.html").string()
+              << " (results.md, results.csv, images)\n";
     return Status::Ok;
 }
 
