@@ -139,3 +139,39 @@ TEST_CASE("a normalized shader band-limits to the module compileFile makes", "[b
         }
     }
 }
+
+TEST_CASE("spirv-opt's passes run gathered give the module they give one by one", "[normalize]") {
+    // Unwatched, consecutive spirv-opt steps run as one optimizer run; watched (a step callback),
+    // one by one. The modules may number their ids differently, but hold the same instructions.
+    auto opcodes = [](const CompileResult& r) {
+        std::vector<spv::Op> ops;
+        const ir::ReadResult read = ir::readModule(r.spirv);
+        REQUIRE(read.module.has_value());
+        for (const ir::Function& f : read.module->functions)
+            for (const ir::Block& b : f.blocks)
+                for (const ir::Instruction& inst : b.body) ops.push_back(inst.opcode);
+        return ops;
+    };
+    // The original's normalization on the whole corpus; the band-limited kernel, whose compile
+    // takes seconds for the largest programs, on two scenes and the default shader.
+    std::vector<std::pair<std::string, Kernel>> cases;
+    for (const std::string& file : test::corpusFiles()) cases.emplace_back(file, Kernel::Point);
+    for (const char* scene : {"circles_ripples", "checkerboard_bumps", "default"})
+        cases.emplace_back(BLC_SOURCE_DIR "/shaders/" + std::string(scene) + ".glsl",
+                           Kernel::Bandlimited);
+    for (const auto& [file, kernel] : cases) {
+        INFO(file);
+        CompileOptions gathered;
+        gathered.kernel = kernel;
+        CompileOptions oneByOne = gathered;
+        std::size_t steps = 0;
+        oneByOne.stepTime = [&](std::string_view, double) { ++steps; };
+        const CompileResult a = compileQuietly(file, gathered);
+        const CompileResult b = compileQuietly(file, oneByOne);
+        REQUIRE(a.status == Status::Ok);
+        REQUIRE(b.status == Status::Ok);
+        CHECK(steps > 20);
+        CHECK(opcodes(a) == opcodes(b));
+        CHECK(a.spirv.size() == b.spirv.size());
+    }
+}

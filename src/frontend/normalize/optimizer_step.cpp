@@ -1,4 +1,5 @@
-// A step that runs one public spirv-opt pass, named by its command-line flag.
+// A step that runs public spirv-opt passes, named by their command-line flags: one pass, or a
+// run of consecutive ones fused into one optimizer run when nothing looks between them.
 #include "frontend/normalize/step.hpp"
 
 #include "ir/binary.hpp"
@@ -10,9 +11,14 @@ namespace {
 
 class OptimizerStep : public Step {
 public:
-    explicit OptimizerStep(std::string flag) : flag_(std::move(flag)) {}
+    explicit OptimizerStep(std::vector<std::string> flags) : flags_(std::move(flags)) {}
 
-    std::string name() const override { return flag_.substr(2); }
+    std::string name() const override {
+        std::string name;
+        for (const std::string& flag : flags_) name += (name.empty() ? "" : " ") + flag.substr(2);
+        return name;
+    }
+    const std::vector<std::string>* optimizerFlags() const override { return &flags_; }
 
     Status run(ir::Module& module, NormalizeContext& context) override {
         spvtools::Optimizer optimizer(SPV_ENV_VULKAN_1_1);
@@ -21,22 +27,23 @@ public:
             [&](spv_message_level_t level, const char*, const spv_position_t&, const char* text) {
                 if (level <= SPV_MSG_ERROR) errors += std::string(text) + "\n";
             });
-        if (!optimizer.RegisterPassFromFlag(flag_)) {
-            context.sink({Severity::Error, "", 0, 0, "unknown spirv-opt pass " + flag_});
-            return Status::Internal;
-        }
+        for (const std::string& flag : flags_)
+            if (!optimizer.RegisterPassFromFlag(flag)) {
+                context.sink({Severity::Error, "", 0, 0, "unknown spirv-opt pass " + flag});
+                return Status::Internal;
+            }
         spvtools::OptimizerOptions options;
         options.set_run_validator(false);
         const std::vector<std::uint32_t> input = ir::writeModule(module);
         std::vector<std::uint32_t> output;
         if (!optimizer.Run(input.data(), input.size(), &output, options)) {
-            context.sink({Severity::Error, "", 0, 0, "spirv-opt " + flag_ + " failed: " + errors});
+            context.sink({Severity::Error, "", 0, 0, "spirv-opt " + name() + " failed: " + errors});
             return Status::Internal;
         }
         ir::ReadResult read = ir::readModule(output);
         if (!read.module) {
             context.sink({Severity::Error, "", 0, 0,
-                          "cannot read the output of spirv-opt " + flag_ + ": " + read.error});
+                          "cannot read the output of spirv-opt " + name() + ": " + read.error});
             return Status::Internal;
         }
         module = std::move(*read.module);
@@ -44,13 +51,17 @@ public:
     }
 
 private:
-    std::string flag_;
+    std::vector<std::string> flags_;
 };
 
 }  // namespace
 
 std::unique_ptr<Step> makeOptimizerStep(const std::string& flag) {
-    return std::make_unique<OptimizerStep>(flag);
+    return std::make_unique<OptimizerStep>(std::vector<std::string>{flag});
+}
+
+std::unique_ptr<Step> makeOptimizerStep(std::vector<std::string> flags) {
+    return std::make_unique<OptimizerStep>(std::move(flags));
 }
 
 }  // namespace blc::frontend

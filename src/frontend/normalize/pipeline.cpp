@@ -65,26 +65,48 @@ ir::Function* entryFunction(ir::Module& module) {
     return module.findFunction(entryPoints.front().operandWord(1));
 }
 
+namespace {
+
+// One step, timed and printed as the options ask.
+Status runStep(Step& step, ir::Module& module, NormalizeContext& context) {
+    const CompileOptions& options = context.options;
+    const auto start = std::chrono::steady_clock::now();
+    const Status status = step.run(module, context);
+    if (options.stepTime)
+        options.stepTime(
+            step.name(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (status != Status::Ok) return status;
+    if (entryFunction(module) == nullptr) {
+        context.sink({Severity::Error, "", 0, 0, "step " + step.name() + " lost the entry point"});
+        return Status::Internal;
+    }
+    if (options.afterStep) options.afterStep(step.name(), ir::disassemble(ir::writeModule(module)));
+    return Status::Ok;
+}
+
+}  // namespace
+
 Status runSteps(const std::vector<std::unique_ptr<Step>>& steps, ir::Module& module,
                 NormalizeContext& context) {
-    const CompileOptions& options = context.options;
+    // Unless each step is to be seen, consecutive spirv-opt steps are gathered into one run.
+    const bool watched = context.options.stepTime || context.options.afterStep;
+    std::vector<std::string> gathered;
+    auto runGathered = [&] {
+        if (gathered.empty()) return Status::Ok;
+        const std::unique_ptr<Step> passes = makeOptimizerStep(std::move(gathered));
+        gathered.clear();
+        return runStep(*passes, module, context);
+    };
     for (const auto& step : steps) {
-        const auto start = std::chrono::steady_clock::now();
-        const Status status = step->run(module, context);
-        if (options.stepTime)
-            options.stepTime(
-                step->name(),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        if (status != Status::Ok) return status;
-        if (entryFunction(module) == nullptr) {
-            context.sink(
-                {Severity::Error, "", 0, 0, "step " + step->name() + " lost the entry point"});
-            return Status::Internal;
+        if (const std::vector<std::string>* flags = step->optimizerFlags(); flags && !watched) {
+            gathered.insert(gathered.end(), flags->begin(), flags->end());
+            continue;
         }
-        if (options.afterStep)
-            options.afterStep(step->name(), ir::disassemble(ir::writeModule(module)));
+        if (const Status s = runGathered(); s != Status::Ok) return s;
+        if (const Status s = runStep(*step, module, context); s != Status::Ok) return s;
     }
-    return Status::Ok;
+    return runGathered();
 }
 
 Status normalize(ir::Module& module, const CompileOptions& options,

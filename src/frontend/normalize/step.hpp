@@ -22,10 +22,14 @@ public:
     virtual ~Step() = default;
     virtual std::string name() const = 0;
     virtual Status run(ir::Module& module, NormalizeContext& context) = 0;
+    // The spirv-opt flags the step runs, if it is nothing but spirv-opt passes.
+    virtual const std::vector<std::string>* optimizerFlags() const { return nullptr; }
 };
 
 // Runs the steps in order, stopping at the first that fails or loses the entry point; each is
-// timed and printed as the options ask (stepTime, afterStep).
+// timed and printed as the options ask (stepTime, afterStep). Where neither asks, consecutive
+// spirv-opt steps run as one optimizer run: the same passes, without converting the module
+// between them.
 Status runSteps(const std::vector<std::unique_ptr<Step>>& steps, ir::Module& module,
                 NormalizeContext& context);
 
@@ -37,6 +41,7 @@ void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::str
 ir::Function* entryFunction(ir::Module& module);
 
 std::unique_ptr<Step> makeOptimizerStep(const std::string& flag);
+std::unique_ptr<Step> makeOptimizerStep(std::vector<std::string> flags);
 std::unique_ptr<Step> makeCheckUnsupportedStep();
 std::unique_ptr<Step> makeCheckInlinedSizeStep();
 std::unique_ptr<Step> makeCheckCallsInlinedStep();
