@@ -131,6 +131,14 @@ void explain(Diagnostic& d, const std::vector<std::string>& log, std::size_t at,
     } else if (d.file == kWrapperName && d.message.find("local_size") != std::string::npos) {
         d.file = userFile;
         d.line = 0;
+        std::ifstream source(userFile);  // the shader's line that declares it
+        std::string text;
+        static const std::regex declaration(R"(^\s*layout\s*\(.*local_size_)");
+        for (unsigned n = 1; std::getline(source, text); ++n)
+            if (std::regex_search(text, declaration)) {
+                d.line = n;
+                break;
+            }
         d.message =
             "the shader declares a workgroup size (layout(local_size_x = ...) in;): blc's "
             "kernels declare their own, remove it";
