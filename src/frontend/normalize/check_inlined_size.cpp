@@ -37,13 +37,15 @@ public:
             const auto callee = functions_.find(largest->operandWord(0));
             f = callee == functions_.end() ? nullptr : callee->second;
         }
-        std::string callee = blame != nullptr ? module.nameOf(blame->operandWord(0)) : "";
+        // No call of the user's: the shader's own body is over the limit, which the size check
+        // after unrolling reports at its loop.
+        if (blame == nullptr) return Status::Ok;
+        std::string callee = module.nameOf(blame->operandWord(0));
         callee = callee.substr(0, callee.find('('));
-        reportAt(module, blame != nullptr ? blame->loc : ir::SourceLoc{},
+        reportAt(module, blame->loc,
                  "inlining every call would give more instructions than the limit of " +
-                     std::to_string(limit_) +
-                     (callee.empty() ? "" : " (most of it from this call to '" + callee + "')") +
-                     "; call fewer functions, or raise the limit with --max-unrolled N",
+                     std::to_string(limit_) + " (most of it from this call to '" + callee +
+                     "'); call fewer functions, or raise the limit with --max-unrolled N",
                  context);
         return Status::Unsupported;
     }
@@ -65,7 +67,7 @@ private:
             size += b.body.size() + 1;
             for (const ir::Instruction& inst : b.body)
                 if (inst.opcode == Op::OpFunctionCall) size += calleeSize(inst);
-            size = std::min(size, limit_ + 1);
+            size = std::min(size, limit_ == UINT64_MAX ? limit_ : limit_ + 1);
         }
         return sizes_[f.def.result] = size;
     }

@@ -95,12 +95,44 @@ std::optional<std::int64_t> integerConstant(const ir::DefUse& defs, ir::Id id) {
                                      : std::int64_t{word};
 }
 
+// How often `counter <op> limit` holds for counter = init, init + step, ...: the closed form of
+// the count, so that neither a large count nor a condition that always holds takes time (the
+// latter is UINT64_MAX). Nothing for a comparison that is not one of these.
+std::optional<std::uint64_t> iterations(spv::Op op, std::int64_t init, std::int64_t step,
+                                        std::int64_t limit) {
+    using spv::Op;
+    constexpr std::uint64_t kEndless = UINT64_MAX;
+    // Steps needed to cover `distance` (> 0) moving by `step` towards it.
+    auto steps = [&](std::int64_t distance, std::int64_t towards) -> std::uint64_t {
+        if (distance <= 0) return 0;
+        if (towards <= 0) return kEndless;
+        return static_cast<std::uint64_t>((distance + towards - 1) / towards);
+    };
+    switch (op) {
+        case Op::OpSLessThan:
+        case Op::OpULessThan: return steps(limit - init, step);
+        case Op::OpSLessThanEqual:
+        case Op::OpULessThanEqual: return steps(limit - init + 1, step);
+        case Op::OpSGreaterThan:
+        case Op::OpUGreaterThan: return steps(init - limit, -step);
+        case Op::OpSGreaterThanEqual:
+        case Op::OpUGreaterThanEqual: return steps(init - limit + 1, -step);
+        case Op::OpINotEqual: {
+            const std::int64_t distance = limit - init;
+            if (distance == 0) return 0;
+            return distance % step == 0 && distance / step > 0
+                       ? static_cast<std::uint64_t>(distance / step)
+                       : kEndless;
+        }
+        default: return std::nullopt;
+    }
+}
+
 // The trip count of a loop whose header holds a counter phi(init, counter + step) compared with
-// a constant by the branch that leaves the loop, counted up to `cap`; nothing for any other
-// loop (spirv-opt will not unroll it, and check-loops-unrolled says so).
+// a constant by the branch that leaves the loop; nothing for any other loop (spirv-opt will not
+// unroll it, and check-loops-unrolled says so).
 std::optional<std::uint64_t> tripCount(const Cfg& cfg, const std::set<std::size_t>& loop,
-                                       std::size_t header, const ir::DefUse& defs,
-                                       std::uint64_t cap) {
+                                       std::size_t header, const ir::DefUse& defs) {
     using spv::Op;
     for (const ir::Instruction& phi : cfg.blocks[header]->body) {
         if (phi.opcode != Op::OpPhi || phi.operands.size() != 4) continue;
@@ -128,26 +160,16 @@ std::optional<std::uint64_t> tripCount(const Cfg& cfg, const std::set<std::size_
                 continue;
             const std::optional<std::int64_t> limit = integerConstant(defs, test->operandWord(1));
             if (!limit) continue;
-            auto holds = [&](std::int64_t v) {
-                switch (test->opcode) {
-                    case Op::OpSLessThan:
-                    case Op::OpULessThan: return v < *limit;
-                    case Op::OpSLessThanEqual:
-                    case Op::OpULessThanEqual: return v <= *limit;
-                    case Op::OpSGreaterThan:
-                    case Op::OpUGreaterThan: return v > *limit;
-                    case Op::OpSGreaterThanEqual:
-                    case Op::OpUGreaterThanEqual: return v >= *limit;
-                    case Op::OpINotEqual: return v != *limit;
-                    default: return false;
-                }
-            };
-            std::uint64_t trips = 0;
-            for (std::int64_t v = *init; holds(v) && trips <= cap; v += *step) ++trips;
-            return trips;
+            if (const auto trips = iterations(test->opcode, *init, *step, *limit)) return trips;
         }
     }
     return std::nullopt;
+}
+
+// a * b, or `ceiling` where it is larger.
+std::uint64_t productUpTo(std::uint64_t a, std::uint64_t b, std::uint64_t ceiling) {
+    if (a != 0 && b > ceiling / a) return ceiling;
+    return std::min(a * b, ceiling);
 }
 
 class CheckUnrolledSize : public Step {
@@ -159,15 +181,16 @@ public:
         const Cfg cfg = buildCfg(*entry);
         const ir::DefUse defs(module);
         const std::uint64_t limit = context.options.maxUnrolledInstructions;
+        const std::uint64_t beyond = limit == UINT64_MAX ? limit : limit + 1;  // "over the limit"
         // Each block counts once per iteration of every loop around it.
         std::vector<std::uint64_t> copies(cfg.blocks.size(), 1);
         std::vector<std::size_t> outermost(cfg.blocks.size(), cfg.blocks.size());
         for (auto [latch, header] : cfg.backEdges) {
             const std::set<std::size_t> loop = loopBlocks(cfg, latch, header);
-            const std::optional<std::uint64_t> trips = tripCount(cfg, loop, header, defs, limit);
+            const std::optional<std::uint64_t> trips = tripCount(cfg, loop, header, defs);
             if (!trips) continue;
             for (std::size_t b : loop) {
-                copies[b] = std::min(copies[b] * std::max<std::uint64_t>(*trips, 1), limit + 1);
+                copies[b] = productUpTo(copies[b], std::max<std::uint64_t>(*trips, 1), beyond);
                 if (outermost[b] == cfg.blocks.size() || loop.count(outermost[b]) != 0)
                     outermost[b] = header;
             }
@@ -186,7 +209,7 @@ public:
                            i.opcode != Op::OpSelectionMerge && i.opcode != Op::OpBranch &&
                            i.opcode != Op::OpBranchConditional;
                 }));
-            size = std::min(size + copies[b] * kept, limit + 1);
+            size = std::min(size + productUpTo(copies[b], kept, beyond), beyond);
             if (copies[b] > 1 && blame == cfg.blocks.size()) blame = outermost[b];
         }
         if (size <= limit || blame == cfg.blocks.size()) return Status::Ok;
