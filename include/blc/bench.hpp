@@ -110,6 +110,10 @@ struct BenchRun {
         progress;
 };
 
+// The steps of one scene that BenchRun::progress is told of: ground truth, the original,
+// supersampling at each rate, each of run.methods.
+std::size_t stepsPerScene(const BenchRun& run);
+
 // The original, supersampling at 2 to 64 samples and each of run.methods on every scene against
 // ground truth, side by side in one run: each scene's images, heat maps and plot under
 // run.reportDir, and its results in *scenes. The first failure's status after a diagnostic.

@@ -11,7 +11,6 @@
 #include "ir/glsl_std_450_names.hpp"
 #include "ir/text.hpp"
 
-#include <chrono>
 #include <spirv-tools/libspirv.hpp>
 
 namespace blc {
@@ -86,15 +85,7 @@ unsigned resultStride(const EntrySignature& entry, Kernel kernel) {
 
 namespace {
 
-// The step's wall-clock time to options.stepTime, when asked.
-template <typename Work>
-void timed(const CompileOptions& options, std::string_view step, Work&& work) {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    if (options.stepTime)
-        options.stepTime(
-            step, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-}
+using frontend::timed;
 
 // The front end and, where the kernel takes it, normalization: the module in *module, and the
 // result's status, entry, dependencies and kernel.

@@ -66,6 +66,10 @@ bool write(const std::filesystem::path& path, const std::string& text,
 
 }  // namespace
 
+std::size_t stepsPerScene(const BenchRun& run) {
+    return 2 + std::size(kSupersampling) + run.methods.size();
+}
+
 Status createReportDir(const std::string& dir, const DiagnosticConsumer& diagnostics) {
     std::error_code error;
     std::filesystem::create_directories(dir, error);

@@ -387,7 +387,7 @@ Status bandlimit(ir::Module& module, const CompileOptions& options, const EntryS
           "--scalar-replacement=0", "--convert-local-access-chains",
           "--eliminate-local-single-block", "--eliminate-local-single-store", "--ssa-rewrite",
           "--eliminate-dead-code-aggressive"})
-        steps.push_back(frontend::makeOptimizerStep(flag));
+        steps.push_back(frontend::makeOptimizerStep({flag}));
     frontend::NormalizeContext context{options, sink, {}};
     return frontend::runSteps(steps, module, context);
 }

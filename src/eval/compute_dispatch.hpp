@@ -28,12 +28,12 @@ struct DispatchResult {
     std::vector<double> seconds;  // each timed dispatch
 };
 
-// Returns false after writing one sentence to *error. The caller keeps the request within the
-// device's limits (see fitsDevice).
 // Whether the workgroups and buffers of `request` are within the device's limits; if not, says
 // which limit in *error.
 bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std::string* error);
 
+// Returns false after writing one sentence to *error. The caller keeps the request within the
+// device's limits (see fitsDevice).
 bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
               std::string* error);
 

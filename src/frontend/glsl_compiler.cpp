@@ -113,7 +113,6 @@ const std::vector<std::pair<std::string, std::string>>& refusedConstructs() {
     return table;
 }
 
-// Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
 // glslang's messages that need blc's words: the recursion it found, with the calls from the
 // lines after it ("    f(f1; calling f(f1;"); the wrapper's workgroup size that the shader's own
 // layout(local_size_x = ...) contradicts.
@@ -145,6 +144,7 @@ void explain(Diagnostic& d, const std::vector<std::string>& log, std::size_t at,
     }
 }
 
+// Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
 Status reportLog(const std::string& log, const std::string& userFile,
                  const DiagnosticConsumer& sink) {
     static const std::regex located(R"(^(ERROR|WARNING): (.+?):(-?\d+): (.*)$)");

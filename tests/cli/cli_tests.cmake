@@ -119,6 +119,9 @@ blc_cli_test(include_dir EXIT 0 ARGS compile tests/corpus/include/uses_include.g
 blc_cli_test(depfile EXIT 0 ARGS compile tests/corpus/include/uses_include.glsl -I ${inc}/lib -MD -MF ${cli_out}/uses_include.d
   -o ${cli_out}/uses_include.spv EXISTS ${cli_out}/uses_include.d
   EXISTS_MATCH "^[^\n]*/uses_include.spv: tests/corpus/include/uses_include.glsl tests/corpus/include/lib/stripes.glsl\n$")
+blc_cli_test(depfile_attached EXIT 0 ARGS compile tests/corpus/include/uses_include.glsl -I ${inc}/lib -MF${cli_out}/attached.d
+  -o ${cli_out}/attached.spv EXISTS ${cli_out}/attached.d
+  EXISTS_MATCH "^[^\n]*/attached.spv: tests/corpus/include/uses_include.glsl tests/corpus/include/lib/stripes.glsl\n$")
 blc_cli_test(depfile_needs_output EXIT 1 ARGS compile tests/corpus/include/uses_include.glsl -MD LINES 1
   STDERR "options '-MD' and '-MF' need an output file")
 blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/uses_broken_include.glsl -I${inc}/lib

@@ -47,9 +47,6 @@ private:
     Clock::time_point start_ = Clock::now();
 };
 
-// The original and six supersampling rates beside the variants named, and ground truth.
-constexpr std::size_t kFixedSteps = 8;
-
 }  // namespace
 
 Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
@@ -76,8 +73,7 @@ Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     std::vector<bench::SceneResult> scenes;
     Status status = Status::Ok;
     {
-        Progress progress(inv.inputs.size(),
-                          inv.inputs.size() * (kFixedSteps + inv.methods.size()));
+        Progress progress(inv.inputs.size(), inv.inputs.size() * bench::stepsPerScene(run));
         run.progress = [&](std::size_t index, const std::string& scene, const std::string& step) {
             progress.step(index, scene, step);
         };

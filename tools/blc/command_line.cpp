@@ -562,12 +562,15 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
             unknownOption(*app, *app, args[0]);
         } else {
             std::vector<std::string> names;
-            for (const Subcommand& s : kSubcommands) names.emplace_back(s.name);
+            std::string list;
+            for (const Subcommand& s : kSubcommands) {
+                names.emplace_back(s.name);
+                list += (list.empty() ? "" : ", ") + names.back();
+            }
             const std::string best = nearest(args[0], names);
-            usageError("unknown command '" + args[0] + "'" +
-                       (best.empty() ? "; the commands are compile, render, eval, compare, "
-                                       "bench and tune"
-                                     : "; did you mean '" + best + "'?"));
+            usageError(
+                "unknown command '" + args[0] + "'" +
+                (best.empty() ? "; the commands are " + list : "; did you mean '" + best + "'?"));
         }
         return std::nullopt;
     }
@@ -579,8 +582,14 @@ std::optional<Invocation> parse(const std::vector<std::string>& args) {
     // CLI11 takes them reversed; glslc's -MD and -MF, which CLI11 cannot name (a single dash
     // takes one letter), as --MD and --MF.
     std::vector<std::string> reversed;
-    for (auto a = args.rbegin(); a != args.rend(); ++a)
-        reversed.push_back(*a == "-MD" || a->starts_with("-MF") ? "-" + *a : *a);
+    for (auto a = args.rbegin(); a != args.rend(); ++a) {
+        if (*a == "-MD" || *a == "-MF")
+            reversed.push_back("-" + *a);
+        else if (a->starts_with("-MF"))  // -MFFILE
+            reversed.push_back("--MF=" + a->substr(3));
+        else
+            reversed.push_back(*a);
+    }
     try {
         app->parse(reversed);
     } catch (const CLI::CallForHelp&) {

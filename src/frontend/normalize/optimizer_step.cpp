@@ -56,10 +56,6 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Step> makeOptimizerStep(const std::string& flag) {
-    return std::make_unique<OptimizerStep>(std::vector<std::string>{flag});
-}
-
 std::unique_ptr<Step> makeOptimizerStep(std::vector<std::string> flags) {
     return std::make_unique<OptimizerStep>(std::move(flags));
 }

@@ -3,15 +3,13 @@
 #include "ir/binary.hpp"
 #include "ir/text.hpp"
 
-#include <chrono>
-
 namespace blc::frontend {
 namespace {
 
 // Public spirv-opt passes where they do the job (docs/toolchain.md), own steps where they do not.
 std::vector<std::unique_ptr<Step>> makeSteps() {
     std::vector<std::unique_ptr<Step>> steps;
-    auto opt = [&](const char* flag) { steps.push_back(makeOptimizerStep(flag)); };
+    auto opt = [&](const char* flag) { steps.push_back(makeOptimizerStep({flag})); };
     // Locals to SSA values; run again after unrolling, which makes array indices constant.
     auto promoteLocals = [&] {
         opt("--scalar-replacement=0");
@@ -70,12 +68,8 @@ namespace {
 // One step, timed and printed as the options ask.
 Status runStep(Step& step, ir::Module& module, NormalizeContext& context) {
     const CompileOptions& options = context.options;
-    const auto start = std::chrono::steady_clock::now();
-    const Status status = step.run(module, context);
-    if (options.stepTime)
-        options.stepTime(
-            step.name(),
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    Status status = Status::Internal;
+    timed(options, step.name(), [&] { status = step.run(module, context); });
     if (status != Status::Ok) return status;
     if (entryFunction(module) == nullptr) {
         context.sink({Severity::Error, "", 0, 0, "step " + step.name() + " lost the entry point"});

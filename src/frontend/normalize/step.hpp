@@ -4,8 +4,10 @@
 #include "blc/compiler.hpp"
 #include "ir/module.hpp"
 
+#include <chrono>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace blc::frontend {
@@ -26,6 +28,16 @@ public:
     virtual const std::vector<std::string>* optimizerFlags() const { return nullptr; }
 };
 
+// Runs `work`; tells options.stepTime its wall-clock seconds under `step`, when asked.
+template <typename Work>
+void timed(const CompileOptions& options, std::string_view step, Work&& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    if (options.stepTime)
+        options.stepTime(
+            step, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
 // Runs the steps in order, stopping at the first that fails or loses the entry point; each is
 // timed and printed as the options ask (stepTime, afterStep). Where neither asks, consecutive
 // spirv-opt steps run as one optimizer run: the same passes, without converting the module
@@ -40,7 +52,7 @@ void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::str
 // The function the entry point names (the wrapper main, with the shader inlined into it).
 ir::Function* entryFunction(ir::Module& module);
 
-std::unique_ptr<Step> makeOptimizerStep(const std::string& flag);
+// spirv-opt's passes by their flags ("--ccp"), run as one step.
 std::unique_ptr<Step> makeOptimizerStep(std::vector<std::string> flags);
 std::unique_ptr<Step> makeCheckUnsupportedStep();
 std::unique_ptr<Step> makeCheckInlinedSizeStep();
