@@ -222,7 +222,7 @@ std::unique_ptr<NormalizedShader> normalizeFile(const std::string& path,
     *status = state->result.status;
     if (*status != Status::Ok) return nullptr;
     state->module = std::move(*module);
-    return std::unique_ptr<NormalizedShader>(new NormalizedShader(std::move(state)));
+    return std::make_unique<NormalizedShader>(std::move(state));
 }
 
 CompileResult compileNormalized(const NormalizedShader& shader, const CompileOptions& rules,

@@ -7,8 +7,9 @@
 #include <iostream>
 
 namespace blc {
+namespace {
 
-bool writeOutput(const std::string& path, const std::string& bytes) {
+bool writeBytes(const std::string& path, const std::string& bytes) {
     if (path == "-") {
         std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         return static_cast<bool>(std::cout.flush());
@@ -35,6 +36,15 @@ bool writeOutput(const std::string& path, const std::string& bytes) {
     std::filesystem::rename(temporary, target, ec);
     if (ec) std::filesystem::remove(temporary, ec);
     return !ec;
+}
+
+}  // namespace
+
+bool writeOutput(const std::string& path, const std::string& bytes,
+                 const DiagnosticConsumer& diagnostics) {
+    if (writeBytes(path, bytes)) return true;
+    diagnostics({Severity::Error, "", 0, 0, "cannot write '" + path + "'"});
+    return false;
 }
 
 }  // namespace blc

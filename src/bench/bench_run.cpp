@@ -57,13 +57,6 @@ std::string fileName(std::string name) {
     return name;
 }
 
-bool write(const std::filesystem::path& path, const std::string& text,
-           const DiagnosticConsumer& diagnostics) {
-    if (writeOutput(path.string(), text)) return true;
-    diagnostics({Severity::Error, "", 0, 0, "cannot write '" + path.string() + "'"});
-    return false;
-}
-
 }  // namespace
 
 std::size_t stepsPerScene(const BenchRun& run) {
@@ -131,7 +124,8 @@ public:
         for (bench::MethodResult& m : out->methods)
             m.timeRatio = m.frameSeconds / out->methods.front().frameSeconds;
         bench::compare(*out);
-        return write(dir / "plot.svg", bench::errorTimePlot(*out) + "\n", diagnostics_)
+        return writeOutput((dir / "plot.svg").string(), bench::errorTimePlot(*out) + "\n",
+                           diagnostics_)
                    ? Status::Ok
                    : Status::UsageOrIo;
     }
@@ -208,7 +202,7 @@ Status writeReport(const std::vector<SceneResult>& scenes, const BenchSettings& 
     for (const auto& [file, text] :
          {std::pair{"results.csv", csvReport(scenes)}, std::pair{"results.md", *markdown},
           std::pair{"index.html", htmlReport(scenes, settings)}})
-        if (!write(report / file, text, diagnostics)) return Status::UsageOrIo;
+        if (!writeOutput((report / file).string(), text, diagnostics)) return Status::UsageOrIo;
     return Status::Ok;
 }
 

@@ -113,9 +113,7 @@ bool writeDepfile(const Invocation& inv, const CompileResult& result,
     std::string rule = escaped(inv.output) + ":";
     for (const std::string& file : result.dependencies) rule += " " + escaped(file);
     const std::string path = inv.depfile.empty() ? inv.output + ".d" : inv.depfile;
-    if (writeOutput(path, rule + "\n")) return true;
-    diagnostics({Severity::Error, "", 0, 0, "cannot write '" + path + "'"});
-    return false;
+    return writeOutput(path, rule + "\n", diagnostics);
 }
 
 }  // namespace
@@ -143,10 +141,7 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) 
             bytes.assign(reinterpret_cast<const char*>(result.spirv.data()),
                          result.spirv.size() * sizeof(std::uint32_t));
         }
-        if (!writeOutput(inv.output, bytes)) {
-            diagnostics({Severity::Error, "", 0, 0, "cannot write '" + inv.output + "'"});
-            return Status::UsageOrIo;
-        }
+        if (!writeOutput(inv.output, bytes, diagnostics)) return Status::UsageOrIo;
     }
     if ((inv.writeDepfile || !inv.depfile.empty()) && !writeDepfile(inv, result, diagnostics))
         return Status::UsageOrIo;

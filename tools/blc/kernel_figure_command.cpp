@@ -64,11 +64,7 @@ Status runKernelFigure(const Invocation& inv, Evaluator& evaluator,
     for (const auto& [file, text] :
          {std::pair{"kernels.svg", bench::kernelPlot(panels, variance)},
           std::pair{"kernels.md", table}, std::pair{"kernels.csv", bench::kernelCsv(panels)}})
-        if (!writeOutput((dir / file).string(), text)) {
-            diagnostics(
-                {Severity::Error, "", 0, 0, "cannot write '" + (dir / file).string() + "'"});
-            return Status::UsageOrIo;
-        }
+        if (!writeOutput((dir / file).string(), text, diagnostics)) return Status::UsageOrIo;
     std::cout << table;
     return Status::Ok;
 }

@@ -70,12 +70,10 @@ Status runTune(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     if (closed != Status::Ok) return closed;
 
     const std::string front = frontPath(inv.output);
-    if (!writeOutput(inv.output, variantFileText(result.front[result.chosen].variant)) ||
-        !writeOutput(front, frontFileText(inv.inputs[0], result))) {
-        diagnostics(
-            {Severity::Error, "", 0, 0, "cannot write '" + inv.output + "' or '" + front + "'"});
+    if (!writeOutput(inv.output, variantFileText(result.front[result.chosen].variant),
+                     diagnostics) ||
+        !writeOutput(front, frontFileText(inv.inputs[0], result), diagnostics))
         return Status::UsageOrIo;
-    }
     std::printf("the front (%zu lines, %zu variants tried in %.0f s; the cost model's R^2 %.2f):\n",
                 result.lines, result.tried, result.seconds, result.calibration);
     std::printf("  %-8s %-8s %-8s %s\n", "time", "model", "error", "lines off the first choice");
