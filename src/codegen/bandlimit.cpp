@@ -21,6 +21,7 @@
 #include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -251,6 +252,10 @@ private:
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
         if (result && !correlated) result->linear.clear();
+        // What the operands' assumed joint distribution gives, held to the result's range.
+        if (result && result->varying() && set.kind == RuleSet::Kind::Blc && rule->combinesOperands)
+            if (const auto bounded = boundedRange(inst.result))
+                *result = rules::withinRange(e, *result, *bounded);
         record(inst, result ? rule : nullptr, set);
         if (!result) {
             report(inst, rule == nullptr ? "" : context.why, set);
@@ -260,6 +265,15 @@ private:
                         fallbackToMean_ ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
         moments_[inst.result] = *result;
+    }
+
+    // The result's range where every component is bounded on both sides.
+    std::optional<analysis::Range> boundedRange(Id value) const {
+        const auto r = ranges_.find(value);
+        if (r == ranges_.end()) return std::nullopt;
+        for (const analysis::Interval& i : r->second)
+            if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return std::nullopt;
+        return r->second;
     }
 
     // An instruction kept at its operands' means takes them with their original types: a varying

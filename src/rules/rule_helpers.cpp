@@ -34,6 +34,39 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
             rule.linear};  // exactly 0 where no operand varies
 }
 
+namespace {
+
+// `range`'s ends as floats no tighter than they are, per component of `type`.
+Id rangeEnd(Emitter& e, Id type, const analysis::Range& range, bool upper) {
+    std::vector<float> ends;
+    for (const analysis::Interval& i : range) {
+        const double end = upper ? i.hi : i.lo;
+        float f = static_cast<float>(end);
+        if (upper ? f < end : f > end) f = std::nextafter(f, upper ? INFINITY : -INFINITY);
+        ends.push_back(f);
+    }
+    if (ends.size() == 1) return e.constant(type, ends[0]);
+    std::vector<Id> parts;
+    for (const float f : ends) parts.push_back(e.builder().constantFloat(f));
+    return e.builder().constantComposite(type, parts);
+}
+
+}  // namespace
+
+Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range) {
+    const Id type = e.typeOf(x.mean);
+    const Id spread = e.mul(e.sub(x.mean, rangeEnd(e, type, range, false)),
+                            e.sub(rangeEnd(e, type, range, true), x.mean));
+    // NMax and NMin: a NaN bound (an infinite mean) gives no variance, a NaN variance the bound.
+    const Id bound = e.ext(GLSLstd450NMax, type, {spread, e.constant(type, 0.0F)});
+    const Id var = e.ext(GLSLstd450NMin, type, {x.var, bound});
+    if (x.linear.empty()) return {x.mean, var};
+    // var / old <= 1; where the old variance is 0 so is the new one, and the ratio.
+    const Id ratio = e.op(spv::Op::OpFDiv, type,
+                          {var, e.ext(GLSLstd450NMax, type, {x.var, e.constant(type, 1e-30F)})});
+    return {x.mean, var, scaled(e, x.linear, e.ext(GLSLstd450Sqrt, type, {ratio}))};
+}
+
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
     if (same) {  // Var(X^2) = 4 m^2 v + 2 v^2
         return e.add(e.mul(e.scale(e.square(a.mean), 4.0F), a.var), e.scale(e.square(a.var), 2.0F));

@@ -25,6 +25,11 @@ Id dotOf(Emitter& e, Id a, Id b);
 // Where all of `vars` are zero, the original result and no variance; elsewhere the rule's.
 Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars);
 
+// The Bhatia–Davis bound: a value that lies in [lo, hi] with mean m has a variance of at most
+// (m - lo)(hi - m), whatever its distribution. `x` with its variance cut down to that bound, and
+// its linear part in proportion, on `range` (per component, each bounded on both sides).
+Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range);
+
 // Var(a b) of independent operands, and of a * a for the same operand.
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same);
 

@@ -54,6 +54,10 @@ struct Rule {
     bool exact;     // exact for Gaussian (or independent Gaussian) operands, up to float rounding
     unsigned cost;  // rough instructions emitted per component, beyond the original
     Handler emit;
+    // The moments combine the operands' under an assumed joint distribution (Gaussian, or a
+    // linear part plus an independent residual), so they may be no distribution's on the
+    // result's range: the blc sets bound them by it (withinRange, docs/rules.md).
+    bool combinesOperands = false;
 };
 
 // The rule of `set` for `inst`, or nullptr when the set has none.

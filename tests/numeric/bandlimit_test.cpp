@@ -300,6 +300,34 @@ TEST_CASE("the box-kernel rules agree with box quadrature", "[lavapipe]") {
     }
 }
 
+TEST_CASE("a product of bounded values keeps moments that a distribution on its range has",
+          "[lavapipe]") {
+    // z = clamp(x, -4, 4) is exact; z * z has range [0, 16], so Var <= E (16 - E) (Bhatia and
+    // Davis) for every distribution of z. The Gaussian square rule's 4 m^2 v + 2 v^2 of z's
+    // exact moments is ~480 at v = 1e4, over a hundred times the truth (~3.7): the bound cuts it
+    // to ~8, about twice the truth. Where z is near-Gaussian (small v) the rule stays exact.
+    const auto f = [](double x) { return std::pow(std::clamp(x, -4.0, 4.0), 2); };
+    const std::vector<std::pair<double, double>> points = {
+        {0.3, 1e-2}, {-1.0, 1e-2}, {0.0, 1e2}, {1.0, 1e2}, {3.7, 1e2}, {0.0, 1e4}, {3.7, 1e4}};
+    const std::vector<std::pair<float, float>> values =
+        moments("float z = clamp(x, -4.0, 4.0); return z * z;", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const auto [mean, variance] = quadrature(f, m, std::sqrt(v), at({-4.0, 4.0}));
+        INFO("m = " << m << ", v = " << v << ": " << values[i].first << ", " << values[i].second
+                    << " vs " << mean << ", " << variance);
+        if (v < 1.0) {
+            checkExact(values[i], {mean, variance});
+            continue;
+        }
+        // The mean m_z^2 + v_z is exact; the bound is of the rule's own mean, with the range's
+        // outward rounding (16.0001) and float rounding of a product of terms near 16.
+        CHECK(std::abs(values[i].first - mean) <= 1.1e-6 * 17.0 * 17.0);
+        CHECK(values[i].second <= values[i].first * (16.0002 - values[i].first) + 1e-4);
+        CHECK(values[i].second <= 2.5 * variance);
+    }
+}
+
 TEST_CASE("atan's second-order Taylor rule is within its remainder bounds", "[lavapipe]") {
     // With d = X - m: atan X = T3(d) + R4, |R4| <= M4 d^4 / 24, M4 = sup |atan''''| = 4.6686, so
     // |E atan X - (atan m + atan''(m) v / 2)| <= M4 3 v^2 / 24. And atan X = atan m + atan'(m) d
