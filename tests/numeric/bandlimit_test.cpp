@@ -11,6 +11,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <set>
 
 namespace {
 
@@ -142,54 +143,102 @@ TEST_CASE("yb18's tent rules agree with tent quadrature", "[lavapipe]") {
 }
 
 namespace {
+
+// Kernels beyond this size take lavapipe minutes to compile (4 minutes for 13_loop_16_octaves_fbm
+// under blc): the corpus's two largest programs, 200,000 to 650,000 words, against at most
+// 100,000 for any other.
+constexpr std::size_t kLargeKernelWords = 150000;
+
+using RuleUse = std::pair<std::string, std::string>;  // an instruction and the rule it takes
+
+CompileOptions exactVariant(const char* rules) {
+    CompileOptions options = bandlimited(rules);
+    options.fallbackToMean = std::string(rules) != "blc";  // what a set lacks: at the mean
+    options.exactArithmetic = true;
+    return options;
+}
+
+// The variant of `file` given zero variance against the original at 256 points, bitwise.
 // With exact arithmetic on both sides: otherwise lavapipe fuses a multiply into an add only where
 // the product has one use, and the variant's variance code uses the means a second time.
-void checkZeroVariance(const char* rules) {
-    for (const std::string& file : test::corpusFiles()) {
-        INFO(rules << ": " << file);
-        CompileOptions exact;
-        exact.exactArithmetic = true;
-        CompileOptions exactVariant = bandlimited(rules);
-        exactVariant.fallbackToMean = std::string(rules) != "blc";  // what a set lacks: at the mean
-        exactVariant.exactArithmetic = true;
-        const CompileResult original = test::compileOrFail(file, exact);
-        const CompileResult variant = test::compileOrFail(file, exactVariant);
-        std::vector<float> inputs;
-        const unsigned n = original.entry.parameterComponents[0];
-        for (unsigned i = 0; i < 256; ++i) {
-            for (unsigned p = 0; p < original.entry.parameterComponents.size(); ++p)
-                for (unsigned c = 0; c < original.entry.parameterComponents[p]; ++c)
-                    inputs.push_back(static_cast<float>(
-                        std::fmod((i + 0.5) * (0.6180339887 + 0.1 * (c + p)), 1.0) * 320.0));
-            for (unsigned c = 0; c < n; ++c) inputs.push_back(0.0F);
-        }
-        const std::vector<float> a = test::evaluateOrFail(original, inputs);
-        const std::vector<float> b = test::evaluateOrFail(variant, inputs);
-        const unsigned m = original.entry.resultComponents;
-        std::size_t differing = 0;
-        for (std::size_t point = 0; point < 256; ++point)
-            for (unsigned c = 0; c < m; ++c) {
-                const float x = a[point * m + c];
-                const float mean = b[point * 2 * m + c];
-                const float var = b[point * 2 * m + m + c];
-                const bool same = x == mean || (std::isnan(x) && std::isnan(mean));
-                differing += same ? 0 : 1;
-                CHECK(var == 0.0F);
-            }
-        CHECK(differing == 0);
+void checkZeroVarianceOf(const std::string& file, const CompileResult& variant) {
+    INFO(file);
+    CompileOptions exact;
+    exact.exactArithmetic = true;
+    const CompileResult original = test::compileOrFail(file, exact);
+    std::vector<float> inputs;
+    const unsigned n = original.entry.parameterComponents[0];
+    for (unsigned i = 0; i < 256; ++i) {
+        for (unsigned p = 0; p < original.entry.parameterComponents.size(); ++p)
+            for (unsigned c = 0; c < original.entry.parameterComponents[p]; ++c)
+                inputs.push_back(static_cast<float>(
+                    std::fmod((i + 0.5) * (0.6180339887 + 0.1 * (c + p)), 1.0) * 320.0));
+        for (unsigned c = 0; c < n; ++c) inputs.push_back(0.0F);
     }
+    const std::vector<float> a = test::evaluateOrFail(original, inputs);
+    const std::vector<float> b = test::evaluateOrFail(variant, inputs);
+    const unsigned m = original.entry.resultComponents;
+    std::size_t differing = 0;
+    for (std::size_t point = 0; point < 256; ++point)
+        for (unsigned c = 0; c < m; ++c) {
+            const float x = a[point * m + c];
+            const float mean = b[point * 2 * m + c];
+            const float var = b[point * 2 * m + m + c];
+            const bool same = x == mean || (std::isnan(x) && std::isnan(mean));
+            differing += same ? 0 : 1;
+            CHECK(var == 0.0F);
+        }
+    CHECK(differing == 0);
+}
+
+// Every corpus program under `rules` but the large ones, which have tests of their own under
+// blc; under every set, each rule that a large program's variant takes must be taken by a
+// program checked here, so that skipping them loses no rule.
+void checkZeroVariance(const char* rules) {
+    INFO(rules);
+    std::set<RuleUse> checked;
+    std::set<RuleUse> skipped;
+    for (const std::string& file : test::corpusFiles()) {
+        const CompileResult variant = test::compileOrFail(file, exactVariant(rules));
+        const bool large = variant.spirv.size() > kLargeKernelWords;
+        for (const RuleChoice& r : variant.rules)
+            (large ? skipped : checked).insert({r.instruction, r.rule});
+        if (!large) checkZeroVarianceOf(file, variant);
+    }
+    for (const RuleUse& use : skipped) {
+        INFO(use.first << " by '" << use.second << "' in a large program only");
+        CHECK(checked.count(use) == 1);
+    }
+}
+
+// A large program under blc, alone (ctest runs the two side by side; tests/CMakeLists.txt runs
+// them without LLVM's optimizer).
+void checkLargeProgram(const std::string& name) {
+    const std::vector<std::string> files = test::corpusFiles();
+    const auto file = std::find_if(files.begin(), files.end(),
+                                   [&](const std::string& f) { return f.ends_with("/" + name); });
+    REQUIRE(file != files.end());
+    const CompileResult variant = test::compileOrFail(*file, exactVariant("blc"));
+    CHECK(variant.spirv.size() > kLargeKernelWords);
+    checkZeroVarianceOf(*file, variant);
 }
 
 }  // namespace
 
 TEST_CASE("zero variance gives the original shader", "[lavapipe]") { checkZeroVariance("blc"); }
+TEST_CASE("zero variance gives the original shader: 13_loop_16_octaves_fbm", "[lavapipe][large]") {
+    checkLargeProgram("13_loop_16_octaves_fbm.glsl");
+}
+TEST_CASE("zero variance gives the original shader: 14_loop_64_iterations", "[lavapipe][large]") {
+    checkLargeProgram("14_loop_64_iterations.glsl");
+}
 TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe]") {
     checkZeroVariance("yb18");
 }
 TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe]") {
     checkZeroVariance("dorn");
 }
-// One test per li20 kernel, so that ctest runs them side by side (each takes about 40 s).
+// One test per li20 kernel, so that ctest runs them side by side.
 TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
     checkZeroVariance("li20");
 }
