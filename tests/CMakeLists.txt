@@ -45,7 +45,7 @@ catch_discover_tests(blc_numeric_tests TEST_SPEC "~[large]" PROPERTIES ENVIRONME
 # run without it (GALLIVM_PERF=nopt: 40 s instead of 245).
 catch_discover_tests(blc_numeric_tests TEST_SPEC "[large]"
                      PROPERTIES ENVIRONMENT "BLC_VALIDATION=1"
-                                ENVIRONMENT_MODIFICATION "GALLIVM_PERF=set:nopt")
+                                ENVIRONMENT_MODIFICATION "GALLIVM_PERF=set:nopt" COST 50)
 
 # Rejected corpus: each file states the exit code and the exact first diagnostic line.
 file(GLOB rejected CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/rejected/*.glsl)
@@ -84,4 +84,6 @@ endif()
 if(CLANG_TIDY)
   file(GLOB_RECURSE tidy_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.cpp)
   add_test(NAME lint.clang-tidy COMMAND ${CLANG_TIDY} -p ${PROJECT_BINARY_DIR} --quiet ${tidy_sources})
+  # The longest test: started first where ctest has no timings of its own yet (a clean clone).
+  set_tests_properties(lint.clang-tidy PROPERTIES COST 200)
 endif()
