@@ -97,6 +97,50 @@ std::string escapeHtml(const std::string& text) {
     return out;
 }
 
+std::string sceneAnchor(const std::string& scene) { return "scene-" + escapeHtml(scene); }
+
+// The top of the page: each variant's verdict over the suite (as results.md's first table), then
+// per scene, linked to its section, its most accurate variant, its best against supersampling
+// at equal time, and every variant worse than the unfiltered shader.
+void htmlSummary(std::ostream& out, const std::vector<SceneResult>& scenes) {
+    out << "<h2>Summary</h2>\n<table><tr><th>variant</th><th>scenes</th><th>error ratio of "
+           "supersampling at equal time (geometric mean)</th><th>speed-up at equal error "
+           "(median)</th><th>on the Pareto front</th><th>no worse than the original</th></tr>\n";
+    for (const Summary& s : summarize(scenes))
+        out << "<tr><td>" << escapeHtml(s.method) << "</td><td>" << s.scenes << "</td><td>"
+            << format("%.2f", geometricMean(s.errorRatios)) << "</td><td>"
+            << format("%.2fx", median(s.speedups)) << "</td><td>" << s.onFront << " of " << s.scenes
+            << "</td><td>" << s.noWorse << " of " << s.scenes << "</td></tr>\n";
+    out << "</table>\n<table><tr><th>scene</th><th>most accurate variant (error)</th><th>best "
+           "at equal time (supersampling's error over its)</th><th>worse than the "
+           "original</th></tr>\n";
+    for (const SceneResult& scene : scenes) {
+        const VariantComparison* accurate = nullptr;
+        const VariantComparison* atEqualTime = nullptr;
+        std::string worse;
+        for (const VariantComparison& v : scene.variants) {
+            const MethodResult& m = scene.methods[v.method];
+            if (accurate == nullptr || m.rms8 < scene.methods[accurate->method].rms8) accurate = &v;
+            if (atEqualTime == nullptr ||
+                v.equalTime.errorRatio > atEqualTime->equalTime.errorRatio)
+                atEqualTime = &v;
+            if (errorOverOriginal(scene, m) > 1.0) worse += (worse.empty() ? "" : ", ") + m.method;
+        }
+        out << "<tr><td><a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
+            << "</a></td>";
+        if (accurate == nullptr) {
+            out << "<td></td><td></td><td></td></tr>\n";
+            continue;
+        }
+        const MethodResult& best = scene.methods[accurate->method];
+        out << "<td>" << escapeHtml(best.method) << " (" << format("%.4f", best.rms8)
+            << ")</td><td>" << escapeHtml(scene.methods[atEqualTime->method].method) << " ("
+            << format("%.2f", atEqualTime->equalTime.errorRatio) << ")</td><td>"
+            << (worse.empty() ? "none" : escapeHtml(worse)) << "</td></tr>\n";
+    }
+    out << "</table>\n";
+}
+
 }  // namespace
 
 void compare(SceneResult& scene) {
@@ -205,8 +249,10 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
         << " &times; " << settings.height << " pixels, &sigma; = " << settings.sigma
         << " px; error rms_8bit against " << settings.groundTruthSamples
         << "-sample ground truth; times relative to the original in the same run.</p>\n";
+    htmlSummary(out, scenes);
     for (const SceneResult& scene : scenes) {
-        out << "<h2>" << escapeHtml(scene.name) << "</h2>\n";
+        out << "<h2 id=\"" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
+            << "</h2>\n";
         auto figure = [&](const std::string& image, const std::string& caption) {
             out << "<figure><img src=\"" << escapeHtml(image) << "\" alt=\"" << escapeHtml(caption)
                 << "\" width=\"" << zoom * settings.width << "\" height=\""

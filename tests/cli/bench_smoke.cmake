@@ -1,8 +1,8 @@
 # A small blc bench run (two checkerboard scenes, a tiny image, few samples, two rule sets and a
 # variant file for a line of their pattern): the report's files are written
 # and well formed. results.csv has its header and one row of 16 fields per scene and method;
-# every image index.html shows exists, at a whole multiple of its size; index.html has a plot per
-# scene; results.md starts with
+# every image index.html shows exists, at a whole multiple of its size; index.html starts with a
+# summary linked to its scenes and has a plot per scene; results.md starts with
 # the summary table, which the command also prints.
 cmake_minimum_required(VERSION 3.25)  # lists keep their empty elements (CMP0007)
 set(dir ${OUT_DIR}/bench)
@@ -117,6 +117,10 @@ string(REGEX MATCHALL "<svg " plots "${html}")
 list(LENGTH plots plotCount)
 if(NOT plotCount EQUAL 2)
   message(FATAL_ERROR "index.html has ${plotCount} plots, not 2")
+endif()
+# The summary first: a verdict row per variant, then a row per scene linking to its section.
+if(NOT html MATCHES "<h2>Summary</h2>.*<tr><td>blc</td><td>2</td>.*<tr><td>yb18</td><td>2</td>.*<tr><td><a href=\"#scene-checkerboard_none\">.*<a href=\"#scene-checkerboard_ripples\">.*<h2 id=\"scene-checkerboard_none\">.*<h2 id=\"scene-checkerboard_ripples\">")
+  message(FATAL_ERROR "index.html has no summary of both variants linked to both scenes")
 endif()
 string(REGEX MATCHALL "src=\"[^\"]+\"" images "${html}")
 list(LENGTH images imageCount)
