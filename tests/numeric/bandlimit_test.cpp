@@ -353,8 +353,8 @@ TEST_CASE("a product of bounded values keeps moments that a distribution on its 
           "[lavapipe]") {
     // z = clamp(x, -4, 4) is exact; z * z has range [0, 16], so Var <= E (16 - E) (Bhatia and
     // Davis) for every distribution of z. The Gaussian square rule's 4 m^2 v + 2 v^2 of z's
-    // exact moments is ~480 at v = 1e4, over a hundred times the truth (~3.7): the bound cuts it
-    // to ~8, about twice the truth. Where z is near-Gaussian (small v) the rule stays exact.
+    // exact moments is 490 at v = 1e4, over a hundred times the truth (4.2): the bound cuts it
+    // to 5.3. Where z is near-Gaussian (small v) the rule stays exact.
     const auto f = [](double x) { return std::pow(std::clamp(x, -4.0, 4.0), 2); };
     const std::vector<std::pair<double, double>> points = {
         {0.3, 1e-2}, {-1.0, 1e-2}, {0.0, 1e2}, {1.0, 1e2}, {3.7, 1e2}, {0.0, 1e4}, {3.7, 1e4}};
