@@ -5,6 +5,7 @@
 #include "blc/output_file.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 namespace blc::bench {
@@ -74,6 +75,20 @@ Status createReportDir(const std::string& dir, const DiagnosticConsumer& diagnos
 
 namespace {
 
+// The error at which a scene's heat maps turn white: four times the most accurate method's
+// rms_8bit, so that its errors show and the others' stand out, rounded up to 1, 2 or 5 times a
+// power of ten; at most 1 (an error of the whole range).
+double heatmapScale(const std::vector<MethodResult>& methods) {
+    double best = 1.0;
+    for (const MethodResult& m : methods)
+        if (m.rms8 > 0.0) best = std::min(best, m.rms8);
+    const double target = 4.0 * best;
+    const double decade = std::pow(10.0, std::floor(std::log10(target)));
+    for (const double step : {1.0, 2.0, 5.0})
+        if (step * decade >= target) return std::min(step * decade, 1.0);
+    return std::min(10.0 * decade, 1.0);
+}
+
 class Scenes {
 public:
     Scenes(const BenchRun& run, std::vector<Method> methods, Evaluator& evaluator,
@@ -113,14 +128,22 @@ public:
         if (!writeImage((dir / "groundtruth.png").string(), truth.image, diagnostics_))
             return Status::UsageOrIo;
 
+        std::vector<Image> images;
         for (const Method& method : methods_) {
             progress(method.name);
             bench::MethodResult m;
-            if (const Status s = measureMethod(method, shader, name, inputs, truth.image, &m);
+            images.emplace_back();
+            if (const Status s =
+                    measureMethod(method, shader, name, inputs, truth.image, &m, &images.back());
                 s != Status::Ok)
                 return s;
             out->methods.push_back(m);
         }
+        out->heatmapScale = heatmapScale(out->methods);
+        for (std::size_t i = 0; i < images.size(); ++i)
+            if (!writeImage((report / out->methods[i].heatmap).string(),
+                            errorHeatmap(images[i], truth.image, out->heatmapScale), diagnostics_))
+                return Status::UsageOrIo;
         for (bench::MethodResult& m : out->methods)
             m.timeRatio = m.frameSeconds / out->methods.front().frameSeconds;
         bench::compare(*out);
@@ -132,7 +155,8 @@ public:
 
 private:
     Status measureMethod(const Method& method, const std::string& shader, const std::string& name,
-                         const std::vector<float>& inputs, const Image& truth, MethodResult* m) {
+                         const std::vector<float>& inputs, const Image& truth, MethodResult* m,
+                         Image* image) {
         CompileOptions o = run_.options;
         o.kernel = method.kernel;
         Variant rules = method.rules;
@@ -153,8 +177,8 @@ private:
         e.timedRuns = kTimedRuns;
         const Evaluation run = evaluator_.evaluate(kernel, inputs, e, diagnostics_);
         if (run.status != Status::Ok) return run.status;
-        const Image image = resultImage(run.values, kernel, run_.width, run_.height);
-        const std::optional<ImageDifference> d = compareImages(image, truth, diagnostics_);
+        *image = resultImage(run.values, kernel, run_.width, run_.height);
+        const std::optional<ImageDifference> d = compareImages(*image, truth, diagnostics_);
         if (!d) return Status::Internal;
         m->method = method.name;
         m->spp = method.spp;
@@ -166,11 +190,8 @@ private:
         m->image = name + "/" + fileName(method.name) + ".png";
         m->heatmap = name + "/" + fileName(method.name) + "_error.png";
         const std::filesystem::path report(run_.reportDir);
-        if (!writeImage((report / m->image).string(), image, diagnostics_) ||
-            !writeImage((report / m->heatmap).string(), errorHeatmap(image, truth, 0.25),
-                        diagnostics_))
-            return Status::UsageOrIo;
-        return Status::Ok;
+        return writeImage((report / m->image).string(), *image, diagnostics_) ? Status::Ok
+                                                                              : Status::UsageOrIo;
     }
 
     const BenchRun& run_;

@@ -276,7 +276,8 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
                "ground truth (standard error " + format("%.4f", scene.groundTruthError) + ")");
         out << "</div>\n<div>";
         for (const std::size_t i : shown)
-            figure(scene.methods[i].heatmap, scene.methods[i].method + " error (white = 0.25)");
+            figure(scene.methods[i].heatmap, scene.methods[i].method + " error (white = " +
+                                                 format("%g", scene.heatmapScale) + ")");
         out << "</div>\n"
             << errorTimePlot(scene) << "\n<table><tr><th>method</th><th>rms_8bit"
             << "</th><th>PSNR</th><th>time</th><th>compile</th><th>Pareto</th></tr>\n";

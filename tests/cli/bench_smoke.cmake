@@ -122,6 +122,31 @@ endif()
 if(NOT html MATCHES "<h2>Summary</h2>.*<tr><td>blc</td><td>2</td>.*<tr><td>yb18</td><td>2</td>.*<tr><td><a href=\"#scene-checkerboard_none\">.*<a href=\"#scene-checkerboard_ripples\">.*<h2 id=\"scene-checkerboard_none\">.*<h2 id=\"scene-checkerboard_ripples\">")
   message(FATAL_ERROR "index.html has no summary of both variants linked to both scenes")
 endif()
+# Each scene's heat maps turn white at one error: four times its most accurate method's
+# rms_8bit (results.csv), rounded up to 1, 2 or 5 times a power of ten.
+foreach(scene checkerboard_none checkerboard_ripples)
+  string(REGEX MATCH "<h2 id=\"scene-${scene}\">.*" section "${html}")
+  string(FIND "${section}" "<svg" plotAt)
+  string(SUBSTRING "${section}" 0 ${plotAt} section)
+  string(REGEX MATCHALL "error \\(white = [0-9.e-]+\\)" captions "${section}")
+  list(REMOVE_DUPLICATES captions)
+  list(LENGTH captions kinds)
+  if(NOT kinds EQUAL 1)
+    message(FATAL_ERROR "${scene}: heat maps at more than one scale, or none: ${captions}")
+  endif()
+  string(REGEX REPLACE ".*= ([0-9.e-]+).*" "\\1" scale "${captions}")
+  execute_process(COMMAND awk -F, -v scene=${scene} -v scale=${scale} [=[
+    $1 == scene && (best == "" || $5 < best) { best = $5 }
+    END {
+      t = 4 * best; d = 10 ^ int(log(t) / log(10) - (t < 1 ? 1 : 0)); want = 10 * d
+      if (5 * d >= t) want = 5 * d; if (2 * d >= t) want = 2 * d; if (d >= t) want = d
+      if (want > 1) want = 1
+      exit !((scale - want) ^ 2 < (1e-6 * want) ^ 2)
+    }]=] ${dir}/results.csv RESULT_VARIABLE bad)
+  if(bad)
+    message(FATAL_ERROR "${scene}: heat maps white at ${scale}, not four times the best rms_8bit rounded up")
+  endif()
+endforeach()
 string(REGEX MATCHALL "src=\"[^\"]+\"" images "${html}")
 list(LENGTH images imageCount)
 if(imageCount LESS 10)
