@@ -97,20 +97,44 @@ std::string escapeHtml(const std::string& text) {
     return out;
 }
 
+std::string join(const std::vector<std::string>& parts, const std::string& separator) {
+    std::string out;
+    for (std::size_t i = 0; i < parts.size(); ++i) out += (i == 0 ? "" : separator) + parts[i];
+    return out;
+}
+
+// The suite's verdict per variant, in results.md and at the top of index.html.
+const std::vector<std::string> kVerdictHeader = {
+    "variant",
+    "scenes",
+    "error ratio of supersampling at equal time (geometric mean)",
+    "speed-up at equal error (median)",
+    "on the Pareto front",
+    "no worse than the original"};
+
+std::vector<std::string> verdictCells(const Summary& s) {
+    const std::string of = " of " + std::to_string(s.scenes);
+    return {s.method,
+            std::to_string(s.scenes),
+            format("%.2f", geometricMean(s.errorRatios)),
+            format("%.2fx", median(s.speedups)),
+            std::to_string(s.onFront) + of,
+            std::to_string(s.noWorse) + of};
+}
+
 std::string sceneAnchor(const std::string& scene) { return "scene-" + escapeHtml(scene); }
 
 // The top of the page: each variant's verdict over the suite (as results.md's first table), then
 // per scene, linked to its section, its most accurate variant, its best against supersampling
 // at equal time, and every variant worse than the unfiltered shader.
 void htmlSummary(std::ostream& out, const std::vector<SceneResult>& scenes) {
-    out << "<h2>Summary</h2>\n<table><tr><th>variant</th><th>scenes</th><th>error ratio of "
-           "supersampling at equal time (geometric mean)</th><th>speed-up at equal error "
-           "(median)</th><th>on the Pareto front</th><th>no worse than the original</th></tr>\n";
-    for (const Summary& s : summarize(scenes))
-        out << "<tr><td>" << escapeHtml(s.method) << "</td><td>" << s.scenes << "</td><td>"
-            << format("%.2f", geometricMean(s.errorRatios)) << "</td><td>"
-            << format("%.2fx", median(s.speedups)) << "</td><td>" << s.onFront << " of " << s.scenes
-            << "</td><td>" << s.noWorse << " of " << s.scenes << "</td></tr>\n";
+    out << "<h2>Summary</h2>\n<table><tr><th>" << join(kVerdictHeader, "</th><th>")
+        << "</th></tr>\n";
+    for (const Summary& s : summarize(scenes)) {
+        std::vector<std::string> cells = verdictCells(s);
+        for (std::string& c : cells) c = escapeHtml(c);
+        out << "<tr><td>" << join(cells, "</td><td>") << "</td></tr>\n";
+    }
     out << "</table>\n<table><tr><th>scene</th><th>most accurate variant (error)</th><th>best "
            "at equal time (supersampling's error over its)</th><th>worse than the "
            "original</th></tr>\n";
@@ -200,14 +224,9 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
         << settings.height << " pixels, sigma " << settings.sigma << " px, error rms_8bit against "
         << settings.groundTruthSamples
         << "-sample ground truth, times relative to the original in the same run.\n\n";
-    out << "| variant | scenes | error ratio of supersampling at equal time (geometric mean) | "
-           "speed-up at equal error (median) | on the Pareto front | no worse than the original "
-           "|\n|---|---|---|---|---|---|\n";
+    out << "| " << join(kVerdictHeader, " | ") << " |\n|---|---|---|---|---|---|\n";
     for (const Summary& s : summarize(scenes))
-        out << "| " << s.method << " | " << s.scenes << " | "
-            << format("%.2f", geometricMean(s.errorRatios)) << " | "
-            << format("%.2fx", median(s.speedups)) << " | " << s.onFront << " of " << s.scenes
-            << " | " << s.noWorse << " of " << s.scenes << " |\n";
+        out << "| " << join(verdictCells(s), " | ") << " |\n";
     out << "\n| scene | variant | error | time | supersampling at equal time | its error | "
            "spp for equal error | speed-up | error over the original's | ground truth's standard "
            "error |\n|---|---|---|---|---|---|---|---|---|---|\n";
