@@ -141,14 +141,14 @@ void htmlSummary(std::ostream& out, const std::vector<SceneResult>& scenes) {
     for (const SceneResult& scene : scenes) {
         const VariantComparison* accurate = nullptr;
         const VariantComparison* atEqualTime = nullptr;
-        std::string worse;
+        std::vector<std::string> worse;
         for (const VariantComparison& v : scene.variants) {
             const MethodResult& m = scene.methods[v.method];
             if (accurate == nullptr || m.rms8 < scene.methods[accurate->method].rms8) accurate = &v;
             if (atEqualTime == nullptr ||
                 v.equalTime.errorRatio > atEqualTime->equalTime.errorRatio)
                 atEqualTime = &v;
-            if (errorOverOriginal(scene, m) > 1.0) worse += (worse.empty() ? "" : ", ") + m.method;
+            if (errorOverOriginal(scene, m) > 1.0) worse.push_back(m.method);
         }
         out << "<tr><td><a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
             << "</a></td>";
@@ -160,7 +160,7 @@ void htmlSummary(std::ostream& out, const std::vector<SceneResult>& scenes) {
         out << "<td>" << escapeHtml(best.method) << " (" << format("%.4f", best.rms8)
             << ")</td><td>" << escapeHtml(scene.methods[atEqualTime->method].method) << " ("
             << format("%.2f", atEqualTime->equalTime.errorRatio) << ")</td><td>"
-            << (worse.empty() ? "none" : escapeHtml(worse)) << "</td></tr>\n";
+            << (worse.empty() ? "none" : escapeHtml(join(worse, ", "))) << "</td></tr>\n";
     }
     out << "</table>\n";
 }
