@@ -1240,6 +1240,46 @@ vec3 blc_fract_linear(float m, float v) {
     vec3 t = blc_fract_terms(m, v);
     return vec3(blc_from_second_moment(t.x, t.y, v), 1.0 - t.z);
 }
+// fract X for X of mean m and variance v on its range [a, b], through Rule #1's renormalised
+// box: the Gaussian on the whole line would spread X over periods it never reaches.
+// fract(1.7 q + 0.13) for a uniform q lives on [0.13, 1.83] and comes out twice as dense on
+// [0.13, 0.83) as elsewhere; the whole line's Gaussian of the same moments gives a uniform fract
+// instead. The box rather than the truncated Gaussian (three times dearer in a loop of them):
+// such values are nearly uniform on their range, as an iterated fract is (docs/rules.md §6).
+// Its averages by the antiderivatives of fract t, fract(t)^2 and t fract t: with n = floor t and
+// f = fract t, n/2 + f^2/2, n/3 + f^3/3 and n/3 + n (n - 1)/4 + f^3/3 + n f^2/2; beta =
+// Cov(fract X, X) / v under the same box; a box within one period is X - floor(m) exactly,
+// which the antiderivatives' differences would lose to rounding. Bounds beyond 8 standard
+// deviations, or a box over more than 8 periods (where fract is nearly uniform either way): the
+// whole line's rule.
+vec3 blc_box_fract_antiderivatives(float t) {
+    float n = floor(t);
+    float f = t - n;
+    return vec3(0.5 * (n + f * f), (n + f * f * f) / 3.0,
+                n / 3.0 + 0.25 * n * (n - 1.0) + f * f * f / 3.0 + 0.5 * n * f * f);
+}
+vec3 blc_bounded_fract_linear(float m, float v, float a, float b) {
+    if (v == 0.0 || blc_bounds_far(m, v, a, b)) return blc_fract_linear(m, v);
+    m = clamp(m, a, b);
+    vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec3(fract(m), 0.0, 0.0);
+    if (y.x + y.y > 8.0) return blc_fract_linear(m, v);
+    float c = floor(m);
+    if (floor(m - y.x) == c && floor(m + y.y) == c) {  // one period: fract X = X - c exactly
+        float boxVariance = y.x * y.y / 3.0;
+        return vec3(m - c, boxVariance, boxVariance / v);
+    }  // fract X = fract(X - c): the antiderivatives stay near 0
+    vec3 lower = blc_box_fract_antiderivatives(m - y.x - c);
+    vec3 middle = blc_box_fract_antiderivatives(m - c);
+    vec3 upper = blc_box_fract_antiderivatives(m + y.y - c);
+    float mean = blc_box_average(lower.x, middle.x, upper.x, y);
+    float second = blc_box_average(lower.y, middle.y, upper.y, y);
+    float product = blc_box_average(lower.z, middle.z, upper.z, y);  // E[(X - c) fract X]
+    return vec3(mean, max(second - mean * mean, 0.0), (product - (m - c) * mean) / v);
+}
+vec2 blc_bounded_fract_moments(float m, float v, float a, float b) {
+    return blc_bounded_fract_linear(m, v, a, b).xy;
+}
 vec3 blc_floor_linear(float m, float v) {
     if (v == 0.0 || blc_within_one_interval(m, v)) return vec3(floor(m), 0.0, 0.0);
     vec3 t = blc_fract_terms(m, v);

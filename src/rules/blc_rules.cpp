@@ -467,6 +467,16 @@ constexpr char kAtan[] = "blc_atan_moments";
 constexpr char kGaussianExp[] = "blc_gaussian_exp_moments";
 constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
 constexpr char kBoundedPower[] = "blc_bounded_power_moments";
+constexpr char kBoundedFract[] = "blc_bounded_fract_moments";
+
+// fract of a value whose range has a finite end: Rule #1's renormalised box on that range, where
+// a bound is near enough to matter (an iterated fract(a fract(x) + b)); blc only, li20 composes
+// as published.
+Result fract(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
+    if (context.values == nullptr || context.values->setFor(inst).kind != RuleSet::Kind::Blc)
+        return unary<kFract>(e, inst, ops, context);
+    return onRange(e, inst, ops, context, kBoundedFract, kFract);
+}
 
 // mod(x, y) for a deterministic y: for an integer-valued x (a floor, a sum of floors), over the
 // integers near its mean, each weighted by the normal mass within 1/2 of it; otherwise
@@ -707,7 +717,9 @@ const RuleTables& blcRules() {
               clampedDomain<kGaussianExp, kExp>}},
             {GLSLstd450FAbs, {"folded normal", true, 25, unary<kAbs>}},
             {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
-            {GLSLstd450Fract, {"erf sum or Fourier series", true, 120, unary<kFract>}},
+            {GLSLstd450Fract,
+             {"erf sum or Fourier series, or the renormalised box on a bounded range", false, 150,
+              fract}},
             {GLSLstd450Floor, {"erf sum or Fourier series", true, 120, unary<kFloor>}},
             {GLSLstd450Ceil, {"floor of the negation", true, 120, unary<kCeil>}},
             {GLSLstd450Round, {"floor of x + 1/2", true, 120, unary<kRound>}},

@@ -304,7 +304,7 @@ blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
 blc_cli_test(bench_methods_unknown EXIT 1 ARGS bench shaders/default.glsl --methods blc,foo -o ${cli_out}/b
   LINES 1 STDERR "option '--methods' takes rule sets")
 blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.glsl --report
-  STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series' of blc \\(exact, cost 120\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
+  STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
 # A sum of 30,000 terms: glslang's recursive walk of it overflowed an 8 MiB stack (SIGSEGV, no

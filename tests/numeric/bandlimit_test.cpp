@@ -442,13 +442,16 @@ void checkExtremes(const char* rules) {
         {"return round(x);", -1e30, 1e30},
         {"return exp2(x);", -1e30, 40.0, 40.0},
         {"return log2(x);", 1e-30, 1e30},
-        // The clamped domain: exp and sin of a value bounded on one side, on a single point.
+        // The clamped domain: exp, sin and fract of a value bounded on one side or both, or on a
+        // single point.
         {"return exp(-(x * x));", -1e30, 1e30},
         {"return sin(x * x);", -1e15, 1e15, 1e15},
         {"return exp(clamp(x, 0.5, 0.5));", -1e30, 1e30},
         {"return exp(fract(x) * 30.0);", -1e30, 1e30},
         {"return pow(0.5 + 0.5 * sin(x), 20.0);", -1e30, 1e30},
         {"return pow(clamp(x, 0.0, 1.0), 50.0);", -1e30, 1e30},
+        {"return fract(1.7 * fract(x) + 0.13);", -1e30, 1e30},
+        {"return fract(1.5 * sin(x) + 0.9);", -1e30, 1e30},
     };
     const std::vector<double> means = {-1e30, -1e4, -1.0,       -1e-6,      0.0, 1e-30, 1e-6,
                                        0.5,   1.0,  1.0 - 1e-6, 1.0 + 1e-6, 1e4, 1e30};

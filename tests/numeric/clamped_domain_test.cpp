@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -34,13 +35,12 @@ std::vector<float> means(const std::string& glsl, const char* rules, const std::
 // on each side of m whose masses put the mean at m, `down` wherever the variance is v, found by
 // bisection on the variance (each piece's average by box quadrature), but no further than `room`.
 double renormalisedBox(const std::function<double(double)>& g, double m, double v, double up,
-                       double room) {
+                       double room, const test::Breaks& breaks = test::none) {
     auto moment = [&](double down, const std::function<double(double)>& h) {
         const double left = up / (down + up);  // the mass left of m; the mean is then m
         // A piece [c - w, c + w] is the box of variance w^2 / 3 about c.
         auto average = [&](double a, double b) {
-            return test::boxQuadrature(h, 0.5 * (a + b), (b - a) * (b - a) / 12.0, test::none)
-                .first;
+            return test::boxQuadrature(h, 0.5 * (a + b), (b - a) * (b - a) / 12.0, breaks).first;
         };
         return left * average(m - down, m) + (1.0 - left) * average(m, m + up);
     };
@@ -50,6 +50,43 @@ double renormalisedBox(const std::function<double(double)>& g, double m, double 
     while (hi - lo > 1e-12 * room)
         (moment(0.5 * (lo + hi), square) < v ? lo : hi) = 0.5 * (lo + hi);
     return moment(hi, g);
+}
+
+// N(mu, s^2) truncated to [a, b], its expectations by the midpoint rule on 20000 points.
+struct TruncatedGaussian {
+    double a, b, mu, s;
+    double expect(const std::function<double(double)>& f) const {
+        double mass = 0.0;
+        double sum = 0.0;
+        for (int k = 0; k < 20000; ++k) {
+            const double t = a + (b - a) * (k + 0.5) / 20000.0;
+            const double w = std::exp(-0.5 * (t - mu) * (t - mu) / (s * s));
+            mass += w;
+            sum += w * f(t);
+        }
+        return sum / mass;
+    }
+};
+
+// The truncation to [a, b] of mean m and variance v, by 2000 steps of moment matching in double
+// (mu moved by the mean's miss, s^2 scaled by the variance's ratio).
+TruncatedGaussian truncatedFit(double m, double v, double a, double b) {
+    TruncatedGaussian g{a, b, m, std::sqrt(v)};
+    for (int step = 0; step < 2000; ++step) {
+        const double mean = g.expect([](double t) { return t; });
+        const double var = g.expect([mean](double t) { return (t - mean) * (t - mean); });
+        g.mu += m - mean;
+        g.s *= std::sqrt(v / var);
+    }
+    return g;
+}
+
+// The moments of 0.5 + 0.5 sin(X) for X ~ N(m, v), from sin's closed forms E sin X = sin(m)
+// e^(-v/2), E sin^2 X = (1 - cos(2m) e^(-2v)) / 2.
+std::pair<double, double> halfSineMoments(double m, double v) {
+    const double mean = std::sin(m) * std::exp(-0.5 * v);
+    const double second = 0.5 * (1.0 - std::cos(2.0 * m) * std::exp(-2.0 * v));
+    return {0.5 + 0.5 * mean, 0.25 * (second - mean * mean)};
 }
 
 }  // namespace
@@ -308,43 +345,16 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
     // on the whole line, printed beside, integrates x^20 past 1). The points are where a truncated
     // Gaussian has b's moments ((1 - m)^2 > v near the upper bound).
     const std::vector<std::pair<double, double>> points = {{0.8, 0.05}, {1.0, 0.02}, {0.3, 0.1}};
-    // b's moments from sin's closed form: E sin X = sin(m) e^(-v/2), E sin^2 X = (1 - cos(2m)
-    // e^(-2v)) / 2.
     std::vector<std::pair<double, double>> base;
-    for (const auto& [m, v] : points) {
-        const double mean = std::sin(m) * std::exp(-0.5 * v);
-        const double second = 0.5 * (1.0 - std::cos(2.0 * m) * std::exp(-2.0 * v));
-        base.emplace_back(0.5 + 0.5 * mean, 0.25 * (second - mean * mean));
-    }
+    for (const auto& [m, v] : points) base.push_back(halfSineMoments(m, v));
     const std::string glsl = "return pow(0.5 + 0.5 * sin(x), 20.0);";
     const auto bounded = test::moments(glsl, "blc", points);
     const auto whole = test::moments(glsl, "yb18", points);
-    auto truncated = [](double mu, double s, auto&& f) {  // E[f(X)], X ~ N(mu, s^2) on [0, 1]
-        double mass = 0.0;
-        double sum = 0.0;
-        for (int k = 0; k < 20000; ++k) {
-            const double t = (k + 0.5) / 20000.0;
-            const double w = std::exp(-0.5 * (t - mu) * (t - mu) / (s * s));
-            mass += w;
-            sum += w * f(t);
-        }
-        return sum / mass;
-    };
     for (std::size_t i = 0; i < points.size(); ++i) {
         const double m = base[i].first;
         const double v = base[i].second;
-        double mu = m;
-        double s2 = v;
-        for (int step = 0; step < 2000; ++step) {
-            const double s = std::sqrt(s2);
-            const double mean = truncated(mu, s, [](double t) { return t; });
-            const double var =
-                truncated(mu, s, [mean](double t) { return (t - mean) * (t - mean); });
-            mu += m - mean;
-            s2 *= v / var;
-        }
-        const double s = std::sqrt(s2);
-        const double expected = truncated(mu, s, [](double t) { return std::pow(t, 20.0); });
+        const double expected =
+            truncatedFit(m, v, 0.0, 1.0).expect([](double t) { return std::pow(t, 20.0); });
         INFO("b's moments " << m << ", " << v << ": expected " << expected << ", whole line "
                             << whole[i].first);
         CHECK(bounded[i].first == Approx(expected).epsilon(2e-3).margin(1e-5));
@@ -356,11 +366,7 @@ TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range
     std::vector<std::pair<double, double>> boxPoints = points;
     boxPoints.emplace_back(1.5, 0.2);
     std::vector<std::pair<double, double>> boxBase = base;
-    {
-        const double mean = std::sin(1.5) * std::exp(-0.1);
-        const double second = 0.5 * (1.0 - std::cos(3.0) * std::exp(-0.4));
-        boxBase.emplace_back(0.5 + 0.5 * mean, 0.25 * (second - mean * mean));
-    }
+    boxBase.push_back(halfSineMoments(1.5, 0.2));
     const auto boxed = test::moments(glsl, "li20:box", boxPoints);
     const auto fallback = test::moments(glsl, "blc", {boxPoints.back()});
     for (std::size_t i = 0; i < boxPoints.size(); ++i) {
@@ -397,5 +403,80 @@ TEST_CASE("exp of a value bounded above with a wide spread sees its bound", "[la
             CHECK(std::abs(got[i].first - mean) <= 1e-3);
             CHECK(got[i].second <= 0.1);
         }
+    }
+}
+
+TEST_CASE("fract of a bounded value takes the renormalised box on its range", "[lavapipe]") {
+    // y = 1.5 (0.5 + 0.5 sin x) + 0.9 lives on [0.9, 2.4]: fract(y) is integrated against the
+    // renormalised box of docs/rules.md §5 of y's moments (sin's closed forms) on that range, at
+    // points where y's spread crosses 1 or 2, one where the box is cut at the upper bound
+    // (x at 0.8) and one at the lower (x at -1.5). The slope goes through x * fract(y):
+    // Cov(x, fract y) = beta Cov(x, y), with Cov(x, y) = 0.75 E[cos X] v (Stein) and
+    // beta = Cov(fract Y, Y) / Var Y under the same box. The reference finds the box's lower
+    // side by bisection on its variance and averages by quadrature in double; the rule uses
+    // closed forms in float on a range the analysis widens by a few ulp: 2e-5 of each.
+    const std::vector<std::pair<double, double>> points = {
+        {0.8, 0.05}, {0.3, 0.1}, {-0.4, 0.3}, {-1.5, 0.2}};
+    const std::string y = "float y = 1.5 * (0.5 + 0.5 * sin(x)) + 0.9; ";
+    const auto got = test::moments(y + "return fract(y);", "blc", points);
+    const auto product = test::moments(y + "return x * fract(y);", "blc", points);
+    auto fract = [](double t) { return t - std::floor(t); };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [x, vx] = points[i];
+        const auto [half, halfVariance] = halfSineMoments(x, vx);
+        const double m = 1.5 * half + 0.9;
+        const double v = 2.25 * halfVariance;
+        // The box of half-width sqrt(3 v), or cut at a nearer bound and widened on the far side.
+        const double width = std::sqrt(3.0 * v);
+        const double up = 2.4 - m < width ? 2.4 - m : m - 0.9 < width ? 3.0 * v / (m - 0.9) : width;
+        auto expect = [&](const std::function<double(double)>& f) {
+            return renormalisedBox(f, m, v, up, m - 0.9, test::integers);
+        };
+        const double mean = expect(fract);
+        const double variance = expect([&](double t) { return fract(t) * fract(t); }) - mean * mean;
+        const double beta = expect([&](double t) { return (t - m) * fract(t); }) / v;
+        const double crossCovariance = beta * 0.75 * std::cos(x) * std::exp(-0.5 * vx) * vx;
+        INFO("x at " << x << ", v = " << vx << " (y: " << m << ", " << v << "): fract "
+                     << got[i].first << ", " << got[i].second << " vs " << mean << ", " << variance
+                     << "; Cov(x, fract y) " << product[i].first - x * got[i].first << " vs "
+                     << crossCovariance);
+        CHECK(std::abs(got[i].first - mean) <= 2e-5);
+        CHECK(std::abs(got[i].second - variance) <= 2e-5);
+        CHECK(std::abs(product[i].first - x * got[i].first - crossCovariance) <= 2e-5);
+    }
+}
+
+TEST_CASE("an iterated fract keeps the range of its previous step", "[lavapipe]") {
+    // fract(1.7 fract(x) + 0.13) at a spread of many periods of x: fract(x) is uniform on [0, 1),
+    // and the result is twice as dense on [0.13, 0.83) as elsewhere: mean 0.4918 and variance
+    // 0.0659, where the whole line's Gaussian of 1.7 fract(x) + 0.13's moments gives a uniform
+    // fract, variance 1/12 (li20's rule). On [0.13, 1.83] the box of those moments is the
+    // uniform law but for fract(x)'s departure from it (e^(-2 pi^2 v), 0.7% at v = 1/4): within
+    // 1% of the standard deviation and 3% of the variance of quadrature of the composite.
+    const std::vector<std::pair<double, double>> points = {{100.3, 0.25}, {-7.6, 1.0}};
+    const std::string glsl = "return fract(1.7 * fract(x) + 0.13);";
+    const auto bounded = test::moments(glsl, "blc", points);
+    const auto whole = test::moments(glsl, "li20", points);
+    const double jump = 0.87 / 1.7;  // where 1.7 fract(x) + 0.13 reaches 1
+    auto breaks = [jump](double lo, double hi) {
+        std::vector<double> at = test::integers(lo, hi);
+        for (double k = std::floor(lo); k <= hi; k += 1.0) at.push_back(k + jump);
+        std::sort(at.begin(), at.end());
+        return at;
+    };
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const auto [mean, variance] = test::quadrature(
+            [](double x) {
+                const double f = 1.7 * (x - std::floor(x)) + 0.13;
+                return f - std::floor(f);
+            },
+            m, std::sqrt(v), breaks);
+        INFO("m = " << m << ", v = " << v << ": " << bounded[i].first << ", " << bounded[i].second
+                    << " vs " << mean << ", " << variance << " (the whole line: " << whole[i].first
+                    << ", " << whole[i].second << ")");
+        CHECK(std::abs(bounded[i].first - mean) <= 0.01 * std::sqrt(variance));
+        CHECK(std::abs(bounded[i].second - variance) <= 0.03 * variance);
+        CHECK(std::abs(whole[i].second - variance) > 0.2 * variance);
     }
 }
