@@ -926,10 +926,20 @@ vec2 blc_mode_square_moments(float m, float v) {
 
 // mod(K, c) for an integer-valued K of mean m and variance v: K taken as the normal N(m, v)
 // discretized, P(K = k) proportional to its mass within 1/2 of k, over the integers within 8
-// standard deviations (at most 33 of them; wider, the Gaussian fract of K / c is used).
+// standard deviations (at most 33 of them). Wider, for a whole c >= 1, through X = K + 1/2 + U
+// with U uniform on [-1/2, 1/2), nearly N(m + 1/2, v + 1/12): mod(K, c) = c fract(X / c) -
+// fract(X) exactly, so E = c E[fract(X / c)] - E[fract X], and with fract X independent of
+// mod(K, c), Var = c^2 Var fract(X / c) - Var fract X (uniform residues: (c^2 - 1) / 12). For any
+// other c the Gaussian c fract(K / c), which takes K for continuous.
 vec2 blc_integer_mod_moments(float m, float v, float c) {
     if (v == 0.0) return vec2(mod(m, c), 0.0);
     float s = sqrt(v);
+    if (s > 2.0 && c >= 1.0 && floor(c) == c) {
+        float widened = v + 1.0 / 12.0;
+        vec2 periods = blc_fract_moments((m + 0.5) / c, widened / (c * c));
+        vec2 within = blc_fract_moments(m + 0.5, widened);
+        return vec2(c * periods.x - within.x, max(c * c * periods.y - within.y, 0.0));
+    }
     if (s > 2.0) {
         vec2 f = blc_fract_moments(m / c, v / (c * c));
         return vec2(c * f.x, c * c * f.y);

@@ -338,6 +338,50 @@ TEST_CASE("mod of a sum of floors goes over the integers", "[lavapipe]") {
     }
 }
 
+TEST_CASE("mod of a widely spread integer goes over its residues", "[lavapipe]") {
+    // K = floor(x) + floor(y) spread over more than 2 integers (s > 2): mod(K, c) for a whole c
+    // is c fract(X / c) - fract(X) with X = K + 1/2 + U (docs/rules.md §6), where X is taken as
+    // Gaussian. The reference is K's exact law, the convolution of the cells' normal masses, in
+    // double. The residues' law is uniform but for e^(-2 pi^2 s^2 / c^2) at these spreads, under
+    // 1e-6 for c = 2 and 3 (1e-4: float rounding); for c = 10 it is not (up to 0.2), and the
+    // Gaussian X carries its shape to within 1e-3 of the mean and 5e-3 of the variance. Before,
+    // K was taken as continuous: the parity's mean was 1, not 1/2.
+    auto normalMass = [](double lo, double hi, double m, double s) {
+        return 0.5 * (std::erfc((lo - m) / (s * std::numbers::sqrt2)) -
+                      std::erfc((hi - m) / (s * std::numbers::sqrt2)));
+    };
+    for (const double c : {2.0, 3.0, 10.0}) {
+        const std::string source = "float shade(vec2 p) { return mod(floor(p.x) + floor(p.y), " +
+                                   std::to_string(c) + "); }";
+        const CompileResult blc = test::compileSourceOrFail(source, test::bandlimited("blc"));
+        const std::vector<std::array<double, 3>> points = {
+            {100.3, 50.2, 4.0}, {-7.7, 3.1, 9.0}, {0.4, 0.45, 25.0}};
+        std::vector<float> inputs;
+        for (const auto& [x, y, v] : points)
+            inputs.insert(inputs.end(), {static_cast<float>(x), static_cast<float>(y),
+                                         static_cast<float>(v), static_cast<float>(v)});
+        const std::vector<float> values = test::evaluateOrFail(blc, inputs);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [x, y, v] = points[i];
+            const double s = std::sqrt(v);
+            double mean = 0.0;
+            double second = 0.0;
+            for (double j = std::floor(x - 10 * s); j <= x + 10 * s; ++j)
+                for (double k = std::floor(y - 10 * s); k <= y + 10 * s; ++k) {
+                    const double p = normalMass(j, j + 1, x, s) * normalMass(k, k + 1, y, s);
+                    const double r = (j + k) - c * std::floor((j + k) / c);
+                    mean += p * r;
+                    second += p * r * r;
+                }
+            const double variance = second - mean * mean;
+            INFO("c = " << c << ", point " << i << ": " << values[2 * i] << ", "
+                        << values[2 * i + 1] << " vs " << mean << ", " << variance);
+            CHECK(std::abs(values[2 * i] - mean) <= (c < 10.0 ? 1e-4 : 1e-3));
+            CHECK(std::abs(values[2 * i + 1] - variance) <= (c < 10.0 ? 1e-4 : 5e-3));
+        }
+    }
+}
+
 TEST_CASE("pow of a base bounded above takes the truncated Gaussian on its range", "[lavapipe]") {
     // b = 0.5 + 0.5 sin(x) lives on [0, 1]; b^20 is then E[B^20] for B the Gaussian of b's
     // moments (from sin's rule) truncated to [0, 1]. The reference fits that truncated Gaussian
