@@ -65,6 +65,7 @@ blc_layer(blc_rules FOLDERS rules analysis ir numeric
     rules/rule_table.cpp
     rules/rule_helpers.cpp
     rules/linear_part.cpp
+    rules/integer_rules.cpp
     rules/blc_rules.cpp
     rules/first_order_rules.cpp
     rules/yb18_rules.cpp

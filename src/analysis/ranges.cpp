@@ -105,11 +105,14 @@ private:
         if (t == globals_.end()) return 1;
         return t->second->opcode == Op::OpTypeVector ? t->second->operandWord(1) : 1;
     }
-    bool isFloat(Id type) const {
+    bool isFloat(Id type) const { return isOf(type, Op::OpTypeFloat); }
+    bool isInteger(Id type) const { return isOf(type, Op::OpTypeInt); }
+    // A scalar of `scalar`'s kind, or a vector of them.
+    bool isOf(Id type, Op scalar) const {
         const auto t = globals_.find(type);
         if (t == globals_.end()) return false;
-        if (t->second->opcode == Op::OpTypeVector) return isFloat(t->second->operandWord(0));
-        return t->second->opcode == Op::OpTypeFloat;
+        if (t->second->opcode == Op::OpTypeVector) return isOf(t->second->operandWord(0), scalar);
+        return t->second->opcode == scalar;
     }
 
     Range constantRange(const ir::Instruction& g) const {
@@ -165,29 +168,53 @@ private:
     Range rangeOf(const ir::Instruction& inst) const {
         const unsigned n = components(inst.type);
         auto operand = [&](std::size_t i) { return of(inst.operandWord(i), n); };
-        if (!isFloat(inst.type) && inst.opcode != Op::OpSelect &&
+        if (!isFloat(inst.type) && !isInteger(inst.type) && inst.opcode != Op::OpSelect &&
             inst.opcode != Op::OpCompositeExtract && inst.opcode != Op::OpCompositeConstruct)
             return Range(n, kAll);
         switch (inst.opcode) {
+            case Op::OpConvertSToF:
+            case Op::OpConvertUToF: return operand(0);
+            case Op::OpConvertFToS:
+            case Op::OpConvertFToU: {  // truncation, monotone
+                const Range a = operand(0);
+                return perComponent(n, [&](unsigned c) {
+                    const Interval i = at(a, c);
+                    return i.empty() ? i : Interval{std::trunc(i.lo), std::trunc(i.hi)};
+                });
+            }
+            case Op::OpSMod:
+            case Op::OpUMod: {  // of integers: [0, y - 1] for y > 0, [y + 1, 0] for y < 0
+                const Range b = operand(1);
+                return perComponent(n, [&](unsigned c) {
+                    const Interval d = at(b, c);
+                    if (d.lo > 0.0) return Interval{0.0, d.hi - 1.0};
+                    if (d.hi < 0.0) return Interval{d.lo + 1.0, 0.0};
+                    return kAll;
+                });
+            }
+            case Op::OpSNegate:
             case Op::OpFNegate: {
                 const Range a = operand(0);
                 return perComponent(n, [&](unsigned c) { return negate(at(a, c)); });
             }
+            case Op::OpIAdd:
+            case Op::OpISub:
             case Op::OpFAdd:
             case Op::OpFSub: {
                 const Range a = operand(0);
                 const Range b = operand(1);
-                const bool sub = inst.opcode == Op::OpFSub;
+                const bool sub = inst.opcode == Op::OpFSub || inst.opcode == Op::OpISub;
                 return perComponent(n, [&](unsigned c) {
                     return add(at(a, c), sub ? negate(at(b, c)) : at(b, c));
                 });
             }
+            case Op::OpIMul:
             case Op::OpFMul:
             case Op::OpVectorTimesScalar: {
                 const Range a = operand(0);
                 const Range b = of(inst.operandWord(1), 1);
                 const bool same = inst.operandWord(0) == inst.operandWord(1);
-                if (n == 1 && inst.opcode == Op::OpFMul)
+                if (n == 1 && inst.opcode != Op::OpVectorTimesScalar)
                     if (const std::optional<Interval> q =
                             sharedFactor(inst.operandWord(0), inst.operandWord(1)))
                         return {*q};
@@ -519,6 +546,12 @@ std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Fun
                 return i.lo == i.hi && std::isfinite(i.lo) && std::floor(i.lo) == i.lo;
             }))
             integral.insert(id);
+    // Scalars and vectors of integers.
+    std::unordered_set<Id> integerTypes;
+    for (const ir::Instruction& g : module.section(ir::Section::Global))
+        if (g.opcode == Op::OpTypeInt ||
+            (g.opcode == Op::OpTypeVector && integerTypes.count(g.operandWord(0)) != 0))
+            integerTypes.insert(g.result);
     auto all = [&](const ir::Instruction& inst, std::size_t first) {
         for (std::size_t i = first; i < inst.operands.size(); ++i)
             if (inst.operands[i].isId && integral.count(inst.operands[i].value) == 0) return false;
@@ -540,15 +573,27 @@ std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Fun
                 case Op::OpVectorShuffle:
                 case Op::OpCopyObject: is = all(inst, 0); break;
                 case Op::OpSelect: is = all(inst, 1); break;
+                case Op::OpFMod: is = all(inst, 0); break;
                 case Op::OpExtInst:
-                    is = inst.operandWord(1) == GLSLstd450Floor ||
-                         inst.operandWord(1) == GLSLstd450Ceil ||
-                         inst.operandWord(1) == GLSLstd450Round ||
-                         inst.operandWord(1) == GLSLstd450RoundEven ||
-                         inst.operandWord(1) == GLSLstd450Trunc;
+                    switch (inst.operandWord(1)) {
+                        case GLSLstd450Floor:
+                        case GLSLstd450Ceil:
+                        case GLSLstd450Round:
+                        case GLSLstd450RoundEven:
+                        case GLSLstd450Trunc: is = true; break;
+                        case GLSLstd450FAbs:
+                        case GLSLstd450FMin:
+                        case GLSLstd450FMax:
+                        case GLSLstd450NMin:
+                        case GLSLstd450NMax:
+                        case GLSLstd450FClamp:
+                        case GLSLstd450NClamp: is = all(inst, 2); break;
+                        default: break;
+                    }
                     break;
                 default: break;
             }
+            if (integerTypes.count(inst.type) != 0) is = true;
             if (is && inst.result != 0) integral.insert(inst.result);
         }
     return integral;

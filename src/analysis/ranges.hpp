@@ -36,9 +36,10 @@ using Range = std::vector<Interval>;
 std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
                                               const ir::Function& function);
 
-// The float values of `function` that only take integer values (in every component): floor,
-// ceil and round of anything, integers converted, and sums, differences, negations, products
-// and selects of such values and of integral constants.
+// The values of `function` that only take integer values (in every component): those of
+// integer types, floor, ceil and round of anything, integers converted, and sums, differences,
+// negations, products, mods, selects, abs, min, max and clamps of such values and of integral
+// constants.
 std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Function& function);
 
 // The domain an instruction needs of its argument (GLSL.std.450 Sqrt: [0, inf)), if any.

@@ -14,6 +14,7 @@
 #include "ir/kernel_abi.hpp"
 #include "ir/text.hpp"
 #include "rules/emitter.hpp"
+#include "rules/integer_rules.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_table.hpp"
 #include "rules/runtime_library.hpp"
@@ -94,7 +95,11 @@ public:
             } else if (varying.count(inst.result) == 0) {
                 e.keep(inst);
             } else if (inst.opcode == Op::OpAccessChain) {
-                e.keep(inst);
+                ir::Instruction atMeans = inst;  // a varying index as the integer at its mean
+                for (ir::Word& w : atMeans.operands)
+                    if (w.isId) w.value = moments(w.value).mean;
+                asOriginalOperands(e, inst, &atMeans);
+                e.keep(atMeans);
                 const auto delta = varianceDelta_.find(inst.operandWord(0));
                 if (delta != varianceDelta_.end())
                     variancePointers_[inst.result] = offsetChain(e, inst, delta->second);
@@ -243,6 +248,9 @@ private:
             record(inst, &kNoOperandVaries, set);
             return;
         }
+        // Integers derived from varying values are held in floats, as probabilities are.
+        ir::Instruction onFloats = remapped;
+        if (set.kind != RuleSet::Kind::Mean) rules::toFloatTwin(e, onFloats, operands);
         rules::RuleContext context{set.samples, {}, {}, {}, this, correlated};
         for (std::size_t i = first; i < inst.operands.size(); ++i)
             if (inst.operands[i].isId) {
@@ -250,7 +258,7 @@ private:
                 context.integral.push_back(integral_.count(inst.operands[i].value) != 0);
             }
         std::optional<Moments> result;
-        if (rule != nullptr) result = rule->emit(e, remapped, operands, context);
+        if (rule != nullptr) result = rule->emit(e, onFloats, operands, context);
         if (result && !correlated) result->linear.clear();
         // What the operands' assumed joint distribution gives, held to the result's range.
         if (result && result->varying() && set.kind == RuleSet::Kind::Blc && rule->combinesOperands)
@@ -259,10 +267,11 @@ private:
         record(inst, result ? rule : nullptr, set);
         if (!result) {
             report(inst, rule == nullptr ? "" : context.why, set);
+            asOriginalOperands(e, inst, &remapped);
             e.keep(remapped);
-            result =
-                Moments{inst.result,
-                        fallbackToMean_ ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
+            const bool spread = fallbackToMean_ && !e.isIntType(inst.type);
+            result = Moments{inst.result,
+                             spread ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
         moments_[inst.result] = *result;
     }
@@ -277,8 +286,8 @@ private:
     }
 
     // An instruction kept at its operands' means takes them with their original types: a varying
-    // bool's mean is its probability, which becomes the more likely value, p > 1/2 (at zero
-    // variance, p is 0 or 1 and this is the original value).
+    // bool's mean is its probability, which becomes the more likely value, p > 1/2, and a varying
+    // integer's the nearest integer (at zero variance, the original value either way).
     void asOriginalOperands(Emitter& e, const ir::Instruction& inst, ir::Instruction* remapped) {
         for (std::size_t i = 0; i < inst.operands.size(); ++i) {
             if (!inst.operands[i].isId) continue;
@@ -286,8 +295,15 @@ private:
             const Id mean = remapped->operands[i].value;
             if (original == nullptr || original->type == 0 || e.typeOf(mean) == original->type)
                 continue;
-            remapped->operands[i].value = e.op(Op::OpFOrdGreaterThan, original->type,
-                                               {mean, e.constant(e.typeOf(mean), 0.5F)});
+            const Id type = original->type;
+            if (e.isIntType(type)) {
+                const Id nearest = e.ext(GLSLstd450RoundEven, e.typeOf(mean), {mean});
+                const Op convert = e.isSignedIntType(type) ? Op::OpConvertFToS : Op::OpConvertFToU;
+                remapped->operands[i].value = e.op(convert, type, {nearest});
+                continue;
+            }
+            remapped->operands[i].value =
+                e.op(Op::OpFOrdGreaterThan, type, {mean, e.constant(e.typeOf(mean), 0.5F)});
         }
     }
 

@@ -6,6 +6,7 @@
 // twice (x * x) is recognised either way. Rules whose formula is not exactly the original at zero
 // variance select the original there, so a shader given zero variance computes what it computed
 // before.
+#include "rules/integer_rules.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
 
@@ -696,6 +697,32 @@ const RuleTables& blcRules() {
             {Op::OpFUnordGreaterThan, {"probability", true, 20, compare}},
             {Op::OpFUnordLessThanEqual, {"probability", true, 20, compare}},
             {Op::OpFUnordGreaterThanEqual, {"probability", true, 20, compare}},
+            {Op::OpIAdd, {"the float instruction", true, 1, integerArithmetic}},
+            {Op::OpISub, {"the float instruction", true, 1, integerArithmetic}},
+            {Op::OpIMul, {"the float instruction", true, 5, integerArithmetic}},
+            {Op::OpSNegate, {"the float instruction", true, 0, integerArithmetic}},
+            {Op::OpSMod, {"the float instruction", false, 60, integerArithmetic}},
+            {Op::OpUMod, {"the float instruction", false, 60, integerArithmetic}},
+            {Op::OpSLessThan, {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpSLessThanEqual,
+             {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpSGreaterThan,
+             {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpSGreaterThanEqual,
+             {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpULessThan, {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpULessThanEqual,
+             {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpUGreaterThan,
+             {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpUGreaterThanEqual,
+             {"probability, half an integer apart", true, 21, integerComparison}},
+            {Op::OpIEqual, {"probability of a difference of 0", true, 45, integerEquality}},
+            {Op::OpINotEqual, {"probability of a difference of 0", true, 45, integerEquality}},
+            {Op::OpConvertFToS, {"the integer-valued float itself", true, 0, toInteger}},
+            {Op::OpConvertFToU, {"the integer-valued float itself", true, 0, toInteger}},
+            {Op::OpConvertSToF, {"the integer's float moments", true, 0, toFloat}},
+            {Op::OpConvertUToF, {"the integer's float moments", true, 0, toFloat}},
             {Op::OpLogicalAnd, {"independent conjunction", false, 3, logical}},
             {Op::OpLogicalOr, {"independent disjunction", false, 4, logical}},
             {Op::OpLogicalNot, {"complement", true, 2, logical}},

@@ -57,6 +57,16 @@ bool Emitter::isBoolType(Id type) const {
     return t != nullptr && t->opcode == Op::OpTypeBool;
 }
 
+bool Emitter::isIntType(Id type) const {
+    const ir::Instruction* t = builder_.findGlobal(componentType(type));
+    return t != nullptr && t->opcode == Op::OpTypeInt;
+}
+
+bool Emitter::isSignedIntType(Id type) const {
+    const ir::Instruction* t = builder_.findGlobal(componentType(type));
+    return t != nullptr && t->opcode == Op::OpTypeInt && t->operandWord(1) == 1;
+}
+
 Id Emitter::asFloat(Id type) { return floatVector(components(type)); }
 
 Id Emitter::asBool(Id type) {
@@ -84,7 +94,10 @@ Id Emitter::ext(GLSLstd450 instruction, Id type, std::initializer_list<Id> opera
     return op(Op::OpExtInst, type, words);
 }
 
-void Emitter::keep(const ir::Instruction& inst) { body_.push_back(inst); }
+void Emitter::keep(const ir::Instruction& inst) {
+    if (inst.result != 0 && inst.type != 0) types_[inst.result] = inst.type;  // a float twin's
+    body_.push_back(inst);
+}
 
 Id Emitter::constant(Id type, float value) {
     const Id scalar = builder_.constantFloat(value);

@@ -43,6 +43,9 @@ public:
     unsigned components(ir::Id type) const;   // of a scalar or vector type
     ir::Id componentType(ir::Id type) const;
     bool isBoolType(ir::Id type) const;
+    // Of integers (signed or not), and of signed integers.
+    bool isIntType(ir::Id type) const;
+    bool isSignedIntType(ir::Id type) const;
     // The float type with as many components as `type` (bool vectors become probabilities).
     ir::Id asFloat(ir::Id type);
     // The bool type with as many components as `type` (for comparisons of its values).

@@ -157,6 +157,8 @@ const RuleTables& monteCarloRules() {
     static const RuleTables tables = [] {
         RuleTables t = blcRules();
         const Rule sampled{"Monte Carlo", false, 4, monteCarlo};  // the cost per sample
+        // The plumbing keeps blc's rows, as do the integer rows, which go through this table's
+        // float rows (integer_rules.hpp).
         const std::initializer_list<Op> plumbing = {Op::OpFNegate,
                                                     Op::OpFAdd,
                                                     Op::OpFSub,
@@ -164,7 +166,27 @@ const RuleTables& monteCarloRules() {
                                                     Op::OpCompositeExtract,
                                                     Op::OpCompositeInsert,
                                                     Op::OpVectorShuffle,
-                                                    Op::OpLogicalNot};
+                                                    Op::OpLogicalNot,
+                                                    Op::OpIAdd,
+                                                    Op::OpISub,
+                                                    Op::OpIMul,
+                                                    Op::OpSNegate,
+                                                    Op::OpSMod,
+                                                    Op::OpUMod,
+                                                    Op::OpSLessThan,
+                                                    Op::OpSLessThanEqual,
+                                                    Op::OpSGreaterThan,
+                                                    Op::OpSGreaterThanEqual,
+                                                    Op::OpULessThan,
+                                                    Op::OpULessThanEqual,
+                                                    Op::OpUGreaterThan,
+                                                    Op::OpUGreaterThanEqual,
+                                                    Op::OpIEqual,
+                                                    Op::OpINotEqual,
+                                                    Op::OpConvertFToS,
+                                                    Op::OpConvertFToU,
+                                                    Op::OpConvertSToF,
+                                                    Op::OpConvertUToF};
         for (auto& [op, rule] : t.core)
             if (std::find(plumbing.begin(), plumbing.end(), op) == plumbing.end()) rule = sampled;
         for (auto& [instruction, rule] : t.glsl) rule = sampled;

@@ -23,7 +23,13 @@ RuleTables blcRows(std::initializer_list<spv::Op> core, std::initializer_list<st
          {Op::OpFNegate, Op::OpCompositeConstruct, Op::OpCompositeExtract, Op::OpCompositeInsert,
           Op::OpVectorShuffle, Op::OpCopyObject, Op::OpLogicalAnd, Op::OpLogicalOr,
           Op::OpLogicalNot, Op::OpLogicalEqual, Op::OpLogicalNotEqual, Op::OpFOrdEqual,
-          Op::OpFUnordEqual, Op::OpFOrdNotEqual, Op::OpFUnordNotEqual})
+          Op::OpFUnordEqual, Op::OpFOrdNotEqual, Op::OpFUnordNotEqual,
+          // integers as floats: each through the set's own float rule
+          Op::OpIAdd, Op::OpISub, Op::OpIMul, Op::OpSNegate, Op::OpSMod, Op::OpUMod,
+          Op::OpSLessThan, Op::OpSLessThanEqual, Op::OpSGreaterThan, Op::OpSGreaterThanEqual,
+          Op::OpULessThan, Op::OpULessThanEqual, Op::OpUGreaterThan, Op::OpUGreaterThanEqual,
+          Op::OpIEqual, Op::OpINotEqual, Op::OpConvertFToS, Op::OpConvertFToU, Op::OpConvertSToF,
+          Op::OpConvertUToF})
         t.core.emplace(op, blcRules().core.at(op));
     for (const spv::Op op : core) t.core.emplace(op, blcRules().core.at(op));
     for (const std::uint32_t f : glsl) t.glsl.emplace(f, blcRules().glsl.at(f));
@@ -60,49 +66,35 @@ const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
 const char* deterministicOnly(const ir::Instruction& inst) {
     using spv::Op;
     static const char* const kInteger = "integer and bit operations, conversions";
+    static const char* const kBits =
+        "bit operations (on floats, write mod(x, 2.0) for x & 1, floor(x / 2.0) for x >> 1, "
+        "x * 2.0 for x << 1)";
+    static const char* const kDivision =
+        "integer division (on floats, write floor(x / y) where x / y >= 0, ceil(x / y) where it is "
+        "negative)";
     static const char* const kMatrix = "products of matrices";
     static const char* const kClassify = "classifying a float (NaN, infinity)";
     static const std::map<Op, const char*> core = {
-        {Op::OpConvertFToU, kInteger},
-        {Op::OpConvertFToS, kInteger},
-        {Op::OpConvertSToF, kInteger},
-        {Op::OpConvertUToF, kInteger},
         {Op::OpUConvert, kInteger},
         {Op::OpSConvert, kInteger},
         {Op::OpFConvert, kInteger},
         {Op::OpQuantizeToF16, kInteger},
         {Op::OpBitcast, kInteger},
-        {Op::OpSNegate, kInteger},
-        {Op::OpIAdd, kInteger},
-        {Op::OpISub, kInteger},
-        {Op::OpIMul, kInteger},
-        {Op::OpUDiv, kInteger},
-        {Op::OpSDiv, kInteger},
-        {Op::OpUMod, kInteger},
-        {Op::OpSRem, kInteger},
-        {Op::OpSMod, kInteger},
-        {Op::OpShiftRightLogical, kInteger},
-        {Op::OpShiftRightArithmetic, kInteger},
-        {Op::OpShiftLeftLogical, kInteger},
-        {Op::OpBitwiseOr, kInteger},
-        {Op::OpBitwiseXor, kInteger},
-        {Op::OpBitwiseAnd, kInteger},
-        {Op::OpNot, kInteger},
-        {Op::OpBitFieldInsert, kInteger},
-        {Op::OpBitFieldSExtract, kInteger},
-        {Op::OpBitFieldUExtract, kInteger},
-        {Op::OpBitReverse, kInteger},
-        {Op::OpBitCount, kInteger},
-        {Op::OpIEqual, kInteger},
-        {Op::OpINotEqual, kInteger},
-        {Op::OpUGreaterThan, kInteger},
-        {Op::OpSGreaterThan, kInteger},
-        {Op::OpUGreaterThanEqual, kInteger},
-        {Op::OpSGreaterThanEqual, kInteger},
-        {Op::OpULessThan, kInteger},
-        {Op::OpSLessThan, kInteger},
-        {Op::OpULessThanEqual, kInteger},
-        {Op::OpSLessThanEqual, kInteger},
+        {Op::OpUDiv, kDivision},
+        {Op::OpSDiv, kDivision},
+        {Op::OpSRem, "the remainder of a truncated integer quotient (write mod(x, y) on floats)"},
+        {Op::OpShiftRightLogical, kBits},
+        {Op::OpShiftRightArithmetic, kBits},
+        {Op::OpShiftLeftLogical, kBits},
+        {Op::OpBitwiseOr, kBits},
+        {Op::OpBitwiseXor, kBits},
+        {Op::OpBitwiseAnd, kBits},
+        {Op::OpNot, kBits},
+        {Op::OpBitFieldInsert, kBits},
+        {Op::OpBitFieldSExtract, kBits},
+        {Op::OpBitFieldUExtract, kBits},
+        {Op::OpBitReverse, kBits},
+        {Op::OpBitCount, kBits},
         {Op::OpFRem, "the remainder of a truncated quotient (write mod() for a periodic value)"},
         {Op::OpTranspose, kMatrix},
         {Op::OpMatrixTimesScalar, kMatrix},

@@ -70,11 +70,16 @@ std::set<std::string> sharedWithBlc(const char* set) {
 }  // namespace
 
 TEST_CASE("dorn and yb18 take blc's rules only where they say so", "[rules]") {
-    // Rows that move components, negate, or combine probabilities are blc's in every set.
+    // Rows that move components, negate, combine probabilities, or take integers as floats are
+    // blc's in every set.
     const std::string structural =
-        "OpCompositeConstruct OpCompositeExtract OpCompositeInsert OpCopyObject OpFNegate "
-        "OpFOrdEqual OpFOrdNotEqual OpFUnordEqual OpFUnordNotEqual OpLogicalAnd OpLogicalEqual "
-        "OpLogicalNot OpLogicalNotEqual OpLogicalOr OpVectorShuffle ";
+        "OpCompositeConstruct OpCompositeExtract OpCompositeInsert OpConvertFToS "
+        "OpConvertFToU OpConvertSToF OpConvertUToF OpCopyObject OpFNegate OpFOrdEqual "
+        "OpFOrdNotEqual OpFUnordEqual OpFUnordNotEqual OpIAdd OpIEqual OpIMul OpINotEqual "
+        "OpISub OpLogicalAnd OpLogicalEqual OpLogicalNot OpLogicalNotEqual OpLogicalOr "
+        "OpSGreaterThan OpSGreaterThanEqual OpSLessThan OpSLessThanEqual OpSMod OpSNegate "
+        "OpUGreaterThan OpUGreaterThanEqual OpULessThan OpULessThanEqual OpUMod "
+        "OpVectorShuffle ";
     auto joined = [](const std::set<std::string>& names) {
         std::string all;
         for (const std::string& n : names) all += n + " ";
@@ -84,14 +89,17 @@ TEST_CASE("dorn and yb18 take blc's rules only where they say so", "[rules]") {
     CHECK(joined(sharedWithBlc("dorn")) == "Degrees " + structural + "Radians ");
     // Yang & Barnes' closed forms that coincide with blc's (docs/rules.md §2).
     CHECK(joined(sharedWithBlc("yb18")) ==
-          "Cos Degrees Exp2 FAbs FMax FMin FMix FSign Fma InverseSqrt Length NMax NMin Normalize "
-          "OpCompositeConstruct OpCompositeExtract OpCompositeInsert OpCopyObject OpDot OpFAdd "
-          "OpFDiv OpFMul OpFNegate OpFOrdEqual OpFOrdGreaterThan OpFOrdGreaterThanEqual "
-          "OpFOrdLessThan OpFOrdLessThanEqual OpFOrdNotEqual OpFSub OpFUnordEqual "
-          "OpFUnordGreaterThan OpFUnordGreaterThanEqual OpFUnordLessThan OpFUnordLessThanEqual "
-          "OpFUnordNotEqual OpLogicalAnd OpLogicalEqual OpLogicalNot OpLogicalNotEqual "
-          "OpLogicalOr OpMatrixTimesVector OpVectorShuffle OpVectorTimesMatrix "
-          "OpVectorTimesScalar Radians Sqrt Step ");
+          "Cos Degrees Exp2 FAbs FMax FMin FMix FSign Fma InverseSqrt Length NMax NMin "
+          "Normalize OpCompositeConstruct OpCompositeExtract OpCompositeInsert OpConvertFToS "
+          "OpConvertFToU OpConvertSToF OpConvertUToF OpCopyObject OpDot OpFAdd OpFDiv OpFMul "
+          "OpFNegate OpFOrdEqual OpFOrdGreaterThan OpFOrdGreaterThanEqual OpFOrdLessThan "
+          "OpFOrdLessThanEqual OpFOrdNotEqual OpFSub OpFUnordEqual OpFUnordGreaterThan "
+          "OpFUnordGreaterThanEqual OpFUnordLessThan OpFUnordLessThanEqual OpFUnordNotEqual "
+          "OpIAdd OpIEqual OpIMul OpINotEqual OpISub OpLogicalAnd OpLogicalEqual "
+          "OpLogicalNot OpLogicalNotEqual OpLogicalOr OpMatrixTimesVector OpSGreaterThan "
+          "OpSGreaterThanEqual OpSLessThan OpSLessThanEqual OpSMod OpSNegate OpUGreaterThan "
+          "OpUGreaterThanEqual OpULessThan OpULessThanEqual OpUMod OpVectorShuffle "
+          "OpVectorTimesMatrix OpVectorTimesScalar Radians Sqrt Step ");
     // Each of dorn's functions of one argument has a rule of its own.
     for (const std::uint32_t f :
          {GLSLstd450Exp2, GLSLstd450Log2, GLSLstd450Atan, GLSLstd450Ceil, GLSLstd450Round,

@@ -1,0 +1,218 @@
+// Integers computed from varying values (docs/rules.md §1): an integer's moments are carried as
+// floats, as a bool's probability is, and an integer instruction is taken as the float
+// instruction on the same values, by its rule in the instruction's set. Comparisons and
+// equality know that the values are integers; a conversion to int takes an integer-valued float.
+#include "rules/integer_rules.hpp"
+
+#include "rules/rule_helpers.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace blc::rules {
+
+using ir::Id;
+using spv::Op;
+
+namespace {
+
+// The float instruction that computes an integer instruction's value on integers held in floats.
+const std::map<Op, Op> kFloatArithmetic = {
+    {Op::OpIAdd, Op::OpFAdd},       {Op::OpISub, Op::OpFSub}, {Op::OpIMul, Op::OpFMul},
+    {Op::OpSNegate, Op::OpFNegate}, {Op::OpSMod, Op::OpFMod}, {Op::OpUMod, Op::OpFMod},
+};
+
+// `inst` (on floats already) through the rule of its set.
+std::optional<Moments> bySetRule(Emitter& e, const ir::Instruction& inst,
+                                 const std::vector<Moments>& operands, RuleContext& context) {
+    const RuleSet set = context.values != nullptr ? context.values->setFor(inst) : RuleSet{};
+    const Rule* rule = findRule(set, inst);
+    if (rule == nullptr) return std::nullopt;
+    return rule->emit(e, inst, operands, context);
+}
+
+bool lessThan(Op op) {
+    return op == Op::OpSLessThan || op == Op::OpULessThan || op == Op::OpSLessThanEqual ||
+           op == Op::OpULessThanEqual;
+}
+bool orEqual(Op op) {
+    return op == Op::OpSLessThanEqual || op == Op::OpULessThanEqual ||
+           op == Op::OpSGreaterThanEqual || op == Op::OpUGreaterThanEqual;
+}
+
+// a < b between integers as a float comparison with a moved by `shift`: a + 1/2 < b (no
+// integer lies between a and b there), a - 1/2 < b for a <= b. The shift puts the threshold
+// halfway between integers, where a Gaussian of an integer-valued difference is cut fairly
+// (the continuity correction); at zero variance it decides exactly as the integers do.
+Op shiftedComparison(Op op, float* shift) {
+    const bool less = lessThan(op);
+    *shift = (less != orEqual(op)) ? 0.5F : -0.5F;
+    return less ? Op::OpFOrdLessThan : Op::OpFOrdGreaterThan;
+}
+
+// The float comparison `op` of a + shift with b, by the set's rule (with a fresh result id where
+// one instruction takes two).
+std::optional<Moments> below(Emitter& e, const ir::Instruction& inst,
+                             const std::vector<Moments>& operands, RuleContext& context, Op op,
+                             float shift, bool fresh) {
+    ir::Instruction comparison = inst;
+    comparison.opcode = op;
+    if (fresh) comparison.result = e.builder().freshId();
+    std::vector<Moments> shifted = operands;
+    shifted[0].mean = e.add(operands[0].mean, e.constant(e.typeOf(operands[0].mean), shift));
+    comparison.operands[0].value = shifted[0].mean;
+    return bySetRule(e, comparison, shifted, context);
+}
+
+}  // namespace
+
+void toFloatTwin(Emitter& e, ir::Instruction& inst, std::vector<Moments>& operands) {
+    bool integral = e.isIntType(inst.type);
+    for (const Moments& m : operands) integral = integral || e.isIntType(e.typeOf(m.mean));
+    if (!integral) return;
+    // The ids among the operand words, in order: those that `operands` describes.
+    std::size_t next = 0;
+    const std::size_t first = inst.opcode == Op::OpExtInst ? 2 : 0;
+    for (std::size_t i = first; i < inst.operands.size() && next < operands.size(); ++i) {
+        ir::Word& w = inst.operands[i];
+        if (!w.isId) continue;
+        Moments& m = operands[next++];
+        const Id type = e.typeOf(m.mean);
+        if (e.isIntType(type)) {
+            const Op convert = e.isSignedIntType(type) ? Op::OpConvertSToF : Op::OpConvertUToF;
+            m.mean = e.op(convert, e.asFloat(type), {m.mean});
+        }
+        w.value = m.mean;
+    }
+    if (e.isIntType(inst.type)) inst.type = e.asFloat(inst.type);
+}
+
+std::optional<Moments> integerArithmetic(Emitter& e, const ir::Instruction& inst,
+                                         const std::vector<Moments>& operands,
+                                         RuleContext& context) {
+    ir::Instruction twin = inst;
+    twin.opcode = kFloatArithmetic.at(inst.opcode);
+    context.integral.assign(operands.size(), true);  // mod goes over the integers
+    return bySetRule(e, twin, operands, context);
+}
+
+namespace {
+
+// The event of an integer comparison of a and b as lo < a - b < hi, between half-integers.
+struct Between {
+    double lo, hi;
+};
+Between eventOf(Op op) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    if (op == Op::OpIEqual || op == Op::OpINotEqual) return {-0.5, 0.5};
+    if (lessThan(op)) return {-kInf, orEqual(op) ? 0.5 : -0.5};  // a < b: a - b < -1/2
+    return {orEqual(op) ? -0.5 : 0.5, kInf};
+}
+
+// Under blc, where the range analysis confines d = a - b to at most three consecutive integers
+// k, k + 1, k + 2, d's law is fixed by its mean and variance: with y = d - k, P(y = 2) =
+// (E y^2 - E y) / 2 and P(y = 1) = E y - 2 P(y = 2) (on two integers, P(y = 1) = E y). The
+// event's probability is then exact for the moments given (a parity's mod 2 is such a d), where
+// a Gaussian of them is not. The linear part through beta = Cov(1[event], d) / Var d.
+std::optional<Moments> fewIntegers(Emitter& e, const ir::Instruction& inst,
+                                   const std::vector<Moments>& operands, const RuleContext& context,
+                                   Between event) {
+    if (context.values == nullptr || context.values->setFor(inst).kind != RuleSet::Kind::Blc ||
+        context.ranges.size() != 2)
+        return std::nullopt;
+    const analysis::Interval& ra = context.ranges[0];
+    const analysis::Interval& rb = context.ranges[1];
+    const double k = std::ceil(ra.lo - rb.hi);
+    const double last = std::floor(ra.hi - rb.lo);
+    if (ra.empty() || rb.empty() || !std::isfinite(k) || !std::isfinite(last) || last < k ||
+        last - k > 2.0)
+        return std::nullopt;
+    const Moments& a = operands[0];
+    const Moments& b = operands[1];
+    const Id type = e.typeOf(a.mean);
+    auto number = [&](double x) { return e.constant(type, static_cast<float>(x)); };
+    const Id y = e.sub(e.sub(a.mean, b.mean), number(k));
+    const Id twice = e.scale(covariance(e, a, b), 2.0F);
+    Id v = e.add(a.var, b.var);
+    if (twice != 0) v = e.ext(GLSLstd450FMax, type, {e.sub(v, twice), number(0.0)});
+    auto unit = [&](Id p) { return e.ext(GLSLstd450FClamp, type, {p, number(0.0), number(1.0)}); };
+    Id p1 = y;
+    Id p2 = number(0.0);
+    if (last - k == 2.0) {
+        p2 = unit(e.scale(e.sub(e.add(e.materialize(v, type), e.square(y)), y), 0.5F));
+        p1 = e.sub(y, e.scale(p2, 2.0F));
+    }
+    p1 = unit(p1);
+    const Id p[3] = {unit(e.sub(number(1.0), e.add(p1, p2))), p1, p2};
+    Id probability = number(0.0);
+    Id withY = number(0.0);  // E[1[event] y]
+    for (int j = 0; j <= static_cast<int>(last - k); ++j)
+        if (event.lo < k + j && k + j < event.hi) {
+            probability = e.add(probability, p[j]);
+            if (j > 0) withY = e.add(withY, e.scale(p[j], static_cast<float>(j)));
+        }
+    Moments r = bernoulli(e, unit(probability));
+    const Linear linear = minus(e, a.linear, b.linear);
+    if (!linear.empty() && v != 0) {
+        const Id spread = e.ext(GLSLstd450FMax, type, {v, number(1e-30)});
+        const Id beta = e.op(Op::OpFDiv, type, {e.sub(withY, e.mul(probability, y)), spread});
+        r.linear = scaled(e, linear, beta);
+    }
+    return r;
+}
+
+}  // namespace
+
+std::optional<Moments> integerComparison(Emitter& e, const ir::Instruction& inst,
+                                         const std::vector<Moments>& operands,
+                                         RuleContext& context) {
+    if (auto few = fewIntegers(e, inst, operands, context, eventOf(inst.opcode))) return few;
+    float shift = 0.0F;
+    const Op op = shiftedComparison(inst.opcode, &shift);
+    return below(e, inst, operands, context, op, shift, false);
+}
+
+// a == b of integers: P(a - b < 1/2) - P(a - b < -1/2), the mass of the integer 0, exact for
+// any law of the difference that the comparisons are.
+std::optional<Moments> integerEquality(Emitter& e, const ir::Instruction& inst,
+                                       const std::vector<Moments>& operands, RuleContext& context) {
+    std::optional<Moments> r = fewIntegers(e, inst, operands, context, eventOf(Op::OpIEqual));
+    if (!r) {
+        const std::optional<Moments> within =
+            below(e, inst, operands, context, Op::OpFOrdLessThan, -0.5F, true);
+        const std::optional<Moments> under =
+            below(e, inst, operands, context, Op::OpFOrdLessThan, 0.5F, true);
+        if (!within || !under) return std::nullopt;
+        const Id type = e.typeOf(within->mean);
+        // Held to [0, 1] against rounding; at zero variance both are 0 or 1, and so is p.
+        r = bernoulli(e, e.ext(GLSLstd450FClamp, type,
+                               {e.sub(within->mean, under->mean), e.constant(type, 0.0F),
+                                e.constant(type, 1.0F)}));
+        r->linear = minus(e, within->linear, under->linear);
+    }
+    if (inst.opcode == Op::OpIEqual) return r;
+    const Id type = e.typeOf(r->mean);
+    Moments different = bernoulli(e, e.sub(e.constant(type, 1.0F), r->mean));
+    different.linear =
+        eachCoefficient(r->linear, [&](Id g) { return e.op(Op::OpFNegate, type, {g}); });
+    return different;
+}
+
+std::optional<Moments> toInteger(Emitter&, const ir::Instruction&,
+                                 const std::vector<Moments>& operands, RuleContext& context) {
+    if (context.integral.empty() || !context.integral[0]) {
+        context.why =
+            "int() of a varying value that is not integer-valued (write int(floor(x)), or "
+            "int(ceil(x)) where x is negative)";
+        return std::nullopt;
+    }
+    return operands[0];
+}
+
+std::optional<Moments> toFloat(Emitter&, const ir::Instruction&,
+                               const std::vector<Moments>& operands, RuleContext&) {
+    return operands[0];
+}
+
+}  // namespace blc::rules
