@@ -41,21 +41,11 @@ bool orEqual(Op op) {
            op == Op::OpSGreaterThanEqual || op == Op::OpUGreaterThanEqual;
 }
 
-// a < b between integers as a float comparison with a moved by `shift`: a + 1/2 < b (no
-// integer lies between a and b there), a - 1/2 < b for a <= b. The shift puts the threshold
-// halfway between integers, where a Gaussian of an integer-valued difference is cut fairly
-// (the continuity correction); at zero variance it decides exactly as the integers do.
-Op shiftedComparison(Op op, float* shift) {
-    const bool less = lessThan(op);
-    *shift = (less != orEqual(op)) ? 0.5F : -0.5F;
-    return less ? Op::OpFOrdLessThan : Op::OpFOrdGreaterThan;
-}
-
 // The float comparison `op` of a + shift with b, by the set's rule (with a fresh result id where
 // one instruction takes two).
-std::optional<Moments> below(Emitter& e, const ir::Instruction& inst,
-                             const std::vector<Moments>& operands, RuleContext& context, Op op,
-                             float shift, bool fresh) {
+std::optional<Moments> compared(Emitter& e, const ir::Instruction& inst,
+                                const std::vector<Moments>& operands, RuleContext& context, Op op,
+                                float shift, bool fresh) {
     ir::Instruction comparison = inst;
     comparison.opcode = op;
     if (fresh) comparison.result = e.builder().freshId();
@@ -99,7 +89,10 @@ std::optional<Moments> integerArithmetic(Emitter& e, const ir::Instruction& inst
 
 namespace {
 
-// The event of an integer comparison of a and b as lo < a - b < hi, between half-integers.
+// The event of an integer comparison of a and b as lo < a - b < hi between half-integers, where
+// no integer lies: a < b is a - b < -1/2. A Gaussian of an integer-valued difference is then cut
+// halfway between integers (the continuity correction), and at zero variance it decides exactly
+// as the integers do.
 struct Between {
     double lo, hi;
 };
@@ -167,10 +160,13 @@ std::optional<Moments> fewIntegers(Emitter& e, const ir::Instruction& inst,
 std::optional<Moments> integerComparison(Emitter& e, const ir::Instruction& inst,
                                          const std::vector<Moments>& operands,
                                          RuleContext& context) {
-    if (auto few = fewIntegers(e, inst, operands, context, eventOf(inst.opcode))) return few;
-    float shift = 0.0F;
-    const Op op = shiftedComparison(inst.opcode, &shift);
-    return below(e, inst, operands, context, op, shift, false);
+    const Between event = eventOf(inst.opcode);
+    if (auto few = fewIntegers(e, inst, operands, context, event)) return few;
+    if (std::isinf(event.lo))  // a - b < hi: a - hi < b
+        return compared(e, inst, operands, context, Op::OpFOrdLessThan,
+                        static_cast<float>(-event.hi), false);
+    return compared(e, inst, operands, context, Op::OpFOrdGreaterThan,
+                    static_cast<float>(-event.lo), false);
 }
 
 // a == b of integers: P(a - b < 1/2) - P(a - b < -1/2), the mass of the integer 0, exact for
@@ -180,9 +176,9 @@ std::optional<Moments> integerEquality(Emitter& e, const ir::Instruction& inst,
     std::optional<Moments> r = fewIntegers(e, inst, operands, context, eventOf(Op::OpIEqual));
     if (!r) {
         const std::optional<Moments> within =
-            below(e, inst, operands, context, Op::OpFOrdLessThan, -0.5F, true);
+            compared(e, inst, operands, context, Op::OpFOrdLessThan, -0.5F, true);
         const std::optional<Moments> under =
-            below(e, inst, operands, context, Op::OpFOrdLessThan, 0.5F, true);
+            compared(e, inst, operands, context, Op::OpFOrdLessThan, 0.5F, true);
         if (!within || !under) return std::nullopt;
         const Id type = e.typeOf(within->mean);
         // Held to [0, 1] against rounding; at zero variance both are 0 or 1, and so is p.
