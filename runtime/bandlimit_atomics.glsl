@@ -312,6 +312,7 @@ vec2 blc_power_moments(float m, float v, float q) {
         sign = mod(q, 2.0) == 0.0 ? 1.0 : -1.0;
         m = -m;
     }
+    if (isinf(m)) return vec2(sign * pow(m, q), 0.0);  // 0 or inf: no kernel spans it
     float d = q < 0.0 ? abs(m) : max(m, 0.0);
     float t = min(v, 0.25 * d * d);
     // sqrt(3 t) <= 0.866 d, but not in float once t is denormal: keep the box off the pole.
@@ -345,25 +346,23 @@ vec2 blc_inversesqrt_moments(float m, float v) {
 // log x by the same narrowed box: the antiderivatives x log x - x and x log^2 x - 2 x log x + 2x.
 vec2 blc_log_moments(float m, float v) {
     if (v == 0.0) return vec2(log(m), 0.0);
-    float d = max(m, 0.0);
-    float t = min(v, 0.25 * d * d);
-    // sqrt(3 t) <= 0.866 d, but not in float once t is denormal: keep the box off the pole.
-    float r = min(sqrt(3.0 * t), 0.8660254 * d);
+    // In units of m, log X = log m + log(X / m), so that nothing overflows at the largest floats:
+    // X / m has mean 1 and variance u = v / m^2, the box's half-width over m is r.
+    float u = m > 0.0 ? min(v / m / m, 0.25) : 0.0;  // not v / (m * m), which underflows
+    // sqrt(3 u) <= 0.866, but not in float once u is denormal: keep the box off the pole.
+    float r = min(sqrt(3.0 * u), 0.8660254);
     if (r <= 0.0) return vec2(log(m), 0.0);
     float lm = log(m);
-    if (r < 0.05 * d) {
-        // The box's Taylor form, u = t / m^2: E = log m - u / 2, Var = u + 1.4 u^2 (from the
-        // box's E d^4 = 1.8 t^2), the variance directly: log^2 m - E^2 would cancel.
-        float u = t / m / m;  // not t / (m * m), which underflows for tiny m
-        return vec2(lm - 0.5 * u, u * (1.0 + 1.4 * u));
-    }
-    float hi = m + r;
-    float lo = m - r;
+    // The box's Taylor form: E = log m - u / 2, Var = u + 1.4 u^2 (from the box's
+    // E d^4 = 1.8 t^2), the variance directly: log^2 m - E^2 would cancel.
+    if (r < 0.05) return vec2(lm - 0.5 * u, u * (1.0 + 1.4 * u));
+    float hi = 1.0 + r;
+    float lo = 1.0 - r;
     float lhi = log(hi);
     float llo = log(lo);
     float mean = (hi * lhi - lo * llo) / (2.0 * r) - 1.0;
     float second = (hi * (lhi * lhi - 2.0 * lhi + 2.0) - lo * (llo * llo - 2.0 * llo + 2.0)) / (2.0 * r);
-    return blc_from_second_moment(mean, second, v);
+    return vec2(lm + mean, max(second - mean * mean, 0.0));
 }
 
 // atan2(y, x) by its second-order Taylor expansion about the means (approximate).
@@ -811,12 +810,12 @@ vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
 // [a, b]. A side of length 0 (m on a bound that the other side also nearly reaches) leaves no
 // kernel: the value is then the point m.
 vec2 blc_kernel_extent(float m, float v, float a, float b, float c) {
-    float s = sqrt(c * v);
+    float s = sqrt(c) * sqrt(v);  // c v overflows at the largest variances
     float left = m - a;
     float right = b - m;
     if (left < s && right < s) return vec2(max(left, 0.0), max(right, 0.0));
     float near = clamp(min(left, right), 1e-6 * s, s);  // a kernel must have two sides
-    float far = min(c * v / near, max(left, right));
+    float far = min(c * (v / near), max(left, right));
     return left < right ? vec2(near, far) : vec2(far, near);
 }
 
@@ -1042,14 +1041,13 @@ float blc_sqrt_slope(float m, float v) { return blc_power_slope(m, v, 0.5); }
 float blc_inversesqrt_slope(float m, float v) { return blc_power_slope(m, v, -0.5); }
 
 // log x under blc_log_moments' box.
-float blc_log_slope(float m, float v) {
+float blc_log_slope(float m, float v) {  // in units of m, as blc_log_moments
     if (v == 0.0) return 0.0;
-    float d = max(m, 0.0);
-    float t = min(v, 0.25 * d * d);
-    float r = min(sqrt(3.0 * t), 0.8660254 * d);
+    float u = m > 0.0 ? min(v / m / m, 0.25) : 0.0;
+    float r = min(sqrt(3.0 * u), 0.8660254);
     if (r <= 0.0) return 0.0;
-    if (r < 0.05 * d) return (1.0 / m) * (1.0 + t / m / m);
-    return (log(m + r) - log(m - r)) / (2.0 * r);
+    if (r < 0.05) return (1.0 / m) * (1.0 + u);
+    return (log(1.0 + r) - log(1.0 - r)) / (2.0 * r) / m;
 }
 float blc_log2_slope(float m, float v) { return blc_log_slope(m, v) / 0.693147180559945; }
 

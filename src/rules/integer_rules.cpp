@@ -84,7 +84,30 @@ std::optional<Moments> integerArithmetic(Emitter& e, const ir::Instruction& inst
     ir::Instruction twin = inst;
     twin.opcode = kFloatArithmetic.at(inst.opcode);
     context.integral.assign(operands.size(), true);  // mod goes over the integers
-    return bySetRule(e, twin, operands, context);
+    const std::optional<Moments> rule = bySetRule(e, twin, operands, context);
+    const bool mod = inst.opcode == Op::OpSMod || inst.opcode == Op::OpUMod;
+    const Values* values = context.values;
+    const ir::Instruction* original = values != nullptr ? values->definition(inst.result) : nullptr;
+    if (!rule || !mod || original == nullptr) return rule;
+    // At zero variance the integer mod itself on the means (GLSL leaves % of negative values to
+    // the implementation; the rule is mod()'s, floored), as a float.
+    ir::Instruction exact = *original;
+    for (std::size_t i = 0; i < exact.operands.size(); ++i) {
+        const Id integer = original->operands[i].value;
+        const ir::Instruction* definition = values->definition(integer);
+        const Id type = definition != nullptr ? definition->type : e.typeOf(integer);
+        const Id mean = operands[i].mean;
+        const Op convert = e.isSignedIntType(type) ? Op::OpConvertFToS : Op::OpConvertFToU;
+        exact.operands[i].value =
+            e.op(convert, type, {e.ext(GLSLstd450RoundEven, e.typeOf(mean), {mean})});
+    }
+    exact.result = e.builder().freshId();
+    e.keep(exact);
+    const Op toFloat = e.isSignedIntType(exact.type) ? Op::OpConvertSToF : Op::OpConvertUToF;
+    const Id value = e.op(toFloat, inst.type, {exact.result});
+    std::vector<Id> vars;
+    for (const Moments& m : operands) vars.push_back(m.var);
+    return exactAtZero(e, value, *rule, vars);
 }
 
 namespace {

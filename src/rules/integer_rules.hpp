@@ -11,7 +11,8 @@ namespace blc::rules {
 // and `operands`). Other instructions are left as they are.
 void toFloatTwin(Emitter& e, ir::Instruction& inst, std::vector<Moments>& operands);
 
-// Integer +, -, *, negation and mod by the set's rule for the float instruction (fadd, ...).
+// Integer +, -, *, negation and mod by the set's rule for the float instruction (fadd, ...);
+// mod at zero variance the integer mod itself (GLSL leaves % of negative values open).
 std::optional<Moments> integerArithmetic(Emitter& e, const ir::Instruction& inst,
                                          const std::vector<Moments>& operands,
                                          RuleContext& context);

@@ -94,7 +94,14 @@ Linear throughSlopeValue(Emitter& e, Id beta, const Moments& x, const Moments& r
     if (x.linear.empty() || beta == 0 || result.var == 0) return {};
     const Id held = e.callEach("blc_linear_slope", type,
                                {beta, e.materialize(result.var, type), e.materialize(x.var, type)});
-    return scaled(e, x.linear, held);
+    // Each coefficient held within +-1.8e19 (its square within the largest float) first: a
+    // coefficient that overflowed upstream (2 m g of x * x at m = 1e30) times a slope of 0 is 0,
+    // not inf * 0.
+    const Id most = e.constant(type, 1.8e19F);
+    const Id least = e.constant(type, -1.8e19F);
+    return eachCoefficient(x.linear, [&](Id g) {
+        return e.mul(e.ext(GLSLstd450FClamp, type, {g, least, most}), held);
+    });
 }
 
 }  // namespace blc::rules

@@ -144,8 +144,15 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
     const Id shift = e.op(Op::OpFDiv, type, {sum, samples});
     const Id spread = e.sub(e.op(Op::OpFDiv, type, {squares, samples}), e.square(shift));
     const Id none = e.op(Op::OpFOrdEqual, boolType, {count, zero});
-    const Moments rule{e.op(Op::OpSelect, type, {none, reference, e.add(base, shift)}),
-                       e.ext(GLSLstd450FMax, type, {spread, zero})};
+    // The variance held to [0, the largest float]: squares of samples 1e19 apart overflow (and
+    // inf - inf is NaN); the mean within the floats, where the sum of finite samples overflows.
+    const Id largest = e.constant(type, 3.4e38F);
+    const Id held = e.op(Op::OpSelect, type,
+                         {e.op(Op::OpIsInf, boolType, {squares}), largest,
+                          e.ext(GLSLstd450NClamp, type, {spread, zero, largest})});
+    const Id mean =
+        e.ext(GLSLstd450NClamp, type, {e.add(base, shift), e.constant(type, -3.4e38F), largest});
+    const Moments rule{e.op(Op::OpSelect, type, {none, reference, mean}), held};
     std::vector<Id> vars;
     for (const Moments& m : ops) vars.push_back(m.var);
     return exactAtZero(e, reference, rule, vars);

@@ -68,11 +68,17 @@ Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range) 
 }
 
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {
+    // m (m v) rather than m^2 v: 0 for v = 0 where m^2 overflows (inf * 0 would be NaN); the
+    // sum held to the largest float, where the true variance is beyond it.
+    auto times = [&](Id m, Id v) { return v == 0 ? Id{0} : e.mul(m, e.mul(m, v)); };
+    Id var = 0;
     if (same) {  // Var(X^2) = 4 m^2 v + 2 v^2
-        return e.add(e.mul(e.scale(e.square(a.mean), 4.0F), a.var), e.scale(e.square(a.var), 2.0F));
+        var = e.add(e.scale(times(a.mean, a.var), 4.0F), e.scale(e.square(a.var), 2.0F));
+    } else {
+        var = e.add(e.add(times(a.mean, b.var), times(b.mean, a.var)), e.mul(a.var, b.var));
     }
-    return e.add(e.add(e.mul(e.square(a.mean), b.var), e.mul(e.square(b.mean), a.var)),
-                 e.mul(a.var, b.var));
+    if (var == 0) return 0;
+    return e.ext(GLSLstd450NMin, e.typeOf(var), {var, e.constant(e.typeOf(var), 3.4e38F)});
 }
 
 Id probability(Emitter& e, const Moments& b, Id boolType) {

@@ -10,8 +10,9 @@ vec2 shade(vec2 p) { return vec2(3.0 * p.x - p.y, p.x * p.x); }
 // CHECK: %[[Y:[0-9]+]] = OpLoad %float
 // CHECK: %[[VY:[0-9]+]] = OpLoad %float
 // CHECK: OpExtInst %float %{{[0-9]+}} Fma %float_3 %[[X]]
-// CHECK: %[[NINE:[0-9]+]] = OpFMul %float %float_3 %float_3
-// CHECK: %[[SCALED:[0-9]+]] = OpFMul %float %[[NINE]] %[[VX]]
+// CHECK: %[[THRICE:[0-9]+]] = OpFMul %float %float_3 %[[VX]]
+// CHECK: %[[NINE:[0-9]+]] = OpFMul %float %float_3 %[[THRICE]]
+// CHECK: %[[SCALED:[0-9]+]] = OpExtInst %float %{{[0-9]+}} NMin %[[NINE]] %float_3_39999995e_38
 // CHECK: OpFAdd %float %[[SCALED]] %[[VY]]
 // CHECK: %[[SQUARE:[0-9]+]] = OpFMul %float %[[X]] %[[X]]
 // CHECK: OpFAdd %float %[[SQUARE]] %[[VX]]

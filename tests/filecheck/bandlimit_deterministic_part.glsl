@@ -1,7 +1,7 @@
 // MODE: bandlimited
 #version 450
 // Only x is smoothed: the code of t stays as it is, with no variance code, and x * k + 1 (fused
-// to Fma) gains k^2 times the variance of x.
+// to Fma) gains k (k v) of the variance v of x, held to the largest float.
 float shade(float x, float t) {
     float k = sin(t) * cos(t);
     return x * k + 1.0;
@@ -13,8 +13,9 @@ float shade(float x, float t) {
 // CHECK: [[C:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Cos
 // CHECK: [[K:%[0-9]+]] = OpFMul %float [[S]] [[C]]
 // CHECK: [[MEAN:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Fma [[X]] [[K]] %float_1
-// CHECK: [[K2:%[0-9]+]] = OpFMul %float [[K]] [[K]]
-// CHECK: [[V:%[0-9]+]] = OpFMul %float [[K2]] [[VX]]
+// CHECK: [[KV:%[0-9]+]] = OpFMul %float [[K]] [[VX]]
+// CHECK: [[K2V:%[0-9]+]] = OpFMul %float [[K]] [[KV]]
+// CHECK: [[V:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} NMin [[K2V]] %float_3_39999995e_38
 // CHECK: OpStore %{{[0-9]+}} [[MEAN]]
 // CHECK: OpStore %{{[0-9]+}} [[V]]
 // CHECK-NOT: OpFunctionCall

@@ -409,53 +409,59 @@ TEST_CASE("atan's second-order Taylor rule is within its remainder bounds", "[la
 namespace {
 
 void checkExtremes(const char* rules) {
-    // Each rule at means on and near its domain's boundaries and variances from 0 to 1e30,
-    // where the original function and the true moments are finite.
+    // Each rule at means on and near its domain's boundaries and up to the largest float, and
+    // variances from 0 to the largest float, wherever the original is finite: the moments are
+    // finite (held to the largest float where the true ones are beyond it) and the variance >= 0.
     struct Sweep {
         const char* glsl;
         double lowest;       // the smallest mean inside the domain
-        double maxVariance;  // where the true moments stay finite in float
-        double highest = 1e30;
+        double maxVariance;  // where the rule's moments are defined (exp: within the floats)
+        double highest = 3.4e38;
     };
     const std::vector<Sweep> sweeps = {
-        {"return sin(x);", -1e30, 1e30},
-        {"return cos(x);", -1e30, 1e30},
-        {"return exp(x);", -1e30, 40.0, 40.0},
-        {"return abs(x);", -1e30, 1e30},
-        {"return sign(x);", -1e30, 1e30},
-        {"return fract(x);", -1e30, 1e30},
-        {"return floor(x);", -1e30, 1e30},
-        {"return step(0.25, x);", -1e30, 1e30},
-        {"return clamp(x, -1.0, 1.0);", -1e30, 1e30},
-        {"return smoothstep(-1.0, 1.0, x);", -1e30, 1e30},
-        {"return max(x, 0.0);", -1e30, 1e30},
-        {"return x * x;", -1e15, 1e15, 1e15},
-        {"return x < 0.5 ? 1.0 : 0.0;", -1e30, 1e30},
-        {"return sqrt(x);", 0.0, 1e30},
-        {"return inversesqrt(x);", 1e-30, 1e30},
-        {"return log(x);", 1e-30, 1e30},
+        {"return sin(x);", -3.4e38, 3.4e38},
+        {"return cos(x);", -3.4e38, 3.4e38},
+        {"return exp(x);", -3.4e38, 40.0, 40.0},
+        {"return abs(x);", -3.4e38, 3.4e38},
+        {"return sign(x);", -3.4e38, 3.4e38},
+        {"return fract(x);", -3.4e38, 3.4e38},
+        {"return floor(x);", -3.4e38, 3.4e38},
+        {"return step(0.25, x);", -3.4e38, 3.4e38},
+        {"return clamp(x, -1.0, 1.0);", -3.4e38, 3.4e38},
+        {"return smoothstep(-1.0, 1.0, x);", -3.4e38, 3.4e38},
+        {"return max(x, 0.0);", -3.4e38, 3.4e38},
+        {"return x * x;", -3.4e38, 3.4e38, 3.4e38},
+        {"return x < 0.5 ? 1.0 : 0.0;", -3.4e38, 3.4e38},
+        {"return sqrt(x);", 0.0, 3.4e38},
+        {"return inversesqrt(x);", 1e-30, 3.4e38},
+        {"return log(x);", 1e-30, 3.4e38},
         {"return pow(x, 3.0);", 0.0, 1e10, 1e10},
-        {"return 1.0 / x;", 1e-30, 1e30},
-        {"return atan(x, 1.0);", -1e30, 1e30},
-        {"return atan(x);", -1e30, 1e30},
-        {"return ceil(x);", -1e30, 1e30},
-        {"return round(x);", -1e30, 1e30},
-        {"return exp2(x);", -1e30, 40.0, 40.0},
-        {"return log2(x);", 1e-30, 1e30},
+        {"return 1.0 / x;", 1e-30, 3.4e38},
+        {"return atan(x, 1.0);", -3.4e38, 3.4e38},
+        {"return atan(x);", -3.4e38, 3.4e38},
+        {"return ceil(x);", -3.4e38, 3.4e38},
+        {"return round(x);", -3.4e38, 3.4e38},
+        {"return exp2(x);", -3.4e38, 40.0, 40.0},
+        {"return log2(x);", 1e-30, 3.4e38},
         // The clamped domain: exp, sin and fract of a value bounded on one side or both, or on a
         // single point.
-        {"return exp(-(x * x));", -1e30, 1e30},
-        {"return sin(x * x);", -1e15, 1e15, 1e15},
-        {"return exp(clamp(x, 0.5, 0.5));", -1e30, 1e30},
-        {"return exp(fract(x) * 30.0);", -1e30, 1e30},
-        {"return pow(0.5 + 0.5 * sin(x), 20.0);", -1e30, 1e30},
-        {"return pow(clamp(x, 0.0, 1.0), 50.0);", -1e30, 1e30},
-        {"return fract(1.7 * fract(x) + 0.13);", -1e30, 1e30},
-        {"return fract(1.5 * sin(x) + 0.9);", -1e30, 1e30},
+        {"return exp(-(x * x));", -3.4e38, 3.4e38},
+        {"return sin(x * x);", -3.4e38, 3.4e38, 3.4e38},
+        {"return exp(clamp(x, 0.5, 0.5));", -3.4e38, 3.4e38},
+        {"return exp(fract(x) * 30.0);", -3.4e38, 3.4e38},
+        {"return pow(0.5 + 0.5 * sin(x), 20.0);", -3.4e38, 3.4e38},
+        {"return pow(clamp(x, 0.0, 1.0), 50.0);", -3.4e38, 3.4e38},
+        {"return fract(1.7 * fract(x) + 0.13);", -3.4e38, 3.4e38},
+        {"return fract(1.5 * sin(x) + 0.9);", -3.4e38, 3.4e38},
+        {"return x / (1.0 + x * x);", -3.4e38, 3.4e38, 3.4e38},
+        {"return mod(floor(x), 2.0);", -3.4e38, 3.4e38},
+        {"return float(int(floor(x)) % 3);", -1e6, 3.4e38, 1e6},
     };
-    const std::vector<double> means = {-1e30, -1e4, -1.0,       -1e-6,      0.0, 1e-30, 1e-6,
-                                       0.5,   1.0,  1.0 - 1e-6, 1.0 + 1e-6, 1e4, 1e30};
-    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1.0, 1e4, 1e12, 1e30};
+    const std::vector<double> means = {-3.4e38,    -1e30,      -1e4, -1.0, -1e-6,
+                                       0.0,        1e-30,      1e-6, 0.5,  1.0,
+                                       1.0 - 1e-6, 1.0 + 1e-6, 1e4,  1e30, 3.4e38};
+    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8, 1.0,
+                                           1e4, 1e8,   1e12,  1e30, 3.4e38};
     for (const Sweep& sweep : sweeps) {
         INFO(rules << ": " << sweep.glsl);
         CompileOptions options = bandlimited(rules);
@@ -473,6 +479,7 @@ void checkExtremes(const char* rules) {
             std::string("float shade(float x) { ") + sweep.glsl + " }", CompileOptions{});
         const std::vector<float> original = test::evaluateOrFail(plain, inputs);
         for (std::size_t i = 0; i < inputs.size() / 2; ++i) {
+            if (!std::isfinite(original[i])) continue;  // x * x at 3.4e38: inf, as the original
             INFO("m = " << inputs[2 * i] << ", v = " << inputs[2 * i + 1] << ": " << values[2 * i]
                         << ", " << values[2 * i + 1] << "; original " << original[i]);
             CHECK(std::isfinite(values[2 * i]));
