@@ -39,7 +39,9 @@ blc_layer(blc_frontend FOLDERS frontend ir
     frontend/normalize/cfg.cpp
     frontend/normalize/check_unsupported.cpp
     frontend/normalize/check_inlined_size.cpp
+    frontend/normalize/loops.cpp
     frontend/normalize/check_loops.cpp
+    frontend/normalize/unroll_loops_with_exits.cpp
     frontend/normalize/flatten_branches.cpp
   BELOW blc_ir
   LINKS glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt

@@ -1,9 +1,10 @@
 // Before anything else, no loop may be endless (spirv-opt would drop it and compute what follows
 // it, as if it ended). Before unrolling, the unrolled size each loop's trip count promises must
 // stay within the limit (unrolling first could take minutes and gigabytes). After unrolling, no
-// loop may remain, and the unrolled function must stay within the size limit. A remaining loop is
-// refused at its header's line, with the reason spirv-opt's unroller gives up on such loops.
-#include "frontend/normalize/cfg.hpp"
+// loop may remain, and the unrolled function must stay within the size limit. A loop that remains
+// (neither spirv-opt's unroller nor unroll-loops-with-exits found its counter) is refused at its
+// header's line.
+#include "frontend/normalize/loops.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/def_use.hpp"
 
@@ -15,20 +16,6 @@
 namespace blc::frontend {
 namespace {
 
-// The blocks of the natural loop of a back edge: the header and all blocks that reach the
-// latch without passing through the header.
-std::set<std::size_t> loopBlocks(const Cfg& cfg, std::size_t latch, std::size_t header) {
-    std::set<std::size_t> blocks{header};
-    std::vector<std::size_t> work{latch};
-    while (!work.empty()) {
-        const std::size_t b = work.back();
-        work.pop_back();
-        if (!blocks.insert(b).second) continue;
-        for (std::size_t p : cfg.predecessors[b]) work.push_back(p);
-    }
-    return blocks;
-}
-
 std::size_t exitEdges(const Cfg& cfg, const std::set<std::size_t>& loop) {
     std::size_t exits = 0;
     for (std::size_t b : loop) {
@@ -36,15 +23,6 @@ std::size_t exitEdges(const Cfg& cfg, const std::set<std::size_t>& loop) {
         if (cfg.successors[b].empty()) ++exits;  // a return inside the loop
     }
     return exits;
-}
-
-// Where a loop is reported: its OpLoopMerge, else its header.
-ir::SourceLoc loopLocation(const Cfg& cfg, std::size_t header) {
-    const ir::Block& h = *cfg.blocks[header];
-    ir::SourceLoc loc = h.label.loc;
-    for (const ir::Instruction& inst : h.body)
-        if (inst.opcode == spv::Op::OpLoopMerge) loc = inst.loc;
-    return loc;
 }
 
 class CheckLoopsEnd : public Step {
@@ -82,90 +60,6 @@ public:
     }
 };
 
-// A 32-bit integer constant's value.
-std::optional<std::int64_t> integerConstant(const ir::DefUse& defs, ir::Id id) {
-    const ir::Instruction* c = defs.def(id);
-    if (c == nullptr || c->opcode != spv::Op::OpConstant || c->operands.size() != 1)
-        return std::nullopt;
-    const ir::Instruction* type = defs.def(c->type);
-    if (type == nullptr || type->opcode != spv::Op::OpTypeInt || type->operandWord(0) != 32)
-        return std::nullopt;
-    const std::uint32_t word = c->operandWord(0);
-    return type->operandWord(1) == 1 ? std::int64_t{static_cast<std::int32_t>(word)}
-                                     : std::int64_t{word};
-}
-
-// How often `counter <op> limit` holds for counter = init, init + step, ...: the closed form of
-// the count, so that neither a large count nor a condition that always holds takes time (the
-// latter is UINT64_MAX). Nothing for a comparison that is not one of these.
-std::optional<std::uint64_t> iterations(spv::Op op, std::int64_t init, std::int64_t step,
-                                        std::int64_t limit) {
-    using spv::Op;
-    constexpr std::uint64_t kEndless = UINT64_MAX;
-    // Steps needed to cover `distance` (> 0) moving by `step` towards it.
-    auto steps = [&](std::int64_t distance, std::int64_t towards) -> std::uint64_t {
-        if (distance <= 0) return 0;
-        if (towards <= 0) return kEndless;
-        return static_cast<std::uint64_t>((distance + towards - 1) / towards);
-    };
-    switch (op) {
-        case Op::OpSLessThan:
-        case Op::OpULessThan: return steps(limit - init, step);
-        case Op::OpSLessThanEqual:
-        case Op::OpULessThanEqual: return steps(limit - init + 1, step);
-        case Op::OpSGreaterThan:
-        case Op::OpUGreaterThan: return steps(init - limit, -step);
-        case Op::OpSGreaterThanEqual:
-        case Op::OpUGreaterThanEqual: return steps(init - limit + 1, -step);
-        case Op::OpINotEqual: {
-            const std::int64_t distance = limit - init;
-            if (distance == 0) return 0;
-            return distance % step == 0 && distance / step > 0
-                       ? static_cast<std::uint64_t>(distance / step)
-                       : kEndless;
-        }
-        default: return std::nullopt;
-    }
-}
-
-// The trip count of a loop whose header holds a counter phi(init, counter + step) compared with
-// a constant by the branch that leaves the loop; nothing for any other loop (spirv-opt will not
-// unroll it, and check-loops-unrolled says so).
-std::optional<std::uint64_t> tripCount(const Cfg& cfg, const std::set<std::size_t>& loop,
-                                       std::size_t header, const ir::DefUse& defs) {
-    using spv::Op;
-    for (const ir::Instruction& phi : cfg.blocks[header]->body) {
-        if (phi.opcode != Op::OpPhi || phi.operands.size() != 4) continue;
-        std::optional<std::int64_t> init;
-        std::optional<std::int64_t> step;
-        for (std::size_t i = 0; i < 4; i += 2) {
-            const bool inside = loop.count(cfg.index.at(phi.operandWord(i + 1))) != 0;
-            const ir::Id value = phi.operandWord(i);
-            if (!inside) init = integerConstant(defs, value);
-            const ir::Instruction* update = defs.def(value);
-            if (inside && update != nullptr &&
-                (update->opcode == Op::OpIAdd || update->opcode == Op::OpISub) &&
-                update->operandWord(0) == phi.result) {
-                step = integerConstant(defs, update->operandWord(1));
-                if (step && update->opcode == Op::OpISub) step = -*step;
-            }
-        }
-        if (!init || !step || *step == 0) continue;
-        // The comparison of the counter with a constant that a branch out of the loop tests.
-        for (std::size_t b : loop) {
-            const ir::Instruction& branch = cfg.blocks[b]->body.back();
-            if (branch.opcode != Op::OpBranchConditional) continue;
-            const ir::Instruction* test = defs.def(branch.operandWord(0));
-            if (test == nullptr || test->operands.size() != 2 || test->operandWord(0) != phi.result)
-                continue;
-            const std::optional<std::int64_t> limit = integerConstant(defs, test->operandWord(1));
-            if (!limit) continue;
-            if (const auto trips = iterations(test->opcode, *init, *step, *limit)) return trips;
-        }
-    }
-    return std::nullopt;
-}
-
 // a * b, or `ceiling` where it is larger.
 std::uint64_t productUpTo(std::uint64_t a, std::uint64_t b, std::uint64_t ceiling) {
     if (a != 0 && b > ceiling / a) return ceiling;
@@ -187,10 +81,13 @@ public:
         std::vector<std::size_t> outermost(cfg.blocks.size(), cfg.blocks.size());
         for (auto [latch, header] : cfg.backEdges) {
             const std::set<std::size_t> loop = loopBlocks(cfg, latch, header);
-            const std::optional<std::uint64_t> trips = tripCount(cfg, loop, header, defs);
-            if (!trips) continue;
+            const std::optional<CountedLoop> counted = countedLoop(cfg, loop, header, defs);
+            if (!counted) continue;
+            // A do-while's body runs once more than its test holds.
+            const std::uint64_t trips =
+                std::min(counted->iterations, beyond - 1) + (counted->testsUpdate ? 1 : 0);
             for (std::size_t b : loop) {
-                copies[b] = productUpTo(copies[b], std::max<std::uint64_t>(*trips, 1), beyond);
+                copies[b] = productUpTo(copies[b], std::max<std::uint64_t>(trips, 1), beyond);
                 if (outermost[b] == cfg.blocks.size() || loop.count(outermost[b]) != 0)
                     outermost[b] = header;
             }
@@ -231,17 +128,12 @@ public:
         ir::Function* entry = entryFunction(module);
         const Cfg cfg = buildCfg(*entry);
         Status status = Status::Ok;
-        for (auto [latch, header] : cfg.backEdges) {
-            const ir::SourceLoc loc = loopLocation(cfg, header);
-            const bool hasExits = exitEdges(cfg, loopBlocks(cfg, latch, header)) > 1;
-            reportAt(module, loc,
-                     hasExits ? "loops that exit early ('break', or 'return' inside the loop) "
-                                "are not supported yet; blc unrolls loops that leave only "
-                                "through their condition, so guard the rest of the body with a "
-                                "flag instead (if (!done) { ... })"
-                              : "loops need a trip count known at compile time; blc unrolls "
-                                "every loop, so use constant bounds (e.g. for (int i = 0; i < 8; "
-                                "++i)) and do not change the counter in the body",
+        for (const auto& backEdge : cfg.backEdges) {
+            reportAt(module, loopLocation(cfg, backEdge.second),
+                     "loops need a trip count known at compile time: blc unrolls every loop, so "
+                     "give it constant bounds (e.g. for (int i = 0; i < 8; ++i)), test the "
+                     "counter alone in its condition ('break' out for anything else) and do not "
+                     "change the counter in the body",
                      context);
             status = Status::Unsupported;
         }

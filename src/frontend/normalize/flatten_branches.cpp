@@ -9,9 +9,11 @@
 
 #include "ir/builder.hpp"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace blc::frontend {
 namespace {
@@ -98,6 +100,7 @@ public:
         }
         emit(std::move(*returnInst));
 
+        forgetDropped();
         ir::Block merged;
         merged.label = function_.blocks[0].label;
         merged.body = std::move(out_);
@@ -141,6 +144,21 @@ private:
         for (std::size_t b = y; b != exit; b = ipdom_[b])
             if (b == x) return true;
         return false;
+    }
+
+    // Names and decorations (NoContraction) of what was not emitted: blocks that never run,
+    // phis that became other values.
+    void forgetDropped() {
+        std::unordered_set<Id> dropped;
+        for (const ir::Block& b : function_.blocks)
+            for (const ir::Instruction& inst : b.body)
+                if (inst.result != 0) dropped.insert(inst.result);
+        for (const ir::Instruction& inst : out_) dropped.erase(inst.result);
+        for (const ir::Section s : {ir::Section::DebugName, ir::Section::Annotation})
+            std::erase_if(module_.section(s), [&](const ir::Instruction& inst) {
+                return !inst.operands.empty() && inst.operands[0].isId &&
+                       dropped.contains(inst.operandWord(0));
+            });
     }
 
     void emit(ir::Instruction inst) {
@@ -316,6 +334,13 @@ private:
             auto it = substitute_.find(v);
             return it == substitute_.end() ? v : it->second;
         };
+        // An undefined value may be any other: merge-return leaves one for the paths that do not
+        // return, and as an operand of a mixture it would make the whole mixture undefined.
+        auto undefined = [&](const std::pair<Id, std::size_t>& in) {
+            const ir::Instruction* def = builder_.findGlobal(resolved(in.first));
+            return def != nullptr && def->opcode == Op::OpUndef;
+        };
+        if (!std::ranges::all_of(incoming, undefined)) std::erase_if(incoming, undefined);
         if (incoming.size() == 1) {
             substitute_[phi.result] = resolved(incoming[0].first);
             return;

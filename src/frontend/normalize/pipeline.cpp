@@ -35,6 +35,7 @@ std::vector<std::unique_ptr<Step>> makeSteps() {
     opt("--ccp");  // the unrolled counters become constants, and so do array indices
     promoteLocals();
     opt("--eliminate-dead-branches");
+    steps.push_back(makeUnrollLoopsWithExitsStep());  // the loops spirv-opt's unroller leaves
     steps.push_back(makeCheckLoopsUnrolledStep());
     steps.push_back(makeFlattenBranchesStep());
     opt("--simplify-instructions");

@@ -60,6 +60,7 @@ std::unique_ptr<Step> makeCheckCallsInlinedStep();
 std::unique_ptr<Step> makeMarkLoopsForUnrollStep();
 std::unique_ptr<Step> makeCheckLoopsEndStep();
 std::unique_ptr<Step> makeCheckUnrolledSizeStep();
+std::unique_ptr<Step> makeUnrollLoopsWithExitsStep();
 std::unique_ptr<Step> makeCheckLoopsUnrolledStep();
 std::unique_ptr<Step> makeFlattenBranchesStep();
 
