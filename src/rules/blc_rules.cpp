@@ -72,36 +72,64 @@ Moments product(Emitter& e, Id meanProduct, const Moments& a, const Moments& b) 
 
 // x = a fract(t) + b for a scalar x, through affine instructions with deterministic
 // coefficients (a and b emitted from the entry's own deterministic values); t is the original
-// id of fract's argument.
+// id of fract's argument, or of a vector whose `component` fract takes.
+constexpr unsigned kWhole = ~0U;  // a scalar itself, not a component of a vector
+
 struct AffineOfFract {
     Id t = 0;
+    unsigned component = kWhole;
     Id a = 0;
     Id b = 0;  // 0: exactly zero
 };
 
+// Of x itself, or of its `component` where x is a float vector: through vector arithmetic,
+// composites and extracts too (length(fract(p) - 0.5) builds its vector so).
 std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id x,
-                                           unsigned depth = 0) {
+                                           unsigned component = kWhole, unsigned depth = 0) {
     const ir::Instruction* def = values.definition(x);
-    if (def == nullptr || depth > 8 || def->type != e.floatType()) return std::nullopt;
+    const bool whole = component == kWhole;
+    if (def == nullptr || depth > 8) return std::nullopt;
+    if (whole ? def->type != e.floatType() : e.componentType(def->type) != e.floatType())
+        return std::nullopt;
     auto varying = [&](Id id) { return values.moments(id).varying(); };
-    auto inner = [&](Id id) { return affineOfFract(e, values, id, depth + 1); };
+    auto inner = [&](Id id, unsigned c) { return affineOfFract(e, values, id, c, depth + 1); };
+    // The same component of a deterministic operand of the same type.
+    auto part = [&](Id id) { return whole ? id : e.extract(id, component); };
     std::optional<AffineOfFract> r;
+    if (def->opcode == Op::OpCompositeExtract && whole && def->operands.size() == 2)
+        return inner(def->operandWord(0), def->operandWord(1));
+    if (def->opcode == Op::OpCompositeConstruct && !whole) {
+        unsigned first = 0;
+        for (const ir::Word& w : def->operands) {
+            const unsigned n = e.components(e.typeOf(w.value));
+            if (component < first + n) return inner(w.value, n == 1 ? kWhole : component - first);
+            first += n;
+        }
+        return std::nullopt;
+    }
     if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fract)
-        return AffineOfFract{argument(*def, 0), e.constant(e.floatType(), 1.0F), 0};
+        return AffineOfFract{argument(*def, 0), component, e.constant(e.floatType(), 1.0F), 0};
     if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fma) {
         const Id p = argument(*def, 0);
         const Id q = argument(*def, 1);
         const Id c = argument(*def, 2);
         if (varying(c) || varying(p) == varying(q)) return std::nullopt;
-        const Id factor = varying(p) ? q : p;
-        if ((r = inner(varying(p) ? p : q)))
-            return AffineOfFract{r->t, e.mul(r->a, factor), e.add(e.mul(r->b, factor), c)};
+        const Id factor = part(varying(p) ? q : p);
+        if ((r = inner(varying(p) ? p : q, component)))
+            return AffineOfFract{r->t, r->component, e.mul(r->a, factor),
+                                 e.add(e.mul(r->b, factor), part(c))};
         return std::nullopt;
     }
     if (def->opcode == Op::OpFNegate) {
-        if ((r = inner(def->operandWord(0))))
-            return AffineOfFract{r->t, e.op(Op::OpFNegate, def->type, {r->a}), e.sub(0, r->b)};
+        if ((r = inner(def->operandWord(0), component)))
+            return AffineOfFract{r->t, r->component, e.op(Op::OpFNegate, e.floatType(), {r->a}),
+                                 e.sub(0, r->b)};
         return std::nullopt;
+    }
+    if (def->opcode == Op::OpVectorTimesScalar) {  // v s: s scales every component
+        const Id s = def->operandWord(1);
+        if (varying(s) || !(r = inner(def->operandWord(0), component))) return std::nullopt;
+        return AffineOfFract{r->t, r->component, e.mul(r->a, s), e.mul(r->b, s)};
     }
     const bool binary =
         def->opcode == Op::OpFAdd || def->opcode == Op::OpFSub || def->opcode == Op::OpFMul;
@@ -110,39 +138,56 @@ std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id 
     const Id q = def->operandWord(1);
     if (varying(p) == varying(q)) return std::nullopt;
     const bool first = varying(p);
-    const Id c = first ? q : p;
-    if (!(r = inner(first ? p : q))) return std::nullopt;
+    const Id c = part(first ? q : p);
+    if (!(r = inner(first ? p : q, component))) return std::nullopt;
     switch (def->opcode) {
-        case Op::OpFAdd: return AffineOfFract{r->t, r->a, e.add(r->b, c)};
-        case Op::OpFMul: return AffineOfFract{r->t, e.mul(r->a, c), e.mul(r->b, c)};
+        case Op::OpFAdd: return AffineOfFract{r->t, r->component, r->a, e.add(r->b, c)};
+        case Op::OpFMul: return AffineOfFract{r->t, r->component, e.mul(r->a, c), e.mul(r->b, c)};
         default:  // OpFSub: x - c, or c - x
-            if (first) return AffineOfFract{r->t, r->a, e.sub(r->b, c)};
-            return AffineOfFract{r->t, e.op(Op::OpFNegate, def->type, {r->a}), e.sub(c, r->b)};
+            if (first) return AffineOfFract{r->t, r->component, r->a, e.sub(r->b, c)};
+            return AffineOfFract{r->t, r->component, e.op(Op::OpFNegate, e.floatType(), {r->a}),
+                                 e.sub(c, r->b)};
     }
 }
 
-// x * x + addend for x = a fract(t) + b: the square integrated exactly against t's Gaussian
-// over the periods (blc_square_of_fract_moments), where the product rule would take x for a
-// Gaussian, which a fract that wraps is far from (the circles' grid lines); `original` at zero
-// variance. blc only: li20 composes as published.
+// One component of a value's moments (all of it for kWhole).
+Moments componentOf(Emitter& e, const Moments& x, unsigned component) {
+    if (component == kWhole) return x;
+    return {e.extract(x.mean, component), x.var == 0 ? 0 : e.extract(x.var, component),
+            eachCoefficient(x.linear, [&](Id g) { return e.extract(g, component); })};
+}
+
+// (a fract(t) + b)^2 integrated exactly against t's Gaussian over the periods
+// (blc_square_of_fract_moments), where the product rule would take the operand for a Gaussian,
+// which a fract that wraps is far from (the circles' grid lines).
+Moments squareOfFractMoments(Emitter& e, const Values& values, const AffineOfFract& affine,
+                             bool correlated) {
+    Moments t = componentOf(e, values.moments(affine.t), affine.component);
+    if (!correlated) t.linear.clear();
+    const std::vector<Id> args = {t.mean, e.materialize(t.var, e.floatType()), affine.a,
+                                  e.materialize(affine.b, e.floatType())};
+    return momentsWithSlope(e, "blc_square_of_fract_moments", e.floatType(), args, t);
+}
+
+bool isBlcSet(const ir::Instruction& inst, const RuleContext& context) {
+    return context.values != nullptr && context.values->setFor(inst).kind == RuleSet::Kind::Blc;
+}
+
+// x * x + addend for x = a fract(t) + b, by squareOfFractMoments; `original` at zero variance.
+// blc only: li20 composes as published.
 std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id original,
                                      Id addend, const RuleContext& context) {
-    if (context.values == nullptr || context.values->setFor(inst).kind != RuleSet::Kind::Blc)
-        return std::nullopt;
+    if (!isBlcSet(inst, context)) return std::nullopt;
     const ir::Instruction* source = context.values->definition(inst.result);
     if (source == nullptr) return std::nullopt;
     const std::optional<AffineOfFract> affine =
         affineOfFract(e, *context.values,
                       inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0));
     if (!affine) return std::nullopt;
-    Moments t = context.values->moments(affine->t);
-    if (!context.correlated) t.linear.clear();
-    const char* function = "blc_square_of_fract_moments";
-    const std::vector<Id> args = {t.mean, t.var, affine->a,
-                                  e.materialize(affine->b, e.floatType())};
-    Moments rule = momentsWithSlope(e, function, e.floatType(), args, t);
+    Moments rule = squareOfFractMoments(e, *context.values, *affine, context.correlated);
     rule.mean = e.add(rule.mean, addend);
-    return exactAtZero(e, original, rule, {t.var});
+    return exactAtZero(e, original, rule,
+                       {componentOf(e, context.values->moments(affine->t), affine->component).var});
 }
 
 // X^2 (+ c, already in `original`): E = original + v, Var = 4 m^2 v + 2 v^2, g = 2 m g. At
@@ -196,13 +241,58 @@ Moments squaredLength(Emitter& e, const Moments& x, Id meansSquared) {
     return {mean, e.add(rest, squaredNorm(e, linear)), linear};
 }
 
+// x . x as squaredLength does, but under blc each component of x that is an affine function of
+// fract squared exactly (squareOfFract's moments), where the Gaussian terms would take a wrapped
+// cell coordinate for a Gaussian: length(fract(p) - 0.5) is a circle grid's distance. The
+// squares' residuals are independent, their linear parts add. `x` is the original id of the
+// vector, `moments` its moments, `meansSquared` the dot product of its means.
+Moments squaredLengthOf(Emitter& e, const ir::Instruction& inst, Id x, const Moments& moments,
+                        Id meansSquared, const RuleContext& context) {
+    const unsigned n = e.components(e.typeOf(moments.mean));
+    if (!isBlcSet(inst, context) || n == 1) return squaredLength(e, moments, meansSquared);
+    std::vector<std::optional<AffineOfFract>> affine(n);
+    bool any = false;
+    for (unsigned i = 0; i < n; ++i)
+        any = (affine[i] = affineOfFract(e, *context.values, x, i)).has_value() || any;
+    if (!any) return squaredLength(e, moments, meansSquared);
+    Id mean = 0;
+    Id residuals = 0;
+    Linear linear;
+    for (unsigned i = 0; i < n; ++i) {
+        const Moments c = componentOf(e, moments, i);
+        const Moments square =
+            affine[i] ? squareOfFractMoments(e, *context.values, *affine[i], context.correlated)
+                      : Moments{e.add(e.square(c.mean), c.var), productVariance(e, c, c, true),
+                                scaled(e, c.linear, e.scale(c.mean, 2.0F))};
+        mean = e.add(mean, square.mean);
+        residuals = e.add(residuals, residual(e, square));
+        linear = plus(e, linear, square.linear);
+    }
+    return {mean, e.add(residuals, squaredNorm(e, linear)), linear};
+}
+
+// |x|^2 of the vector argument of length or normalize.
+Moments squaredLengthOfArgument(Emitter& e, const ir::Instruction& inst, const Moments& x,
+                                const RuleContext& context) {
+    const Id meansSquared = dotOf(e, x.mean, x.mean);
+    const ir::Instruction* source =
+        context.values != nullptr ? context.values->definition(inst.result) : nullptr;
+    if (source == nullptr) return squaredLength(e, x, meansSquared);
+    return squaredLengthOf(e, inst, argument(*source, 0), x, meansSquared, context);
+}
+
 // a . b: the sum of the components' products. With linear parts each product by Isserlis, the
 // covariances between products through their linear parts (their second-order terms left out).
-Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     e.keep(inst);
     const Moments& a = ops[0];
     const Moments& b = ops[1];
-    if (inst.operandWord(0) == inst.operandWord(1)) return squaredLength(e, a, inst.result);
+    if (inst.operandWord(0) == inst.operandWord(1)) {
+        const ir::Instruction* source =
+            context.values != nullptr ? context.values->definition(inst.result) : nullptr;
+        if (source == nullptr) return squaredLength(e, a, inst.result);
+        return squaredLengthOf(e, inst, source->operandWord(0), a, inst.result, context);
+    }
     if (a.linear.empty() && b.linear.empty()) {
         const Id var =
             e.add(e.add(dotOf(e, e.square(a.mean), b.var), dotOf(e, e.square(b.mean), a.var)),
@@ -625,9 +715,9 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     return Moments{inst.result, var};
 }
 
-Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     e.keep(inst);
-    const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
+    const Moments squared = squaredLengthOfArgument(e, inst, ops[0], context);
     const std::vector<Id> args = {squared.mean, squared.var};
     Moments rule = momentsWithSlope(e, kSqrt, inst.type, args, squared);
     return exactAtZero(e, inst.result, rule, {ops[0].var});
@@ -637,9 +727,10 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 // identity sum E[n_i^2] = 1 of a unit vector, which the independence breaks (by 20-30% on the
 // bumped normals): the means scaled by 1 / sqrt(s), the variances by 1 / s, for
 // s = sum (mean_i^2 + var_i).
-Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                 RuleContext& context) {
     e.keep(inst);
-    const Moments squared = squaredLength(e, ops[0], dotOf(e, ops[0].mean, ops[0].mean));
+    const Moments squared = squaredLengthOfArgument(e, inst, ops[0], context);
     const std::vector<Id> args = {squared.mean, squared.var};
     Moments inverse = momentsWithSlope(e, kInverseSqrt, e.floatType(), args, squared);
     const Moments& x = ops[0];

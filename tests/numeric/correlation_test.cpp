@@ -294,6 +294,12 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
         {"float d = -(fract(x * 0.5 + 0.1) + 0.25); return d * d;",
          [&](double x) { return std::pow(fract(x * 0.5 + 0.1) + 0.25, 2); },
          [](double lo, double hi) { return scaledIntegers(lo, hi, 2.0, -0.2); }},
+        // A squared length, component by component: the varying one through the vector's
+        // construction, a vector fract's deterministic component exactly its square.
+        {"vec3 d = vec3(fract(x) * 2.0 - 1.0, 0.5, -1.0); return dot(d, d);",
+         [&](double x) { return std::pow(fract(x) * 2.0 - 1.0, 2) + 1.25; }, integers},
+        {"vec2 c = fract(vec2(x, 0.25)) - 0.5; return dot(c, c);",
+         [&](double x) { return std::pow(fract(x) - 0.5, 2) + 0.0625; }, integers},
     };
     std::vector<std::pair<double, double>> points;
     for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
