@@ -297,9 +297,7 @@ private:
                 continue;
             const Id type = original->type;
             if (e.isIntType(type)) {
-                const Id nearest = e.ext(GLSLstd450RoundEven, e.typeOf(mean), {mean});
-                const Op convert = e.isSignedIntType(type) ? Op::OpConvertFToS : Op::OpConvertFToU;
-                remapped->operands[i].value = e.op(convert, type, {nearest});
+                remapped->operands[i].value = rules::nearestInteger(e, mean, type);
                 continue;
             }
             remapped->operands[i].value =

@@ -36,11 +36,6 @@ Result negate(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
                    })};
 }
 
-// max(0, v): a variance computed with a covariance can round below 0.
-Id nonNegative(Emitter& e, Id v) {
-    return v == 0 ? 0 : e.ext(GLSLstd450FMax, e.typeOf(v), {v, e.constant(e.typeOf(v), 0.0F)});
-}
-
 // Var(a +- b) = Va + Vb +- 2 Cov(a, b); a + a is 2a, a - a exactly 0.
 Result addOrSubtract(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                      RuleContext& context) {
@@ -446,13 +441,6 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     r.linear = plus(e, combine(e, c.mean, a.linear, rest, b.linear),
                     scaled(e, c.linear, e.sub(a.mean, b.mean)));
     return r;
-}
-
-// Var(a - b) = Va + Vb - 2 Cov(a, b).
-Id differenceVariance(Emitter& e, const Moments& a, const Moments& b) {
-    const Id twice = e.scale(covariance(e, a, b), 2.0F);
-    const Id var = e.add(a.var, b.var);
-    return twice == 0 ? var : nonNegative(e, e.sub(var, twice));
 }
 
 Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {

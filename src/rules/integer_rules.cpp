@@ -57,6 +57,11 @@ std::optional<Moments> compared(Emitter& e, const ir::Instruction& inst,
 
 }  // namespace
 
+Id nearestInteger(Emitter& e, Id mean, Id type) {
+    const Op convert = e.isSignedIntType(type) ? Op::OpConvertFToS : Op::OpConvertFToU;
+    return e.op(convert, type, {e.ext(GLSLstd450RoundEven, e.typeOf(mean), {mean})});
+}
+
 void toFloatTwin(Emitter& e, ir::Instruction& inst, std::vector<Moments>& operands) {
     bool integral = e.isIntType(inst.type);
     for (const Moments& m : operands) integral = integral || e.isIntType(e.typeOf(m.mean));
@@ -96,10 +101,7 @@ std::optional<Moments> integerArithmetic(Emitter& e, const ir::Instruction& inst
         const Id integer = original->operands[i].value;
         const ir::Instruction* definition = values->definition(integer);
         const Id type = definition != nullptr ? definition->type : e.typeOf(integer);
-        const Id mean = operands[i].mean;
-        const Op convert = e.isSignedIntType(type) ? Op::OpConvertFToS : Op::OpConvertFToU;
-        exact.operands[i].value =
-            e.op(convert, type, {e.ext(GLSLstd450RoundEven, e.typeOf(mean), {mean})});
+        exact.operands[i].value = nearestInteger(e, operands[i].mean, type);
     }
     exact.result = e.builder().freshId();
     e.keep(exact);
@@ -149,9 +151,7 @@ std::optional<Moments> fewIntegers(Emitter& e, const ir::Instruction& inst,
     const Id type = e.typeOf(a.mean);
     auto number = [&](double x) { return e.constant(type, static_cast<float>(x)); };
     const Id y = e.sub(e.sub(a.mean, b.mean), number(k));
-    const Id twice = e.scale(covariance(e, a, b), 2.0F);
-    Id v = e.add(a.var, b.var);
-    if (twice != 0) v = e.ext(GLSLstd450FMax, type, {e.sub(v, twice), number(0.0)});
+    const Id v = differenceVariance(e, a, b);
     auto unit = [&](Id p) { return e.ext(GLSLstd450FClamp, type, {p, number(0.0), number(1.0)}); };
     Id p1 = y;
     Id p2 = number(0.0);

@@ -6,6 +6,10 @@
 
 namespace blc::rules {
 
+// The integer of `type` (signed or not) nearest a float mean: where a value held in a float
+// meets an instruction that takes the integer (at zero variance, the integer itself).
+ir::Id nearestInteger(Emitter& e, ir::Id mean, ir::Id type);
+
 // `inst`, operands at their means, on floats where it or an operand is of an integer type: the
 // result type made float and the means of deterministic integer operands converted (in `inst`
 // and `operands`). Other instructions are left as they are.

@@ -237,4 +237,14 @@ Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
     return r;
 }
 
+Id nonNegative(Emitter& e, Id v) {
+    return v == 0 ? 0 : e.ext(GLSLstd450FMax, e.typeOf(v), {v, e.constant(e.typeOf(v), 0.0F)});
+}
+
+Id differenceVariance(Emitter& e, const Moments& a, const Moments& b) {
+    const Id twice = e.scale(covariance(e, a, b), 2.0F);
+    const Id var = e.add(a.var, b.var);
+    return twice == 0 ? var : nonNegative(e, e.sub(var, twice));
+}
+
 }  // namespace blc::rules

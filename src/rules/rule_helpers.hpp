@@ -30,6 +30,12 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
 // its linear part in proportion, on `range` (per component, each bounded on both sides).
 Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range);
 
+// max(0, v): a variance computed with a covariance can round below 0 (0 stays 0).
+Id nonNegative(Emitter& e, Id v);
+
+// Var(a - b) = Va + Vb - 2 Cov(a, b), held at 0 or above.
+Id differenceVariance(Emitter& e, const Moments& a, const Moments& b);
+
 // Var(a b) of independent operands, and of a * a for the same operand.
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same);
 
