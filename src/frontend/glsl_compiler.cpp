@@ -189,6 +189,18 @@ Status reportLog(const std::string& log, const std::string& userFile,
                     d.message = text;
                     status = Status::Unsupported;
                 }
+            // dFdx, fwidth, ...: the wrapper is a compute shader, which has no derivatives.
+            static const std::regex derivative(
+                R"(^'(\w+)' : required extension not requested: GL_NV_compute_shader_derivatives)");
+            if (std::smatch name; std::regex_search(d.message, name, derivative)) {
+                d.message = "'" + name[1].str() +
+                            "' is not supported: a screen-space derivative needs the neighbouring "
+                            "pixels, and blc evaluates the shader one point at a time; the "
+                            "band-limited variant does the filtering that a derivative-based "
+                            "filter approximates, so leave the filter out, or pass the footprint "
+                            "in as a parameter";
+                status = Status::Unsupported;
+            }
         }
         sink(d);
     }
