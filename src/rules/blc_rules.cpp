@@ -164,10 +164,6 @@ Moments squareOfFractMoments(Emitter& e, const Values& values, const AffineOfFra
     return momentsWithSlope(e, "blc_square_of_fract_moments", e.floatType(), args, t);
 }
 
-bool isBlcSet(const ir::Instruction& inst, const RuleContext& context) {
-    return context.values != nullptr && context.values->setFor(inst).kind == RuleSet::Kind::Blc;
-}
-
 // x * x + addend for x = a fract(t) + b, by squareOfFractMoments; `original` at zero variance.
 // blc only: li20 composes as published.
 std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id original,
@@ -551,8 +547,17 @@ constexpr char kBoundedFract[] = "blc_bounded_fract_moments";
 // fract of a value whose range has a finite end: Rule #1's renormalised box on that range, where
 // a bound is near enough to matter (an iterated fract(a fract(x) + b)); blc only, li20 composes
 // as published.
+// A range bounded on both sides but wider than this many periods takes the whole line's rule:
+// the box matters for a value spread over a few periods next to a bound (the runtime takes it up
+// to 8 periods wide), and a hash's fract(sin(x) * 43758.5) would carry both paths for nothing,
+// a kernel twice the size for lavapipe to compile.
+constexpr double kWidestBoundedFract = 16.0;
+
 Result fract(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
-    if (context.values == nullptr || context.values->setFor(inst).kind != RuleSet::Kind::Blc)
+    const analysis::Interval range =
+        context.ranges.empty() ? analysis::Interval{} : context.ranges[0];
+    if (!isBlcSet(inst, context) || (!range.empty() && range.hi - range.lo > kWidestBoundedFract &&
+                                     std::isfinite(range.hi - range.lo)))
         return unary<kFract>(e, inst, ops, context);
     return onRange(e, inst, ops, context, kBoundedFract, kFract);
 }
@@ -588,8 +593,7 @@ constexpr char kSmoothStep[] = "blc_smoothstep_moments";
 // Gaussian, which a fract that wraps or a sin near its peaks is not. Nothing for other operands.
 std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                                     const RuleContext& context) {
-    if (context.values == nullptr || ops[0].varying() == ops[1].varying() ||
-        context.values->setFor(inst).kind != RuleSet::Kind::Blc)  // li20 composes as published
+    if (ops[0].varying() == ops[1].varying() || !isBlcSet(inst, context))  // li20 as published
         return std::nullopt;
     const bool functionIsX = ops[1].varying();  // step(c, f(y)) = [f(y) >= c]
     // `inst` has its operands replaced by their means: its original names f's result.

@@ -136,9 +136,7 @@ Between eventOf(Op op) {
 std::optional<Moments> fewIntegers(Emitter& e, const ir::Instruction& inst,
                                    const std::vector<Moments>& operands, const RuleContext& context,
                                    Between event) {
-    if (context.values == nullptr || context.values->setFor(inst).kind != RuleSet::Kind::Blc ||
-        context.ranges.size() != 2)
-        return std::nullopt;
+    if (!isBlcSet(inst, context) || context.ranges.size() != 2) return std::nullopt;
     const analysis::Interval& ra = context.ranges[0];
     const analysis::Interval& rb = context.ranges[1];
     const double k = std::ceil(ra.lo - rb.hi);

@@ -247,4 +247,8 @@ Id differenceVariance(Emitter& e, const Moments& a, const Moments& b) {
     return twice == 0 ? var : nonNegative(e, e.sub(var, twice));
 }
 
+bool isBlcSet(const ir::Instruction& inst, const RuleContext& context) {
+    return context.values != nullptr && context.values->setFor(inst).kind == RuleSet::Kind::Blc;
+}
+
 }  // namespace blc::rules

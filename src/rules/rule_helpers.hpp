@@ -22,6 +22,10 @@ Id sumComponents(Emitter& e, Id value);
 // a . b for floats or vectors of one type; 0 when either is 0.
 Id dotOf(Emitter& e, Id a, Id b);
 
+// Whether the instruction is under one of blc's own sets (blc, blc:independent, blc:linear),
+// whose composite rules li20, sharing their table, leaves out as published.
+bool isBlcSet(const ir::Instruction& inst, const RuleContext& context);
+
 // Where all of `vars` are zero, the original result and no variance; elsewhere the rule's.
 Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars);
 
