@@ -722,7 +722,7 @@ vec2 blc_sin_cov(float mu, float s, float a, float b) {
 vec2 blc_box_exp_moments(float m, float v, float a, float b);
 vec2 blc_box_sin_moments(float m, float v, float a, float b);
 vec2 blc_gaussian_exp_moments(float m, float v, float a, float b) {
-    if (v == 0.0 || blc_exp_bounds_far(m, v, a, b)) return blc_exp_moments(m, v);
+    if (v == 0.0 || blc_exp_bounds_far(m, v, a, b) || m < -3.4e38) return blc_exp_moments(m, v);
     m = clamp(m, a, b);
     vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
     if (fit.z == 0.0) return blc_box_exp_moments(m, v, a, b);

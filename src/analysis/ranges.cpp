@@ -184,9 +184,15 @@ private:
             }
             case Op::OpSMod:
             case Op::OpUMod: {  // of integers: [0, y - 1] for y > 0, [y + 1, 0] for y < 0
+                // GLSL leaves % of a negative operand to the implementation (lavapipe gives
+                // -1 % 3 = -1), so a dividend that may be negative gives |r| < |y| either sign.
+                const Range a = operand(0);
                 const Range b = operand(1);
                 return perComponent(n, [&](unsigned c) {
                     const Interval d = at(b, c);
+                    const bool signedDividend = inst.opcode == Op::OpSMod && !(at(a, c).lo >= 0.0);
+                    const double most = std::max(std::abs(d.lo), std::abs(d.hi)) - 1.0;
+                    if (signedDividend && (d.lo > 0.0 || d.hi < 0.0)) return Interval{-most, most};
                     if (d.lo > 0.0) return Interval{0.0, d.hi - 1.0};
                     if (d.hi < 0.0) return Interval{d.lo + 1.0, 0.0};
                     return kAll;

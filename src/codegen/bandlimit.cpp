@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -106,13 +107,13 @@ public:
                 else  // an element of a local array at a varying index
                     report(inst, "indexing an array with a varying index", rules_);
             } else if (inst.opcode == Op::OpLoad) {
-                e.keep(inst);
                 const auto pointer = variancePointers_.find(inst.operandWord(0));
                 if (pointer == variancePointers_.end()) {
+                    e.keep(inst);
                     moments_[inst.result] = {inst.result, 0, {}};  // a varying index: at the mean
                     continue;
                 }
-                const Id var = e.op(Op::OpLoad, inst.type, {pointer->second});
+                const Id var = heldInput(e, inst, e.op(Op::OpLoad, inst.type, {pointer->second}));
                 // An input component is mean + sqrt(var) z_i for its own standard normal z_i.
                 std::vector<Id> linear(inputComponents_, 0);
                 linear.at(inputComponent_.at(inst.result)) =
@@ -260,8 +261,10 @@ private:
         std::optional<Moments> result;
         if (rule != nullptr) result = rule->emit(e, onFloats, operands, context);
         if (result && !correlated) result->linear.clear();
-        // What the operands' assumed joint distribution gives, held to the result's range.
-        if (result && result->varying() && set.kind == RuleSet::Kind::Blc && rule->combinesOperands)
+        // What the operands' assumed joint distribution or an approximate rule gives (a Taylor
+        // form at a large variance), held to the result's range.
+        if (result && result->varying() && set.kind == RuleSet::Kind::Blc &&
+            (rule->combinesOperands || !rule->exact))
             if (const auto bounded = boundedRange(inst.result))
                 *result = rules::withinRange(e, *result, *bounded);
         record(inst, result ? rule : nullptr, set);
@@ -283,6 +286,29 @@ private:
         for (const analysis::Interval& i : r->second)
             if (!std::isfinite(i.lo) || !std::isfinite(i.hi)) return std::nullopt;
         return r->second;
+    }
+
+    // A smoothed input's mean and variance as the rules take them: the variance held within the
+    // floats (an infinite or NaN one as the largest), and where it is not 0 the mean too (an
+    // infinite mean is one no larger than the largest float, whose closed forms stay finite).
+    // At variance 0 the mean is the input itself, so that the original's value stays exact.
+    // Keeps the load of the mean (`inst`) and returns the variance.
+    Id heldInput(Emitter& e, const ir::Instruction& inst, Id loadedVariance) {
+        const Id type = inst.type;
+        const Id largest = e.constant(type, std::numeric_limits<float>::max());
+        ir::Instruction load = inst;
+        load.result = e.builder().freshId();
+        e.keep(load);
+        const Id var = e.ext(GLSLstd450NMin, type, {loadedVariance, largest});
+        const Id spread =
+            e.op(Op::OpFOrdGreaterThan, e.asBool(type), {var, e.constant(type, 0.0F)});
+        const Id held =
+            e.ext(GLSLstd450FClamp, type, {load.result, e.scale(largest, -1.0F), largest});
+        ir::Instruction mean = e.builder().make(
+            Op::OpSelect, type, {ir::id(spread), ir::id(held), ir::id(load.result)});
+        mean.result = inst.result;
+        e.keep(mean);
+        return var;
     }
 
     // An instruction kept at its operands' means takes them with their original types: a varying

@@ -59,9 +59,13 @@ Result addOrSubtract(Emitter& e, const ir::Instruction& inst, const Operands& op
 Moments product(Emitter& e, Id meanProduct, const Moments& a, const Moments& b) {
     const Id c = covariance(e, a, b);
     Id var = productVariance(e, a, b, false);
-    if (c != 0)
-        var = nonNegative(
-            e, e.add(var, e.add(e.scale(e.mul(e.mul(a.mean, b.mean), c), 2.0F), e.square(c))));
+    if (c != 0) {  // held within the floats as productVariance is (4 m^2 v of x * x at 1e19)
+        const Id type = e.typeOf(var);
+        var = e.ext(GLSLstd450NMin, type,
+                    {nonNegative(e, e.add(var, e.add(e.scale(e.mul(e.mul(a.mean, b.mean), c), 2.0F),
+                                                     e.square(c)))),
+                     e.constant(type, 3.4e38F)});
+    }
     return {e.add(meanProduct, c), var, combine(e, b.mean, a.linear, a.mean, b.linear)};
 }
 

@@ -55,16 +55,20 @@ Id rangeEnd(Emitter& e, Id type, const analysis::Range& range, bool upper) {
 
 Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range) {
     const Id type = e.typeOf(x.mean);
-    const Id spread = e.mul(e.sub(x.mean, rangeEnd(e, type, range, false)),
-                            e.sub(rangeEnd(e, type, range, true), x.mean));
+    const Id lo = rangeEnd(e, type, range, false);
+    const Id hi = rangeEnd(e, type, range, true);
+    // The original value lies in the range, so at zero variance this is it; NClamp takes a NaN
+    // mean to the lower end.
+    const Id mean = e.ext(GLSLstd450NClamp, type, {x.mean, lo, hi});
+    const Id spread = e.mul(e.sub(mean, lo), e.sub(hi, mean));
     // NMax and NMin: a NaN bound (an infinite mean) gives no variance, a NaN variance the bound.
     const Id bound = e.ext(GLSLstd450NMax, type, {spread, e.constant(type, 0.0F)});
     const Id var = e.ext(GLSLstd450NMin, type, {x.var, bound});
-    if (x.linear.empty()) return {x.mean, var};
+    if (x.linear.empty()) return {mean, var};
     // var / old <= 1; where the old variance is 0 so is the new one, and the ratio.
     const Id ratio = e.op(spv::Op::OpFDiv, type,
                           {var, e.ext(GLSLstd450NMax, type, {x.var, e.constant(type, 1e-30F)})});
-    return {x.mean, var, scaled(e, x.linear, e.ext(GLSLstd450Sqrt, type, {ratio}))};
+    return {mean, var, scaled(e, x.linear, e.ext(GLSLstd450Sqrt, type, {ratio}))};
 }
 
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same) {

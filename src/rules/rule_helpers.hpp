@@ -30,8 +30,9 @@ bool isBlcSet(const ir::Instruction& inst, const RuleContext& context);
 Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars);
 
 // The Bhatia–Davis bound: a value that lies in [lo, hi] with mean m has a variance of at most
-// (m - lo)(hi - m), whatever its distribution. `x` with its variance cut down to that bound, and
-// its linear part in proportion, on `range` (per component, each bounded on both sides).
+// (m - lo)(hi - m), whatever its distribution. `x` with its mean held within `range` (per
+// component, each bounded on both sides), its variance cut down to that bound, and its linear
+// part in proportion.
 Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range);
 
 // max(0, v): a variance computed with a covariance can round below 0 (0 stays 0).

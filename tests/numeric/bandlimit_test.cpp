@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <set>
 
@@ -409,9 +410,10 @@ TEST_CASE("atan's second-order Taylor rule is within its remainder bounds", "[la
 namespace {
 
 void checkExtremes(const char* rules) {
-    // Each rule at means on and near its domain's boundaries and up to the largest float, and
-    // variances from 0 to the largest float, wherever the original is finite: the moments are
-    // finite (held to the largest float where the true ones are beyond it) and the variance >= 0.
+    // Each rule at means on and near its domain's boundaries, up to the largest float and
+    // infinite, and variances from 0 to the largest float and infinite, wherever the original is
+    // finite: the moments are finite (held to the largest float where the true ones are beyond
+    // it) and the variance >= 0.
     struct Sweep {
         const char* glsl;
         double lowest;       // the smallest mean inside the domain
@@ -457,11 +459,16 @@ void checkExtremes(const char* rules) {
         {"return mod(floor(x), 2.0);", -3.4e38, 3.4e38},
         {"return float(int(floor(x)) % 3);", -1e6, 3.4e38, 1e6},
     };
-    const std::vector<double> means = {-3.4e38,    -1e30,      -1e4, -1.0, -1e-6,
-                                       0.0,        1e-30,      1e-6, 0.5,  1.0,
-                                       1.0 - 1e-6, 1.0 + 1e-6, 1e4,  1e30, 3.4e38};
-    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8, 1.0,
-                                           1e4, 1e8,   1e12,  1e30, 3.4e38};
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    const std::vector<double> means = {-kInf, -3.4e38,    -1e30,      -1e4, -1.0, -1e-6,
+                                       0.0,   1e-30,      1e-6,       0.5,  1.0,  1.0 - 1e-6,
+                                       1e4,   1.0 + 1e-6, 1e30,       3.4e38, kInf};
+    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8,   1.0,
+                                           1e4, 1e8,   1e12,  1e30, 3.4e38, kInf};
+    // The whole line's sweeps take the infinities too.
+    auto within = [](double x, double lo, double hi) {
+        return (x >= lo || (lo <= -3.4e38 && x < lo)) && (x <= hi || (hi >= 3.4e38 && x > hi));
+    };
     for (const Sweep& sweep : sweeps) {
         INFO(rules << ": " << sweep.glsl);
         CompileOptions options = bandlimited(rules);
@@ -471,7 +478,7 @@ void checkExtremes(const char* rules) {
         std::vector<float> inputs;
         for (const double m : means)
             for (const double v : variances)
-                if (m >= sweep.lowest && m <= sweep.highest && v <= sweep.maxVariance)
+                if (within(m, sweep.lowest, sweep.highest) && within(v, 0.0, sweep.maxVariance))
                     inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
         const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
         // At v = 0 the original's value, up to the rounding of a fused multiply-add (1e-6).
