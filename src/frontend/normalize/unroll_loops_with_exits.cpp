@@ -2,9 +2,10 @@
 // inside a loop is one after merge-return), loops with 'continue', and do-while loops, whose
 // test reads the counter after its update. Iteration k becomes a copy of the loop's blocks in
 // which the counter, its update and its test are constants; the copies chain through their back
-// edges, and every exit still goes to the loop's merge block, whose phis take one incoming value
-// per copy. The result is acyclic but not structured: flatten-branches turns it into selects
-// whatever its shape. The innermost loop goes first, so that an outer loop copies unrolled ones.
+// edges, and their exits reach the loop's merge block through joins nested as if/else would nest
+// them (joinExits). The result is acyclic but not structured: flatten-branches turns it into
+// selects whatever its shape. The innermost loop goes first, so that an outer loop copies
+// unrolled ones.
 #include "frontend/normalize/loops.hpp"
 #include "frontend/normalize/step.hpp"
 
