@@ -160,7 +160,7 @@ struct RuleChoice {
     std::string file;
     unsigned line = 0;        // 0: no line known
     std::string instruction;  // "OpFMul", "Sin"
-    std::string range;        // the value's interval, "[0, 1]", "(-inf, inf)"
+    std::string range;        // the value's interval, "[0, 1]", "(-inf, inf)"; "" for a bool
     std::string domain;       // the argument's range within the instruction's domain, if it has
                               // one; "none: ..." when the two do not meet
     std::string rule;         // the rule's name; empty: none (an error or --fallback=mean)

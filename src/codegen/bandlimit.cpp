@@ -331,6 +331,14 @@ private:
         }
     }
 
+    bool isBoolType(Id type) const {
+        for (const ir::Instruction& g : module_.section(ir::Section::Global))
+            if (g.result == type)
+                return g.opcode == Op::OpTypeBool ||
+                       (g.opcode == Op::OpTypeVector && isBoolType(g.operandWord(0)));
+        return false;
+    }
+
     void record(const ir::Instruction& inst, const rules::Rule* rule, const RuleSet& set) {
         if (choices_ == nullptr) return;
         RuleChoice c;
@@ -340,7 +348,9 @@ private:
         }
         c.instruction = instructionName(inst);
         const auto result = ranges_.find(inst.result);
-        c.range = analysis::describe(result == ranges_.end() ? analysis::Range{} : result->second);
+        if (!isBoolType(inst.type))  // a condition's value is its probability
+            c.range =
+                analysis::describe(result == ranges_.end() ? analysis::Range{} : result->second);
         analysis::Interval domain;
         if (analysis::argumentDomain(inst, &domain)) {
             const auto argument = ranges_.find(inst.operandWord(2));

@@ -277,12 +277,13 @@ add_test(NAME cli.bench_smoke
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
 blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
-  STDOUT "lighting.glsl:22: OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n[^\n]*FMax  range \\[0, 1.00001\\][^\n]*\n[^\n]*Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
+  STDOUT "lighting.glsl:22: [^\n]*\n(    [^\n]*\n)*    OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: 3 instructions[^\n]*\n    OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n    FMax  range \\[0, 1.00001\\][^\n]*\n    Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
 # The benchmark's variant names the specular line of the scenes' lighting: its three varying
-# instructions (in a row in the report) take li20:taylor, and every other line keeps blc.
+# instructions take li20:taylor, and every other line keeps blc. The report is per source line:
+# each line's total cost, then its instructions grouped by kind, range and rule.
 blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
   --variant bench/specular_taylor.json --report
-  STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions:\n(  [^\n]*' of blc \\([^\n]*\n)+(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)(  shaders/plane/lighting.glsl:23: [^\n]*' of li20:taylor \\([^\n]*\n)  shaders/plane/lighting.glsl:23: Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*' of blc \\([^\n]*\n)+$")
+  STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions on [0-9]+ source lines:\n(  [^\n]*: [0-9]+ instructions?, cost [0-9]+\n(    [^\n]*' of blc \\([^\n]*\n)+)+  shaders/plane/lighting.glsl:23: 3 instructions, cost 76\n    [^\n]*' of li20:taylor \\([^\n]*\n    [^\n]*' of li20:taylor \\([^\n]*\n    Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*: [0-9]+ instructions?, cost [0-9]+\n(    [^\n]*' of blc \\([^\n]*\n)+)+$")
 # The kernel figure: the largest error over the 121 means m = -3, -2.95, ..., 3 at v = 1/4, printed
 # to 3 significant digits. Computed independently in double precision from the closed forms
 # (yb18: x^2's Gaussian composed with exp or sin; the box: docs/rules.md's renormalised box,
@@ -304,7 +305,7 @@ blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
 blc_cli_test(bench_methods_unknown EXIT 1 ARGS bench shaders/default.glsl --methods blc,foo -o ${cli_out}/b
   LINES 1 STDERR "option '--methods' takes rule sets")
 blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.glsl --report
-  STDOUT "^rules \\(blc\\) for 7 varying instructions:\n  tests/corpus/bandlimit/ranges.glsl:5: Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n  [^\n]*OpFMul  range \\[0, 2\\][^\n]*\n  [^\n]*Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
+  STDOUT "^rules \\(blc\\) for 7 varying instructions on 2 source lines:\n  tests/corpus/bandlimit/ranges.glsl:5: 3 instructions, cost 175\n    Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n    OpFMul  range \\[0, 2\\][^\n]*\n    Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
 # A sum of 30,000 terms: glslang's recursive walk of it overflowed an 8 MiB stack (SIGSEGV, no
@@ -424,7 +425,7 @@ blc_cli_test(tune_known_best EXIT 0 ARGS tune tests/tune/known_best.glsl --size 
   STDOUT "\\(3 lines, [0-9]+ variants tried in [0-9]+ s.*\\(chosen\\).*wrote [^\n]*tune_known.json and [^\n]*tune_known.front.json\n$"
   MAKES tuned_variant)
 blc_cli_test(tune_variant_compiles EXIT 0 ARGS compile tests/tune/known_best.glsl --variant ${cli_out}/tune_known.json --report
-  NEEDS tuned_variant STDOUT "known_best.glsl:6: [^\n]*' of mean \\(")
+  NEEDS tuned_variant STDOUT "known_best.glsl:6: [^\n]*\n    [^\n]*' of mean \\(")
 # A line at the mean that combines band-limited conditions: && takes each probability as its
 # likelier value (p > 1/2), so (4, 1) is 1 and (2, 1) is 0 with no variance, and at zero variance
 # the original. It used to keep the && on the probabilities, a module that does not validate.

@@ -304,8 +304,9 @@ void defineCompile(CLI::App* app, Invocation& inv) {
                   "print to stderr the wall-clock time of each compilation step, and of\n"
                   "loading blc before it");
     app->add_flag("--report", inv.report,
-                  "print, per varying instruction, its line, its value's interval (and its\n"
-                  "argument's within the instruction's domain), the rule chosen and its cost");
+                  "print, per source line, the total cost of its varying instructions, then\n"
+                  "each kind with its value's interval (and its argument's within the\n"
+                  "instruction's domain), the rule chosen and its cost");
 }
 
 // render and eval.

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace blc::cli {
@@ -81,20 +82,54 @@ void printStats(const CompileResult& r, Mode mode) {
         std::cout << "  " << name << ' ' << count << '\n';
 }
 
-// One line per varying instruction: where, what, its interval, the rule.
+// Per source line, its varying instructions' total cost, then its instructions grouped by what
+// they are, their interval and their rule. Instructions on no line of the user's (the input's
+// construction in blc's wrapper, selects that flattening made) come last.
 void printReport(const CompileResult& r, const RuleSet& rules) {
-    std::cout << "rules (" << ruleSetName(rules) << ") for " << r.rules.size()
-              << " varying instruction" << (r.rules.size() == 1 ? "" : "s") << ":\n";
+    using Line = std::pair<std::string, unsigned>;  // ("", 0): no line of the user's
+    auto lineOf = [](const RuleChoice& c) {
+        return c.line == 0 || c.file.starts_with('<') ? Line{} : Line{c.file, c.line};
+    };
+    auto row = [](const RuleChoice& c) {
+        std::string text = c.instruction;
+        if (!c.range.empty()) text += "  range " + c.range;
+        if (!c.domain.empty()) text += "  argument within the domain " + c.domain;
+        if (c.rule.empty()) return text + "  no rule";
+        return text + "  rule '" + c.rule + "' of " + c.set + " (" +
+               (c.exact ? "exact" : "approximate") + ", cost " + std::to_string(c.cost) + ")";
+    };
+    struct Group {
+        unsigned cost = 0;
+        std::size_t count = 0;
+        std::vector<std::pair<std::string, std::size_t>> rows;  // in order of appearance
+    };
+    std::map<Line, Group> lines;
     for (const RuleChoice& c : r.rules) {
-        std::cout << "  " << (c.line == 0 ? "(no line)" : c.file + ':' + std::to_string(c.line))
-                  << ": " << c.instruction << "  range " << c.range;
-        if (!c.domain.empty()) std::cout << "  argument within the domain " << c.domain;
-        if (c.rule.empty())
-            std::cout << "  no rule\n";
+        Group& g = lines[lineOf(c)];
+        g.cost += c.cost;
+        ++g.count;
+        const std::string text = row(c);
+        auto it = std::ranges::find(g.rows, text, &std::pair<std::string, std::size_t>::first);
+        if (it == g.rows.end())
+            g.rows.emplace_back(text, 1);
         else
-            std::cout << "  rule '" << c.rule << "' of " << c.set << " ("
-                      << (c.exact ? "exact" : "approximate") << ", cost " << c.cost << ")\n";
+            ++it->second;
     }
+    const std::size_t userLines = lines.size() - (lines.contains(Line{}) ? 1 : 0);
+    std::cout << "rules (" << ruleSetName(rules) << ") for " << r.rules.size()
+              << " varying instruction" << (r.rules.size() == 1 ? "" : "s") << " on " << userLines
+              << " source line" << (userLines == 1 ? "" : "s") << ":\n";
+    auto print = [](const std::string& where, const Group& g) {
+        std::cout << "  " << where << ": " << g.count << " instruction" << (g.count == 1 ? "" : "s")
+                  << ", cost " << g.cost << "\n";
+        for (const auto& [text, count] : g.rows)
+            std::cout << "    " << (count == 1 ? "" : std::to_string(count) + " x ") << text
+                      << "\n";
+    };
+    for (const auto& [line, group] : lines)
+        if (line.second != 0) print(line.first + ':' + std::to_string(line.second), group);
+    if (const auto none = lines.find(Line{}); none != lines.end())
+        print("(no line of the shader's: its input, flattened branches)", none->second);
 }
 
 // A make rule: the output, then the shader and every file it includes (the runtime is part of

@@ -305,8 +305,9 @@ private:
                         incoming.insert(incoming.end(), {ir::id(joins.back().body[inner].result),
                                                          ir::id(joins.back().id())});
                     }
-                    join.body.push_back(
-                        builder_.make(Op::OpPhi, o.type, std::move(incoming), merge->label.loc));
+                    // The select this phi becomes is the exit's: its 'break' or 'return'.
+                    join.body.push_back(builder_.make(Op::OpPhi, o.type, std::move(incoming),
+                                                      from.terminator().loc));
                 }
                 if (!joins.empty())
                     joins.back().body.push_back(
