@@ -149,6 +149,27 @@ std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id 
     }
 }
 
+// Whether blc's fract of a value of this range takes the renormalised box on it (docs/rules.md
+// §6): a range with a finite end, at most 16 periods wide if both are finite. Wider, the box
+// matters little (the runtime takes it for boxes up to 8 periods wide), and a hash's
+// fract(sin(x) * 43758.5) would carry both paths for nothing, a kernel twice the size for
+// lavapipe to compile.
+bool fractOnRange(const analysis::Interval& range) {
+    if (range.empty() || (!std::isfinite(range.lo) && !std::isfinite(range.hi))) return false;
+    const double width = range.hi - range.lo;
+    return !std::isfinite(width) || width <= 16.0;
+}
+
+// The square of a fract integrated against its argument's Gaussian, where the fract of that
+// argument takes the box on its range instead, would contradict the fract's own moments (the
+// iterates of q = fract(1.7 q + 0.13) are uniform, not Gaussian).
+std::optional<AffineOfFract> squarableFract(Emitter& e, const Values& values, Id x,
+                                            unsigned component = kWhole) {
+    std::optional<AffineOfFract> affine = affineOfFract(e, values, x, component);
+    if (affine && fractOnRange(values.range(affine->t))) return std::nullopt;
+    return affine;
+}
+
 // One component of a value's moments (all of it for kWhole).
 Moments componentOf(Emitter& e, const Moments& x, unsigned component) {
     if (component == kWhole) return x;
@@ -175,9 +196,9 @@ std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id
     if (!isBlcSet(inst, context)) return std::nullopt;
     const ir::Instruction* source = context.values->definition(inst.result);
     if (source == nullptr) return std::nullopt;
-    const std::optional<AffineOfFract> affine =
-        affineOfFract(e, *context.values,
-                      inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0));
+    const std::optional<AffineOfFract> affine = squarableFract(
+        e, *context.values,
+        inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0));
     if (!affine) return std::nullopt;
     Moments rule = squareOfFractMoments(e, *context.values, *affine, context.correlated);
     rule.mean = e.add(rule.mean, addend);
@@ -248,7 +269,7 @@ Moments squaredLengthOf(Emitter& e, const ir::Instruction& inst, Id x, const Mom
     std::vector<std::optional<AffineOfFract>> affine(n);
     bool any = false;
     for (unsigned i = 0; i < n; ++i)
-        any = (affine[i] = affineOfFract(e, *context.values, x, i)).has_value() || any;
+        any = (affine[i] = squarableFract(e, *context.values, x, i)).has_value() || any;
     if (!any) return squaredLength(e, moments, meansSquared);
     Id mean = 0;
     Id residuals = 0;
@@ -551,17 +572,10 @@ constexpr char kBoundedFract[] = "blc_bounded_fract_moments";
 // fract of a value whose range has a finite end: Rule #1's renormalised box on that range, where
 // a bound is near enough to matter (an iterated fract(a fract(x) + b)); blc only, li20 composes
 // as published.
-// A range bounded on both sides but wider than this many periods takes the whole line's rule:
-// the box matters for a value spread over a few periods next to a bound (the runtime takes it up
-// to 8 periods wide), and a hash's fract(sin(x) * 43758.5) would carry both paths for nothing,
-// a kernel twice the size for lavapipe to compile.
-constexpr double kWidestBoundedFract = 16.0;
-
 Result fract(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     const analysis::Interval range =
         context.ranges.empty() ? analysis::Interval{} : context.ranges[0];
-    if (!isBlcSet(inst, context) || (!range.empty() && range.hi - range.lo > kWidestBoundedFract &&
-                                     std::isfinite(range.hi - range.lo)))
+    if (!isBlcSet(inst, context) || !fractOnRange(range))
         return unary<kFract>(e, inst, ops, context);
     return onRange(e, inst, ops, context, kBoundedFract, kFract);
 }

@@ -128,6 +128,18 @@ Between eventOf(Op op) {
     return {orEqual(op) ? -0.5 : 0.5, kInf};
 }
 
+// The interval of the values the rules give an integer operand. a % c by a positive c is taken
+// as the floored mod whatever a's sign (its float twin is mod()), so it lies in [0, c - 1],
+// where the range analysis allows either sign for the original: GLSL leaves % of a negative
+// operand to the implementation.
+analysis::Interval modelledRange(const Values& values, Id operand, analysis::Interval range) {
+    const ir::Instruction* def = values.definition(operand);
+    if (def == nullptr || (def->opcode != Op::OpSMod && def->opcode != Op::OpUMod)) return range;
+    const analysis::Interval divisor = values.range(def->operandWord(1));
+    if (divisor.empty() || !(divisor.lo > 0.0)) return range;
+    return analysis::intersect(range, {0.0, divisor.hi - 1.0});
+}
+
 // Under blc, where the range analysis confines d = a - b to at most three consecutive integers
 // k, k + 1, k + 2, d's law is fixed by its mean and variance: with y = d - k, P(y = 2) =
 // (E y^2 - E y) / 2 and P(y = 1) = E y - 2 P(y = 2) (on two integers, P(y = 1) = E y). The
@@ -137,8 +149,12 @@ std::optional<Moments> fewIntegers(Emitter& e, const ir::Instruction& inst,
                                    const std::vector<Moments>& operands, const RuleContext& context,
                                    Between event) {
     if (!isBlcSet(inst, context) || context.ranges.size() != 2) return std::nullopt;
-    const analysis::Interval& ra = context.ranges[0];
-    const analysis::Interval& rb = context.ranges[1];
+    const ir::Instruction* original = context.values->definition(inst.result);
+    if (original == nullptr) return std::nullopt;
+    const analysis::Interval ra =
+        modelledRange(*context.values, original->operandWord(0), context.ranges[0]);
+    const analysis::Interval rb =
+        modelledRange(*context.values, original->operandWord(1), context.ranges[1]);
     const double k = std::ceil(ra.lo - rb.hi);
     const double last = std::floor(ra.hi - rb.lo);
     if (ra.empty() || rb.empty() || !std::isfinite(k) || !std::isfinite(last) || last < k ||
