@@ -262,9 +262,10 @@ private:
         if (rule != nullptr) result = rule->emit(e, onFloats, operands, context);
         if (result && !correlated) result->linear.clear();
         // What the operands' assumed joint distribution or an approximate rule gives (a Taylor
-        // form at a large variance), held to the result's range.
+        // form at a large variance), held to the result's range; blc:linear keeps the delta
+        // method's moments, as documented, where its first order is the rule.
         if (result && result->varying() && set.kind == RuleSet::Kind::Blc &&
-            (rule->combinesOperands || !rule->exact))
+            (rule->combinesOperands || (!rule->exact && !set.firstOrder)))
             if (const auto bounded = boundedRange(inst.result))
                 *result = rules::withinRange(e, *result, *bounded);
         record(inst, result ? rule : nullptr, set);
@@ -303,7 +304,8 @@ private:
         const Id spread =
             e.op(Op::OpFOrdGreaterThan, e.asBool(type), {var, e.constant(type, 0.0F)});
         const Id held =
-            e.ext(GLSLstd450FClamp, type, {load.result, e.scale(largest, -1.0F), largest});
+            e.ext(GLSLstd450FClamp, type,
+                  {load.result, e.constant(type, -std::numeric_limits<float>::max()), largest});
         ir::Instruction mean = e.builder().make(
             Op::OpSelect, type, {ir::id(spread), ir::id(held), ir::id(load.result)});
         mean.result = inst.result;

@@ -7,8 +7,10 @@ float shade(float x, float t) {
     return x * k + 1.0;
 }
 // CHECK-LABEL: ; ---- after bandlimit ----
-// CHECK: [[X:%[0-9]+]] = OpLoad %float
-// CHECK: [[VX:%[0-9]+]] = OpLoad %float
+// CHECK: [[XVARIANCE:%[0-9]+]] = OpLoad %float
+// CHECK: [[XMEAN:%[0-9]+]] = OpLoad %float
+// CHECK: [[VX:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} NMin [[XVARIANCE]] %float_3_40282347e_38
+// CHECK: [[X:%[0-9]+]] = OpSelect %float %{{[0-9]+}} %{{[0-9]+}} [[XMEAN]]
 // CHECK: [[S:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Sin
 // CHECK: [[C:%[0-9]+]] = OpExtInst %float %{{[0-9]+}} Cos
 // CHECK: [[K:%[0-9]+]] = OpFMul %float [[S]] [[C]]

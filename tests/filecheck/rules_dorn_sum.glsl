@@ -8,8 +8,9 @@
 float shade(float x) { return x + sin(2.0 * x); }
 // CHECK-LABEL: ; ---- after bandlimit ----
 // CHECK-LABEL: %main = OpFunction
+// CHECK: %[[LOADED:[0-9]+]] = OpLoad %float
 // CHECK: OpLoad %float
-// CHECK: %[[V:[0-9]+]] = OpLoad %float
+// CHECK: %[[V:[0-9]+]] = OpExtInst %float %{{[0-9]+}} NMin %[[LOADED]] %float_3_40282347e_38
 // CHECK: %[[V2:[0-9]+]] = OpExtInst %float %{{[0-9]+}} FMin
 // CHECK: OpStore %[[V2P:[0-9]+]] %[[V2]]
 // CHECK: OpFunctionCall %v2float %blc_sin_moments %{{[0-9]+}} %[[V2P]]
