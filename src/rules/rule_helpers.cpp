@@ -57,9 +57,13 @@ Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range) 
     const Id type = e.typeOf(x.mean);
     const Id lo = rangeEnd(e, type, range, false);
     const Id hi = rangeEnd(e, type, range, true);
-    // The original value lies in the range, so at zero variance this is it; NClamp takes a NaN
-    // mean to the lower end.
-    const Id mean = e.ext(GLSLstd450NClamp, type, {x.mean, lo, hi});
+    // Where the variance is 0 the mean is the original value, whatever it is (a NaN, or a value
+    // of an implementation-defined % beyond the range); elsewhere held within the range, a NaN
+    // at its lower end.
+    const Id spreads = e.op(spv::Op::OpFOrdGreaterThan, e.asBool(type),
+                            {e.materialize(x.var, type), e.constant(type, 0.0F)});
+    const Id mean = e.op(spv::Op::OpSelect, type,
+                         {spreads, e.ext(GLSLstd450NClamp, type, {x.mean, lo, hi}), x.mean});
     const Id spread = e.mul(e.sub(mean, lo), e.sub(hi, mean));
     // NMax and NMin: a NaN bound (an infinite mean) gives no variance, a NaN variance the bound.
     const Id bound = e.ext(GLSLstd450NMax, type, {spread, e.constant(type, 0.0F)});

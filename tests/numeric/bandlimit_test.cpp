@@ -460,11 +460,11 @@ void checkExtremes(const char* rules) {
         {"return float(int(floor(x)) % 3);", -1e6, 3.4e38, 1e6},
     };
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    const std::vector<double> means = {-kInf, -3.4e38,    -1e30,      -1e4, -1.0, -1e-6,
-                                       0.0,   1e-30,      1e-6,       0.5,  1.0,  1.0 - 1e-6,
-                                       1e4,   1.0 + 1e-6, 1e30,       3.4e38, kInf};
-    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8,   1.0,
-                                           1e4, 1e8,   1e12,  1e30, 3.4e38, kInf};
+    const std::vector<double> means = {-kInf, -3.4e38,    -1e30, -1e4,   -1.0, -1e-6,
+                                       0.0,   1e-30,      1e-6,  0.5,    1.0,  1.0 - 1e-6,
+                                       1e4,   1.0 + 1e-6, 1e30,  3.4e38, kInf};
+    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8,   1.0, 1e4,
+                                           1e8, 1e12,  1e30,  3.4e38, kInf};
     // The whole line's sweeps take the infinities too.
     auto within = [](double x, double lo, double hi) {
         return (x >= lo || (lo <= -3.4e38 && x < lo)) && (x <= hi || (hi >= 3.4e38 && x > hi));
@@ -487,6 +487,10 @@ void checkExtremes(const char* rules) {
         const std::vector<float> original = test::evaluateOrFail(plain, inputs);
         for (std::size_t i = 0; i < inputs.size() / 2; ++i) {
             if (!std::isfinite(original[i])) continue;  // x * x at 3.4e38: inf, as the original
+            // At an infinite input and no variance, a NaN on the way (sin(inf)) makes the
+            // original's value the compiler's choice (lavapipe's pow(NaN, 20.0) in one kernel is
+            // 0).
+            if (std::isinf(inputs[2 * i]) && inputs[2 * i + 1] == 0.0F) continue;
             INFO("m = " << inputs[2 * i] << ", v = " << inputs[2 * i + 1] << ": " << values[2 * i]
                         << ", " << values[2 * i + 1] << "; original " << original[i]);
             CHECK(std::isfinite(values[2 * i]));
