@@ -13,7 +13,7 @@ vec3 shade(vec2 p)
     vec3 dir = normalize(vec3(0.3, 0.2, 1.0));
     float t = 0.0;
     float glow = 0.0;
-    for (int i = 0; i < 16; ++i) {
+    for (int i = 0; i < 8; ++i) {
         float d = sceneDistance(origin + dir * t);
         if (d < 0.002) break;
         glow += 0.02 / (1.0 + 40.0 * d * d);
