@@ -307,7 +307,10 @@ Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
         const ir::Instruction* source =
             context.values != nullptr ? context.values->definition(inst.result) : nullptr;
         if (source == nullptr) return squaredLength(e, a, inst.result);
-        return squaredLengthOf(e, inst, source->operandWord(0), a, inst.result, context);
+        // Squares of fract components are the runtime's, not the original dot at zero variance.
+        return exactAtZero(
+            e, inst.result,
+            squaredLengthOf(e, inst, source->operandWord(0), a, inst.result, context), {a.var});
     }
     if (a.linear.empty() && b.linear.empty()) {
         const Id var =

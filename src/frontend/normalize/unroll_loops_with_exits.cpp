@@ -204,13 +204,20 @@ private:
         for (std::size_t a = 0; a < count; ++a) {
             if (annotations[a].opcode != Op::OpDecorate) continue;
             const Id target = annotations[a].operandWord(0);
-            if (!maps_[0].contains(target) || substituted(target)) continue;
+            if (!maps_[0].contains(target) || substituted(target) || headerPhi(target)) continue;
             for (std::uint64_t k = 1; k < copies_; ++k) {
                 ir::Instruction d = annotations[a];
                 d.operands[0].value = resolve(k, target);
                 annotations.push_back(std::move(d));
             }
         }
+    }
+
+    // The header's phis become the previous copy's values, which have decorations of their own.
+    bool headerPhi(Id value) const {
+        return std::ranges::any_of(cfg_.blocks[header_]->body, [&](const ir::Instruction& phi) {
+            return phi.opcode == Op::OpPhi && phi.result == value;
+        });
     }
 
     // Names and decorations of the header's phis, the update and the test, which no copy keeps.
