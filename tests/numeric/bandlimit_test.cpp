@@ -194,21 +194,17 @@ void checkZeroVarianceOf(const std::string& file, const CompileResult& variant) 
 
 // Every corpus program under `rules` but the large ones, which have tests of their own under
 // blc; under every set, each rule that a large program's variant takes must be taken by a
-// program checked here, so that skipping them loses no rule. With `checkedAs`, a program whose
-// variant is that set's word for word was checked under it (Li et al.'s other kernels differ
-// from li20's only for functions of a bounded value).
-void checkZeroVariance(const char* rules, const char* checkedAs = nullptr) {
+// program checked here, so that skipping them loses no rule.
+void checkZeroVariance(const char* rules) {
     INFO(rules);
     std::set<RuleUse> checked;
     std::set<RuleUse> skipped;
     for (const std::string& file : test::corpusFiles()) {
         const CompileResult variant = test::compileOrFail(file, exactVariant(rules));
         const bool large = variant.spirv.size() > kLargeKernelWords;
-        const bool same = checkedAs != nullptr &&
-                          test::compileOrFail(file, exactVariant(checkedAs)).spirv == variant.spirv;
         for (const RuleChoice& r : variant.rules)
             (large ? skipped : checked).insert({r.instruction, r.rule});
-        if (!large && !same) checkZeroVarianceOf(file, variant);
+        if (!large) checkZeroVarianceOf(file, variant);
     }
     for (const RuleUse& use : skipped) {
         INFO(use.first << " by '" << use.second << "' in a large program only");
@@ -248,16 +244,16 @@ TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
     checkZeroVariance("li20");
 }
 TEST_CASE("zero variance gives the original shader under li20:box", "[lavapipe]") {
-    checkZeroVariance("li20:box", "li20");
+    checkZeroVariance("li20:box");
 }
 TEST_CASE("zero variance gives the original shader under li20:tent", "[lavapipe]") {
-    checkZeroVariance("li20:tent", "li20");
+    checkZeroVariance("li20:tent");
 }
 TEST_CASE("zero variance gives the original shader under li20:mode", "[lavapipe]") {
-    checkZeroVariance("li20:mode", "li20");
+    checkZeroVariance("li20:mode");
 }
 TEST_CASE("zero variance gives the original shader under li20:taylor", "[lavapipe]") {
-    checkZeroVariance("li20:taylor", "li20");
+    checkZeroVariance("li20:taylor");
 }
 TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
     checkZeroVariance("mc:2");
