@@ -246,7 +246,7 @@ private:
         if (atMeans) {
             e.keep(remapped);
             moments_[inst.result] = {inst.result, 0};
-            record(inst, &kNoOperandVaries, set);
+            record(e, inst, &kNoOperandVaries, set);
             return;
         }
         // Integers derived from varying values are held in floats, as probabilities are.
@@ -268,7 +268,7 @@ private:
             (rule->combinesOperands || (!rule->exact && !set.firstOrder)))
             if (const auto bounded = boundedRange(inst.result))
                 *result = rules::withinRange(e, *result, *bounded);
-        record(inst, result ? rule : nullptr, set);
+        record(e, inst, result ? rule : nullptr, set);
         if (!result) {
             report(inst, rule == nullptr ? "" : context.why, set);
             asOriginalOperands(e, inst, &remapped);
@@ -333,15 +333,8 @@ private:
         }
     }
 
-    bool isBoolType(Id type) const {
-        for (const ir::Instruction& g : module_.section(ir::Section::Global))
-            if (g.result == type)
-                return g.opcode == Op::OpTypeBool ||
-                       (g.opcode == Op::OpTypeVector && isBoolType(g.operandWord(0)));
-        return false;
-    }
-
-    void record(const ir::Instruction& inst, const rules::Rule* rule, const RuleSet& set) {
+    void record(Emitter& e, const ir::Instruction& inst, const rules::Rule* rule,
+                const RuleSet& set) {
         if (choices_ == nullptr) return;
         RuleChoice c;
         if (inst.loc.valid()) {
@@ -350,7 +343,7 @@ private:
         }
         c.instruction = instructionName(inst);
         const auto result = ranges_.find(inst.result);
-        if (!isBoolType(inst.type))  // a condition's value is its probability
+        if (!e.isBoolType(inst.type))  // a condition's value is its probability
             c.range =
                 analysis::describe(result == ranges_.end() ? analysis::Range{} : result->second);
         analysis::Interval domain;
