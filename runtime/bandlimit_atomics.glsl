@@ -778,7 +778,8 @@ vec2 blc_power_cov(float mu, float s, float q, float a, float b) {
 // from the antiderivative x^(q+1) / (q+1). Where the upper bound is beyond 8 standard
 // deviations, the box kernel of blc_power_moments.
 vec2 blc_kernel_extent(float m, float v, float a, float b, float c);
-float blc_box_average(float lower, float middle, float upper, vec2 y);
+float blc_box_mix(float left, float right, vec2 y);
+float blc_power_side(float lo, float hi, float q);
 vec2 blc_box_bounded_power_moments(float m, float v, float q, float a, float b) {
     if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) return blc_power_moments(m, v, q);
     m = clamp(m, a, b);
@@ -786,9 +787,8 @@ vec2 blc_box_bounded_power_moments(float m, float v, float q, float a, float b) 
     if (y.x == 0.0 || y.y == 0.0) return vec2(pow(m, q), 0.0);
     float lo = m - y.x;
     float hi = m + y.y;
-    float mean = blc_box_average(pow(lo, q + 1.0), pow(m, q + 1.0), pow(hi, q + 1.0), y) / (q + 1.0);
-    float second = blc_box_average(pow(lo, 2.0 * q + 1.0), pow(m, 2.0 * q + 1.0),
-                                   pow(hi, 2.0 * q + 1.0), y) / (2.0 * q + 1.0);
+    float mean = blc_box_mix(blc_power_side(lo, m, q), blc_power_side(m, hi, q), y);
+    float second = blc_box_mix(blc_power_side(lo, m, 2.0 * q), blc_power_side(m, hi, 2.0 * q), y);
     return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
 }
 
@@ -826,14 +826,37 @@ float blc_box_average(float lower, float middle, float upper, vec2 y) {
     return y.y / (y.x * total) * (middle - lower) + y.x / (y.y * total) * (upper - middle);
 }
 
+// The box as the two sides' averages of f, weighted by their masses y.y / (y.x + y.y) (left)
+// and y.x / (y.x + y.y). Each side's average comes from a form that stays exact however short
+// the side: from F's differences, a side of 1e-14 beside a mean of 1 gave exp's average as 1e6.
+float blc_box_mix(float left, float right, vec2 y) {
+    return (y.y * left + y.x * right) / (y.x + y.y);
+}
+// (1 - e^-w) / w for w > 0: e^m times it is the average of e^x over [m - w, m], and e^(m + w)
+// times it the average over [m, m + w].
+float blc_exp_side(float w) {
+    return w < 1e-3 ? 1.0 - w * (0.5 - w / 6.0) : (1.0 - exp(-w)) / w;
+}
+// sin(x) / x: sin(m -+ w / 2) times sinc(w / 2) is the average of sin over [m - w, m] or [m, m + w].
+float blc_sinc(float x) { return abs(x) < 1e-2 ? 1.0 - x * x / 6.0 : sin(x) / x; }
+// The average of x^q over [lo, hi], 0 <= lo < hi: from the antiderivative, or where the
+// interval is too short against hi for its difference, at the midpoint (relative error
+// q^2 (w / hi)^2 / 24 < 1e-6 q^2 there).
+float blc_power_side(float lo, float hi, float q) {
+    float w = hi - lo;
+    if (w < 1e-3 * hi) return pow(0.5 * (lo + hi), q);
+    return (pow(hi, q + 1.0) - pow(lo, q + 1.0)) / ((q + 1.0) * w);
+}
+
 // exp X through the renormalised box. Saturates at the largest float.
 vec2 blc_box_exp_moments(float m, float v, float a, float b) {
     if (v == 0.0) return vec2(exp(m), 0.0);
     m = clamp(m, a, b);  // the value never leaves its range
     vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
     if (y.x == 0.0 || y.y == 0.0) return vec2(exp(m), 0.0);
-    float mean = blc_box_average(exp(m - y.x), exp(m), exp(m + y.y), y);
-    float second = 0.5 * blc_box_average(exp(2.0 * (m - y.x)), exp(2.0 * m), exp(2.0 * (m + y.y)), y);
+    float mean = blc_box_mix(exp(m) * blc_exp_side(y.x), exp(m + y.y) * blc_exp_side(y.y), y);
+    float second = blc_box_mix(exp(2.0 * m) * blc_exp_side(2.0 * y.x),
+                               exp(2.0 * (m + y.y)) * blc_exp_side(2.0 * y.y), y);
     return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
 }
 
@@ -843,11 +866,11 @@ vec2 blc_box_sin_moments(float m, float v, float a, float b) {
     m = clamp(m, a, b);
     vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
     if (y.x == 0.0 || y.y == 0.0) return vec2(sin(m), 0.0);
-    float lo = m - y.x;
-    float hi = m + y.y;
-    float mean = blc_box_average(-cos(lo), -cos(m), -cos(hi), y);
-    // sin^2 t = (1 - cos 2t) / 2, and cos 2t has the antiderivative sin(2t) / 2.
-    float second = 0.5 - 0.25 * blc_box_average(sin(2.0 * lo), sin(2.0 * m), sin(2.0 * hi), y);
+    float mean = blc_box_mix(sin(m - 0.5 * y.x) * blc_sinc(0.5 * y.x),
+                             sin(m + 0.5 * y.y) * blc_sinc(0.5 * y.y), y);
+    // sin^2 t = (1 - cos 2t) / 2, and cos 2t averages cos(2m -+ w) sinc(w) over a side.
+    float second = 0.5 - 0.5 * blc_box_mix(cos(2.0 * m - y.x) * blc_sinc(y.x),
+                                           cos(2.0 * m + y.y) * blc_sinc(y.y), y);
     return blc_from_second_moment(mean, second, v);
 }
 

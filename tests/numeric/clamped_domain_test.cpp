@@ -524,3 +524,42 @@ TEST_CASE("an iterated fract keeps the range of its previous step", "[lavapipe]"
         CHECK(std::abs(whole[i].second - variance) > 0.2 * variance);
     }
 }
+
+TEST_CASE("a value held at its bound by min or clamp: the box keeps a short side exact",
+          "[lavapipe]") {
+    // min(x, 0) of x ~ N(m, v) with m several standard deviations above 0 is 0 but for a tail:
+    // mean -3e-16 and variance 9e-16 at m = 2.4, v = 0.1. The box of those moments on the
+    // range (-inf, 0] has a side of 5e-14 against one of 0.05, and the short side's average,
+    // taken from the antiderivative's difference, came out as 1.2e6 for exp. Quadrature has the
+    // truth; with the mean 3 standard deviations or more from the bound nearly all mass is on
+    // it, where the box is exact in the limit, and the rules are held to 1e-3.
+    struct Case {
+        const char* glsl;
+        double (*f)(double);
+        double bound;
+    };
+    const Case cases[] = {
+        {"return exp(min(x, 0.0));", [](double x) { return std::exp(std::min(x, 0.0)); }, 0.0},
+        {"return sin(min(x, 0.5));", [](double x) { return std::sin(std::min(x, 0.5)); }, 0.5},
+        {"return pow(clamp(x, 0.0, 1.0), 20.0);",
+         [](double x) { return std::pow(std::clamp(x, 0.0, 1.0), 20.0); }, 1.0},
+    };
+    for (const Case& c : cases) {
+        std::vector<std::pair<double, double>> points;
+        for (const double above : {1.0, 1.4, 2.4, 3.0})  // 3 to 30 standard deviations
+            for (const double v : {0.1, 0.01}) points.emplace_back(c.bound + above, v);
+        for (const char* rules : {"blc", "li20", "li20:box"}) {
+            INFO(c.glsl << " under " << rules);
+            const auto got = blc::test::moments(c.glsl, rules, points);
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                const auto [m, v] = points[i];
+                const auto [mean, variance] =
+                    blc::test::quadrature(c.f, m, std::sqrt(v), blc::test::at({c.bound}));
+                INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", "
+                            << got[i].second << " vs " << mean << ", " << variance);
+                CHECK(std::abs(got[i].first - mean) <= 1e-3);
+                CHECK(std::abs(got[i].second - variance) <= 1e-3);
+            }
+        }
+    }
+}
