@@ -9,6 +9,7 @@ packages=(
   cmake ninja-build g++ pkgconf    # build
   glslang-dev glslang-tools         # GLSL front end
   spirv-tools spirv-headers         # optimizer passes, validator, headers
+  libspirv-cross-c-shared-dev       # SPIRV-Cross's static libraries: GLSL out of SPIR-V
   libvulkan-dev mesa-vulkan-drivers # Vulkan loader and lavapipe, the CPU device
   vulkan-validationlayers           # validation in the test suite
   libopenimageio-dev libglm-dev     # images; double-precision references in tests

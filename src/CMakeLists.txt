@@ -79,7 +79,9 @@ blc_layer(blc_rules FOLDERS rules analysis ir numeric
 
 blc_layer(blc_codegen FOLDERS codegen rules analysis frontend ir numeric
   SOURCES codegen/bandlimit.cpp codegen/kernel_layout.cpp codegen/export_function.cpp
-  BELOW blc_rules blc_frontend)
+    codegen/glsl_function.cpp codegen/spirv_cross_glsl.cpp
+  BELOW blc_rules blc_frontend
+  LINKS spirv-cross-glsl spirv-cross-core)
 
 blc_layer(blc_eval FOLDERS eval
   SOURCES eval/vulkan_device.cpp eval/compute_dispatch.cpp eval/result_cache.cpp

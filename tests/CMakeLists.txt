@@ -2,6 +2,7 @@ find_package(Catch2 2 CONFIG REQUIRED)
 include(Catch)
 
 find_program(FILECHECK FileCheck PATHS /usr/lib/llvm-14/bin REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_program(CLANG_FORMAT clang-format)
 find_program(CLANG_TIDY clang-tidy)
 
@@ -31,6 +32,7 @@ add_executable(blc_numeric_tests
   numeric/scene_reference_test.cpp
   numeric/bandlimit_test.cpp
   numeric/export_test.cpp
+  numeric/glsl_export_test.cpp
   numeric/ranges_test.cpp
   numeric/clamped_domain_test.cpp
   numeric/correlation_test.cpp
@@ -88,3 +90,14 @@ if(CLANG_TIDY)
   # The longest test: started first where ctest has no timings of its own yet (a clean clone).
   set_tests_properties(lint.clang-tidy PROPERTIES COST 200)
 endif()
+
+# The GLSL that `blc compile --emit glsl` and `--emit fragment` write (tests/cli/cli_tests.cmake)
+# compiles as a fragment shader: the function included in one written by hand, and blc's own.
+add_test(NAME glsl.include_function
+  COMMAND ${GLSLANG_VALIDATOR} -V -I${CMAKE_CURRENT_BINARY_DIR}/cli
+          ${CMAKE_CURRENT_SOURCE_DIR}/glsl/include_function.frag -o ${CMAKE_CURRENT_BINARY_DIR}/cli/include_function.spv)
+set_tests_properties(glsl.include_function PROPERTIES FIXTURES_REQUIRED glsl_function)
+add_test(NAME glsl.fragment_shader
+  COMMAND ${GLSLANG_VALIDATOR} -V ${CMAKE_CURRENT_BINARY_DIR}/cli/default_bl.frag
+          -o ${CMAKE_CURRENT_BINARY_DIR}/cli/default_bl.frag.spv)
+set_tests_properties(glsl.fragment_shader PROPERTIES FIXTURES_REQUIRED fragment_shader)

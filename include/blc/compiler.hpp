@@ -121,6 +121,9 @@ struct CompileOptions {
     // With exportFunction for Bandlimited: a last parameter `out R variance` takes the
     // variance of the result.
     bool outputVariance = false;
+    // With exportFunction: also the function as GLSL 450 source (CompileResult::glsl), to
+    // include in a shader of any stage (docs/renderer.md).
+    bool glsl = false;
     // The parameters of the entry that are Gaussian (the others are deterministic), by name;
     // empty: the first parameter.
     std::vector<std::string> smooth;
@@ -177,7 +180,14 @@ struct CompileResult {
     ModuleStats stats;
     std::vector<std::string> dependencies;  // every file read: the shader and its includes
     std::vector<RuleChoice> rules;          // Bandlimited: per varying instruction, in order
+    std::string glsl;                       // with CompileOptions::glsl: the function's source
 };
+
+// A fragment shader around the GLSL function of `result` (CompileOptions::glsl, without
+// outputVariance): each parameter an input at locations 0, 1, ..., each smoothed one's variance
+// its pixel footprint 0.25 (dFdx(p)² + dFdy(p)²), the result written to location 0 as a vec4
+// (docs/renderer.md).
+std::string fragmentShader(const CompileResult& result);
 
 // A variant file: the rules for a whole shader and for chosen source lines, in JSON:
 //   {"blc_variant": 1, "rules": "blc",

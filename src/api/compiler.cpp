@@ -3,6 +3,7 @@
 
 #include "codegen/bandlimit.hpp"
 #include "codegen/export_function.hpp"
+#include "codegen/glsl_function.hpp"
 #include "frontend/exact_arithmetic.hpp"
 #include "frontend/front_end.hpp"
 #include "frontend/normalize/pipeline.hpp"
@@ -12,6 +13,9 @@
 #include "ir/text.hpp"
 
 #include <spirv-tools/libspirv.hpp>
+
+#include <algorithm>
+#include <cctype>
 
 namespace blc {
 namespace {
@@ -92,6 +96,13 @@ using frontend::timed;
 CompileResult frontEnd(std::string_view source, const std::string& name,
                        const CompileOptions& options, const DiagnosticConsumer& diagnostics,
                        std::optional<ir::Module>* module) {
+    if (options.glsl && !options.exportFunction) {
+        diagnostics({Severity::Error, "", 0, 0,
+                     "GLSL is written for an exported function: set exportFunction too"});
+        CompileResult refused;
+        refused.status = Status::UsageOrIo;
+        return refused;
+    }
     if (options.exportFunction && (isSampled(options.kernel) || !options.normalize)) {
         diagnostics({Severity::Error, "", 0, 0,
                      "only the original and the band-limited shader can be exported as a "
@@ -148,6 +159,37 @@ CompileResult frontEnd(std::string_view source, const std::string& name,
     return result;
 }
 
+// What the GLSL function is, where it came from and how to call it.
+std::string glslHeader(const CompileResult& result, const CompileOptions& options) {
+    const bool bandlimited = options.kernel == Kernel::Bandlimited;
+    const EntrySignature& entry = result.entry;
+    const std::string name = entry.name + (bandlimited ? "_bl" : "");
+    const std::string source = result.dependencies.empty() ? "" : " of " + result.dependencies[0];
+    const std::string by = ", written by blc " + std::string(version());
+    if (!bandlimited) return "// " + name + ": the normalized " + name + source + by + ".\n";
+    std::string parameters;
+    std::string original;
+    std::string laws;
+    for (std::size_t p = 0; p < entry.parameterNames.size(); ++p) {
+        const std::string& x = entry.parameterNames[p];
+        const bool smoothed = std::ranges::find(entry.smoothed, p) != entry.smoothed.end();
+        std::string upper = x;
+        upper[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(upper[0])));
+        if (upper == x) upper += "_";
+        parameters += (p == 0 ? "" : ", ") + x + (smoothed ? ", " + x + "_variance" : "");
+        original += (p == 0 ? "" : ", ") + (smoothed ? upper : x);
+        if (smoothed)
+            laws += (laws.empty() ? "" : ", ") + upper + " ~ N(" + x + ", " + x + "_variance)";
+    }
+    if (options.outputVariance) parameters += ", out variance";
+    return "// " + name + source + by + " with the rules " + ruleSetName(options.rules) +
+           (options.ruleAt.empty() ? "" : " (others on chosen lines)") + ".\n// " + name + "(" +
+           parameters + ") is the mean of " + entry.name + "(" + original + ") for " + laws +
+           (entry.smoothed.size() > 1 ? " independent" : "") + ", each component independent" +
+           (options.outputVariance ? "; it writes the variance to `variance`" : "") +
+           ".\n// GLSL 450, for any stage (docs/renderer.md).\n";
+}
+
 // Band-limiting where the kernel asks for it, the export, validation: `result` from frontEnd
 // completed with the module.
 CompileResult finish(ir::Module& module, CompileResult result, const CompileOptions& options,
@@ -173,6 +215,15 @@ CompileResult finish(ir::Module& module, CompileResult result, const CompileOpti
         diagnostics({Severity::Error, "", 0, 0, "the module does not validate: " + invalid});
         result.status = Status::Internal;
         return result;
+    }
+    if (options.glsl) {
+        std::string function;
+        timed(options, "write GLSL", [&] {
+            result.status =
+                codegen::glslFunction(module, options, result.entry, &function, diagnostics);
+        });
+        if (result.status != Status::Ok) return result;
+        result.glsl = glslHeader(result, options) + function;
     }
     result.stats = statistics(module);
     result.spirv = std::move(normalized);
@@ -248,6 +299,10 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
         return result;
     }
     return compileSource(*text, path, options, diagnostics);
+}
+
+std::string fragmentShader(const CompileResult& result) {
+    return codegen::fragmentShader(result.glsl, result.entry, result.kernel == Kernel::Bandlimited);
 }
 
 std::string disassemble(const std::vector<std::uint32_t>& spirv) { return ir::disassemble(spirv); }

@@ -83,7 +83,27 @@ blc_cli_test(export_original EXIT 0 ARGS compile ${demo} --mode original -S -o -
 blc_cli_test(write_kernel EXIT 0 ARGS compile ${demo} --kernel -S -o -
   STDOUT "OpEntryPoint GLCompute %main \"main\"")
 blc_cli_test(output_variance_needs_function EXIT 1 ARGS compile ${demo} --kernel --output-variance LINES 1
-  STDERR "option '--output-variance' needs --mode bandlimited, and no --kernel")
+  STDERR "option '--output-variance' needs --mode bandlimited, and --emit library or glsl")
+# --emit glsl and fragment: GLSL that glslangValidator compiles, the function alone in one and
+# in a fragment shader of blc's in the other (tests/CMakeLists.txt compiles them).
+blc_cli_test(emit_glsl EXIT 0 ARGS compile ${demo} --emit glsl -o ${cli_out}/default_bl.glsl
+  EXISTS ${cli_out}/default_bl.glsl MAKES glsl_function
+  EXISTS_MATCH "^// shade_bl of shaders/default.glsl, written by blc [^\n]*\n// shade_bl\\(p, p_variance\\) is the mean of shade\\(P\\) for P ~ N\\(p, p_variance\\)[^\n]*\n// GLSL 450[^\n]*\n(.*\n)?vec3 shade_bl\\(vec2 p, vec2 p_variance\\)\n")
+blc_cli_test(emit_glsl_output_variance EXIT 0 ARGS compile ${demo} --emit glsl --output-variance -o -
+  STDOUT "\nvec3 shade_bl\\(vec2 p, vec2 p_variance, out vec3 variance\\)\n")
+blc_cli_test(emit_glsl_original EXIT 0 ARGS compile ${demo} --emit glsl --mode original -o -
+  STDOUT "^// shade: the normalized shade of shaders/default.glsl[^\n]*\nvec3 shade\\(vec2 p\\)\n")
+blc_cli_test(emit_fragment EXIT 0 ARGS compile ${demo} --emit fragment -o ${cli_out}/default_bl.frag
+  EXISTS ${cli_out}/default_bl.frag MAKES fragment_shader
+  EXISTS_MATCH "layout\\(location = 0\\) in vec2 p;\nlayout\\(location = 0\\) out vec4 blc_color;\n.*vec2 p_variance = 0.25 \\* \\(dFdx\\(p\\) \\* dFdx\\(p\\) \\+ dFdy\\(p\\) \\* dFdy\\(p\\)\\);\n    vec3 value = shade_bl\\(p, p_variance\\);\n    blc_color = vec4\\(value, 1.0\\);")
+blc_cli_test(emit_unknown EXIT 1 ARGS compile ${demo} --emit spirv -o - LINES 1
+  STDERR "unknown output 'spirv'; --emit takes library, kernel, glsl or fragment")
+blc_cli_test(emit_glsl_assembly EXIT 1 ARGS compile ${demo} --emit glsl -S -o - LINES 1
+  STDERR "option '-S' writes SPIR-V assembly; '--emit glsl' and '--emit fragment' write GLSL")
+blc_cli_test(emit_fragment_output_variance EXIT 1 ARGS compile ${demo} --emit fragment --output-variance -o -
+  LINES 1 STDERR "option '--output-variance' needs --mode bandlimited, and --emit library or glsl")
+blc_cli_test(emit_glsl_sampled EXIT 1 ARGS compile ${demo} --emit glsl --mode supersample -o - LINES 1
+  STDERR "options '--emit glsl' and '--emit fragment' need --mode bandlimited or original")
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
   STDERR "option '--rules' takes blc, blc:independent, blc:linear, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor, mc:N \\(N from 1 to 1024\\) or mean, not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png

@@ -555,8 +555,8 @@ TEST_CASE("a value held at its bound by min or clamp: the box keeps a short side
                 const auto [m, v] = points[i];
                 const auto [mean, variance] =
                     blc::test::quadrature(c.f, m, std::sqrt(v), blc::test::at({c.bound}));
-                INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", "
-                            << got[i].second << " vs " << mean << ", " << variance);
+                INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second
+                            << " vs " << mean << ", " << variance);
                 CHECK(std::abs(got[i].first - mean) <= 1e-3);
                 CHECK(std::abs(got[i].second - variance) <= 1e-3);
             }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <type_traits>
@@ -279,16 +280,34 @@ void defineCompile(CLI::App* app, Invocation& inv) {
                "bandlimited (the default) or original (the normalized shader), or a\n"
                "sampled kernel (supersample, groundtruth)");
     outputOption(app, inv, "FILE",
-                 "write the SPIR-V module ('-' for stdout): a library exporting the\n"
-                 "band-limited entry as NAME_bl(mean, variance, other parameters; each\n"
-                 "smoothed parameter followed by its variance) that returns the mean\n"
-                 "(original: NAME(parameters)), to link with spirv-link");
+                 "write what --emit names ('-' for stdout); by default a SPIR-V library\n"
+                 "exporting the band-limited entry as NAME_bl(mean, variance, other\n"
+                 "parameters; each smoothed parameter followed by its variance) that\n"
+                 "returns the mean (original: NAME(parameters)), to link with spirv-link");
+    option(
+        app, "--emit", "KIND",
+        [&inv](const std::string& v) {
+            using Emit = Invocation::Emit;
+            static const std::map<std::string, Emit> kinds = {{"library", Emit::Library},
+                                                              {"kernel", Emit::Kernel},
+                                                              {"glsl", Emit::Glsl},
+                                                              {"fragment", Emit::Fragment}};
+            const auto kind = kinds.find(v);
+            if (kind == kinds.end())
+                refuse("unknown output '" + v +
+                       "'; --emit takes library, kernel, glsl or fragment");
+            inv.emit = kind->second;
+        },
+        "what -o writes: library (the default, above), kernel (the compute kernel\n"
+        "that render and eval run; binding 0: per point the parameters' means, then\n"
+        "the smoothed ones' variances; binding 1: per point the result's mean, then\n"
+        "its variance), glsl (NAME_bl as GLSL 450 source to #include in any stage)\n"
+        "or fragment (a fragment shader computing NAME_bl of its inputs, each\n"
+        "smoothed one's variance its pixel footprint; docs/renderer.md)");
+    app->add_flag_callback(
+        "--kernel", [&inv] { inv.emit = Invocation::Emit::Kernel; }, "the same as --emit kernel");
     app->add_flag("--output-variance", inv.options.outputVariance,
                   "NAME_bl takes a last parameter 'out R variance' for the variance");
-    app->add_flag("--kernel", inv.kernel,
-                  "write the compute kernel that render and eval run instead (binding 0:\n"
-                  "per point the parameters' means, then the smoothed ones' variances;\n"
-                  "binding 1: per point the result's mean, then its variance)");
     app->add_flag("-S", inv.assembly, "write SPIR-V assembly instead of a binary");
     app->add_flag("--print-after-all", inv.printAfterAll,
                   "print the module after every normalization step to stderr");
@@ -532,8 +551,21 @@ bool consistent(const Invocation& inv, const std::string& commandName) {
         return fail("options '-MD' and '-MF' need an output file: -o FILE");
     if (inv.report && inv.mode != Mode::Bandlimited)
         return fail("option '--report' needs --mode bandlimited");
-    if (inv.options.outputVariance && (inv.mode != Mode::Bandlimited || inv.kernel))
-        return fail("option '--output-variance' needs --mode bandlimited, and no --kernel");
+    using Emit = Invocation::Emit;
+    if (inv.options.outputVariance &&
+        (inv.mode != Mode::Bandlimited || (inv.emit != Emit::Library && inv.emit != Emit::Glsl)))
+        return fail(
+            "option '--output-variance' needs --mode bandlimited, and --emit library or "
+            "glsl");
+    const bool source = inv.emit == Emit::Glsl || inv.emit == Emit::Fragment;
+    if (source && inv.mode != Mode::Bandlimited && inv.mode != Mode::Original)
+        return fail(
+            "options '--emit glsl' and '--emit fragment' need --mode bandlimited or "
+            "original: a sampled kernel is a compute shader only");
+    if (source && inv.assembly)
+        return fail(
+            "option '-S' writes SPIR-V assembly; '--emit glsl' and '--emit fragment' "
+            "write GLSL");
     if ((inv.rulesGiven || !inv.options.ruleAt.empty() || !inv.variant.empty()) &&
         inv.mode != Mode::Bandlimited)
         return fail("options '--rules', '--rule-at' and '--variant' need --mode bandlimited");

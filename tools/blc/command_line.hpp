@@ -29,7 +29,13 @@ struct Invocation {
     bool assembly = false;
     bool printAfterAll = false;
     bool stats = false;
-    bool kernel = false;        // compile: the compute kernel, not the exported function
+    // compile: what -o writes
+    enum class Emit {
+        Library,   // the SPIR-V module exporting the function
+        Kernel,    // the compute kernel that render and eval run
+        Glsl,      // the exported function as GLSL source
+        Fragment,  // a fragment shader around that function
+    } emit = Emit::Library;
     bool report = false;        // compile: the rule chosen for each varying instruction
     bool timeReport = false;    // compile: the time each step took
     bool writeDepfile = false;  // compile -MD: a make rule naming every file the output needs

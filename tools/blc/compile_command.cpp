@@ -157,7 +157,9 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) 
     CompileOptions options;
     if (!optionsWithVariant(inv, &options, diagnostics)) return Status::UsageOrIo;
     options.kernel = kernelFor(inv.mode);
-    options.exportFunction = !inv.kernel && !isSampled(options.kernel);
+    using Emit = Invocation::Emit;
+    options.exportFunction = inv.emit != Emit::Kernel && !isSampled(options.kernel);
+    options.glsl = inv.emit == Emit::Glsl || inv.emit == Emit::Fragment;
     if (inv.printAfterAll)
         options.afterStep = [](std::string_view step, const std::string& assembly) {
             std::cerr << "; ---- after " << step << " ----\n" << assembly;
@@ -170,7 +172,11 @@ Status runCompile(const Invocation& inv, const DiagnosticConsumer& diagnostics) 
     if (result.status != Status::Ok) return result.status;
     if (!inv.output.empty()) {
         std::string bytes;
-        if (inv.assembly) {
+        if (inv.emit == Emit::Glsl) {
+            bytes = result.glsl;
+        } else if (inv.emit == Emit::Fragment) {
+            bytes = fragmentShader(result);
+        } else if (inv.assembly) {
             bytes = disassemble(result.spirv);
         } else {
             bytes.assign(reinterpret_cast<const char*>(result.spirv.data()),
