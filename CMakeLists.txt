@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+include(GNUInstallDirs)
+
 option(BLC_WERROR "Treat compiler warnings as errors" OFF)
 option(BLC_BUILD_TESTS "Build the test suite" ON)
 
@@ -37,6 +39,25 @@ find_package(glm CONFIG REQUIRED)
 add_subdirectory(src)
 add_subdirectory(tools/compile_runtime)
 add_subdirectory(tools/blc)
+
+# The package that a renderer's build finds: the library and its layers, the public headers, the
+# command-line compiler, the runtime's source and blc_add_shader (docs/renderer.md, "CMake").
+include(CMakePackageConfigHelpers)
+include(cmake/blcShader.cmake)
+set(BLC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/blc)
+set(BLC_INSTALL_RUNTIME ${CMAKE_INSTALL_DATADIR}/blc/bandlimit_atomics.glsl)
+install(TARGETS blc blc_codegen blc_rules blc_analysis blc_frontend blc_eval blc_ir blc_numeric
+        EXPORT blcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS blc_cli EXPORT blcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/blc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES runtime/bandlimit_atomics.glsl DESTINATION ${CMAKE_INSTALL_DATADIR}/blc)
+install(EXPORT blcTargets NAMESPACE blc:: DESTINATION ${BLC_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/blcConfig.cmake.in ${PROJECT_BINARY_DIR}/blcConfig.cmake
+  INSTALL_DESTINATION ${BLC_INSTALL_CMAKEDIR} PATH_VARS BLC_INSTALL_RUNTIME)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/blcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/blcConfig.cmake ${PROJECT_BINARY_DIR}/blcConfigVersion.cmake
+        cmake/blcShader.cmake DESTINATION ${BLC_INSTALL_CMAKEDIR})
 
 if(BLC_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,7 @@ function(blc_layer name)
   add_library(${name} STATIC ${layer_SOURCES})
   target_include_directories(${name}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${view})
   target_link_libraries(${name} PUBLIC ${layer_BELOW} PRIVATE ${layer_LINKS})
 endfunction()

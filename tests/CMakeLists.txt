@@ -101,3 +101,7 @@ add_test(NAME glsl.fragment_shader
   COMMAND ${GLSLANG_VALIDATOR} -V ${CMAKE_CURRENT_BINARY_DIR}/cli/default_bl.frag
           -o ${CMAKE_CURRENT_BINARY_DIR}/cli/default_bl.frag.spv)
 set_tests_properties(glsl.fragment_shader PROPERTIES FIXTURES_REQUIRED fragment_shader)
+
+# The installed package, as a renderer's build uses it (docs/renderer.md, "CMake").
+add_test(NAME package.install_and_use
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_use.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The test suite again, built with AddressSanitizer and UndefinedBehaviorSanitizer into
 # build-asan/ (after ./setup.sh has installed the dependencies). Any report fails the test that
-# raised it. Left out: the lint checks (the same sources) and the zero-variance sweeps over the
-# whole corpus (pipelines on lavapipe, the host code they run is covered by the rest).
+# raised it. Left out: the lint checks (the same sources), the zero-variance sweeps over the
+# whole corpus (pipelines on lavapipe, the host code they run is covered by the rest) and the
+# installed package's test (a project built without the sanitizers cannot link their libraries).
 # Debian's glslang is built without RTTI, so UBSan's vptr check cannot link and is off.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -14,4 +15,4 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS="$f
 cmake --build build-asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1
-ctest --test-dir build-asan --output-on-failure -j2 -E "^lint\.|^zero variance"
+ctest --test-dir build-asan --output-on-failure -j2 -E "^lint\.|^zero variance|^package\."
