@@ -105,3 +105,5 @@ set_tests_properties(glsl.fragment_shader PROPERTIES FIXTURES_REQUIRED fragment_
 # The installed package, as a renderer's build uses it (docs/renderer.md, "CMake").
 add_test(NAME package.install_and_use
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/install_and_use.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# It builds two projects (20 s): started early, beside the long tests.
+set_tests_properties(package.install_and_use PROPERTIES ENVIRONMENT "BLC_VALIDATION=1" COST 60)
