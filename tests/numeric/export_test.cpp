@@ -212,19 +212,6 @@ Hosted linkAndRun(const char* shader, unsigned in, unsigned out, bool outputVari
     return runHosted(shader, hostKernel(in, out, outputVariance), outputVariance, inputs);
 }
 
-// 64 points of `in` components: means spread over several periods, variances from 1e-5 to 100.
-std::vector<float> spreadInputs(unsigned in) {
-    std::vector<float> inputs;
-    for (int i = 0; i < 64; ++i) {
-        for (unsigned k = 0; k < in; ++k)
-            inputs.push_back(0.37F * static_cast<float>(i) - 5.0F + 1.3F * static_cast<float>(k));
-        for (unsigned k = 0; k < in; ++k)
-            inputs.push_back(
-                static_cast<float>(std::pow(10.0, (i + 3 * static_cast<int>(k)) % 8 - 5)));
-    }
-    return inputs;
-}
-
 }  // namespace
 
 TEST_CASE("the exported function linked into a host computes the band-limited kernel",
@@ -245,7 +232,7 @@ TEST_CASE("the exported function without an output variance computes the kernel'
           "[lavapipe]") {
     const char* const shader =
         "vec2 shade(vec2 p) { return vec2(sin(p.x) * 3.0, fract(p.y) + p.y * p.y); }";
-    const Hosted run = linkAndRun(shader, 2, 2, false, spreadInputs(2));
+    const Hosted run = linkAndRun(shader, 2, 2, false, test::spreadInputs(2));
     for (std::size_t i = 0; i < run.values.size(); i += 4) {
         INFO(i);
         CHECK(run.values[i] == run.expected[i]);
@@ -269,7 +256,7 @@ TEST_CASE("the exported function writes the variance of every component of a vec
     };
     for (const Case& c : cases) {
         INFO(c.shader);
-        const Hosted run = linkAndRun(c.shader, c.in, c.out, true, spreadInputs(c.in));
+        const Hosted run = linkAndRun(c.shader, c.in, c.out, true, test::spreadInputs(c.in));
         for (std::size_t i = 0; i < run.values.size(); ++i) {
             INFO(i);
             CHECK(run.values[i] == run.expected[i]);
@@ -287,7 +274,7 @@ TEST_CASE("the exported function writes the variance of every component of a vec
 TEST_CASE("the exported function takes the components of a vector parameter as independent",
           "[lavapipe]") {
     const char* const shader = "vec2 shade(vec2 p) { return vec2(p.x * p.y, sin(p.x) * p.y); }";
-    const Hosted run = linkAndRun(shader, 2, 2, true, spreadInputs(2));
+    const Hosted run = linkAndRun(shader, 2, 2, true, test::spreadInputs(2));
     for (std::size_t i = 0; i < run.values.size(); ++i) {
         INFO(i);
         CHECK(run.values[i] == run.expected[i]);

@@ -133,20 +133,6 @@ void checkSame(const Compared& c, unsigned components) {
     CHECK(largestVariance > 0.0F);  // the variances are there to compare
 }
 
-// 64 points of `in` smoothed components and `other` deterministic ones: means over several
-// periods, variances from 1e-5 to 100.
-std::vector<float> spreadInputs(unsigned in, unsigned other) {
-    std::vector<float> inputs;
-    for (int i = 0; i < 64; ++i) {
-        for (unsigned k = 0; k < in + other; ++k)
-            inputs.push_back(0.37F * static_cast<float>(i) - 5.0F + 1.3F * static_cast<float>(k));
-        for (unsigned k = 0; k < in; ++k)
-            inputs.push_back(
-                static_cast<float>(std::pow(10.0, (i + 3 * static_cast<int>(k)) % 8 - 5)));
-    }
-    return inputs;
-}
-
 }  // namespace
 
 TEST_CASE("the GLSL function computes the band-limited kernel", "[lavapipe]") {
@@ -180,7 +166,7 @@ TEST_CASE("the GLSL function computes the band-limited kernel", "[lavapipe]") {
         const auto compile = [&](const CompileOptions& options) {
             return test::compileSourceOrFail(c.shader, options);
         };
-        checkSame(compare(compile, spreadInputs(c.in, c.other)), c.out);
+        checkSame(compare(compile, test::spreadInputs(c.in, c.other)), c.out);
     }
 }
 

@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 namespace blc::test {
 namespace {
 
@@ -55,6 +57,18 @@ std::vector<float> evaluateOrFail(const CompileResult& kernel, std::span<const f
     REQUIRE(run.status == Status::Ok);
     REQUIRE(messages.text.empty());
     return std::move(run.values);
+}
+
+std::vector<float> spreadInputs(unsigned smoothed, unsigned other) {
+    std::vector<float> inputs;
+    for (int i = 0; i < 64; ++i) {
+        for (unsigned k = 0; k < smoothed + other; ++k)
+            inputs.push_back(0.37F * static_cast<float>(i) - 5.0F + 1.3F * static_cast<float>(k));
+        for (unsigned k = 0; k < smoothed; ++k)
+            inputs.push_back(
+                static_cast<float>(std::pow(10.0, (i + 3 * static_cast<int>(k)) % 8 - 5)));
+    }
+    return inputs;
 }
 
 }  // namespace blc::test

@@ -23,4 +23,9 @@ EvalOptions sampling(unsigned samples, std::uint64_t seed);
 std::vector<float> evaluateOrFail(const CompileResult& kernel, std::span<const float> inputs,
                                   const EvalOptions& options = {});
 
+// 64 points of a function of `smoothed` smoothed components, then `other` deterministic ones:
+// means over several periods (from -5 in steps of 0.37, each component 1.3 on), variances from
+// 1e-5 to 100 (each component three decades on). The band-limited kernel's layout.
+std::vector<float> spreadInputs(unsigned smoothed, unsigned other = 0);
+
 }  // namespace blc::test
