@@ -74,6 +74,40 @@ vec2 blc_exp_moments(float m, float v) {
     return vec2(mean, mean == 0.0 ? 0.0 : min(mean * mean * (exp(v) - 1.0), 3.4e38));
 }
 
+// exp(k X^2) for X ~ N(m, v), exactly: the Gaussian integral E[e^(c X^2)] = e^(c m^2 / d) /
+// sqrt(d), d = 1 - 2 c v, at c = k for the mean; infinite (the largest float) where d <= 0, a
+// positive k against a variance of 1 / 2k or more. m / sqrt(d) first, so that a mean and a
+// variance at the largest floats give 0, not inf / inf.
+float blc_exp_square_mean(float m, float v, float c) {
+    float d = 1.0 - 2.0 * c * v;
+    if (!(d > 0.0)) return 3.4e38;
+    float t = m / sqrt(d);
+    return min(exp(c * t * t) / sqrt(d), 3.4e38);
+}
+// The variance as E[f]^2 (R - 1), R = E[f^2] / E[f]^2, without the cancellation of
+// E[f^2] - E[f]^2 at small v (6% at v = 1e-6): with a = -2 k v, d1 = 1 + a, d2 = 1 + 2a,
+// log R = log d1 - log(d2) / 2 + 4 k^2 m^2 v / (d1 d2), whose first two terms are a^2 / 2 - a^3
+// + 7 a^4 / 4 below |a| = 1e-3; expm1 by its series below 1e-3. Held to E[f^2].
+vec2 blc_exp_square_moments(float m, float v, float k) {
+    if (v == 0.0) return vec2(exp(k * m * m), 0.0);
+    float mean = blc_exp_square_mean(m, v, k);
+    float a = -2.0 * k * v;
+    if (!(1.0 + 2.0 * a > 0.0)) return vec2(mean, 3.4e38);
+    float logs = abs(a) < 1e-3 ? a * a * (0.5 - a + 1.75 * a * a)
+                               : log(1.0 + a) - 0.5 * log(1.0 + 2.0 * a);
+    float t = m / sqrt(1.0 + a);  // 4 k^2 m^2 v / (d1 d2) = 2 (-k) a t^2 / d2
+    float y = logs + 2.0 * (-k) * a * t * t / (1.0 + 2.0 * a);
+    float excess = abs(y) < 1e-3 ? y * (1.0 + y * (0.5 + y / 6.0)) : exp(min(y, 88.0)) - 1.0;
+    float second = blc_exp_square_mean(m, v, 2.0 * k);
+    return vec2(mean, mean > 0.0 ? min(mean * mean * excess, second) : 0.0);
+}
+// The slope Cov(f(X), X) / v = E[f'(X)] = 2 k m E[f] / d (Stein's lemma).
+float blc_exp_square_slope(float m, float v, float k) {
+    float d = 1.0 - 2.0 * k * v;
+    if (v == 0.0 || !(d > 0.0)) return 0.0;
+    return 2.0 * k * (m / d) * blc_exp_square_mean(m, v, k);
+}
+
 vec2 blc_abs_moments(float m, float v) {
     if (v == 0.0) return vec2(abs(m), 0.0);
     float s = sqrt(v);

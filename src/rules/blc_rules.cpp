@@ -572,6 +572,91 @@ constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
 constexpr char kBoundedPower[] = "blc_bounded_power_moments";
 constexpr char kBoundedFract[] = "blc_bounded_fract_moments";
 
+// A value as deterministic factors times a core: through negation and products and quotients
+// by deterministic values (-x, c * x, x / c). The factors are the original's ids, emitted only
+// once a caller has matched the whole expression.
+struct Factored {
+    Id core = 0;
+    std::vector<std::pair<const ir::Instruction*, bool>> factors;  // (definition, divides)
+};
+Factored factored(const Values& values, Id x) {
+    Factored f;
+    for (;;) {
+        const ir::Instruction* d = values.definition(x);
+        if (d == nullptr) break;
+        if (d->opcode == Op::OpFNegate) {
+            f.factors.emplace_back(d, false);
+            x = d->operandWord(0);
+            continue;
+        }
+        if (d->opcode != Op::OpFMul && d->opcode != Op::OpVectorTimesScalar &&
+            d->opcode != Op::OpFDiv)
+            break;
+        const bool aVaries = values.moments(d->operandWord(0)).varying();
+        const bool bVaries = values.moments(d->operandWord(1)).varying();
+        if (aVaries == bVaries || (!aVaries && d->opcode != Op::OpFMul)) break;
+        f.factors.emplace_back(d, d->opcode == Op::OpFDiv);
+        x = d->operandWord(aVaries ? 0 : 1);
+    }
+    f.core = x;
+    return f;
+}
+
+// The product of the factors, as values of `type`: -1 for a negation, the deterministic
+// operand (splatted for a vector times a scalar) or its reciprocal for a quotient.
+Id factorProduct(Emitter& e, const Values& values, const Factored& f, Id type) {
+    Id product = 0;
+    for (const auto& [d, divides] : f.factors) {
+        Id factor = e.constant(type, -1.0F);
+        if (d->opcode != Op::OpFNegate) {
+            const bool first = !values.moments(d->operandWord(0)).varying();
+            factor = values.moments(d->operandWord(first ? 0 : 1)).mean;
+            if (d->opcode == Op::OpVectorTimesScalar)
+                factor = e.construct(type, std::vector<Id>(e.components(type), factor));
+            if (divides) factor = e.op(Op::OpFDiv, type, {e.constant(type, 1.0F), factor});
+        }
+        product = product == 0 ? factor : e.mul(product, factor);
+    }
+    return product;
+}
+
+// exp(k x^2) for a deterministic k, written as exp(-x * x), exp(-2.0 * x * x) or
+// exp(-(x * x) / s): exactly, by the Gaussian integral E[e^(c X^2)] = e^(c m^2 / (1 - 2 c v)) /
+// sqrt(1 - 2 c v) (docs/rules.md §6). Composing the product's moments with exp's rule takes
+// k x^2 for a truncated Gaussian (at m = 18.3, v = 100: 0.0020 for 0.0133), or, where the range
+// analysis does not see the sign of (c x) x, for a Gaussian on the whole line (exp(-2 x x) at
+// m = -2.7, v = 1/4: 0.78 for 0.00048). blc only; li20 composes as published.
+std::optional<Moments> expOfSquare(Emitter& e, const ir::Instruction& inst, RuleContext& context) {
+    if (!isBlcSet(inst, context)) return std::nullopt;
+    const ir::Instruction* original = context.values->definition(inst.result);
+    if (original == nullptr) return std::nullopt;
+    const Values& values = *context.values;
+    const Id type = inst.type;
+    const Factored outer = factored(values, argument(*original, 0));
+    const ir::Instruction* product = values.definition(outer.core);
+    if (product == nullptr || product->opcode != Op::OpFMul) return std::nullopt;
+    const Factored a = factored(values, product->operandWord(0));
+    const Factored b = factored(values, product->operandWord(1));
+    if (a.core != b.core) return std::nullopt;
+    Id k = 0;
+    for (const Factored* f : {&outer, &a, &b})
+        if (const Id factor = factorProduct(e, values, *f, type); factor != 0)
+            k = k == 0 ? factor : e.mul(k, factor);
+    if (k == 0) k = e.constant(type, 1.0F);
+    Moments x = values.moments(a.core);
+    if (!context.correlated) x.linear.clear();
+    e.keep(inst);
+    const Moments rule = momentsWithSlope(e, "blc_exp_square_moments", type,
+                                          {x.mean, e.materialize(x.var, type), k}, x);
+    return exactAtZero(e, inst.result, rule, {x.var});
+}
+
+Result exponential(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                   RuleContext& context) {
+    if (Result square = expOfSquare(e, inst, context)) return square;
+    return clampedDomain<kGaussianExp, kExp>(e, inst, ops, context);
+}
+
 // fract of a value whose range has a finite end: Rule #1's renormalised box on that range, where
 // a bound is near enough to matter (an iterated fract(a fract(x) + b)); blc only, li20 composes
 // as published.
@@ -844,8 +929,8 @@ const RuleTables& blcRules() {
               clampedDomain<kGaussianSin, kSin>}},
             {GLSLstd450Cos, {"Gaussian closed form", true, 12, unary<kCos>}},
             {GLSLstd450Exp,
-             {"log-normal, or the truncated Gaussian on a bounded range", false, 150,
-              clampedDomain<kGaussianExp, kExp>}},
+             {"log-normal, exp(k x^2) exactly, or the truncated Gaussian on a bounded range", false,
+              150, exponential}},
             {GLSLstd450FAbs, {"folded normal", true, 25, unary<kAbs>}},
             {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
             {GLSLstd450Fract,

@@ -110,7 +110,10 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     // The rule evaluates closed forms in float: a few ulp of e^m and e^(m + y2) over y1 + y2.
     CHECK(means(glsl, "li20:box", {1.0}, 0.25)[0] == Approx(box).epsilon(1e-5));
 
-    // Rule #1 (blc, li20): the N(mu, s^2) whose truncation to (-inf, 0] has mean m and variance v.
+    // blc integrates exp(-x^2) against x's Gaussian itself: the exact value.
+    CHECK(means(glsl, "blc", {1.0}, 0.25)[0] == Approx(exact).epsilon(1e-5));
+
+    // Rule #1 (li20): the N(mu, s^2) whose truncation to (-inf, 0] has mean m and variance v.
     // With b = -mu / s and L = phi(b) / Phi(b), that truncation has mean mu - s L and variance
     // s^2 (1 - b L - L^2): b solves (L + b) / sqrt(1 - b L - L^2) = -m / sqrt(v), by bisection
     // in double, and E e^X = e^(mu + s^2 / 2) Phi(b - s) / Phi(b).
@@ -130,10 +133,7 @@ TEST_CASE("the worked example: exp(-x^2) at m = 1, v = 1/4", "[lavapipe]") {
     // relative 1.5e-7 / Phi(b - s) = 3.7e-4 on the tail mass Phi(b - s) = 4e-4 that E is
     // proportional to; its float bisection adds about 1e-5.
     const double tolerance = 1.5e-7 / test::normalCdf(lo - s) + 1e-5;
-    for (const char* rules : {"blc", "li20"}) {
-        INFO(rules);
-        CHECK(means(glsl, rules, {1.0}, 0.25)[0] == Approx(truncated).epsilon(tolerance));
-    }
+    CHECK(means(glsl, "li20", {1.0}, 0.25)[0] == Approx(truncated).epsilon(tolerance));
     CHECK(std::abs(truncated - exact) < 0.001);  // the truncated Gaussian is close to the truth
 }
 

@@ -308,6 +308,58 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
     for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
 
+TEST_CASE("exp of a negative square is the Gaussian integral exactly", "[lavapipe]") {
+    // exp(k y^2) for y affine in x and k <= 0, however written: against the closed form
+    // E[e^(c Y^2)] = e^(c mu^2 / d) / sqrt(d), d = 1 - 2 c s^2, in double, to the relative 1e-5
+    // (mean) and 1e-4 (variance) of float rounding through exp of arguments up to 40 in size,
+    // and where the value underflows the floats, to 1e-37. Composed from the product's moments
+    // and exp's rule, m = 18.3, v = 100 had a mean of 0.0020 for 0.0133.
+    struct Case {
+        const char* glsl;
+        double k;      // exp(k y^2)
+        double scale;  // y = scale x + shift
+        double shift;
+    };
+    const Case cases[] = {
+        {"return exp(-x * x);", -1.0, 1.0, 0.0},
+        {"return exp(-2.0 * x * x);", -2.0, 1.0, 0.0},
+        {"return exp(-(x * x) / 3.0);", -1.0 / 3.0, 1.0, 0.0},
+        {"return exp(x * x * -0.5);", -0.5, 1.0, 0.0},
+        {"float y = 0.5 * x - 1.0; return exp(-y * y);", -1.0, 0.5, -1.0},
+    };
+    auto gaussianIntegral = [](double c, double mu, double var) {
+        const double d = 1.0 - 2.0 * c * var;
+        return std::exp(c * mu * mu / d) / std::sqrt(d);
+    };
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7, 18.3})
+        for (const double v : {1e-6, 1e-2, 0.25, 1.0, 1e2})
+            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    for (const Case& c : cases) {
+        INFO(c.glsl);
+        const auto got = moments(c.glsl, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const double mu = c.scale * points[i].first + c.shift;
+            const double var = c.scale * c.scale * points[i].second;
+            const double mean = gaussianIntegral(c.k, mu, var);
+            // E[f^2] / E[f]^2 - 1 by log1p and expm1: E[f^2] - E[f]^2 cancels in double too,
+            // by 1e-3 at v = 1e-6.
+            const double a = -2.0 * c.k * var;
+            const double logRatio = std::log1p(a) - 0.5 * std::log1p(2.0 * a) +
+                                    4.0 * c.k * c.k * mu * mu * var / ((1.0 + a) * (1.0 + 2.0 * a));
+            const double variance = mean * mean * std::expm1(logRatio);
+            INFO("m = " << points[i].first << ", v = " << points[i].second << ": " << got[i].first
+                        << ", " << got[i].second << " vs " << mean << ", " << variance);
+            CHECK(std::abs(got[i].first - mean) <= 1e-5 * mean + 1e-37);
+            CHECK(std::abs(got[i].second - variance) <= 1e-4 * variance + 1e-37);
+        }
+    }
+    // Its slope: the sum with x reads Cov(exp(-x^2), x) from the linear part.
+    checkExactly(
+        "return exp(-x * x) + 0.5 * x;", [](double x) { return std::exp(-x * x) + 0.5 * x; }, none,
+        points);
+}
+
 TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
     // E[X f(X)] = m E[f] + Cov(X, f(X)) and Var(f(X) + 2X) = Var f + 4 v + 4 Cov(X, f(X)): the
     // variant's product and sum read the linear part that f's slope gave. For the Gaussian
