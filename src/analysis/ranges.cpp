@@ -313,8 +313,9 @@ private:
         const auto d = definitions_.find(value);
         return d == definitions_.end() ? nullptr : d->second;
     }
-    // A product whose factors are functions of one value x: (-x) x = -x^2 <= 0, and
-    // x (c - x) <= c^2 / 4 for a constant c (the affine forms that independent intervals lose).
+    // A product whose factors are functions of one value x: (-x) x = -x^2 <= 0, (c x) x = c x^2
+    // and x (c - x) <= c^2 / 4 for a constant c (the affine forms that independent intervals
+    // lose).
     std::optional<Interval> sharedFactor(Id a, Id b) const {
         for (std::size_t side = 0; side < 2; ++side) {
             const Id x = side == 0 ? a : b;
@@ -324,6 +325,15 @@ private:
             if (xs.size() != 1) continue;
             if (other->opcode == Op::OpFNegate && other->operandWord(0) == x)
                 return negate(square(xs[0]));
+            if (other->opcode == Op::OpFMul)  // (c x) x = c x^2: exp(-2.0 * x * x)
+                for (std::size_t k = 0; k < 2; ++k)
+                    if (other->operandWord(1 - k) == x)
+                        if (const std::optional<double> c = constantOf(other->operandWord(k))) {
+                            const Interval sq = square(xs[0]);
+                            if (*c == 0.0) return Interval{0.0, 0.0};
+                            return *c > 0.0 ? Interval{*c * sq.lo, *c * sq.hi}
+                                            : Interval{*c * sq.hi, *c * sq.lo};
+                        }
             if (other->opcode == Op::OpFSub && other->operandWord(1) == x)
                 if (const std::optional<double> c = constantOf(other->operandWord(0)))
                     return parabola(xs[0], *c);

@@ -340,7 +340,9 @@ blc_cli_test(time_report EXIT 0 ARGS compile ${points}/worked_example.glsl --tim
   STDERR "before main: loading blc.*compiling, all steps:.*[0-9]    glslang\n.*[0-9]    ssa-rewrite \\([0-9]+ runs\\)\n.*[0-9]    bandlimit\n.*[0-9]    write and validate\n")
 # The worked example, exp(-x^2) at m = 1, v = 1/4 (docs/rules.md; exact 0.4192033). Its varying
 # instructions are all on line 3, so --rule-at of line 3 acts as --rules would.
-# - blc's rule is Rule #1's truncated Gaussian (x^2 is bounded below by 0): the N(mu, s^2) whose
+# - blc integrates exp(k x^2) against x's Gaussian: the exact E = 0.41920332 and
+#   V = e^-1 / sqrt(2) - E^2 = 0.08439862 (float: a few ulp of exponentials below 1, 1e-6).
+# - li20's rule is Rule #1's truncated Gaussian (x^2 is bounded below by 0): the N(mu, s^2) whose
 #   truncation to (-inf, 0] has -x^2's moments -1.25 and 1.125, fitted independently in double
 #   precision, has E[e^U] = 0.4189153 (the method errs by -2.9e-4). The runtime's normal tail
 #   (Abramowitz & Stegun 7.1.26, error below 1.5e-7 in erfc) has Phi(-3.35) = 4.0e-4, which the
@@ -354,7 +356,10 @@ blc_cli_test(time_report EXIT 0 ARGS compile ${points}/worked_example.glsl --tim
 set(yb18_mean 0.50283158+-1e-6)
 set(yb18_var 0.52596119+-1e-6)
 blc_cli_test(rule_at_default EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
-  STDIN ${points}/worked_example.txt NUMBERS 0.4189153+-8e-5 *)
+  STDIN ${points}/worked_example.txt NUMBERS 0.41920332+-1e-6 0.08439862+-1e-6)
+blc_cli_test(rule_at_li20 EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
+  --rule-at worked_example.glsl:3=li20 STDIN ${points}/worked_example.txt
+  NUMBERS 0.4189153+-8e-5 *)
 blc_cli_test(rule_at_box EXIT 0 ARGS eval ${points}/worked_example.glsl --mode bandlimited
   --rule-at worked_example.glsl:3=li20:box STDIN ${points}/worked_example.txt
   NUMBERS 0.42148773+-1e-6 0.07811101+-1e-6)

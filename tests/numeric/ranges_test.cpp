@@ -192,6 +192,8 @@ TEST_CASE("the range analysis gives the exact range where it is known", "[analys
         {"0.5 + 0.5 * sin(x)", "Fma", "[-5e-07, 1]"},
         {"2.0 * fract(x) - 1.0", "Fma", "[-1, 1]"},
         {"exp(-x * x)", "Exp", "[0, 1]"},
+        {"exp(-2.0 * x * x)", "Exp", "[0, 1]"},  // (c x) x = c x^2
+        {"(3.0 * x) * x", "OpFMul", "[0, inf)"},
         {"min(sin(x), 0.5)", "FMin", "[-1, 0.5]"},
         {"atan(x)", "Atan", "[-1.5708, 1.5708]"},
     };
