@@ -13,6 +13,7 @@
 #include <limits>
 #include <numbers>
 #include <set>
+#include <string_view>
 
 namespace {
 
@@ -413,12 +414,18 @@ void checkExtremes(const char* rules) {
     // Each rule at means on and near its domain's boundaries, up to the largest float and
     // infinite, and variances from 0 to the largest float and infinite, wherever the original is
     // finite: the moments are finite (held to the largest float where the true ones are beyond
-    // it) and the variance >= 0.
+    // it), the variance >= 0, and under blc, where the function's values lie in a known
+    // interval, the mean does too (up to 1e-6: exp(min(x, 0)) came out as 1.2e6 where the mean
+    // held it at 0). The published sets compose as published, and leave the interval: yb18's
+    // log-normal of exp(-x^2) exceeds 1 at large variances, and so do li20's kernels where their
+    // near side is held to 1e-6 of the spread beyond a nearer bound.
     struct Sweep {
         const char* glsl;
         double lowest;       // the smallest mean inside the domain
         double maxVariance;  // where the rule's moments are defined (exp: within the floats)
         double highest = 3.4e38;
+        double least = -std::numeric_limits<double>::infinity();  // the function's values
+        double most = std::numeric_limits<double>::infinity();
     };
     const std::vector<Sweep> sweeps = {
         {"return sin(x);", -3.4e38, 3.4e38},
@@ -447,7 +454,10 @@ void checkExtremes(const char* rules) {
         {"return log2(x);", 1e-30, 3.4e38},
         // The clamped domain: exp, sin and fract of a value bounded on one side or both, or on a
         // single point.
-        {"return exp(-(x * x));", -3.4e38, 3.4e38},
+        {"return exp(-(x * x));", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
+        {"return exp(min(x, 0.0));", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
+        {"return sin(min(x, 0.5));", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
+        {"return pow(clamp(x, 0.0, 1.0), 20.0);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
         {"return sin(x * x);", -3.4e38, 3.4e38, 3.4e38},
         {"return exp(clamp(x, 0.5, 0.5));", -3.4e38, 3.4e38},
         {"return exp(fract(x) * 30.0);", -3.4e38, 3.4e38},
@@ -496,6 +506,10 @@ void checkExtremes(const char* rules) {
             CHECK(std::isfinite(values[2 * i]));
             CHECK(std::isfinite(values[2 * i + 1]));
             CHECK(values[2 * i + 1] >= 0.0F);
+            if (std::string_view(rules) == "blc") {
+                CHECK(values[2 * i] >= sweep.least - 1e-6);
+                CHECK(values[2 * i] <= sweep.most + 1e-6);
+            }
             if (inputs[2 * i + 1] == 0.0F)
                 CHECK(std::abs(values[2 * i] - original[i]) <= 1e-6F * std::abs(original[i]));
         }
