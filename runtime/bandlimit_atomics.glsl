@@ -841,15 +841,16 @@ vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
 // variance v = y.x y.y / c, with c = 3 for the box and 6 for the tent. Far from the bounds the
 // kernel is symmetric, of half-width sqrt(c v); a side nearer a bound is cut at it and the other
 // widened; where both bounds are that near the variance cannot be kept, and the kernel spans
-// [a, b]. A side of length 0 (m on a bound that the other side also nearly reaches) leaves no
-// kernel: the value is then the point m.
+// [a, b]. A side of length 0 (m on a bound) leaves no kernel: the value is then the point m.
 vec2 blc_kernel_extent(float m, float v, float a, float b, float c) {
     float s = sqrt(c) * sqrt(v);  // c v overflows at the largest variances
     float left = m - a;
     float right = b - m;
     if (left < s && right < s) return vec2(max(left, 0.0), max(right, 0.0));
-    float near = clamp(min(left, right), 1e-6 * s, s);  // a kernel must have two sides
-    float far = min(c * (v / near), max(left, right));
+    // The near side never leaves [a, b] (held to 1e-6 of the spread, it reached past a bound 2
+    // away at a spread of 2e8, and the box exp(348)); the far side stays within the floats.
+    float near = min(max(min(left, right), 0.0), s);
+    float far = min(min(c * (v / near), max(left, right)), 3.4e38);
     return left < right ? vec2(near, far) : vec2(far, near);
 }
 

@@ -563,3 +563,24 @@ TEST_CASE("a value held at its bound by min or clamp: the box keeps a short side
         }
     }
 }
+
+TEST_CASE("Li et al.'s kernels stay within the range where the room to a bound is tiny",
+          "[lavapipe]") {
+    // li20 takes (-2x) x as a product of independent factors: at m = -1, v = 1e8 its mean is -2
+    // and its spread 2e8, 2 from the bound 0 of its range (-inf, 0]. No truncated Gaussian fits,
+    // and the box's near side, held to 1e-6 of the spread (350), reached past the bound: exp's
+    // mean came out as the largest float. The kernel now keeps to the room, and exp of a value
+    // at most 0 has its mean in [0, 1].
+    const std::vector<std::pair<double, double>> points = {{-1.0, 1e8}, {3.0, 1e12}, {0.5, 1e30}};
+    for (const char* rules : {"li20", "li20:box"}) {
+        INFO(rules);
+        const auto got = blc::test::moments("return exp(-2.0 * x * x);", rules, points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            INFO("m = " << points[i].first << ", v = " << points[i].second << ": " << got[i].first
+                        << ", " << got[i].second);
+            CHECK(got[i].first >= 0.0F);
+            CHECK(got[i].first <= 1.0F);
+            CHECK(got[i].second <= 1.0F);
+        }
+    }
+}
