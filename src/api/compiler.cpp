@@ -14,7 +14,6 @@
 
 #include <spirv-tools/libspirv.hpp>
 
-#include <algorithm>
 #include <cctype>
 
 namespace blc {
@@ -163,25 +162,26 @@ CompileResult frontEnd(std::string_view source, const std::string& name,
 std::string glslHeader(const CompileResult& result, const CompileOptions& options) {
     const bool bandlimited = options.kernel == Kernel::Bandlimited;
     const EntrySignature& entry = result.entry;
-    const std::string name = entry.name + (bandlimited ? "_bl" : "");
+    const std::string name = codegen::exportedName(entry, options.kernel);
     const std::string source = result.dependencies.empty() ? "" : " of " + result.dependencies[0];
     const std::string by = ", written by blc " + std::string(version());
     if (!bandlimited) return "// " + name + ": the normalized " + name + source + by + ".\n";
     std::string parameters;
+    for (const std::string& p : codegen::glslParameters(entry, true, false))
+        parameters += (parameters.empty() ? "" : ", ") + p;
+    if (options.outputVariance) parameters += ", out variance";
     std::string original;
     std::string laws;
     for (std::size_t p = 0; p < entry.parameterNames.size(); ++p) {
         const std::string& x = entry.parameterNames[p];
-        const bool smoothed = std::ranges::find(entry.smoothed, p) != entry.smoothed.end();
+        const bool smoothed = codegen::isSmoothed(entry, p);
         std::string upper = x;
         upper[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(upper[0])));
         if (upper == x) upper += "_";
-        parameters += (p == 0 ? "" : ", ") + x + (smoothed ? ", " + x + "_variance" : "");
         original += (p == 0 ? "" : ", ") + (smoothed ? upper : x);
         if (smoothed)
             laws += (laws.empty() ? "" : ", ") + upper + " ~ N(" + x + ", " + x + "_variance)";
     }
-    if (options.outputVariance) parameters += ", out variance";
     return "// " + name + source + by + " with the rules " + ruleSetName(options.rules) +
            (options.ruleAt.empty() ? "" : " (others on chosen lines)") + ".\n// " + name + "(" +
            parameters + ") is the mean of " + entry.name + "(" + original + ") for " + laws +

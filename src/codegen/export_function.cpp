@@ -46,7 +46,8 @@ public:
         for (std::size_t p = 0; p < entry_.parameterComponents.size(); ++p) {
             meanParameter.push_back(components.size());
             components.push_back(entry_.parameterComponents[p]);
-            if (bandlimited && smoothed(p)) components.push_back(entry_.parameterComponents[p]);
+            if (bandlimited && isSmoothed(entry_, p))
+                components.push_back(entry_.parameterComponents[p]);
         }
         for (const unsigned n : components) parameterTypes.push_back(vectorOf(n));
         const bool outVariance = bandlimited && options_.outputVariance;
@@ -149,11 +150,6 @@ public:
     }
 
 private:
-    bool smoothed(std::size_t p) const {
-        return std::find(entry_.smoothed.begin(), entry_.smoothed.end(), p) !=
-               entry_.smoothed.end();
-    }
-
     // The value of an index that folds to a constant (the single point's buffer index).
     std::size_t constantIndex(Id id) {
         if (const ir::Instruction* g = builder_.findGlobal(id)) {
@@ -172,8 +168,7 @@ private:
 
     // No entry point, the buffers gone, the function exported under its name.
     void finishModule(Id function) {
-        const std::string name =
-            entry_.name + (options_.kernel == Kernel::Bandlimited ? "_bl" : "");
+        const std::string name = exportedName(entry_, options_.kernel);
         module_.section(ir::Section::EntryPoint).clear();
         module_.section(ir::Section::ExecutionMode).clear();
         std::set<Id> removed(inputs_.begin(), inputs_.end());
@@ -216,6 +211,14 @@ private:
 };
 
 }  // namespace
+
+std::string exportedName(const EntrySignature& entry, Kernel kernel) {
+    return entry.name + (kernel == Kernel::Bandlimited ? "_bl" : "");
+}
+
+bool isSmoothed(const EntrySignature& entry, std::size_t p) {
+    return std::ranges::find(entry.smoothed, p) != entry.smoothed.end();
+}
 
 Status exportFunction(ir::Module& module, const CompileOptions& options,
                       const EntrySignature& entry, const DiagnosticConsumer& sink) {

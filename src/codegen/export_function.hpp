@@ -6,9 +6,16 @@
 #include "blc/compiler.hpp"
 #include "ir/module.hpp"
 
+#include <string>
+
 namespace blc::codegen {
 
 Status exportFunction(ir::Module& module, const CompileOptions& options,
                       const EntrySignature& entry, const DiagnosticConsumer& sink);
+
+// The exported function's name: NAME_bl for the band-limited kernel, NAME otherwise.
+std::string exportedName(const EntrySignature& entry, Kernel kernel);
+// Whether the entry's parameter p is smoothed.
+bool isSmoothed(const EntrySignature& entry, std::size_t p);
 
 }  // namespace blc::codegen

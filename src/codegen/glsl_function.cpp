@@ -1,10 +1,10 @@
 #include "codegen/glsl_function.hpp"
 
+#include "codegen/export_function.hpp"
 #include "codegen/spirv_cross_glsl.hpp"
 #include "ir/binary.hpp"
 #include "ir/builder.hpp"
 
-#include <algorithm>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -14,14 +14,6 @@ namespace {
 
 using ir::Id;
 using spv::Op;
-
-std::string functionName(const EntrySignature& entry, bool bandlimited) {
-    return entry.name + (bandlimited ? "_bl" : "");
-}
-
-bool isSmoothed(const EntrySignature& entry, std::size_t p) {
-    return std::ranges::find(entry.smoothed, p) != entry.smoothed.end();
-}
 
 // The GLSL type of `n` floats.
 std::string floats(unsigned n) { return n == 1 ? "float" : "vec" + std::to_string(n); }
@@ -90,15 +82,9 @@ std::vector<std::uint32_t> moduleAroundFunction(ir::Module module, const Compile
     });
     storePhisInVariables(module, module.functions.front());
     const ir::Function& function = module.functions.front();
-    const std::string name = functionName(entry, bandlimited);
-
-    std::vector<std::string> parameters;
-    for (std::size_t p = 0; p < entry.parameterNames.size(); ++p) {
-        parameters.push_back(entry.parameterNames[p]);
-        if (bandlimited && isSmoothed(entry, p))
-            parameters.push_back(entry.parameterNames[p] + "_variance");
-    }
-    if (bandlimited && options.outputVariance) parameters.push_back("variance");
+    const std::string name = exportedName(entry, options.kernel);
+    const std::vector<std::string> parameters =
+        glslParameters(entry, bandlimited, options.outputVariance);
     if (parameters.size() != function.params.size())
         throw std::logic_error("the function's parameters are not the entry's");
     for (std::size_t k = 0; k < parameters.size(); ++k)
@@ -196,19 +182,27 @@ Status glslFunction(const ir::Module& exported, const CompileOptions& options,
     }
 }
 
+std::vector<std::string> glslParameters(const EntrySignature& entry, bool bandlimited,
+                                        bool outputVariance) {
+    std::vector<std::string> parameters;
+    for (std::size_t p = 0; p < entry.parameterNames.size(); ++p) {
+        parameters.push_back(entry.parameterNames[p]);
+        if (bandlimited && isSmoothed(entry, p))
+            parameters.push_back(entry.parameterNames[p] + "_variance");
+    }
+    if (bandlimited && outputVariance) parameters.push_back("variance");
+    return parameters;
+}
+
 std::string fragmentShader(const std::string& function, const EntrySignature& entry,
                            bool bandlimited) {
-    const std::string name = functionName(entry, bandlimited);
+    const std::string name = exportedName(entry, bandlimited ? Kernel::Bandlimited : Kernel::Point);
     std::ostringstream s;
     s << "#version 450\n\n" << function << "\n";
-    std::vector<std::string> arguments;
-    for (std::size_t p = 0; p < entry.parameterNames.size(); ++p) {
+    for (std::size_t p = 0; p < entry.parameterNames.size(); ++p)
         s << "layout(location = " << p << ") in " << floats(entry.parameterComponents[p]) << ' '
           << entry.parameterNames[p] << ";\n";
-        arguments.push_back(entry.parameterNames[p]);
-        if (bandlimited && isSmoothed(entry, p))
-            arguments.push_back(entry.parameterNames[p] + "_variance");
-    }
+    const std::vector<std::string> arguments = glslParameters(entry, bandlimited, false);
     s << "layout(location = 0) out vec4 blc_color;\n\nvoid main()\n{\n";
     if (bandlimited)
         s << "    // Each smoothed input's variance is its pixel footprint: sigma = 0.5 px for an\n"

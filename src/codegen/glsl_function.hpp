@@ -6,6 +6,7 @@
 #include "ir/module.hpp"
 
 #include <string>
+#include <vector>
 
 namespace blc::codegen {
 
@@ -14,6 +15,11 @@ namespace blc::codegen {
 // variance last), every name it declares at file scope prefixed with the function's name.
 Status glslFunction(const ir::Module& exported, const CompileOptions& options,
                     const EntrySignature& entry, std::string* text, const DiagnosticConsumer& sink);
+
+// The GLSL function's parameter names: each entry parameter's, each smoothed one followed by
+// NAME_variance where `bandlimited`, then "variance" for the out variance where asked.
+std::vector<std::string> glslParameters(const EntrySignature& entry, bool bandlimited,
+                                        bool outputVariance);
 
 // A fragment shader that computes the function for interpolated inputs, one per parameter at
 // locations 0, 1, ..., with each smoothed parameter's variance from its pixel footprint, and
