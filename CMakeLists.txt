@@ -13,6 +13,9 @@ include(GNUInstallDirs)
 
 option(BLC_WERROR "Treat compiler warnings as errors" OFF)
 option(BLC_BUILD_TESTS "Build the test suite" ON)
+# With clang and -fsanitize=fuzzer-no-link in the flags: the fuzz targets link libFuzzer
+# (tests/fuzz.sh). Without it they replay the recorded findings in the test suite.
+option(BLC_FUZZ "Link the fuzz targets with libFuzzer" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(BLC_WERROR)

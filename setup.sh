@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev                # variant files
   libcli11-dev                      # the command line
   clang-format clang-tidy           # formatting and lint checks (ctest runs them)
+  clang libclang-rt-14-dev          # the fuzz targets under libFuzzer (tests/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

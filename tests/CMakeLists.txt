@@ -50,6 +50,21 @@ catch_discover_tests(blc_numeric_tests TEST_SPEC "[large]"
                      PROPERTIES ENVIRONMENT "BLC_VALIDATION=1"
                                 ENVIRONMENT_MODIFICATION "GALLIVM_PERF=set:nopt" COST 50)
 
+# Fuzz targets (tests/fuzz.sh runs them under libFuzzer). Here each replays the inputs that a
+# fuzzing run found, kept in tests/fuzz/findings/TARGET/, as a regression test.
+foreach(target compile_glsl read_spirv)
+  if(BLC_FUZZ)
+    add_executable(fuzz_${target} fuzz/${target}_fuzzer.cpp)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(fuzz_${target} fuzz/${target}_fuzzer.cpp fuzz/replay_main.cpp)
+    add_test(NAME fuzz.findings.${target}
+      COMMAND fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/findings/${target})
+  endif()
+  target_link_libraries(fuzz_${target} PRIVATE blc::blc)
+  target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+endforeach()
+
 # Rejected corpus: each file states the exit code and the exact first diagnostic line.
 file(GLOB rejected CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/rejected/*.glsl)
 foreach(file ${rejected})

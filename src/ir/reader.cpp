@@ -46,6 +46,11 @@ public:
         place(std::move(inst));
     }
 
+    // After the last instruction: a function left open has no OpFunctionEnd to write back.
+    void finish() {
+        if (error.empty() && !functionClosed_) error = "a function without OpFunctionEnd";
+    }
+
 private:
     Instruction convert(const spv_parsed_instruction_t& parsed, spv::Op opcode) {
         Instruction inst;
@@ -129,8 +134,9 @@ ReadResult readModule(const std::vector<std::uint32_t>& words) {
     };
     const spv_result_t rc = spvBinaryParse(context.get(), &builder, words.data(), words.size(),
                                            onHeader, onInstruction, &diagnostic);
+    if (rc == SPV_SUCCESS) builder.finish();
     ReadResult result;
-    if (rc != SPV_SUCCESS) {
+    if (rc != SPV_SUCCESS || !builder.error.empty()) {
         result.error =
             builder.error.empty() && diagnostic != nullptr ? diagnostic->error : builder.error;
         if (result.error.empty()) result.error = "not a SPIR-V binary";
