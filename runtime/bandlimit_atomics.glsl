@@ -322,10 +322,32 @@ vec2 blc_clark_max(float ma, float va, float mb, float vb, float s) {
     return vec2(mean, max(second - mean * mean, 0.0));
 }
 
+// Clark's max is homogeneous, max(A / k, B / k) = max(A, B) / k for k > 0: operands beyond 1e18
+// (whose squares and sums of variances overflow) are taken at the scale k of the largest of
+// them, and the result scaled back (dividing by k, as 1 / k can be below the normal floats).
+float blc_max_scale(float ma, float va, float mb, float vb) {
+    float size = max(max(abs(ma), abs(mb)), sqrt(max(va, vb)));
+    return size > 1e18 ? size : 1.0;
+}
+
+// Clark's max of Gaussians of covariance c, at any size: the mean within the floats and the
+// variance held to the largest float.
+vec2 blc_scaled_clark_max(float ma, float va, float mb, float vb, float c) {
+    float k = blc_max_scale(ma, va, mb, vb);
+    ma /= k;
+    mb /= k;
+    va = va / k / k;
+    vb = vb / k / k;
+    c = c / k / k;
+    float s = sqrt(max(va + vb - 2.0 * c, 0.0));
+    // Where s is 0, A - B is a constant and the larger is the maximum.
+    vec2 r = s == 0.0 ? (ma >= mb ? vec2(ma, va) : vec2(mb, vb)) : blc_clark_max(ma, va, mb, vb, s);
+    return vec2(r.x * k, min(r.y * k * k, 3.4028235e38));
+}
+
 // max(A, B) of independent Gaussians exactly (Clark 1961); min(a, b) = -max(-a, -b).
 vec2 blc_max_moments(float ma, float va, float mb, float vb) {
-    float s = sqrt(va + vb);
-    return s == 0.0 ? vec2(max(ma, mb), 0.0) : blc_clark_max(ma, va, mb, vb, s);
+    return va + vb == 0.0 ? vec2(max(ma, mb), 0.0) : blc_scaled_clark_max(ma, va, mb, vb, 0.0);
 }
 
 // The box average of x^q over [m - r, m + r], 0 < r < m.
@@ -1135,16 +1157,15 @@ float blc_comparison_slope(float d, float s) { return s > 0.0 ? blc_normal_pdf(d
 // max(A, B) of correlated Gaussians of covariance c (Clark 1961): as blc_max_moments with
 // theta^2 = va + vb - 2c. Where theta is 0, A - B is a constant and the larger is the maximum.
 vec2 blc_max_cov_moments(float ma, float va, float mb, float vb, float c) {
-    float s = sqrt(max(va + vb - 2.0 * c, 0.0));
-    if (s == 0.0) return ma >= mb ? vec2(ma, va) : vec2(mb, vb);
-    return blc_clark_max(ma, va, mb, vb, s);
+    return blc_scaled_clark_max(ma, va, mb, vb, c);
 }
 
-// d E[max(A, B)] / d ma = P(A > B).
+// d E[max(A, B)] / d ma = P(A > B), the same at any scale.
 float blc_max_cov_slope(float ma, float va, float mb, float vb, float c) {
-    float s = sqrt(max(va + vb - 2.0 * c, 0.0));
+    float k = blc_max_scale(ma, va, mb, vb);
+    float s = sqrt(max(va / k / k + vb / k / k - 2.0 * c / k / k, 0.0));
     if (s == 0.0) return ma >= mb ? 1.0 : 0.0;
-    return blc_normal_cdf((ma - mb) / s);
+    return blc_normal_cdf((ma / k - mb / k) / s);
 }
 
 // ---- step of a periodic function: a square wave of a Gaussian (docs/correlation.md) ---------

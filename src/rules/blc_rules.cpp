@@ -836,8 +836,25 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Moments p = vectorScalarProduct(e, times(x.mean, inverse.mean), x, inverse, times);
     const Id second = sumComponents(e, e.add(e.square(p.mean), p.var));
     const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});
-    const Moments rule{times(p.mean, unit), times(p.var, e.square(unit)),
-                       eachCoefficient(p.linear, [&](Id g) { return times(g, unit); })};
+    // Where the squared lengths leave the floats (components or spreads beyond 1e19), the value
+    // at the means, as the original computes it, with no variance.
+    const Id boolType = e.asBool(e.floatType());
+    auto infinite = [&](Id x) {
+        return e.op(Op::OpLogicalOr, boolType,
+                    {e.op(Op::OpIsInf, boolType, {x}), e.op(Op::OpIsNan, boolType, {x})});
+    };
+    const Id beyond = e.op(Op::OpLogicalOr, boolType, {infinite(squared.mean), infinite(second)});
+    auto within = [&](Id value, Id otherwise) {
+        if (value == 0) return value;
+        const Id type = e.typeOf(value);
+        const unsigned n = e.components(type);
+        const Id pick = n == 1 ? beyond : e.construct(e.asBool(type), std::vector<Id>(n, beyond));
+        return e.op(Op::OpSelect, type, {pick, otherwise, value});
+    };
+    const Id zero = e.constant(inst.type, 0.0F);
+    const Moments rule{
+        within(times(p.mean, unit), inst.result), within(times(p.var, e.square(unit)), zero),
+        eachCoefficient(p.linear, [&](Id g) { return within(times(g, unit), zero); })};
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 

@@ -1,5 +1,6 @@
 #include "rules/emitter.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace blc::rules {
@@ -126,6 +127,13 @@ Id Emitter::mul(Id a, Id b) {
 Id Emitter::scale(Id a, float c) {
     if (a == 0) return 0;
     return op(Op::OpFMul, typeOf(a), {a, constant(typeOf(a), c)});
+}
+
+const ir::Instruction* Emitter::recent(Id value) const {
+    const std::size_t last = std::min<std::size_t>(body_.size(), 8);
+    for (std::size_t i = 1; i <= last; ++i)
+        if (body_[body_.size() - i].result == value) return &body_[body_.size() - i];
+    return nullptr;
 }
 
 Id Emitter::materialize(Id value, Id type) { return value != 0 ? value : constant(type, 0.0F); }

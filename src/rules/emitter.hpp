@@ -56,6 +56,8 @@ public:
     ir::Id op(spv::Op opcode, ir::Id type, std::initializer_list<ir::Id> operands);
     ir::Id ext(GLSLstd450 instruction, ir::Id type, std::initializer_list<ir::Id> operands);
     void keep(const ir::Instruction& inst);  // the original instruction, as it is
+    // The instruction that defines `value` if it is among the last few emitted; nullptr if not.
+    const ir::Instruction* recent(ir::Id value) const;
 
     // Constants: a float splatted to `type`, and a bool.
     ir::Id constant(ir::Id type, float value);

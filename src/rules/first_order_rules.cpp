@@ -31,17 +31,10 @@ Id finiteInverse(Emitter& e, Id x, Id type) {
     return finite(e, e.op(Op::OpFDiv, type, {e.constant(type, 1.0F), x}), type);
 }
 
-// A variance held to the largest float: a steep slope times a huge variance overflows.
-Id held(Emitter& e, Id var) {
-    if (var == 0) return 0;
-    const Id type = e.typeOf(var);
-    return e.ext(GLSLstd450NMin, type, {var, e.constant(type, 3.4e38F)});
-}
-
 // f(X) ~ f(m) + slope (X - m): `value` is f(m), already computed.
 Moments firstOrder(Emitter& e, Id value, Id slope, const Moments& x, Id type) {
     const Id s = finite(e, slope, type);
-    return {value, held(e, e.mul(e.square(s), x.var)), scaled(e, x.linear, s)};
+    return {value, e.mul(e.square(s), x.var), scaled(e, x.linear, s)};
 }
 
 // f'(m) from m and f(m) for the functions of one argument.
@@ -93,7 +86,7 @@ Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
         combine(e, inverse, ops[0].linear, e.scale(e.mul(ratio, inverse), -1.0F), ops[1].linear);
     const Id rest = e.mul(e.add(residual(e, ops[0]), e.mul(e.square(ratio), residual(e, ops[1]))),
                           e.square(inverse));
-    return Moments{inst.result, held(e, e.add(squaredNorm(e, linear), rest)), linear};
+    return Moments{inst.result, e.add(squaredNorm(e, linear), rest), linear};
 }
 
 Id timesScalar(Emitter& e, Id vector, Id scalar) {
@@ -111,7 +104,7 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     const Id n = timesScalar(e, ops[0].mean, finiteInverse(e, inst.result, f));
     const Linear linear = eachCoefficient(ops[0].linear, [&](Id g) { return dotOf(e, n, g); });
     const Id rest = dotOf(e, e.mul(n, n), residual(e, ops[0]));
-    return Moments{inst.result, held(e, e.add(squaredNorm(e, linear), rest)), linear};
+    return Moments{inst.result, e.add(squaredNorm(e, linear), rest), linear};
 }
 
 // x / |x| for a vector x: the Jacobian (I - n n^T) / |x| with n the result, so the linear part
@@ -136,7 +129,7 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
         rest = timesScalar(e, e.add(e.sub(r, e.scale(e.mul(squares, r), 2.0F)), across),
                            e.square(inverse));
     }
-    return Moments{inst.result, held(e, e.add(squaredNorm(e, linear), rest)), linear};
+    return Moments{inst.result, e.add(squaredNorm(e, linear), rest), linear};
 }
 
 }  // namespace

@@ -45,6 +45,12 @@ bool linear(const ir::Instruction& inst, const Operands& ops) {
     }
 }
 
+// The operations on bools (LogicalNot is negation's plumbing).
+bool isLogical(Op opcode) {
+    return opcode == Op::OpLogicalAnd || opcode == Op::OpLogicalOr ||
+           opcode == Op::OpLogicalEqual || opcode == Op::OpLogicalNotEqual;
+}
+
 Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
     if (linear(inst, ops)) return blcRules().find(inst)->emit(e, inst, ops, c);
     const bool boolean = e.isBoolType(inst.type);
@@ -76,9 +82,8 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
         if (!m.varying()) continue;
         // Bool operands are probabilities: a select's condition (and its values, when it selects
         // bools) and the operands of the logical operations.
-        const bool probability = inst.opcode == Op::OpSelect ? w == 0 || boolean
-                                                             : inst.opcode == Op::OpLogicalAnd ||
-                                                                   inst.opcode == Op::OpLogicalOr;
+        const bool probability =
+            inst.opcode == Op::OpSelect ? w == 0 || boolean : isLogical(inst.opcode);
         drawn.push_back({w, &m, probability,
                          probability ? 0 : e.ext(GLSLstd450Sqrt, e.typeOf(m.mean), {m.var})});
     }

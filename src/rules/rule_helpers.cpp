@@ -249,6 +249,19 @@ Id nonNegative(Emitter& e, Id v) {
     return v == 0 ? 0 : e.ext(GLSLstd450FMax, e.typeOf(v), {v, e.constant(e.typeOf(v), 0.0F)});
 }
 
+Id heldToFloats(Emitter& e, Id var) {
+    if (var == 0) return 0;
+    const Id type = e.typeOf(var);
+    const Id largest = e.constant(type, 3.4e38F);
+    // A rule that held its variance already (a product's) needs no second bound.
+    if (const ir::Instruction* last = e.recent(var);
+        last != nullptr && last->opcode == spv::Op::OpExtInst &&
+        (last->operandWord(1) == GLSLstd450NMin || last->operandWord(1) == GLSLstd450FMin) &&
+        last->operandWord(3) == largest)
+        return var;
+    return e.ext(GLSLstd450NMin, type, {var, largest});
+}
+
 Id differenceVariance(Emitter& e, const Moments& a, const Moments& b) {
     const Id twice = e.scale(covariance(e, a, b), 2.0F);
     const Id var = e.add(a.var, b.var);

@@ -38,6 +38,11 @@ Moments withinRange(Emitter& e, const Moments& x, const analysis::Range& range);
 // max(0, v): a variance computed with a covariance can round below 0 (0 stays 0).
 Id nonNegative(Emitter& e, Id v);
 
+// A variance held to the largest float, where the true one is beyond it (a sum of two near it,
+// a steep slope times a huge variance) and an infinite one would turn the closed forms
+// downstream into NaN; a NaN variance becomes the largest float too (0 stays 0).
+Id heldToFloats(Emitter& e, Id var);
+
 // Var(a - b) = Va + Vb - 2 Cov(a, b), held at 0 or above.
 Id differenceVariance(Emitter& e, const Moments& a, const Moments& b);
 

@@ -2,10 +2,13 @@
 // rules agree with double-precision quadrature; approximate ones stay within their documented
 // tolerance; extreme inputs give no NaN, no infinity and no negative variance.
 #include "glslang_module.hpp"
+#include "ir/glsl_std_450_names.hpp"
 #include "lavapipe.hpp"
 #include "quadrature.hpp"
+#include "rules/rule_sets.hpp"
 
 #include <catch2/catch.hpp>
+#include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -410,6 +413,24 @@ TEST_CASE("atan's second-order Taylor rule is within its remainder bounds", "[la
 
 namespace {
 
+// The instructions that `set` has a rule for, named as RuleChoice names them ("OpFMul", "Sin").
+std::vector<std::string> ruleInstructions(const RuleSet& set) {
+    std::vector<std::string> names;
+    for (const auto& [op, rule] : rules::blcRules().core) {
+        ir::Instruction inst;
+        inst.opcode = op;
+        if (rules::findRule(set, inst) != nullptr)
+            names.push_back(std::string("Op") + spvOpcodeString(static_cast<unsigned>(op)));
+    }
+    for (const auto& [number, rule] : rules::blcRules().glsl) {
+        ir::Instruction inst;
+        inst.opcode = spv::Op::OpExtInst;
+        inst.operands = {ir::id(1), ir::literal(number)};
+        if (rules::findRule(set, inst) != nullptr) names.emplace_back(ir::glslStd450Name(number));
+    }
+    return names;
+}
+
 void checkExtremes(const char* rules) {
     // Each rule at means on and near its domain's boundaries, up to the largest float and
     // infinite, and variances from 0 to the largest float and infinite, wherever the original is
@@ -468,6 +489,33 @@ void checkExtremes(const char* rules) {
         {"return x / (1.0 + x * x);", -3.4e38, 3.4e38, 3.4e38},
         {"return mod(floor(x), 2.0);", -3.4e38, 3.4e38},
         {"return float(int(floor(x)) % 3);", -1e6, 3.4e38, 1e6},
+        // The rest of the table, so that every rule of every set is swept (checked below).
+        {"return x - floor(x) + mod(x, 3.0);", -3.4e38, 3.4e38},
+        {"return dot(vec2(x, 1.0), vec2(2.0, x));", -3.4e38, 3.4e38},
+        {"return (vec2(x, 1.0) * x).y + (mat2(1.0, 2.0, 3.0, 4.0) * vec2(x, 1.0)).y"
+         " + (vec2(x, 1.0) * mat2(1.0, 2.0, 3.0, 4.0)).y;",
+         -3.4e38, 3.4e38},
+        {"return (x > 0.5 ? 1.0 : 0.0) + (x <= 0.5 ? 2.0 : 0.0) + (x >= 0.25 ? 4.0 : 0.0)"
+         " + (x == 0.5 ? 8.0 : 0.0) + (x != 0.5 ? 16.0 : 0.0);",
+         -3.4e38, 3.4e38, 3.4e38, 0.0, 31.0},
+        {"return (!(x < 0.5) ? 1.0 : 0.0) + ((x < 0.5) && (x > -0.5) ? 2.0 : 0.0)"
+         " + ((x < 0.5) || (x > 1.5) ? 4.0 : 0.0) + ((x < 0.5) == (x > -0.5) ? 8.0 : 0.0)"
+         " + ((x < 0.5) != (x > -0.5) ? 16.0 : 0.0);",
+         -3.4e38, 3.4e38, 3.4e38, 0.0, 31.0},
+        {"return float(int(floor(x)) * 3 - 2 + (-int(floor(x))));", -1e6, 3.4e38, 1e6},
+        {"int i = int(floor(x)); return float(i < 2) + float(i <= 2) + float(i > 2)"
+         " + float(i >= 2) + float(i == 2) + float(i != 2);",
+         -1e6, 3.4e38, 1e6, 0.0, 6.0},
+        {"uint u = uint(floor(abs(x))); return float(u % 3u) + float(u < 2u) + float(u <= 2u)"
+         " + float(u > 2u) + float(u >= 2u);",
+         -1e6, 3.4e38, 1e6, 0.0, 6.0},
+        {"return fma(x, x, 1.0);", -3.4e38, 3.4e38},
+        {"return roundEven(x) + degrees(x) + radians(x);", -3.4e38, 3.4e38},
+        {"return max(x, 0.5 * x) + min(x, 2.0 * x);", -3.4e38, 3.4e38},
+        {"return mix(x, 2.0, 0.25) + mix(1.0, 2.0, fract(x));", -3.4e38, 3.4e38},
+        {"return length(vec2(x, 1.0));", -3.4e38, 3.4e38},
+        {"return normalize(vec2(x, 1.0)).x;", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
+        {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
     };
     constexpr double kInf = std::numeric_limits<double>::infinity();
     const std::vector<double> means = {-kInf, -3.4e38,    -1e30, -1e4,   -1.0, -1e-6,
@@ -479,12 +527,15 @@ void checkExtremes(const char* rules) {
     auto within = [](double x, double lo, double hi) {
         return (x >= lo || (lo <= -3.4e38 && x < lo)) && (x <= hi || (hi >= 3.4e38 && x > hi));
     };
+    std::set<std::string> swept;  // the instructions whose rule a sweep took
     for (const Sweep& sweep : sweeps) {
         INFO(rules << ": " << sweep.glsl);
         CompileOptions options = bandlimited(rules);
         options.fallbackToMean = true;  // log and atan2 under yb18
         const CompileResult kernel = test::compileSourceOrFail(
             std::string("float shade(float x) { ") + sweep.glsl + " }", options);
+        for (const RuleChoice& choice : kernel.rules)
+            if (!choice.rule.empty()) swept.insert(choice.instruction);
         std::vector<float> inputs;
         for (const double m : means)
             for (const double v : variances)
@@ -513,6 +564,27 @@ void checkExtremes(const char* rules) {
             if (inputs[2 * i + 1] == 0.0F)
                 CHECK(std::abs(values[2 * i] - original[i]) <= 1e-6F * std::abs(original[i]));
         }
+    }
+    // Every instruction the set has a rule for was swept, but those that normalization never
+    // leaves in a shader of one float: it folds shuffles, inserts and copies of scalars, glslang
+    // writes != as FUnordNotEqual and the others ordered, and NMin, NMax and NClamp come only
+    // from blc's own rules.
+    const std::set<std::string> unreachable = {"OpCompositeInsert",
+                                               "OpVectorShuffle",
+                                               "OpCopyObject",
+                                               "OpFOrdNotEqual",
+                                               "OpFUnordEqual",
+                                               "OpFUnordLessThan",
+                                               "OpFUnordGreaterThan",
+                                               "OpFUnordLessThanEqual",
+                                               "OpFUnordGreaterThanEqual",
+                                               "NMin",
+                                               "NMax",
+                                               "NClamp"};
+    const RuleSet set = *ruleSetFromName(rules);
+    for (const std::string& name : ruleInstructions(set)) {
+        INFO(rules << ": " << name);
+        CHECK(swept.count(name) + unreachable.count(name) == 1);
     }
 }
 
