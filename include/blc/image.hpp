@@ -38,4 +38,9 @@ std::optional<ImageDifference> compareImages(const Image& a, const Image& b,
 // image comes back otherwise.
 Image errorHeatmap(const Image& a, const Image& b, double scale);
 
+// Per pixel, a's error against `truth` minus `reference`'s (each the RMS over channels of the
+// clamped difference), white where they are equal, shading to red at +scale (a is worse) and to
+// blue at -scale (a is better). All three images must have one shape; an empty image otherwise.
+Image errorChangeHeatmap(const Image& a, const Image& reference, const Image& truth, double scale);
+
 }  // namespace blc
