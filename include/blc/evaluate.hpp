@@ -87,6 +87,11 @@ std::string cacheKey(const CompileResult& kernel, std::span<const float> inputs,
                      const EvalOptions& options, const std::string& device,
                      std::string_view blcVersion = version());
 
+// Whether evaluate() would read this sampled kernel's results from options.cacheDir (an entry
+// under its key exists) rather than run it; false without a cache directory.
+bool isCached(const CompileResult& kernel, std::span<const float> inputs,
+              const EvalOptions& options, const std::string& device);
+
 bool takesPixelPosition(const EntrySignature& entry);
 // The same, with a diagnostic at `shader` when not: "`what` (bench, tune) renders images: ...".
 bool requirePixelPosition(const EntrySignature& entry, const std::string& shader,

@@ -180,6 +180,12 @@ std::string cacheKey(const CompileResult& kernel, std::span<const float> inputs,
     return hash.hex();
 }
 
+bool isCached(const CompileResult& kernel, std::span<const float> inputs,
+              const EvalOptions& options, const std::string& device) {
+    return isSampled(kernel.kernel) && !options.cacheDir.empty() &&
+           eval::hasCached(options.cacheDir, cacheKey(kernel, inputs, options, device));
+}
+
 bool takesPixelPosition(const EntrySignature& entry) {
     return entry.parameterComponents.size() == 1 && entry.parameterComponents[0] == 2;
 }

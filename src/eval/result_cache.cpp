@@ -38,6 +38,11 @@ std::optional<std::vector<float>> loadCached(const std::string& dir, const std::
     return values;
 }
 
+bool hasCached(const std::string& dir, const std::string& key) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(entryPath(dir, key), ec);
+}
+
 bool storeCached(const std::string& dir, const std::string& key, std::span<const float> values) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);

@@ -28,6 +28,8 @@ private:
 // The cached values under `key`, if present and of `floats` floats.
 std::optional<std::vector<float>> loadCached(const std::string& dir, const std::string& key,
                                              std::size_t floats);
+// Whether `key` has an entry in `dir` (of any size: loadCached still checks it).
+bool hasCached(const std::string& dir, const std::string& key);
 // Stores through a temporary file renamed into place; false when the directory is not writable.
 bool storeCached(const std::string& dir, const std::string& key, std::span<const float> values);
 
