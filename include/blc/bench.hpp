@@ -48,7 +48,8 @@ EqualError equalError(const std::vector<CurvePoint>& curve, double error, double
 std::vector<std::size_t> paretoFront(const std::vector<std::pair<double, double>>& points);
 
 struct MethodResult {
-    std::string method;  // "original", "ss4", a rule set ("blc", "mc:16")
+    std::string method;  // "original", "ss4", a rule set ("blc", "mc:16"), a file's stem
+    std::string shader;  // a hand-written method's shader, measured as it is; else ""
     unsigned spp = 0;    // samples per pixel for the original (1) and supersampling, else 0
     double rms = 0.0;
     double rms8 = 0.0;  // the error the comparisons use
@@ -58,6 +59,9 @@ struct MethodResult {
     double compileSeconds = 0.0;
     std::string image;    // relative to the report directory
     std::string heatmap;  // relative to the report directory
+    // Its error minus the original's per pixel (errorChangeHeatmap), relative to the report
+    // directory; "" for the original.
+    std::string changeMap;
     bool pareto = false;
     bool supersampling() const { return spp != 0; }
 };
@@ -74,6 +78,8 @@ struct SceneResult {
     std::string groundTruthImage;
     double groundTruthError = 0.0;  // the mean standard error of ground truth per pixel
     double heatmapScale = 0.25;     // the error at which its methods' heat maps are white
+    unsigned width = 0;             // of its images
+    unsigned height = 0;
     std::vector<MethodResult> methods;
     std::vector<std::size_t> curve;  // the supersampling methods, by spp (original first)
     std::vector<VariantComparison> variants;
@@ -90,15 +96,37 @@ struct BenchSettings {
 // Fills the Pareto marks, the curve and the comparisons of each variant.
 void compare(SceneResult& scene);
 
+// The best variant of a scene at equal time (the highest error ratio of supersampling) and at
+// equal error (the highest speed-up), and the most accurate; null where it has no variant.
+struct SceneWinners {
+    const VariantComparison* equalTime = nullptr;
+    const VariantComparison* equalError = nullptr;
+    const VariantComparison* accurate = nullptr;
+};
+SceneWinners sceneWinners(const SceneResult& scene);
+
 // Each file's text.
 std::string csvReport(const std::vector<SceneResult>& scenes);
 std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings);
 std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings);
 
+// One step of a bench run, as BenchRun::progress is told of it.
+struct BenchStep {
+    std::size_t scene = 0;  // index into BenchRun::shaders
+    std::string sceneName;
+    std::string step;  // a method's name or "ground truth"
+    // Ground truth's expected seconds, from the 64-sample supersampling's frame time measured
+    // just before; 0 for other steps and where ground truth comes from the cache.
+    double estimateSeconds = 0.0;
+    bool cached = false;  // ground truth read from the cache
+};
+
 // What one run of blc bench measures, and where its report goes.
 struct BenchRun {
-    std::vector<std::string> shaders;            // the scenes
-    std::vector<std::string> methods = {"blc"};  // rule sets, variant files, DIR/ of them per scene
+    std::vector<std::string> shaders;  // the scenes
+    // Rule sets, variant files (.json), hand-written shaders (.glsl, compiled as the original
+    // is), or DIR/ holding SCENE.json or SCENE.glsl per scene.
+    std::vector<std::string> methods = {"blc"};
     std::string reportDir;
     CompileOptions options;  // -I, -D, --entry, --exact, --fallback
     unsigned width = 480;
@@ -106,14 +134,9 @@ struct BenchRun {
     float sigma = 0.5F;
     unsigned groundTruthSamples = 1000;
     std::string cacheDir;  // where ground truth is cached; "" for reportDir/cache
-    // Told before each step of each scene: "ground truth", then each method's name.
-    std::function<void(std::size_t scene, const std::string& name, const std::string& step)>
-        progress;
+    // Told before each step of each scene: each method's name, then "ground truth".
+    std::function<void(const BenchStep& step)> progress;
 };
-
-// The steps of one scene that BenchRun::progress is told of: ground truth, the original,
-// supersampling at each rate, each of run.methods.
-std::size_t stepsPerScene(const BenchRun& run);
 
 // The original, supersampling at 2 to 64 samples and each of run.methods on every scene against
 // ground truth, side by side in one run: each scene's images, heat maps and plot under
@@ -129,9 +152,20 @@ Status writeReport(const std::vector<SceneResult>& scenes, const BenchSettings& 
                    const std::string& dir, std::string* markdown,
                    const DiagnosticConsumer& diagnostics);
 
-// The error-versus-time plot of one scene as an SVG element: supersampling as a curve, the
-// variants as points.
+// The error-versus-time plot of one scene as an SVG element, titled with its name: supersampling
+// as a curve, the variants as points in their colours, a legend, errors on a logarithmic axis
+// and ground truth's standard error as a dashed line.
 std::string errorTimePlot(const SceneResult& scene);
+
+// A method's colour in every plot and report: supersampling (and the original, its first point)
+// and the known rule sets have their own, any other name one of a second palette chosen by a
+// hash of the name, so that one name has one colour in every report (two other names may share
+// one).
+std::string methodColour(const std::string& method);
+
+// Round ticks for a logarithmic axis over [low, high]: 1, 2 and 5 times the powers of ten within
+// it, or every whole multiple of the decade where that gives fewer than three.
+std::vector<double> logTicks(double low, double high);
 
 // The clamped-domain kernels on the three functions of Li et al.'s supplement, figure 1: E[f(X)]
 // for X ~ N(m, v) over a range of means, exactly (quadrature) and by each rule set.

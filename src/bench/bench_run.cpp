@@ -4,6 +4,7 @@
 #include "blc/image.hpp"
 #include "blc/output_file.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -21,32 +22,46 @@ struct Method {
     Kernel kernel;
     unsigned spp;  // 1 for the original, the sample count for supersampling, else 0
     Variant rules;
-    std::string variants;  // a directory of variant files, one per scene (blc tune's)
+    std::string variants;  // a directory of variant files or shaders, one per scene
+    std::string shader;    // a hand-written shader, measured as the original is
 };
 
-// The original, supersampling, then each method named: a rule set, a variant file named by its
-// file's stem, or a directory DIR/ of variant files named SCENE.json, named by the directory.
-// Nothing after a diagnostic for a bad variant file.
+// The original, supersampling, then each method named: a rule set, a variant file or a
+// hand-written shader named by its file's stem, or a directory DIR/ of variant files or shaders
+// named SCENE.json or SCENE.glsl, named by the directory. Nothing after a diagnostic for a bad
+// variant file or two methods of one name (their images would share a file).
 std::optional<std::vector<Method>> methodsOf(const std::vector<std::string>& names,
                                              const DiagnosticConsumer& diagnostics) {
-    std::vector<Method> methods = {{"original", Kernel::Point, 1, {}, ""}};
+    std::vector<Method> methods = {{"original", Kernel::Point, 1, {}, "", ""}};
     for (const unsigned spp : kSupersampling)
-        methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}, ""});
+        methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}, "", ""});
     for (const std::string& name : names) {
         if (const std::optional<RuleSet> rules = ruleSetFromName(name)) {
-            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}, ""});
-            continue;
-        }
-        if (name.ends_with('/')) {
+            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}, "", ""});
+        } else if (name.ends_with('/')) {
             const std::filesystem::path dir(name);
             methods.push_back(
-                {dir.parent_path().filename().string(), Kernel::Bandlimited, 0, {}, name});
-            continue;
+                {dir.parent_path().filename().string(), Kernel::Bandlimited, 0, {}, name, ""});
+        } else if (name.ends_with(".glsl")) {
+            methods.push_back(
+                {std::filesystem::path(name).stem().string(), Kernel::Point, 0, {}, "", name});
+        } else {
+            const std::optional<Variant> variant = readVariantFile(name, diagnostics);
+            if (!variant) return std::nullopt;
+            methods.push_back({std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0,
+                               *variant, "", ""});
         }
-        const std::optional<Variant> variant = readVariantFile(name, diagnostics);
-        if (!variant) return std::nullopt;
-        methods.push_back(
-            {std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0, *variant, ""});
+        const std::string& added = methods.back().name;
+        const bool taken =
+            added == "groundtruth" || std::any_of(methods.begin(), methods.end() - 1,
+                                                  [&](const Method& m) { return m.name == added; });
+        if (taken) {
+            diagnostics({Severity::Error, "", 0, 0,
+                         "--methods: '" + name + "' is named '" + added +
+                             "', as another method or the ground truth is: each method's "
+                             "images are named after it"});
+            return std::nullopt;
+        }
     }
     return methods;
 }
@@ -59,10 +74,6 @@ std::string fileName(std::string name) {
 }
 
 }  // namespace
-
-std::size_t stepsPerScene(const BenchRun& run) {
-    return 2 + std::size(kSupersampling) + run.methods.size();
-}
 
 Status createReportDir(const std::string& dir, const DiagnosticConsumer& diagnostics) {
     std::error_code error;
@@ -105,21 +116,45 @@ public:
         const std::filesystem::path dir = report / name;
         std::filesystem::create_directories(dir);
         out->name = name;
+        out->width = run_.width;
+        out->height = run_.height;
         const std::vector<float> inputs = pixelInputs(run_.width, run_.height, run_.sigma);
-        auto progress = [&](const std::string& step) {
-            if (run_.progress) run_.progress(index, name, step);
+        auto progress = [&](const std::string& step, double estimate, bool cached) {
+            if (run_.progress) run_.progress({index, name, step, estimate, cached});
         };
 
-        progress("ground truth");
+        // The ground truth's kernel first, so that a scene that renders no image fails before
+        // anything is measured; its samples last, so that its time can be told beforehand.
         CompileOptions options = run_.options;
         options.kernel = Kernel::SampleMeanAndError;
         const CompileResult truthKernel = compileFile(shader, options, diagnostics_);
         if (truthKernel.status != Status::Ok) return truthKernel.status;
         if (!requirePixelPosition(truthKernel.entry, shader, "bench", diagnostics_))
             return Status::GlslError;
+
+        std::vector<Image> images;
+        for (const Method& method : methods_) {
+            progress(method.name, 0.0, false);
+            bench::MethodResult m;
+            images.emplace_back();
+            if (const Status s =
+                    measureMethod(method, shader, name, inputs, truthKernel, &m, &images.back());
+                s != Status::Ok)
+                return s;
+            out->methods.push_back(m);
+        }
+
         EvalOptions truthOptions;
         truthOptions.samples = run_.groundTruthSamples;
         truthOptions.cacheDir = run_.cacheDir.empty() ? (report / "cache").string() : run_.cacheDir;
+        const bool cached = isCached(truthKernel, inputs, truthOptions, evaluator_.deviceName());
+        // Ground truth's samples cost about what supersampling's do: the largest count measured,
+        // scaled.
+        const unsigned most = kSupersampling[std::size(kSupersampling) - 1];
+        const double estimate = cached ? 0.0
+                                       : out->methods[std::size(kSupersampling)].frameSeconds *
+                                             run_.groundTruthSamples / most;
+        progress("ground truth", estimate, cached);
         const ImageGroundTruth truth = imageGroundTruth(evaluator_, truthKernel, inputs, run_.width,
                                                         run_.height, truthOptions, diagnostics_);
         if (truth.status != Status::Ok) return truth.status;
@@ -128,22 +163,27 @@ public:
         if (!writeImage((dir / "groundtruth.png").string(), truth.image, diagnostics_))
             return Status::UsageOrIo;
 
-        std::vector<Image> images;
-        for (const Method& method : methods_) {
-            progress(method.name);
-            bench::MethodResult m;
-            images.emplace_back();
-            if (const Status s =
-                    measureMethod(method, shader, name, inputs, truth.image, &m, &images.back());
-                s != Status::Ok)
-                return s;
-            out->methods.push_back(m);
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const std::optional<ImageDifference> d =
+                compareImages(images[i], truth.image, diagnostics_);
+            if (!d) return Status::Internal;
+            out->methods[i].rms = d->rms;
+            out->methods[i].rms8 = d->rms8Bit;
+            out->methods[i].psnr = d->psnr;
         }
         out->heatmapScale = heatmapScale(out->methods);
-        for (std::size_t i = 0; i < images.size(); ++i)
-            if (!writeImage((report / out->methods[i].heatmap).string(),
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const MethodResult& m = out->methods[i];
+            if (!writeImage((report / m.heatmap).string(),
                             errorHeatmap(images[i], truth.image, out->heatmapScale), diagnostics_))
                 return Status::UsageOrIo;
+            if (!m.changeMap.empty() &&
+                !writeImage(
+                    (report / m.changeMap).string(),
+                    errorChangeHeatmap(images[i], images.front(), truth.image, out->heatmapScale),
+                    diagnostics_))
+                return Status::UsageOrIo;
+        }
         for (bench::MethodResult& m : out->methods)
             m.timeRatio = m.frameSeconds / out->methods.front().frameSeconds;
         bench::compare(*out);
@@ -154,41 +194,61 @@ public:
     }
 
 private:
+    // Compiles and runs one method on one scene: its image, frame time and compile time.
     Status measureMethod(const Method& method, const std::string& shader, const std::string& name,
-                         const std::vector<float>& inputs, const Image& truth, MethodResult* m,
-                         Image* image) {
+                         const std::vector<float>& inputs, const CompileResult& truthKernel,
+                         MethodResult* m, Image* image) {
         CompileOptions o = run_.options;
         o.kernel = method.kernel;
         Variant rules = method.rules;
+        std::string source = method.shader;
         if (!method.variants.empty()) {
-            const std::optional<Variant> v = readVariantFile(
-                (std::filesystem::path(method.variants) / (name + ".json")).string(), diagnostics_);
-            if (!v) return Status::UsageOrIo;
-            rules = *v;
+            const std::filesystem::path dir(method.variants);
+            if (std::filesystem::exists(dir / (name + ".glsl")) &&
+                !std::filesystem::exists(dir / (name + ".json"))) {
+                source = (dir / (name + ".glsl")).string();
+                o.kernel = Kernel::Point;
+            } else {
+                const std::optional<Variant> v =
+                    readVariantFile((dir / (name + ".json")).string(), diagnostics_);
+                if (!v) return Status::UsageOrIo;
+                rules = *v;
+            }
         }
         o.rules = rules.rules;
         o.ruleAt = rules.at;
         const Clock::time_point start = Clock::now();
-        const CompileResult kernel = compileFile(shader, o, diagnostics_);
+        const CompileResult kernel = compileFile(source.empty() ? shader : source, o, diagnostics_);
         const double compileSeconds = std::chrono::duration<double>(Clock::now() - start).count();
         if (kernel.status != Status::Ok) return kernel.status;
+        if (!source.empty()) {
+            // A hand-written shader stands in for the scene: it must draw the same image.
+            if (!requirePixelPosition(kernel.entry, source, "bench", diagnostics_))
+                return Status::GlslError;
+            if (kernel.entry.resultComponents != truthKernel.entry.resultComponents) {
+                diagnostics_({Severity::Error, source, 0, 0,
+                              "its entry returns " + std::to_string(kernel.entry.resultComponents) +
+                                  " components and the scene '" + name + "' " +
+                                  std::to_string(truthKernel.entry.resultComponents) +
+                                  ": a hand-written method must return what its scene returns"});
+                return Status::GlslError;
+            }
+        }
         EvalOptions e;
         e.samples = method.spp;
         e.timedRuns = kTimedRuns;
         const Evaluation run = evaluator_.evaluate(kernel, inputs, e, diagnostics_);
         if (run.status != Status::Ok) return run.status;
         *image = resultImage(run.values, kernel, run_.width, run_.height);
-        const std::optional<ImageDifference> d = compareImages(*image, truth, diagnostics_);
-        if (!d) return Status::Internal;
         m->method = method.name;
+        m->shader = source;
         m->spp = method.spp;
-        m->rms = d->rms;
-        m->rms8 = d->rms8Bit;
-        m->psnr = d->psnr;
         m->frameSeconds = run.medianSeconds;
         m->compileSeconds = compileSeconds;
         m->image = name + "/" + fileName(method.name) + ".png";
         m->heatmap = name + "/" + fileName(method.name) + "_error.png";
+        if (method.name != "original")
+            m->changeMap = name + "/" + fileName(method.name) + "_change.png";
         const std::filesystem::path report(run_.reportDir);
         return writeImage((report / m->image).string(), *image, diagnostics_) ? Status::Ok
                                                                               : Status::UsageOrIo;

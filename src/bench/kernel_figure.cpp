@@ -86,7 +86,8 @@ std::string kernelPlot(const std::vector<KernelPanel>& panels, double variance) 
                 << "\" text-anchor=\"middle\">" << number(tick) << "</text>\n";
         svg << "<text x=\"" << number((x0 + x1) / 2) << "\" y=\"" << bottom + 30
             << "\" text-anchor=\"middle\">mean m</text>\n";
-        auto polyline = [&](const std::vector<double>& values, const char* colour, double stroke) {
+        auto polyline = [&](const std::vector<double>& values, const std::string& colour,
+                            double stroke) {
             svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"" << stroke
                 << "\" points=\"";
             for (std::size_t i = 0; i < values.size(); ++i)
@@ -95,7 +96,7 @@ std::string kernelPlot(const std::vector<KernelPanel>& panels, double variance) 
         };
         polyline(panel.exact, "black", 2.5);
         for (std::size_t c = 0; c < panel.curves.size(); ++c)
-            polyline(panel.curves[c].values, kCurveColours[c % std::size(kCurveColours)], 1.2);
+            polyline(panel.curves[c].values, methodColour(panel.curves[c].label), 1.2);
         // The legend, under the axis: exact, then each set with its largest error.
         double lx = x0;
         const double ly = bottom + 46;
@@ -103,8 +104,8 @@ std::string kernelPlot(const std::vector<KernelPanel>& panels, double variance) 
         for (std::size_t c = 0; c < panel.curves.size(); ++c) {
             lx += c == 0 ? 34 : 78;
             svg << "<text x=\"" << number(lx) << "\" y=\"" << ly << "\" font-size=\"10\" fill=\""
-                << kCurveColours[c % std::size(kCurveColours)] << "\">" << panel.curves[c].label
-                << ' ' << number(largestError(panel, panel.curves[c])) << "</text>\n";
+                << methodColour(panel.curves[c].label) << "\">" << panel.curves[c].label << ' '
+                << number(largestError(panel, panel.curves[c])) << "</text>\n";
         }
     }
     svg << "</svg>\n";

@@ -124,48 +124,262 @@ std::vector<std::string> verdictCells(const Summary& s) {
 
 std::string sceneAnchor(const std::string& scene) { return "scene-" + escapeHtml(scene); }
 
-// The top of the page: each variant's verdict over the suite (as results.md's first table), then
-// per scene, linked to its section, its most accurate variant, its best against supersampling
-// at equal time, and every variant worse than the unfiltered shader.
+// Text for two kinds of page: HTML escapes and tags, Markdown keeps the text and bolds with **.
+struct Markup {
+    bool html = true;
+    std::string text(const std::string& t) const { return html ? escapeHtml(t) : t; }
+    std::string strong(const std::string& t) const {
+        return html ? "<strong>" + escapeHtml(t) + "</strong>" : "**" + t + "**";
+    }
+    std::string swatch(const std::string& method) const {
+        return html ? "<span class=\"swatch\" style=\"background:" + methodColour(method) +
+                          "\"></span>"
+                    : "";
+    }
+    std::string method(const std::string& name) const { return swatch(name) + strong(name); }
+};
+
+const char* const kTimes = "\xC3\x97";  // ×
+
+std::string times(double v, const char* pattern = "%.2f") { return format(pattern, v) + kTimes; }
+
+// Which variant to use, from the suite's verdicts: the best at equal time and the best at equal
+// error among the variants no worse than the original on every scene (a variant that makes some
+// scene worse than not filtering is no default), or among all where none is.
+std::string recommendation(const std::vector<Summary>& summaries, const Markup& m) {
+    if (summaries.empty()) return "";
+    std::vector<const Summary*> safe;
+    std::vector<std::string> unsafe;
+    for (const Summary& s : summaries)
+        if (s.noWorse == s.scenes)
+            safe.push_back(&s);
+        else
+            unsafe.push_back(s.method + " (" + std::to_string(s.scenes - s.noWorse) + " of " +
+                             std::to_string(s.scenes) + ")");
+    const bool anySafe = !safe.empty();
+    if (!anySafe)
+        for (const Summary& s : summaries) safe.push_back(&s);
+    const Summary* atTime =
+        *std::max_element(safe.begin(), safe.end(), [](const Summary* a, const Summary* b) {
+            return geometricMean(a->errorRatios) < geometricMean(b->errorRatios);
+        });
+    const Summary* atError =
+        *std::max_element(safe.begin(), safe.end(), [](const Summary* a, const Summary* b) {
+            return median(a->speedups) < median(b->speedups);
+        });
+    const double ratio = geometricMean(atTime->errorRatios);
+    const double speedup = median(atError->speedups);
+    std::string out =
+        m.strong("Which set to use.") + " At equal time: " + m.method(atTime->method) +
+        (ratio >= 1.0 ? ": supersampling in its time has "
+                      : ", the best variant, though "
+                        "supersampling in its time has only ") +
+        m.text(times(ratio)) + " its error (geometric mean over " + std::to_string(atTime->scenes) +
+        " scenes). At equal error: " + m.method(atError->method) +
+        (speedup >= 1.0 ? ": supersampling needs "
+                        : ", the best variant, though supersampling "
+                          "needs only ") +
+        m.text(times(speedup)) + " its time for its error (median).";
+    if (!anySafe)
+        out += " Every variant is worse than the original on some scene; the table says where.";
+    else if (!unsafe.empty())
+        out += " Not counted, as worse than the original on some scenes: " +
+               m.text(join(unsafe, ", ")) + ".";
+    return out;
+}
+
+// A scene's winners as table cells: at equal time, at equal error, the most accurate, and the
+// variants worse than the original.
+std::vector<std::string> winnerCells(const SceneResult& scene, const Markup& mk) {
+    const SceneWinners w = sceneWinners(scene);
+    if (w.equalTime == nullptr) return {"", "", "", ""};
+    const MethodResult& t = scene.methods[w.equalTime->method];
+    const MethodResult& ss = scene.methods[scene.curve[w.equalTime->equalTime.point]];
+    const double ratio = w.equalTime->equalTime.errorRatio;
+    const std::string timeCell =
+        ratio >= 1.0 ? mk.method(t.method) + ": " + mk.text(ss.method) + " in its time has " +
+                           mk.text(times(ratio)) + " its error"
+                     : mk.strong("supersampling") + ": " + mk.text(ss.method) + " in " +
+                           mk.text(t.method) + "'s time has " + mk.text(times(ratio)) +
+                           " the error of " + mk.text(t.method) + ", the best variant";
+    const MethodResult& e = scene.methods[w.equalError->method];
+    const EqualError& ee = w.equalError->equalError;
+    const std::string more = ee.reached ? "" : "> ";
+    const std::string errorCell =
+        ee.belowCurve       ? mk.strong("the original") + ": no variant is more accurate"
+        : ee.speedup >= 1.0 ? mk.method(e.method) + ": " + mk.text(more + times(ee.speedup)) +
+                                  " faster than supersampling at its error (" + mk.text(more) +
+                                  format("%.1f", ee.spp) + " spp)"
+                            : mk.strong("supersampling") + ": " + format("%.1f", ee.spp) +
+                                  " spp reach " + mk.text(e.method) + "'s error in " +
+                                  mk.text(times(ee.speedup)) + " its time, the best variant's";
+    const MethodResult& a = scene.methods[w.accurate->method];
+    std::vector<std::string> worse;
+    for (const VariantComparison& v : scene.variants) {
+        const MethodResult& m = scene.methods[v.method];
+        const double r = errorOverOriginal(scene, m);
+        if (r > 1.0) worse.push_back(mk.text(m.method + " (" + times(r) + ")"));
+    }
+    return {timeCell, errorCell, mk.method(a.method) + " (" + format("%.4f", a.rms8) + ")",
+            worse.empty() ? "none" : join(worse, ", ")};
+}
+
+const std::vector<std::string> kWinnerHeader = {
+    "scene", "at equal time", "at equal error", "most accurate (rms_8bit)",
+    "worse than the original (its error over the original's)"};
+
+// The top of the page: which set to use, each variant's verdict over the suite (as results.md's
+// first table), then per scene, linked to its section, its winners and every variant worse than
+// the unfiltered shader.
 void htmlSummary(std::ostream& out, const std::vector<SceneResult>& scenes) {
-    out << "<h2>Summary</h2>\n<table><tr><th>" << join(kVerdictHeader, "</th><th>")
+    const Markup mk;
+    const std::vector<Summary> summaries = summarize(scenes);
+    out << "<section id=\"summary\">\n<h2>Summary</h2>\n<p>" << recommendation(summaries, mk)
+        << "</p>\n<table id=\"verdicts\"><tr><th>" << join(kVerdictHeader, "</th><th>")
         << "</th></tr>\n";
-    for (const Summary& s : summarize(scenes)) {
+    for (const Summary& s : summaries) {
         std::vector<std::string> cells = verdictCells(s);
         for (std::string& c : cells) c = escapeHtml(c);
+        cells[0] = mk.swatch(s.method) + cells[0];
         out << "<tr><td>" << join(cells, "</td><td>") << "</td></tr>\n";
     }
-    out << "</table>\n<table><tr><th>scene</th><th>most accurate variant (error)</th><th>best "
-           "at equal time (supersampling's error over its)</th><th>worse than the "
-           "original</th></tr>\n";
-    for (const SceneResult& scene : scenes) {
-        const VariantComparison* accurate = nullptr;
-        const VariantComparison* atEqualTime = nullptr;
-        std::vector<std::string> worse;
-        for (const VariantComparison& v : scene.variants) {
-            const MethodResult& m = scene.methods[v.method];
-            if (accurate == nullptr || m.rms8 < scene.methods[accurate->method].rms8) accurate = &v;
-            if (atEqualTime == nullptr ||
-                v.equalTime.errorRatio > atEqualTime->equalTime.errorRatio)
-                atEqualTime = &v;
-            if (errorOverOriginal(scene, m) > 1.0) worse.push_back(m.method);
-        }
+    out << "</table>\n<table id=\"winners\"><tr><th>" << join(kWinnerHeader, "</th><th>")
+        << "</th></tr>\n";
+    for (const SceneResult& scene : scenes)
         out << "<tr><td><a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
-            << "</a></td>";
-        if (accurate == nullptr) {
-            out << "<td></td><td></td><td></td></tr>\n";
-            continue;
+            << "</a></td><td>" << join(winnerCells(scene, mk), "</td><td>") << "</td></tr>\n";
+    out << "</table>\n</section>\n";
+}
+
+// A colour bar for a heat map: the CSS gradient of its colours (the same ramp, in the same sRGB
+// values, as the image's), its numbers under it.
+std::string colourBar(const std::string& gradient, const std::vector<std::string>& ticks) {
+    std::string out =
+        "<div class=\"bar\"><div class=\"ramp\" style=\"background:linear-gradient("
+        "to right," +
+        gradient + ")\"></div><div class=\"ticks\">";
+    for (const std::string& t : ticks) out += "<span>" + t + "</span>";
+    return out + "</div></div>";
+}
+
+// One scene: a row per method of its image, its error's heat map and where its error exceeds the
+// original's, then the plot and the table.
+void htmlScene(std::ostream& out, const SceneResult& scene, const BenchSettings& settings) {
+    const unsigned width = scene.width != 0 ? scene.width : settings.width;
+    const unsigned height = scene.height != 0 ? scene.height : settings.height;
+    // Images at their own size, or enlarged by a whole factor up to 400 px wide (three to a row
+    // on a common screen), each pixel a square block: scaling by any other factor adds a moire
+    // of its own to the patterns.
+    const unsigned zoom = std::max(1U, 400U / std::max(1U, width));
+    const std::string shown = std::to_string(zoom * width);
+    auto figure = [&](const std::string& image, const std::string& alt,
+                      const std::string& caption) {
+        out << "<figure><img src=\"" << escapeHtml(image) << "\" alt=\"" << escapeHtml(alt)
+            << "\" width=\"" << zoom * width << "\" height=\"" << zoom * height << "\""
+            << (zoom > 1 ? " style=\"image-rendering:pixelated\"" : "") << "><figcaption>"
+            << caption << "</figcaption></figure>";
+    };
+    auto note = [&](const std::string& text) { out << "<div class=\"note\">" << text << "</div>"; };
+    const std::string scale = format("%g", scene.heatmapScale);
+    const std::string half = format("%g", scene.heatmapScale / 2);
+    out << "<section class=\"scene\" id=\"" << sceneAnchor(scene.name) << "\">\n<h2>"
+        << escapeHtml(scene.name) << "</h2>\n<p>Every error is rms_8bit against ground truth of "
+        << settings.groundTruthSamples << " samples a pixel (its own standard error "
+        << format("%.4f", scene.groundTruthError) << "); times are per frame over the original's. "
+        << (zoom > 1 ? "Images at " + std::to_string(zoom) +
+                           " times their size, each pixel a "
+                           "square."
+                     : "Images at their own size.")
+        << "</p>\n<div class=\"rows\" style=\"--w:" << shown << "px\">\n<div class=\"row head\">"
+        << "<div>the image</div><div>its error per pixel"
+        << colourBar("#000,#f00 33.33%,#ff0 66.67%,#fff", {"0", half, "&ge; " + scale})
+        << "</div><div>its error minus the original's: blue better, red worse"
+        << colourBar("#00f,#fff 50%,#f00", {"&le; &minus;" + scale, "0", "&ge; +" + scale})
+        << "</div></div>\n";
+
+    out << "<div class=\"row\">";
+    figure(scene.groundTruthImage, "ground truth",
+           "<b>ground truth</b>: " + std::to_string(settings.groundTruthSamples) +
+               " samples a pixel, standard error " + format("%.4f", scene.groundTruthError));
+    note("the reference of every error");
+    note("");
+    out << "</div>\n";
+
+    // The original, supersampling at each variant's equal time (named by the variants it is
+    // equal to), the variants.
+    std::vector<std::size_t> rows = {scene.curve.front()};
+    std::vector<std::size_t> equalTo;
+    for (const VariantComparison& v : scene.variants) equalTo.push_back(v.equalTime.point);
+    std::sort(equalTo.begin(), equalTo.end());
+    equalTo.erase(std::unique(equalTo.begin(), equalTo.end()), equalTo.end());
+    for (const std::size_t point : equalTo)
+        if (point != 0) rows.push_back(scene.curve[point]);
+    for (const VariantComparison& v : scene.variants) rows.push_back(v.method);
+    for (const std::size_t i : rows) {
+        const MethodResult& m = scene.methods[i];
+        const auto v = std::find_if(scene.variants.begin(), scene.variants.end(),
+                                    [&](const VariantComparison& c) { return c.method == i; });
+        std::string numbers = "rms_8bit error " + format("%.4f", m.rms8) + " &middot; " +
+                              escapeHtml(times(m.timeRatio, "%.1f")) + " the original's time";
+        if (m.supersampling() && i != scene.curve.front()) {
+            std::vector<std::string> to;
+            for (const VariantComparison& c : scene.variants)
+                if (scene.curve[c.equalTime.point] == i)
+                    to.push_back(escapeHtml(scene.methods[c.method].method));
+            numbers += " &middot; equal time to " + join(to, ", ");
         }
-        const MethodResult& best = scene.methods[accurate->method];
-        out << "<td>" << escapeHtml(best.method) << " (" << format("%.4f", best.rms8)
-            << ")</td><td>" << escapeHtml(scene.methods[atEqualTime->method].method) << " ("
-            << format("%.2f", atEqualTime->equalTime.errorRatio) << ")</td><td>"
-            << (worse.empty() ? "none" : escapeHtml(join(worse, ", "))) << "</td></tr>\n";
+        if (v != scene.variants.end()) {
+            const MethodResult& ss = scene.methods[scene.curve[v->equalTime.point]];
+            const double over = errorOverOriginal(scene, m);
+            numbers += " &middot; " + escapeHtml(times(over)) + " the original's error";
+            if (over > 1.0) numbers += " <strong class=\"worse\">worse than the original</strong>";
+            numbers += " &middot; " + escapeHtml(ss.method) +
+                       " in its time: " + escapeHtml(times(v->equalTime.errorRatio)) + " its error";
+            if (!v->equalError.belowCurve)
+                numbers += " &middot; supersampling at its error: " +
+                           escapeHtml(equalErrorText(v->equalError)) + " spp, " +
+                           escapeHtml(speedupText(v->equalError)) + " its time";
+            if (!m.shader.empty()) numbers += " &middot; hand-written: " + escapeHtml(m.shader);
+        }
+        const std::string name = Markup{}.method(m.method);
+        out << "<div class=\"row\">";
+        figure(m.image, m.method, name + ": " + numbers);
+        figure(m.heatmap, m.method + ": error per pixel",
+               name + ": its error per pixel, white at " + scale + " and above");
+        if (m.changeMap.empty())
+            note("the reference of this column");
+        else
+            figure(m.changeMap, m.method + ": its error minus the original's",
+                   name + ": where its error exceeds the original's (red) or is below it (blue)");
+        out << "</div>\n";
     }
-    out << "</table>\n";
+    out << "</div>\n<figure class=\"plot\">" << errorTimePlot(scene)
+        << "</figure>\n<table><tr><th>method</th><th>rms_8bit</th><th>PSNR</th><th>time</th>"
+           "<th>compile</th><th>Pareto</th></tr>\n";
+    for (const MethodResult& m : scene.methods)
+        out << "<tr><td>" << Markup{}.swatch(m.method) << escapeHtml(m.method) << "</td><td>"
+            << format("%.4f", m.rms8) << "</td><td>" << format("%.1f dB", m.psnr) << "</td><td>"
+            << format("%.1fx", m.timeRatio) << "</td><td>"
+            << format("%.0f ms", m.compileSeconds * 1e3) << "</td><td>" << (m.pareto ? "yes" : "")
+            << "</td></tr>\n";
+    out << "</table>\n</section>\n";
 }
 
 }  // namespace
+
+SceneWinners sceneWinners(const SceneResult& scene) {
+    SceneWinners w;
+    for (const VariantComparison& v : scene.variants) {
+        if (w.equalTime == nullptr || v.equalTime.errorRatio > w.equalTime->equalTime.errorRatio)
+            w.equalTime = &v;
+        if (w.equalError == nullptr || v.equalError.speedup > w.equalError->equalError.speedup)
+            w.equalError = &v;
+        if (w.accurate == nullptr ||
+            scene.methods[v.method].rms8 < scene.methods[w.accurate->method].rms8)
+            w.accurate = &v;
+    }
+    return w;
+}
 
 void compare(SceneResult& scene) {
     std::vector<std::pair<double, double>> points;
@@ -225,8 +439,16 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
         << settings.groundTruthSamples
         << "-sample ground truth, times relative to the original in the same run.\n\n";
     out << "| " << join(kVerdictHeader, " | ") << " |\n|---|---|---|---|---|---|\n";
-    for (const Summary& s : summarize(scenes))
-        out << "| " << join(verdictCells(s), " | ") << " |\n";
+    const std::vector<Summary> summaries = summarize(scenes);
+    for (const Summary& s : summaries) out << "| " << join(verdictCells(s), " | ") << " |\n";
+    if (!summaries.empty()) {
+        const Markup mk{false};
+        out << '\n'
+            << recommendation(summaries, mk) << "\n\n| " << join(kWinnerHeader, " | ")
+            << " |\n|---|---|---|---|---|\n";
+        for (const SceneResult& scene : scenes)
+            out << "| " << scene.name << " | " << join(winnerCells(scene, mk), " | ") << " |\n";
+    }
     out << "\n| scene | variant | error | time | supersampling at equal time | its error | "
            "spp for equal error | speed-up | error over the original's | ground truth's standard "
            "error |\n|---|---|---|---|---|---|---|---|---|---|\n";
@@ -253,61 +475,36 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
 }
 
 std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettings& settings) {
-    // Images at their own size, or enlarged by a whole factor up to 480 px wide, each pixel a
-    // square block: scaling by any other factor adds a moire of its own to the patterns.
-    const unsigned zoom = std::max(1U, 480U / std::max(1U, settings.width));
     std::ostringstream out;
-    out << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>blc bench</title>\n"
-        << "<style>body{font-family:sans-serif;margin:2em;max-width:80em}"
+    // The rows' columns are as wide as their images (--w): they never wrap, whatever the window.
+    out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+           "<title>blc bench</title>\n<style>"
+           "body{font-family:sans-serif;margin:2em;color:#222}p,nav{max-width:60em}"
            "table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;"
-           "padding:2px 8px;text-align:right}th{background:#eee}figure{display:inline-block;"
-           "margin:4px;text-align:center}figure img{display:block}"
-           "figcaption{font-size:small;max-width:"
-        << zoom * settings.width << "px}</style></head><body>\n"
-        << "<h1>blc bench</h1>\n<p>" << escapeHtml(settings.device) << ", " << settings.width
-        << " &times; " << settings.height << " pixels, &sigma; = " << settings.sigma
-        << " px; error rms_8bit against " << settings.groundTruthSamples
-        << "-sample ground truth; times relative to the original in the same run.</p>\n";
+           "padding:2px 8px;text-align:right;vertical-align:top}th{background:#eee}"
+           "td:first-child,th:first-child,#winners "
+           "td{text-align:left}td:first-child{white-space:nowrap}"
+           ".swatch{display:inline-block;width:.8em;height:.8em;margin-right:.3em}"
+           ".row{display:grid;grid-template-columns:repeat(3,var(--w));column-gap:16px;"
+           "width:max-content;margin-bottom:14px}"
+           ".row figure{margin:0;width:var(--w)}.row img{display:block}"
+           "figcaption,.note,.head{font-size:small}.note{color:#666}"
+           ".head{font-weight:bold}.bar{font-weight:normal;margin-top:4px}"
+           ".ramp{height:12px;border:1px solid #999}"
+           ".ticks{display:flex;justify-content:space-between}"
+           ".worse{color:#b00}figure.plot{margin:1em 0}"
+           "</style></head><body>\n<h1>blc bench</h1>\n<p>"
+        << escapeHtml(settings.device) << ", " << settings.width << " &times; " << settings.height
+        << " pixels, &sigma; = " << settings.sigma << " px; error rms_8bit against "
+        << settings.groundTruthSamples
+        << "-sample ground truth; times relative to the original in the same run.</p>\n"
+        << "<nav id=\"contents\"><b>Contents</b>: <a href=\"#summary\">summary</a>";
+    for (const SceneResult& scene : scenes)
+        out << " &middot; <a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
+            << "</a>";
+    out << "</nav>\n";
     htmlSummary(out, scenes);
-    for (const SceneResult& scene : scenes) {
-        out << "<h2 id=\"" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
-            << "</h2>\n";
-        auto figure = [&](const std::string& image, const std::string& caption) {
-            out << "<figure><img src=\"" << escapeHtml(image) << "\" alt=\"" << escapeHtml(caption)
-                << "\" width=\"" << zoom * settings.width << "\" height=\""
-                << zoom * settings.height << "\""
-                << (zoom > 1 ? " style=\"image-rendering:pixelated\"" : "") << "><figcaption>"
-                << escapeHtml(caption) << "</figcaption></figure>";
-        };
-        // The original, supersampling at the first variant's equal time, the variants, truth.
-        std::vector<std::size_t> shown = {scene.curve.front()};
-        if (!scene.variants.empty())
-            shown.push_back(scene.curve[scene.variants.front().equalTime.point]);
-        for (const VariantComparison& v : scene.variants) shown.push_back(v.method);
-        shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
-        out << "<div>";
-        for (const std::size_t i : shown) {
-            const MethodResult& m = scene.methods[i];
-            figure(m.image, m.method + ": error " + format("%.4f", m.rms8) + " (rms_8bit), " +
-                                format("%.1fx", m.timeRatio) + " the original's time");
-        }
-        figure(scene.groundTruthImage,
-               "ground truth (standard error " + format("%.4f", scene.groundTruthError) + ")");
-        out << "</div>\n<div>";
-        for (const std::size_t i : shown)
-            figure(scene.methods[i].heatmap, scene.methods[i].method + " error (white = " +
-                                                 format("%g", scene.heatmapScale) + ")");
-        out << "</div>\n"
-            << errorTimePlot(scene) << "\n<table><tr><th>method</th><th>rms_8bit"
-            << "</th><th>PSNR</th><th>time</th><th>compile</th><th>Pareto</th></tr>\n";
-        for (const MethodResult& m : scene.methods)
-            out << "<tr><td>" << escapeHtml(m.method) << "</td><td>" << format("%.4f", m.rms8)
-                << "</td><td>" << format("%.1f dB", m.psnr) << "</td><td>"
-                << format("%.1fx", m.timeRatio) << "</td><td>"
-                << format("%.0f ms", m.compileSeconds * 1e3) << "</td><td>"
-                << (m.pareto ? "yes" : "") << "</td></tr>\n";
-        out << "</table>\n";
-    }
+    for (const SceneResult& scene : scenes) htmlScene(out, scene, settings);
     out << "</body></html>\n";
     return out.str();
 }

@@ -8,7 +8,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -18,22 +20,40 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// "scene k of n, method (ETA)" on one line of a terminal; nothing when stderr is not one.
+// "3 s", "2 min 5 s".
+std::string duration(double seconds) {
+    const long s = std::lround(std::max(seconds, 0.0));
+    if (s < 1) return "under 1 s";
+    if (s < 120) return std::to_string(s) + " s";
+    return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+}
+
+// "scene k of n (name): step", rewritten in place on a terminal and one plain line per step
+// elsewhere (a log keeps every step). Ground truth, most of a scene's time, says what it expects
+// to take; from the second scene on, each line says what the whole run has left, at the pace of
+// the scenes done.
 class Progress {
 public:
-    Progress(std::size_t scenes, std::size_t steps)
-        : scenes_(scenes), steps_(steps), terminal_(isatty(fileno(stderr)) != 0) {}
-    void step(std::size_t index, const std::string& scene, const std::string& what) {
-        if (!terminal_) return;
-        std::string eta;
-        if (done_ > 0) {
+    explicit Progress(std::size_t scenes)
+        : scenes_(scenes), terminal_(isatty(fileno(stderr)) != 0) {}
+    void step(const bench::BenchStep& s) {
+        std::string text = "scene " + std::to_string(s.scene + 1) + " of " +
+                           std::to_string(scenes_) + " (" + s.sceneName + "): " + s.step;
+        if (s.cached)
+            text += " (from the cache)";
+        else if (s.estimateSeconds > 0.0)
+            text += " (about " + duration(s.estimateSeconds) + ")";
+        if (s.scene > 0) {
             const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
-            const double left = seconds / done_ * (steps_ - done_);
-            eta = ", about " + std::to_string(static_cast<long>(left + 0.5)) + " s left";
+            const double perScene = seconds / static_cast<double>(s.scene);
+            text += ", about " + duration(perScene * static_cast<double>(scenes_) - seconds) +
+                    " left in all";
         }
-        std::fprintf(stderr, "\r\033[Kscene %zu of %zu (%s): %s%s", index + 1, scenes_,
-                     scene.c_str(), what.c_str(), eta.c_str());
-        ++done_;
+        if (terminal_)
+            std::fprintf(stderr, "\r\033[K%s", text.c_str());
+        else
+            std::fprintf(stderr, "%s\n", text.c_str());
+        std::fflush(stderr);
     }
     ~Progress() {
         if (terminal_) std::fprintf(stderr, "\r\033[K");
@@ -41,8 +61,6 @@ public:
 
 private:
     std::size_t scenes_;
-    std::size_t steps_;
-    std::size_t done_ = 0;
     bool terminal_;
     Clock::time_point start_ = Clock::now();
 };
@@ -73,10 +91,8 @@ Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     std::vector<bench::SceneResult> scenes;
     Status status = Status::Ok;
     {
-        Progress progress(inv.inputs.size(), inv.inputs.size() * bench::stepsPerScene(run));
-        run.progress = [&](std::size_t index, const std::string& scene, const std::string& step) {
-            progress.step(index, scene, step);
-        };
+        Progress progress(inv.inputs.size());
+        run.progress = [&](const bench::BenchStep& step) { progress.step(step); };
         status = bench::measureScenes(run, *evaluator, &scenes, diagnostics);
     }
     const Status closed = evaluator->close(diagnostics);
@@ -89,8 +105,9 @@ Status runBench(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     if (const Status s = bench::writeReport(scenes, settings, inv.output, &markdown, diagnostics);
         s != Status::Ok)
         return s;
-    // The summary: the report's first table, and where the rest is.
-    std::cout << markdown.substr(0, markdown.find("\n\n", markdown.find("| variant")) + 1)
+    // The summary: the report's first table and which set to use, and where the rest is.
+    const std::size_t table = markdown.find("\n\n", markdown.find("| variant"));
+    std::cout << markdown.substr(0, markdown.find("\n\n", table + 2) + 1)
               << "\nthe report: " << (std::filesystem::path(inv.output) / "index.html").string()
               << " (results.md, results.csv, images)\n";
     return Status::Ok;

@@ -364,14 +364,16 @@ void defineBench(CLI::App* app, Invocation& inv) {
             inv.methods = splitAtCommas(v);
             for (const std::string& method : inv.methods)
                 if (!ruleSetFromName(method) && !method.ends_with(".json") &&
-                    !method.ends_with('/'))
+                    !method.ends_with(".glsl") && !method.ends_with('/'))
                     refuse("option '--methods' takes rule sets (" + std::string(kRuleSetNames) +
-                           "), variant files (.json) and directories of them per scene (DIR/) "
-                           "separated by commas, not '" +
+                           "), variant files (.json), hand-written shaders (.glsl) and "
+                           "directories of them per scene (DIR/) separated by commas, not '" +
                            v + "'");
         },
         "the band-limited rule sets and variant files (.json) to measure,\n"
-        "comma-separated (default: blc); DIR/ takes DIR/SCENE.json for each\n"
+        "comma-separated (default: blc); OTHER.glsl, a hand-written shader\n"
+        "(your own filter), is measured as it is, as the original is, and\n"
+        "named OTHER; DIR/ takes DIR/SCENE.json or DIR/SCENE.glsl for each\n"
         "scene (blc tune's variants, named by the directory);\n"
         "the original and supersampling at 2 to 64 samples are always measured");
     numberOption<unsigned>(app, "--gt-spp", "N", &inv.samples, 16, 1U << 20,
