@@ -17,6 +17,7 @@ packages=(
   nlohmann-json3-dev                # variant files
   libcli11-dev                      # the command line
   clang-format clang-tidy           # formatting and lint checks (ctest runs them)
+  chromium                          # only for the tests: the bench report's browser test
 )
 missing=()
 for p in "${packages[@]}"; do

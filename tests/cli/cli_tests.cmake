@@ -295,6 +295,12 @@ add_test(NAME cli.bench_smoke
   COMMAND ${CMAKE_COMMAND} -DBLC=$<TARGET_FILE:blc_cli> -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_smoke.cmake
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bench_smoke PROPERTIES FIXTURES_SETUP bench_report)
+# The report bench_smoke wrote, as a browser shows it (headless Chromium).
+add_test(NAME cli.report_browser
+  COMMAND ${CMAKE_COMMAND} -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/cli/bench
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser.cmake)
+set_tests_properties(cli.report_browser PROPERTIES FIXTURES_REQUIRED bench_report)
 # Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
 blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
   STDOUT "lighting.glsl:22: [^\n]*\n(    [^\n]*\n)*    OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: 3 instructions[^\n]*\n    OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n    FMax  range \\[0, 1.00001\\][^\n]*\n    Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
