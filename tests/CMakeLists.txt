@@ -12,6 +12,7 @@ add_executable(blc_unit_tests
   unit/ir_test.cpp
   unit/corpus_test.cpp
   unit/tradeoff_test.cpp
+  unit/bench_report_test.cpp
   unit/cache_key_test.cpp
   unit/rule_table_test.cpp
   unit/runtime_names_test.cpp

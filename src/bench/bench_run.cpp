@@ -43,6 +43,12 @@ std::optional<std::vector<Method>> methodsOf(const std::vector<std::string>& nam
             methods.push_back(
                 {dir.parent_path().filename().string(), Kernel::Bandlimited, 0, {}, name, ""});
         } else if (name.ends_with(".glsl")) {
+            // Missing, it would fail only after the original and supersampling were measured.
+            if (!std::filesystem::is_regular_file(name)) {
+                diagnostics({Severity::Error, "", 0, 0,
+                             "--methods: cannot read the shader '" + name + "'"});
+                return std::nullopt;
+            }
             methods.push_back(
                 {std::filesystem::path(name).stem().string(), Kernel::Point, 0, {}, "", name});
         } else {
@@ -56,14 +62,20 @@ std::optional<std::vector<Method>> methodsOf(const std::vector<std::string>& nam
             added == "groundtruth" || std::any_of(methods.begin(), methods.end() - 1,
                                                   [&](const Method& m) { return m.name == added; });
         if (taken) {
+            const std::string what = name == added ? "names '" + name + "'"
+                                                   : "'" + name + "' is named '" + added + "', and";
             diagnostics({Severity::Error, "", 0, 0,
-                         "--methods: '" + name + "' is named '" + added +
-                             "', as another method or the ground truth is: each method's "
-                             "images are named after it"});
+                         "--methods " + what +
+                             " as another method, the original, supersampling (ssN) or ground "
+                             "truth is: each method's images are named after it"});
             return std::nullopt;
         }
     }
     return methods;
+}
+
+std::string components(unsigned n) {
+    return std::to_string(n) + (n == 1 ? " component" : " components");
 }
 
 // A file name for a method ("mc:16" -> "mc-16").
@@ -227,9 +239,9 @@ private:
                 return Status::GlslError;
             if (kernel.entry.resultComponents != truthKernel.entry.resultComponents) {
                 diagnostics_({Severity::Error, source, 0, 0,
-                              "its entry returns " + std::to_string(kernel.entry.resultComponents) +
-                                  " components and the scene '" + name + "' " +
-                                  std::to_string(truthKernel.entry.resultComponents) +
+                              "its entry returns " + components(kernel.entry.resultComponents) +
+                                  " and the scene '" + name + "' " +
+                                  components(truthKernel.entry.resultComponents) +
                                   ": a hand-written method must return what its scene returns"});
                 return Status::GlslError;
             }

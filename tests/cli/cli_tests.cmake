@@ -330,6 +330,20 @@ blc_cli_test(bench_needs_output EXIT 1 ARGS bench shaders/default.glsl LINES 1
   STDERR "bench needs a directory for its report: -o DIR")
 blc_cli_test(bench_methods_unknown EXIT 1 ARGS bench shaders/default.glsl --methods blc,foo -o ${cli_out}/b
   LINES 1 STDERR "option '--methods' takes rule sets")
+# A method's images are named after it: two of one name are refused before anything runs.
+blc_cli_test(bench_methods_twice EXIT 1 ARGS bench shaders/default.glsl --methods blc,yb18,blc -o ${cli_out}/b
+  LINES 2 STDERR "^blc: error: --methods names 'blc' as another method, the original")
+blc_cli_test(bench_methods_missing_shader EXIT 1 ARGS bench shaders/default.glsl --methods blc,nothere.glsl -o ${cli_out}/b
+  LINES 2 STDERR "^blc: error: --methods: cannot read the shader 'nothere.glsl'\n")
+# DIR/ of hand-written shaders: DIR/SCENE.glsl for each scene, the method named by the directory.
+blc_cli_test(bench_handwritten_dir EXIT 0 ARGS bench shaders/checkerboard_none.glsl --size 8x8 --gt-spp 16
+  --methods tests/cli/points/handwritten/ -o ${cli_out}/bench_dir FRESH ${cli_out}/bench_dir
+  STDOUT "\\| handwritten \\| 1 \\|" EXISTS ${cli_out}/bench_dir/checkerboard_none/handwritten_change.png)
+# A hand-written shader stands in for the scene: one that returns a float for a vec3 scene is a
+# GLSL error, named at its file.
+blc_cli_test(bench_handwritten_shape EXIT 2 ARGS bench shaders/default.glsl --size 8x8 --gt-spp 16
+  --methods tests/cli/points/checkerboard_filtered.glsl -o ${cli_out}/b
+  STDERR "\ntests/cli/points/checkerboard_filtered.glsl: error: its entry returns 1 component and the scene 'default' 3 components: a hand-written method must return what its scene returns\n")
 blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.glsl --report
   STDOUT "^rules \\(blc\\) for 7 varying instructions on 2 source lines:\n  tests/corpus/bandlimit/ranges.glsl:5: 3 instructions, cost 175\n    Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n    OpFMul  range \\[0, 2\\][^\n]*\n    Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
