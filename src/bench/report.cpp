@@ -175,7 +175,8 @@ std::string recommendation(const std::vector<Summary>& summaries, const Markup& 
                       : ", the best variant, though "
                         "supersampling in its time has only ") +
         m.text(times(ratio)) + " its error (geometric mean over " + std::to_string(atTime->scenes) +
-        " scenes). At equal error: " + m.method(atError->method) +
+        (atTime->scenes == 1 ? " scene" : " scenes") +
+        "). At equal error: " + m.method(atError->method) +
         (speedup >= 1.0 ? ": supersampling needs "
                         : ", the best variant, though supersampling "
                           "needs only ") +
@@ -471,6 +472,11 @@ std::string markdownReport(const std::vector<SceneResult>& scenes, const BenchSe
                 << format("%.1fx", m.timeRatio) << " | " << format("%.3f", m.frameSeconds * 1e3)
                 << " | " << format("%.0f", m.compileSeconds * 1e3) << " | "
                 << (m.pareto ? "yes" : "") << " |\n";
+    // The plots beside this file, so that the page shows each scene's trade where Markdown is
+    // rendered (the published benchmark keeps them in the repository).
+    out << '\n';
+    for (const SceneResult& scene : scenes)
+        out << "![" << scene.name << ": error against time](" << scene.name << "/plot.svg)\n";
     return out.str();
 }
 

@@ -39,7 +39,8 @@ std::string escapeXml(std::string_view text) {
 }
 
 // The rule sets that ship with blc and the benchmark's named variants, each pinned to its own
-// palette entry so that the published plots never share a colour among them.
+// palette entry so that the published plots never share a colour among them; the ten that
+// bench/run.sh measures take the ten most distinct.
 constexpr std::pair<std::string_view, std::size_t> kPinned[] = {{"blc", 0},
                                                                 {"yb18", 1},
                                                                 {"li20", 2},
@@ -48,10 +49,10 @@ constexpr std::pair<std::string_view, std::size_t> kPinned[] = {{"blc", 0},
                                                                 {"mc:16", 5},
                                                                 {"specular_taylor", 6},
                                                                 {"tuned", 7},
-                                                                {"blc:linear", 8},
+                                                                {"blc:independent", 8},
                                                                 {"tuned_ss16", 9},
                                                                 {"li20:tent", 10},
-                                                                {"blc:independent", 11}};
+                                                                {"blc:linear", 11}};
 
 }  // namespace
 
