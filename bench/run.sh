@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Regenerates the published benchmark: blc bench on the 15 scenes at the protocol of
 # shaders/README.md (480 x 320, sigma 0.5 px, 1000-sample ground truth), with every rule set.
-# The report goes to bench/report/ (its results.md and results.csv are kept in the repository,
-# its images are not); ground truth is cached in bench/report/cache between runs. Extra options
-# are passed on: `bench/run.sh -DHEIGHT_SCALE=3 -o bench/report_h3` gives Li et al.'s height
-# scale (kept in bench/report_h3/). bench/specular_taylor.json is the variant that takes Rule #3 on
-# the specular line (docs/results.md); bench/tuned/ and bench/tuned_ss16/ hold blc tune's variants
+# The report goes to bench/report/: its results.md, results.csv and each scene's plot.svg are
+# kept in the repository (results.md shows the plots; docs/report.md reads the report), its
+# index.html and few hundred images are not; ground truth is cached in bench/report/cache between
+# runs. Extra options are passed on: `bench/run.sh -DHEIGHT_SCALE=3 -o bench/report_h3` gives Li
+# et al.'s height scale (kept in bench/report_h3/ likewise). bench/specular_taylor.json is the
+# variant that takes Rule #3 on the specular line (docs/results.md); bench/tuned/ and bench/tuned_ss16/ hold blc tune's variants
 # of each scene (bench/tune.sh), measured as "tuned" and "tuned_ss16".
 set -euo pipefail
 cd "$(dirname "$0")/.."
