@@ -6,8 +6,9 @@
 # index.html and few hundred images are not; ground truth is cached in bench/report/cache between
 # runs. Extra options are passed on: `bench/run.sh -DHEIGHT_SCALE=3 -o bench/report_h3` gives Li
 # et al.'s height scale (kept in bench/report_h3/ likewise). bench/specular_taylor.json is the
-# variant that takes Rule #3 on the specular line (docs/results.md); bench/tuned/ and bench/tuned_ss16/ hold blc tune's variants
-# of each scene (bench/tune.sh), measured as "tuned" and "tuned_ss16".
+# variant that takes Rule #3 on the specular line (docs/results.md); bench/tuned/ and
+# bench/tuned_ss16/ hold blc tune's variants of each scene (bench/tune.sh), measured as "tuned"
+# and "tuned_ss16".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenes=()

@@ -23,9 +23,15 @@ using Clock = std::chrono::steady_clock;
 // "3 s", "2 min 5 s".
 std::string duration(double seconds) {
     const long s = std::lround(std::max(seconds, 0.0));
-    if (s < 1) return "under 1 s";
+    if (s < 1) return "under 1 s";  // "about 0 s" would read as done
     if (s < 120) return std::to_string(s) + " s";
     return std::to_string(s / 60) + " min " + std::to_string(s % 60) + " s";
+}
+
+// "about 3 s", or "under 1 s".
+std::string about(double seconds) {
+    const std::string d = duration(seconds);
+    return d.starts_with("under") ? d : "about " + d;
 }
 
 // "scene k of n (name): step", rewritten in place on a terminal and one plain line per step
@@ -42,12 +48,12 @@ public:
         if (s.cached)
             text += " (from the cache)";
         else if (s.estimateSeconds > 0.0)
-            text += " (about " + duration(s.estimateSeconds) + ")";
+            text += " (" + about(s.estimateSeconds) + ")";
         if (s.scene > 0) {
             const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
             const double perScene = seconds / static_cast<double>(s.scene);
-            text += ", about " + duration(perScene * static_cast<double>(scenes_) - seconds) +
-                    " left in all";
+            text +=
+                ", " + about(perScene * static_cast<double>(scenes_) - seconds) + " left in all";
         }
         if (terminal_)
             std::fprintf(stderr, "\r\033[K%s", text.c_str());
