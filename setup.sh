@@ -18,6 +18,7 @@ packages=(
   libcli11-dev                      # the command line
   clang-format clang-tidy           # formatting and lint checks (ctest runs them)
   clang libclang-rt-14-dev          # the fuzz targets under libFuzzer (tests/fuzz.sh)
+  chromium                          # only for the tests: the bench report's browser test
 )
 missing=()
 for p in "${packages[@]}"; do
