@@ -39,6 +39,12 @@ vec2 blc_comparison_moments(float d, float s, bool strict) {
     return blc_bernoulli(blc_probability_positive(d, s, strict));
 }
 
+// step(edge, x) for D = x - edge ~ N(d, s^2): P(D >= 0) as a Bernoulli value; at s = 0 GLSL's
+// step itself, 0 where x < edge and 1 elsewhere (1 for a NaN x, as the original gives).
+vec2 blc_step_moments(float d, float s) {
+    return blc_bernoulli(s <= 0.0 ? (d < 0.0 ? 0.0 : 1.0) : blc_normal_cdf(d / s));
+}
+
 // select(c, a, b) with P(c) = p: the mixture of a and b.
 vec2 blc_mixture(float p, float ma, float va, float mb, float vb) {
     if (p >= 1.0) return vec2(ma, va);
@@ -1153,6 +1159,7 @@ float blc_bounded_power_slope(float m, float v, float q, float a, float b) {
 
 // The density of D ~ N(d, s^2) at 0: the slope of P(D > 0) in d.
 float blc_comparison_slope(float d, float s) { return s > 0.0 ? blc_normal_pdf(d / s) / s : 0.0; }
+float blc_step_slope(float d, float s) { return blc_comparison_slope(d, s); }
 
 // max(A, B) of correlated Gaussians of covariance c (Clark 1961): as blc_max_moments with
 // theta^2 = va + vb - 2c. Where theta is 0, A - B is a constant and the larger is the maximum.

@@ -271,9 +271,8 @@ private:
         // Every set's variances within the floats (docs/rules.md §1): a sum of two near the
         // largest float overflows, and an infinite variance makes the rules after it NaN. One
         // passed through (a negation, a component) is held already.
-        if (result && std::none_of(operands.begin(), operands.end(), [&](const Moments& m) {
-                return m.var == result->var;
-            }))
+        if (result && std::none_of(operands.begin(), operands.end(),
+                                   [&](const Moments& m) { return m.var == result->var; }))
             result->var = rules::heldToFloats(e, result->var);
         record(e, inst, result ? rule : nullptr, set);
         if (!result) {

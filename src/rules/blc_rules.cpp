@@ -757,9 +757,8 @@ Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCo
     const Id var = differenceVariance(e, x, edge);
     const Id s = e.ext(GLSLstd450Sqrt, inst.type, {var});
     const Id d = e.sub(x.mean, edge.mean);
-    Moments r =
-        e.callPerComponent("blc_comparison_moments", inst.type, {d, s, e.constantBool(false)});
-    r.linear = throughSlope(e, "blc_comparison_moments", {d, s},
+    Moments r = e.callPerComponent("blc_step_moments", inst.type, {d, s});
+    r.linear = throughSlope(e, "blc_step_moments", {d, s},
                             Moments{d, var, minus(e, x.linear, edge.linear)}, r, inst.type);
     return r;
 }

@@ -146,9 +146,9 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 
 Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const Id spread = e.add(deviation(e, ops[0].var), deviation(e, ops[1].var));
-    const Moments p = e.callPerComponent(
-        "blc_comparison_moments", inst.type,
-        {e.sub(ops[1].mean, ops[0].mean), e.materialize(spread, inst.type), e.constantBool(false)});
+    const Moments p =
+        e.callPerComponent("blc_step_moments", inst.type,
+                           {e.sub(ops[1].mean, ops[0].mean), e.materialize(spread, inst.type)});
     return Moments{p.mean, meanDeviationVariance(e, inst.type, ops)};
 }
 

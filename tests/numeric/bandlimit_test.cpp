@@ -518,13 +518,17 @@ void checkExtremes(const char* rules) {
         {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
     };
     constexpr double kInf = std::numeric_limits<double>::infinity();
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
     const std::vector<double> means = {-kInf, -3.4e38,    -1e30, -1e4,   -1.0, -1e-6,
                                        0.0,   1e-30,      1e-6,  0.5,    1.0,  1.0 - 1e-6,
-                                       1e4,   1.0 + 1e-6, 1e30,  3.4e38, kInf};
-    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8,   1.0, 1e4,
-                                           1e8, 1e12,  1e30,  3.4e38, kInf};
-    // The whole line's sweeps take the infinities too.
+                                       1e4,   1.0 + 1e-6, 1e30,  3.4e38, kInf, kNaN};
+    const std::vector<double> variances = {0.0, 1e-30, 1e-12, 1e-8,   1.0,  1e4,
+                                           1e8, 1e12,  1e30,  3.4e38, kInf, kNaN};
+    // The whole line's sweeps (and the variances up to the largest float) take the infinities
+    // and NaN too: the transform takes a NaN or infinite variance for the largest float, and
+    // where it is not 0, the mean within the floats (docs/rules.md §8).
     auto within = [](double x, double lo, double hi) {
+        if (std::isnan(x)) return lo <= -3.4e38 && hi >= 3.4e38;
         return (x >= lo || (lo <= -3.4e38 && x < lo)) && (x <= hi || (hi >= 3.4e38 && x > hi));
     };
     std::set<std::string> swept;  // the instructions whose rule a sweep took
@@ -539,7 +543,8 @@ void checkExtremes(const char* rules) {
         std::vector<float> inputs;
         for (const double m : means)
             for (const double v : variances)
-                if (within(m, sweep.lowest, sweep.highest) && within(v, 0.0, sweep.maxVariance))
+                if (within(m, sweep.lowest, sweep.highest) &&
+                    within(v, std::isnan(v) ? -kInf : 0.0, sweep.maxVariance))
                     inputs.insert(inputs.end(), {static_cast<float>(m), static_cast<float>(v)});
         const std::vector<float> values = test::evaluateOrFail(kernel, inputs);
         // At v = 0 the original's value, up to the rounding of a fused multiply-add (1e-6).
