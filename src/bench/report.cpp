@@ -1,5 +1,7 @@
 #include "blc/bench.hpp"
 
+#include "bench/svg_style.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -80,23 +82,6 @@ double median(std::vector<double> values) {
     return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-std::string escapeHtml(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '&')
-            out += "&amp;";
-        else if (c == '"')
-            out += "&quot;";
-        else
-            out += c;
-    }
-    return out;
-}
-
 std::string join(const std::vector<std::string>& parts, const std::string& separator) {
     std::string out;
     for (std::size_t i = 0; i < parts.size(); ++i) out += (i == 0 ? "" : separator) + parts[i];
@@ -122,14 +107,14 @@ std::vector<std::string> verdictCells(const Summary& s) {
             std::to_string(s.noWorse) + of};
 }
 
-std::string sceneAnchor(const std::string& scene) { return "scene-" + escapeHtml(scene); }
+std::string sceneAnchor(const std::string& scene) { return "scene-" + escapeMarkup(scene); }
 
 // Text for two kinds of page: HTML escapes and tags, Markdown keeps the text and bolds with **.
 struct Markup {
     bool html = true;
-    std::string text(const std::string& t) const { return html ? escapeHtml(t) : t; }
+    std::string text(const std::string& t) const { return html ? escapeMarkup(t) : t; }
     std::string strong(const std::string& t) const {
-        return html ? "<strong>" + escapeHtml(t) + "</strong>" : "**" + t + "**";
+        return html ? "<strong>" + escapeMarkup(t) + "</strong>" : "**" + t + "**";
     }
     std::string swatch(const std::string& method) const {
         return html ? "<span class=\"swatch\" style=\"background:" + methodColour(method) +
@@ -240,14 +225,14 @@ void htmlSummary(std::ostream& out, const std::vector<SceneResult>& scenes) {
         << "</th></tr>\n";
     for (const Summary& s : summaries) {
         std::vector<std::string> cells = verdictCells(s);
-        for (std::string& c : cells) c = escapeHtml(c);
+        for (std::string& c : cells) c = escapeMarkup(c);
         cells[0] = mk.swatch(s.method) + cells[0];
         out << "<tr><td>" << join(cells, "</td><td>") << "</td></tr>\n";
     }
     out << "</table>\n<table id=\"winners\"><tr><th>" << join(kWinnerHeader, "</th><th>")
         << "</th></tr>\n";
     for (const SceneResult& scene : scenes)
-        out << "<tr><td><a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
+        out << "<tr><td><a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeMarkup(scene.name)
             << "</a></td><td>" << join(winnerCells(scene, mk), "</td><td>") << "</td></tr>\n";
     out << "</table>\n</section>\n";
 }
@@ -275,7 +260,7 @@ void htmlScene(std::ostream& out, const SceneResult& scene, const BenchSettings&
     const std::string shown = std::to_string(zoom * width);
     auto figure = [&](const std::string& image, const std::string& alt,
                       const std::string& caption) {
-        out << "<figure><img src=\"" << escapeHtml(image) << "\" alt=\"" << escapeHtml(alt)
+        out << "<figure><img src=\"" << escapeMarkup(image) << "\" alt=\"" << escapeMarkup(alt)
             << "\" width=\"" << zoom * width << "\" height=\"" << zoom * height << "\""
             << (zoom > 1 ? " style=\"image-rendering:pixelated\"" : "") << "><figcaption>"
             << caption << "</figcaption></figure>";
@@ -284,7 +269,7 @@ void htmlScene(std::ostream& out, const SceneResult& scene, const BenchSettings&
     const std::string scale = format("%g", scene.heatmapScale);
     const std::string half = format("%g", scene.heatmapScale / 2);
     out << "<section class=\"scene\" id=\"" << sceneAnchor(scene.name) << "\">\n<h2>"
-        << escapeHtml(scene.name) << "</h2>\n<p>Every error is rms_8bit against ground truth of "
+        << escapeMarkup(scene.name) << "</h2>\n<p>Every error is rms_8bit against ground truth of "
         << settings.groundTruthSamples << " samples a pixel (its own standard error "
         << format("%.4f", scene.groundTruthError) << "); times are per frame over the original's. "
         << (zoom > 1 ? "Images at " + std::to_string(zoom) +
@@ -321,26 +306,27 @@ void htmlScene(std::ostream& out, const SceneResult& scene, const BenchSettings&
         const auto v = std::find_if(scene.variants.begin(), scene.variants.end(),
                                     [&](const VariantComparison& c) { return c.method == i; });
         std::string numbers = "rms_8bit error " + format("%.4f", m.rms8) + " &middot; " +
-                              escapeHtml(times(m.timeRatio, "%.1f")) + " the original's time";
+                              escapeMarkup(times(m.timeRatio, "%.1f")) + " the original's time";
         if (m.supersampling() && i != scene.curve.front()) {
             std::vector<std::string> to;
             for (const VariantComparison& c : scene.variants)
                 if (scene.curve[c.equalTime.point] == i)
-                    to.push_back(escapeHtml(scene.methods[c.method].method));
+                    to.push_back(escapeMarkup(scene.methods[c.method].method));
             numbers += " &middot; equal time to " + join(to, ", ");
         }
         if (v != scene.variants.end()) {
             const MethodResult& ss = scene.methods[scene.curve[v->equalTime.point]];
             const double over = errorOverOriginal(scene, m);
-            numbers += " &middot; " + escapeHtml(times(over)) + " the original's error";
+            numbers += " &middot; " + escapeMarkup(times(over)) + " the original's error";
             if (over > 1.0) numbers += " <strong class=\"worse\">worse than the original</strong>";
-            numbers += " &middot; " + escapeHtml(ss.method) +
-                       " in its time: " + escapeHtml(times(v->equalTime.errorRatio)) + " its error";
+            numbers += " &middot; " + escapeMarkup(ss.method) +
+                       " in its time: " + escapeMarkup(times(v->equalTime.errorRatio)) +
+                       " its error";
             if (!v->equalError.belowCurve)
                 numbers += " &middot; supersampling at its error: " +
-                           escapeHtml(equalErrorText(v->equalError)) + " spp, " +
-                           escapeHtml(speedupText(v->equalError)) + " its time";
-            if (!m.shader.empty()) numbers += " &middot; hand-written: " + escapeHtml(m.shader);
+                           escapeMarkup(equalErrorText(v->equalError)) + " spp, " +
+                           escapeMarkup(speedupText(v->equalError)) + " its time";
+            if (!m.shader.empty()) numbers += " &middot; hand-written: " + escapeMarkup(m.shader);
         }
         const std::string name = Markup{}.method(m.method);
         out << "<div class=\"row\">";
@@ -358,7 +344,7 @@ void htmlScene(std::ostream& out, const SceneResult& scene, const BenchSettings&
         << "</figure>\n<table><tr><th>method</th><th>rms_8bit</th><th>PSNR</th><th>time</th>"
            "<th>compile</th><th>Pareto</th></tr>\n";
     for (const MethodResult& m : scene.methods)
-        out << "<tr><td>" << Markup{}.swatch(m.method) << escapeHtml(m.method) << "</td><td>"
+        out << "<tr><td>" << Markup{}.swatch(m.method) << escapeMarkup(m.method) << "</td><td>"
             << format("%.4f", m.rms8) << "</td><td>" << format("%.1f dB", m.psnr) << "</td><td>"
             << format("%.1fx", m.timeRatio) << "</td><td>"
             << format("%.0f ms", m.compileSeconds * 1e3) << "</td><td>" << (m.pareto ? "yes" : "")
@@ -500,14 +486,14 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
            ".ticks{display:flex;justify-content:space-between}"
            ".worse{color:#b00}figure.plot{margin:1em 0}"
            "</style></head><body>\n<h1>blc bench</h1>\n<p>"
-        << escapeHtml(settings.device) << ", " << settings.width << " &times; " << settings.height
+        << escapeMarkup(settings.device) << ", " << settings.width << " &times; " << settings.height
         << " pixels, &sigma; = " << settings.sigma << " px; error rms_8bit against "
         << settings.groundTruthSamples
         << "-sample ground truth; times relative to the original in the same run.</p>\n"
         << "<nav id=\"contents\"><b>Contents</b>: <a href=\"#summary\">summary</a>";
     for (const SceneResult& scene : scenes)
-        out << " &middot; <a href=\"#" << sceneAnchor(scene.name) << "\">" << escapeHtml(scene.name)
-            << "</a>";
+        out << " &middot; <a href=\"#" << sceneAnchor(scene.name) << "\">"
+            << escapeMarkup(scene.name) << "</a>";
     out << "</nav>\n";
     htmlSummary(out, scenes);
     for (const SceneResult& scene : scenes) htmlScene(out, scene, settings);

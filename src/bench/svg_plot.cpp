@@ -23,21 +23,6 @@ constexpr double kBottom = 50;
 
 std::string number(double v) { return svgNumber(v, 5); }
 
-std::string escapeXml(std::string_view text) {
-    std::string out;
-    for (const char c : text) {
-        if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '&')
-            out += "&amp;";
-        else
-            out += c;
-    }
-    return out;
-}
-
 // The rule sets that ship with blc and the benchmark's named variants, each pinned to its own
 // palette entry so that the published plots never share a colour among them; the ten that
 // bench/run.sh measures take the ten most distinct.
@@ -124,10 +109,10 @@ std::string errorTimePlot(const SceneResult& scene) {
     std::ostringstream svg;
     svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\""
         << kHeight << "\" viewBox=\"0 0 " << kWidth << ' ' << kHeight
-        << "\" font-family=\"sans-serif\" font-size=\"12\">\n<title>" << escapeXml(scene.name)
+        << "\" font-family=\"sans-serif\" font-size=\"12\">\n<title>" << escapeMarkup(scene.name)
         << ": error against time</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
         << "<text x=\"" << kLeft << "\" y=\"22\" font-size=\"15\" font-weight=\"bold\">"
-        << escapeXml(scene.name) << "</text>\n";
+        << escapeMarkup(scene.name) << "</text>\n";
     // Axes, ticks and labels.
     svg << "<path d=\"M" << kLeft << ' ' << kTop << " V" << bottom << " H" << right
         << "\" stroke=\"black\" fill=\"none\"/>\n";
@@ -166,7 +151,7 @@ std::string errorTimePlot(const SceneResult& scene) {
         svg << "<circle cx=\"" << number(x(m.timeRatio)) << "\" cy=\"" << number(y(m.rms8))
             << "\" r=\"4\" fill=\"" << kSupersamplingColour << "\""
             << (m.pareto ? " stroke=\"black\" stroke-width=\"1.5\"" : "") << "><title>"
-            << escapeXml(m.method) << ": " << svgNumber(m.rms8, 3) << " at "
+            << escapeMarkup(m.method) << ": " << svgNumber(m.rms8, 3) << " at "
             << svgNumber(m.timeRatio, 3) << "x</title></circle><text x=\""
             << number(x(m.timeRatio) - 4) << "\" y=\"" << number(y(m.rms8) - 7)
             << "\" font-size=\"10\" text-anchor=\"end\" fill=\"" << kSupersamplingColour << "\">"
@@ -178,7 +163,7 @@ std::string errorTimePlot(const SceneResult& scene) {
         svg << "<rect x=\"" << number(x(m.timeRatio) - 5) << "\" y=\"" << number(y(m.rms8) - 5)
             << "\" width=\"10\" height=\"10\" fill=\"" << methodColour(m.method) << "\""
             << (m.pareto ? " stroke=\"black\" stroke-width=\"1.5\"" : "") << "><title>"
-            << escapeXml(m.method) << ": " << svgNumber(m.rms8, 3) << " at "
+            << escapeMarkup(m.method) << ": " << svgNumber(m.rms8, 3) << " at "
             << svgNumber(m.timeRatio, 3) << "x</title></rect>\n";
     }
     const double lx = right + 20;
@@ -195,7 +180,7 @@ std::string errorTimePlot(const SceneResult& scene) {
         ly += 18;
         svg << "<rect x=\"" << lx + 3 << "\" y=\"" << ly - 5
             << "\" width=\"10\" height=\"10\" fill=\"" << methodColour(m.method) << "\"/><text x=\""
-            << lx + 24 << "\" y=\"" << ly + 4 << "\">" << escapeXml(m.method) << "</text>\n";
+            << lx + 24 << "\" y=\"" << ly + 4 << "\">" << escapeMarkup(m.method) << "</text>\n";
     }
     ly += 18;
     svg << "<line x1=\"" << lx << "\" y1=\"" << ly << "\" x2=\"" << lx + 16 << "\" y2=\"" << ly

@@ -1,9 +1,10 @@
-// What the bench's SVG plots share: the palette their methods' colours come from and how
-// numbers are written.
+// What the bench's SVG plots and its HTML page share: the palette their methods' colours come
+// from, how numbers are written, and how text is escaped.
 #pragma once
 
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace blc::bench {
 
@@ -24,6 +25,24 @@ inline std::string svgNumber(double v, int digits) {
     char text[32];
     std::snprintf(text, sizeof text, "%.*g", digits, v);
     return text;
+}
+
+// Text for an element or an attribute value of SVG or HTML.
+inline std::string escapeMarkup(std::string_view text) {
+    std::string out;
+    for (const char c : text) {
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else if (c == '"')
+            out += "&quot;";
+        else
+            out += c;
+    }
+    return out;
 }
 
 }  // namespace blc::bench
