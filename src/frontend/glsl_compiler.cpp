@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <regex>
@@ -53,25 +54,44 @@ void onLargeStack(const std::function<void()>& work) {
         work();
 }
 
+// Where a file was included: the including file, the line of its #include (0 if not found),
+// and the name as the directive wrote it.
+struct IncludeSite {
+    std::string file;
+    unsigned line = 0;
+    std::string header;
+};
+using IncludeSites = std::map<std::string, IncludeSite>;  // by the included file's name
+
+// The line of `file` that includes `header` (glslang does not say which), 0 if none is found.
+unsigned includeLine(const std::string& file, const std::string& header) {
+    std::ifstream in(file, std::ios::binary);
+    static const std::regex directive(R"(^\s*#\s*include\s*["<]([^">]*)[">])");
+    std::string text;
+    std::smatch m;
+    for (unsigned line = 1; std::getline(in, text); ++line)
+        if (std::regex_search(text, m, directive) && m[1].str() == header) return line;
+    return 0;
+}
+
 // Resolves #include "x" next to the including file, then in the -I directories, and
-// #include <x> in the -I directories only; records every file it reads.
+// #include <x> in the -I directories only; records every file it reads, and where it was
+// included.
 class Includer : public glslang::TShader::Includer {
 public:
     Includer(const std::string& userFile, const std::vector<std::string>& dirs,
-             std::vector<std::string>* dependencies)
-        : userFile_(userFile), dirs_(dirs), dependencies_(dependencies) {}
+             std::vector<std::string>* dependencies, IncludeSites* sites)
+        : userFile_(userFile), dirs_(dirs), dependencies_(dependencies), sites_(sites) {}
 
     IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
-        // glslang names no includer for the top-level string, which is the user's file.
-        const fs::path from = *includer != '\0' ? fs::path(includer) : fs::path(userFile_);
-        const fs::path beside = from.parent_path() / header;
-        if (IncludeResult* r = tryOpen(beside)) return r;
+        const fs::path beside = from(includer).parent_path() / header;
+        if (IncludeResult* r = tryOpen(beside, header, includer)) return r;
         return includeSystem(header, includer, 0);
     }
 
-    IncludeResult* includeSystem(const char* header, const char*, size_t) override {
+    IncludeResult* includeSystem(const char* header, const char* includer, size_t) override {
         for (const std::string& dir : dirs_)
-            if (IncludeResult* r = tryOpen(fs::path(dir) / header)) return r;
+            if (IncludeResult* r = tryOpen(fs::path(dir) / header, header, includer)) return r;
         return nullptr;
     }
 
@@ -82,7 +102,12 @@ public:
     }
 
 private:
-    IncludeResult* tryOpen(const fs::path& path) {
+    // glslang names no includer for the top-level string, which is the user's file.
+    fs::path from(const char* includer) const {
+        return *includer != '\0' ? fs::path(includer) : fs::path(userFile_);
+    }
+
+    IncludeResult* tryOpen(const fs::path& path, const char* header, const char* includer) {
         std::error_code ec;
         if (!fs::is_regular_file(path, ec)) return nullptr;
         std::ifstream in(path, std::ios::binary);
@@ -92,12 +117,15 @@ private:
         auto* content = new std::string(text.str());
         const std::string name = path.lexically_normal().string();
         dependencies_->push_back(name);
+        const std::string site = from(includer).string();
+        sites_->emplace(name, IncludeSite{site, includeLine(site, header), header});
         return new IncludeResult(name, content->data(), content->size(), content);
     }
 
     const std::string& userFile_;
     const std::vector<std::string>& dirs_;
     std::vector<std::string>* dependencies_;
+    IncludeSites* sites_;
 };
 
 // glslang's "not supported in this stage" for constructs blc refuses on purpose.
@@ -144,8 +172,22 @@ void explain(Diagnostic& d, const std::vector<std::string>& log, std::size_t at,
     }
 }
 
+// After a diagnostic in an included file, a note at each #include that led to it, innermost
+// first, as C compilers give the chain.
+void reportIncludeChain(const std::string& file, const IncludeSites& sites,
+                        const DiagnosticConsumer& sink) {
+    std::string at = file;
+    for (unsigned depth = 0; depth < 64; ++depth) {
+        const auto site = sites.find(at);
+        if (site == sites.end()) return;
+        sink({Severity::Note, site->second.file, site->second.line, 0,
+              "'" + site->second.header + "' is included here"});
+        at = site->second.file;
+    }
+}
+
 // Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
-Status reportLog(const std::string& log, const std::string& userFile,
+Status reportLog(const std::string& log, const std::string& userFile, const IncludeSites& sites,
                  const DiagnosticConsumer& sink) {
     static const std::regex located(R"(^(ERROR|WARNING): (.+?):(-?\d+): (.*)$)");
     static const std::regex sourceNumber(R"(^\d+$)");
@@ -203,6 +245,7 @@ Status reportLog(const std::string& log, const std::string& userFile,
             }
         }
         sink(d);
+        reportIncludeChain(d.file, sites, sink);
     }
     return status;
 }
@@ -224,9 +267,10 @@ Status findEntryHere(const GlslInput& input, EntrySignature* entry,
     initializeGlslang();
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
-    Includer includer(input.userFile, input.options->includeDirs, dependencies);
+    IncludeSites sites;
+    Includer includer(input.userFile, input.options->includeDirs, dependencies, &sites);
     const bool parsed = shader->parse(GetDefaultResources(), 450, false, kMessages, includer);
-    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sink);
+    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sites, sink);
     if (!parsed) return logStatus == Status::Ok ? Status::GlslError : logStatus;
     return analyzeEntry(*shader->getIntermediate(), input.options->entry, input.userFile,
                         input.options->smooth, entry, sink);
@@ -238,21 +282,25 @@ Status generateSpirvHere(const GlslInput& input, std::vector<std::uint32_t>* spi
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
     std::vector<std::string> ignored;
-    Includer includer(input.userFile, input.options->includeDirs, &ignored);
-    // The first parse already reported the user's warnings: report errors only.
+    IncludeSites sites;
+    Includer includer(input.userFile, input.options->includeDirs, &ignored, &sites);
+    // The first parse already reported the user's warnings: report errors only, with their
+    // notes.
+    bool afterError = false;
     const DiagnosticConsumer errorsOnly = [&](const Diagnostic& d) {
-        if (d.severity == Severity::Error) sink(d);
+        if (d.severity != Severity::Note) afterError = d.severity == Severity::Error;
+        if (afterError) sink(d);
     };
     const auto messages = static_cast<EShMessages>(
         kMessages | (input.keepUncalled ? EShMsgKeepUncalled : EShMsgDefault));
     if (!shader->parse(GetDefaultResources(), 450, false, messages, includer)) {
-        const Status s = reportLog(shader->getInfoLog(), input.userFile, errorsOnly);
+        const Status s = reportLog(shader->getInfoLog(), input.userFile, sites, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::TProgram program;
     program.addShader(shader.get());
     if (!program.link(messages)) {
-        const Status s = reportLog(program.getInfoLog(), input.userFile, errorsOnly);
+        const Status s = reportLog(program.getInfoLog(), input.userFile, sites, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::SpvOptions options;

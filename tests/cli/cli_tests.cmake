@@ -145,7 +145,7 @@ blc_cli_test(depfile_attached EXIT 0 ARGS compile tests/corpus/include/uses_incl
 blc_cli_test(depfile_needs_output EXIT 1 ARGS compile tests/corpus/include/uses_include.glsl -MD LINES 1
   STDERR "options '-MD' and '-MF' need an output file")
 blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/uses_broken_include.glsl -I${inc}/lib
-  STDERR "^tests/corpus/include/lib/broken.glsl:4: error: ")
+  STDERR "^tests/corpus/include/lib/broken.glsl:4: error: .*tests/corpus/include/uses_broken_include.glsl:4: note: 'broken.glsl' is included here")
 blc_cli_test(print_after_all EXIT 0 ARGS compile ${demo} --print-after-all -o ${cli_out}/p.spv
   STDERR "; ---- after glslang ----.*; ---- after merge-return ----.*; ---- after flatten-branches ----")
 
