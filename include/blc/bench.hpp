@@ -78,8 +78,6 @@ struct SceneResult {
     std::string groundTruthImage;
     double groundTruthError = 0.0;  // the mean standard error of ground truth per pixel
     double heatmapScale = 0.25;     // the error at which its methods' heat maps are white
-    unsigned width = 0;             // of its images
-    unsigned height = 0;
     std::vector<MethodResult> methods;
     std::vector<std::size_t> curve;  // the supersampling methods, by spp (original first)
     std::vector<VariantComparison> variants;

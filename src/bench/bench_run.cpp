@@ -128,8 +128,6 @@ public:
         const std::filesystem::path dir = report / name;
         std::filesystem::create_directories(dir);
         out->name = name;
-        out->width = run_.width;
-        out->height = run_.height;
         const std::vector<float> inputs = pixelInputs(run_.width, run_.height, run_.sigma);
         auto progress = [&](const std::string& step, double estimate, bool cached) {
             if (run_.progress) run_.progress({index, name, step, estimate, cached});

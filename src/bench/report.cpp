@@ -251,8 +251,8 @@ std::string colourBar(const std::string& gradient, const std::vector<std::string
 // One scene: a row per method of its image, its error's heat map and where its error exceeds the
 // original's, then the plot and the table.
 void htmlScene(std::ostream& out, const SceneResult& scene, const BenchSettings& settings) {
-    const unsigned width = scene.width != 0 ? scene.width : settings.width;
-    const unsigned height = scene.height != 0 ? scene.height : settings.height;
+    const unsigned width = settings.width;
+    const unsigned height = settings.height;
     // Images at their own size, or enlarged by a whole factor up to 400 px wide (three to a row
     // on a common screen), each pixel a square block: scaling by any other factor adds a moire
     // of its own to the patterns.

@@ -39,6 +39,13 @@ constexpr std::pair<std::string_view, std::size_t> kPinned[] = {{"blc", 0},
                                                                 {"li20:tent", 10},
                                                                 {"blc:linear", 11}};
 
+// The end of a point's opening tag, outlined where it is on the Pareto front, and its tooltip.
+std::string frontAndTitle(const MethodResult& m) {
+    return (m.pareto ? " stroke=\"black\" stroke-width=\"1.5\"" : std::string()) + "><title>" +
+           escapeMarkup(m.method) + ": " + svgNumber(m.rms8, 3) + " at " +
+           svgNumber(m.timeRatio, 3) + "x</title>";
+}
+
 }  // namespace
 
 std::string methodColour(const std::string& method) {
@@ -149,22 +156,17 @@ std::string errorTimePlot(const SceneResult& scene) {
     for (const std::size_t i : scene.curve) {
         const MethodResult& m = scene.methods[i];
         svg << "<circle cx=\"" << number(x(m.timeRatio)) << "\" cy=\"" << number(y(m.rms8))
-            << "\" r=\"4\" fill=\"" << kSupersamplingColour << "\""
-            << (m.pareto ? " stroke=\"black\" stroke-width=\"1.5\"" : "") << "><title>"
-            << escapeMarkup(m.method) << ": " << svgNumber(m.rms8, 3) << " at "
-            << svgNumber(m.timeRatio, 3) << "x</title></circle><text x=\""
-            << number(x(m.timeRatio) - 4) << "\" y=\"" << number(y(m.rms8) - 7)
-            << "\" font-size=\"10\" text-anchor=\"end\" fill=\"" << kSupersamplingColour << "\">"
-            << m.spp << "</text>\n";
+            << "\" r=\"4\" fill=\"" << kSupersamplingColour << "\"" << frontAndTitle(m)
+            << "</circle><text x=\"" << number(x(m.timeRatio) - 4) << "\" y=\""
+            << number(y(m.rms8) - 7) << "\" font-size=\"10\" text-anchor=\"end\" fill=\""
+            << kSupersamplingColour << "\">" << m.spp << "</text>\n";
     }
     // The variants, then the legend: one line per variant, in their order.
     for (const VariantComparison& v : scene.variants) {
         const MethodResult& m = scene.methods[v.method];
         svg << "<rect x=\"" << number(x(m.timeRatio) - 5) << "\" y=\"" << number(y(m.rms8) - 5)
             << "\" width=\"10\" height=\"10\" fill=\"" << methodColour(m.method) << "\""
-            << (m.pareto ? " stroke=\"black\" stroke-width=\"1.5\"" : "") << "><title>"
-            << escapeMarkup(m.method) << ": " << svgNumber(m.rms8, 3) << " at "
-            << svgNumber(m.timeRatio, 3) << "x</title></rect>\n";
+            << frontAndTitle(m) << "</rect>\n";
     }
     const double lx = right + 20;
     double ly = kTop + 6;
