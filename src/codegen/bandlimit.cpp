@@ -7,6 +7,7 @@
 
 #include "analysis/dependence.hpp"
 #include "analysis/ranges.hpp"
+#include "codegen/inline_calls.hpp"
 #include "codegen/kernel_layout.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/binary.hpp"
@@ -439,20 +440,28 @@ private:
     std::vector<RuleChoice>* choices_;
 };
 
+// The runtime's calls replaced by their bodies (inline_calls.hpp).
+class InlineRuntimeStep : public frontend::Step {
+public:
+    std::string name() const override { return "inline-runtime"; }
+    Status run(ir::Module& module, frontend::NormalizeContext& context) override {
+        try {
+            codegen::inlineCalls(module, frontend::entryFunction(module)->id());
+            return Status::Ok;
+        } catch (const std::logic_error& bug) {
+            context.sink({Severity::Error, "", 0, 0, bug.what()});
+            return Status::Internal;
+        }
+    }
+};
+
 }  // namespace
 
 Status bandlimit(ir::Module& module, const CompileOptions& options, const EntrySignature& entry,
                  const DiagnosticConsumer& sink, std::vector<RuleChoice>* choices) {
     std::vector<std::unique_ptr<frontend::Step>> steps;
     steps.push_back(std::make_unique<BandlimitStep>(entry, choices));
-    // The runtime's calls inlined (merge-return first: the inliner takes functions with one
-    // return only), and their argument variables promoted again.
-    for (const char* flag :
-         {"--merge-return", "--inline-entry-points-exhaustive", "--eliminate-dead-functions",
-          "--scalar-replacement=0", "--convert-local-access-chains",
-          "--eliminate-local-single-block", "--eliminate-local-single-store", "--ssa-rewrite",
-          "--eliminate-dead-code-aggressive"})
-        steps.push_back(frontend::makeOptimizerStep({flag}));
+    steps.push_back(std::make_unique<InlineRuntimeStep>());
     frontend::NormalizeContext context{options, sink, {}};
     return frontend::runSteps(steps, module, context);
 }

@@ -4,7 +4,7 @@
 // operand is recognised: E = m^2 + v. The mean of each is the original instruction, kept.
 vec2 shade(vec2 p) { return vec2(3.0 * p.x - p.y, p.x * p.x); }
 // CHECK-LABEL: ; ---- after bandlimit ----
-// CHECK-LABEL: ; ---- after eliminate-dead-code-aggressive ----
+// CHECK-LABEL: ; ---- after inline-runtime ----
 // Each smoothed input: its variance held within the floats, its mean where that is not 0.
 // CHECK: %[[XVARIANCE:[0-9]+]] = OpLoad %float
 // CHECK: %[[XMEAN:[0-9]+]] = OpLoad %float

@@ -11,4 +11,4 @@ vec2 shade(vec2 p) { return sin(vec2(p.y, 2.0)); }
 // CHECK: OpCompositeConstruct %v2float %[[Y]] %float_2
 // CHECK: OpCompositeConstruct %v2float %[[VY]] %float_0
 // CHECK-COUNT-2: OpFunctionCall %v2float %blc_sin_moments
-// CHECK-LABEL: ; ---- after merge-return ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

@@ -21,4 +21,4 @@ float shade(float x, float t) {
 // CHECK: OpStore %{{[0-9]+}} [[MEAN]]
 // CHECK: OpStore %{{[0-9]+}} [[V]]
 // CHECK-NOT: OpFunctionCall
-// CHECK-LABEL: ; ---- after eliminate-dead-code-aggressive ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

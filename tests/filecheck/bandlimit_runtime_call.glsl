@@ -14,7 +14,7 @@ vec2 shade(vec2 p) { return sin(p); }
 // CHECK: %blc_sin_moments = OpFunction %v2float
 // The last step's module: main alone, the sines inlined in its body, no call in it and no other
 // function before or after it.
-// CHECK-LABEL: ; ---- after eliminate-dead-code-aggressive ----
+// CHECK-LABEL: ; ---- after inline-runtime ----
 // CHECK-NOT: OpFunction
 // CHECK: %main = OpFunction %void
 // CHECK-NOT: OpFunctionCall

@@ -7,4 +7,4 @@ float shade(float x) { return x < 0.5 ? 1.0 : 2.0; }
 // CHECK: OpFunctionCall %v2float %blc_comparison_moments
 // CHECK-NOT: OpSelect %float
 // CHECK: OpFunctionCall %v2float %blc_mixture
-// CHECK-LABEL: ; ---- after merge-return ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

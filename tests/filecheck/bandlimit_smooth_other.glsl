@@ -8,4 +8,4 @@ float shade(vec2 p, float t) { return sin(p.x) + t; }
 // CHECK-NOT: blc_sin_moments
 // CHECK: OpExtInst %float %{{[0-9]+}} Sin
 // CHECK-NOT: blc_sin_moments
-// CHECK-LABEL: ; ---- after merge-return ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

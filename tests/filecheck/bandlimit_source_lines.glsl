@@ -17,4 +17,4 @@ float shade(float x) {
 // CHECK: OpFMul %float
 // CHECK-NOT: OpLine
 // CHECK: OpFMul %float
-// CHECK-LABEL: ; ---- after merge-return ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

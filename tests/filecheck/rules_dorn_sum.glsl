@@ -18,4 +18,4 @@ float shade(float x) { return x + sin(2.0 * x); }
 // CHECK-DAG: %[[S2:[0-9]+]] = OpExtInst %float %{{[0-9]+}} Sqrt %[[V2]]
 // CHECK: %[[S:[0-9]+]] = OpFAdd %float %[[S1]] %[[S2]]
 // CHECK: OpFMul %float %[[S]] %[[S]]
-// CHECK-LABEL: ; ---- after merge-return ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

@@ -7,4 +7,4 @@ float shade(float x) { return fract(x); }
 // CHECK-LABEL: ; ---- after bandlimit ----
 // CHECK: OpFunctionCall %v2float %blc_yb18_fract_moments
 // CHECK-NOT: %blc_fract_moments
-// CHECK-LABEL: ; ---- after merge-return ----
+// CHECK-LABEL: ; ---- after inline-runtime ----

@@ -1,9 +1,11 @@
-// Compiles the runtime atomics (runtime/bandlimit_atomics.glsl) to SPIR-V when blc is built, and
-// writes the words as a C++ source for the rules layer to link (rules/runtime_spirv.hpp): blc
-// then neither carries the runtime's text nor compiles it when it runs.
+// Compiles the runtime atomics (runtime/bandlimit_atomics.glsl) to SPIR-V when blc is built,
+// readies them for inlining (prepare_runtime.hpp), and writes the words as a C++ source for the
+// rules layer to link (rules/runtime_spirv.hpp): blc then neither carries the runtime's text nor
+// compiles or optimizes it when it runs.
 //   blc_compile_runtime RUNTIME.glsl OUT.cpp
 #include "blc/diagnostic.hpp"
 #include "frontend/glsl_compiler.hpp"
+#include "prepare_runtime.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -37,6 +39,10 @@ int main(int argc, char** argv) {
         failed = failed || d.severity == blc::Severity::Error;
     };
     if (blc::frontend::generateSpirv(input, &words, print) != blc::Status::Ok || failed) return 1;
+    if (const std::string why = blc::runtime::prepareForInlining(&words); !why.empty()) {
+        std::cerr << fileName << ": " << why << '\n';
+        return 1;
+    }
 
     std::ostringstream out;
     out << "// Generated from " << fileName << " by blc_compile_runtime: do not edit.\n"
