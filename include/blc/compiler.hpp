@@ -131,6 +131,10 @@ struct CompileOptions {
     std::vector<Define> defines;
     // Unrolling loops may not make the entry function larger than this many instructions.
     std::size_t maxUnrolledInstructions = 200000;
+    // The band-limited function, its runtime calls inlined, may not be larger than this many
+    // instructions: checked while its code is written, before it is inlined, validated and
+    // compiled by the driver (the README's limitations say what the largest costs).
+    std::size_t maxBandlimitedInstructions = 150000;
     // When set, called after every normalization step with the step's name and the module as
     // SPIR-V assembly.
     std::function<void(std::string_view step, const std::string& assembly)> afterStep;

@@ -59,8 +59,12 @@ public:
           fallbackToMean_(options.fallbackToMean),
           rules_(options.rules),
           ruleAt_(options.ruleAt),
+          maxInstructions_(options.maxBandlimitedInstructions),
           sink_(sink),
           choices_(choices) {}
+
+    // The instructions, runtime calls inlined, of each source line's code: (file, line) -> size.
+    using SizeOfLines = std::map<std::pair<Id, std::uint32_t>, std::size_t>;
 
     Status run() {
         ir::Function* main = frontend::entryFunction(module_);
@@ -89,40 +93,12 @@ public:
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
         numberInputComponents(e, block, smoothed);
+        SizeOfLines sizeOfLine;
         for (const ir::Instruction& inst : block.body) {
-            e.setLocation(inst.loc);
-            if (inst.opcode == Op::OpAccessChain) chains_[inst.result] = &inst;
-            if (inst.opcode == Op::OpStore) {
-                store(e, inst);
-            } else if (varying.count(inst.result) == 0) {
-                e.keep(inst);
-            } else if (inst.opcode == Op::OpAccessChain) {
-                ir::Instruction atMeans = inst;  // a varying index as the integer at its mean
-                for (ir::Word& w : atMeans.operands)
-                    if (w.isId) w.value = moments(w.value).mean;
-                asOriginalOperands(e, inst, &atMeans);
-                e.keep(atMeans);
-                const auto delta = varianceDelta_.find(inst.operandWord(0));
-                if (delta != varianceDelta_.end())
-                    variancePointers_[inst.result] = offsetChain(e, inst, delta->second);
-                else  // an element of a local array at a varying index
-                    report(inst, "indexing an array with a varying index", rules_);
-            } else if (inst.opcode == Op::OpLoad) {
-                const auto pointer = variancePointers_.find(inst.operandWord(0));
-                if (pointer == variancePointers_.end()) {
-                    e.keep(inst);
-                    moments_[inst.result] = {inst.result, 0, {}};  // a varying index: at the mean
-                    continue;
-                }
-                const Id var = heldInput(e, inst, e.op(Op::OpLoad, inst.type, {pointer->second}));
-                // An input component is mean + sqrt(var) z_i for its own standard normal z_i.
-                std::vector<Id> linear(inputComponents_, 0);
-                linear.at(inputComponent_.at(inst.result)) =
-                    e.ext(GLSLstd450Sqrt, inst.type, {var});
-                moments_[inst.result] = {inst.result, var, linear};
-            } else {
-                apply(e, inst);
-            }
+            const std::size_t before = e.inlinedSize();
+            emit(e, inst, varying);
+            sizeOfLine[{inst.loc.file, inst.loc.line}] += e.inlinedSize() - before;
+            if (e.inlinedSize() > maxInstructions_) return refuseSize(sizeOfLine);
         }
         for (std::size_t i = 0; i < ruleAt_.size(); ++i)
             if (ruleAtUsed_.count(i) == 0)
@@ -133,6 +109,64 @@ public:
         for (ir::Instruction& i : e.body()) body.push_back(std::move(i));
         block.body = std::move(body);
         return Status::Ok;
+    }
+
+    // The code of one instruction of the normalized main.
+    void emit(Emitter& e, const ir::Instruction& inst, const std::unordered_set<Id>& varying) {
+        e.setLocation(inst.loc);
+        if (inst.opcode == Op::OpAccessChain) chains_[inst.result] = &inst;
+        if (inst.opcode == Op::OpStore) {
+            store(e, inst);
+        } else if (varying.count(inst.result) == 0) {
+            e.keep(inst);
+        } else if (inst.opcode == Op::OpAccessChain) {
+            ir::Instruction atMeans = inst;  // a varying index as the integer at its mean
+            for (ir::Word& w : atMeans.operands)
+                if (w.isId) w.value = moments(w.value).mean;
+            asOriginalOperands(e, inst, &atMeans);
+            e.keep(atMeans);
+            const auto delta = varianceDelta_.find(inst.operandWord(0));
+            if (delta != varianceDelta_.end())
+                variancePointers_[inst.result] = offsetChain(e, inst, delta->second);
+            else  // an element of a local array at a varying index
+                report(inst, "indexing an array with a varying index", rules_);
+        } else if (inst.opcode == Op::OpLoad) {
+            const auto pointer = variancePointers_.find(inst.operandWord(0));
+            if (pointer == variancePointers_.end()) {
+                e.keep(inst);
+                moments_[inst.result] = {inst.result, 0, {}};  // a varying index: at the mean
+                return;
+            }
+            const Id var = heldInput(e, inst, e.op(Op::OpLoad, inst.type, {pointer->second}));
+            // An input component is mean + sqrt(var) z_i for its own standard normal z_i.
+            std::vector<Id> linear(inputComponents_, 0);
+            linear.at(inputComponent_.at(inst.result)) = e.ext(GLSLstd450Sqrt, inst.type, {var});
+            moments_[inst.result] = {inst.result, var, linear};
+        } else {
+            apply(e, inst);
+        }
+    }
+
+    // The band-limited code grew past the limit: refused at the line whose code is largest.
+    Status refuseSize(const SizeOfLines& sizeOfLine) {
+        const auto largest =
+            std::max_element(sizeOfLine.begin(), sizeOfLine.end(),
+                             [](const auto& a, const auto& b) { return a.second < b.second; });
+        Diagnostic d{Severity::Error, "", 0, 0, ""};
+        std::string line = "FILE:LINE";
+        if (largest->first.first != 0) {
+            d.file = module_.stringOf(largest->first.first);
+            d.line = largest->first.second;
+            line = d.file + ":" + std::to_string(d.line);
+        }
+        d.message = "the band-limited function would have more than " +
+                    std::to_string(maxInstructions_) + " instructions, " +
+                    std::to_string(largest->second) +
+                    " of them for this line; use fewer iterations, a cheaper rule set for the "
+                    "line (--rule-at " +
+                    line + "=li20:box, or =mean), or raise the limit with --max-bandlimited N";
+        sink_(d);
+        return Status::Unsupported;
     }
 
     const ir::Instruction* definition(Id value) const override {
@@ -405,6 +439,7 @@ private:
     const bool fallbackToMean_;
     const RuleSet rules_;
     const std::vector<RuleAt>& ruleAt_;
+    const std::size_t maxInstructions_;
     mutable std::set<std::size_t> ruleAtUsed_;  // indices into ruleAt_ that matched an instruction
     const DiagnosticConsumer& sink_;
     std::vector<RuleChoice>* choices_;

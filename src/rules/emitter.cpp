@@ -164,6 +164,8 @@ Id Emitter::callScalar(Id function, Id resultType, const std::vector<Id>& args) 
         op(Op::OpStore, 0, {v, a});
         operands.push_back(ir::id(v));
     }
+    calledInstructions_ += runtime_.instructions(function);
+    passing_ += args.size() + 1;
     return op(Op::OpFunctionCall, resultType, operands);
 }
 

@@ -34,6 +34,8 @@ public:
     ir::Builder& builder() { return builder_; }
     std::vector<ir::Instruction>& body() { return body_; }
     std::vector<ir::Instruction>& variables() { return variables_; }
+    // The body's instructions as they will be once the runtime's calls are inlined.
+    std::size_t inlinedSize() const { return body_.size() - passing_ + calledInstructions_; }
     void setLocation(const ir::SourceLoc& loc) { loc_ = loc; }
 
     // Types.
@@ -101,6 +103,8 @@ private:
     std::vector<ir::Instruction> variables_;  // Function variables, placed first in the block
     ir::SourceLoc loc_;
     ir::Id glsl_ = 0;
+    std::size_t calledInstructions_ = 0;  // the called functions' bodies, once per call
+    std::size_t passing_ = 0;             // the calls and their arguments' stores
 };
 
 }  // namespace blc::rules

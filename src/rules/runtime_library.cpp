@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <mutex>
+#include <set>
 
 namespace blc::rules {
 
@@ -112,6 +113,14 @@ ir::Id RuntimeLinker::link(const ir::Function& function) {
         copy.blocks.push_back(std::move(block));
     }
     copy.end = remap(function.end);
+    // What inlining a call adds: the body without its return and the loads of its parameters.
+    std::set<ir::Id> params;
+    for (const ir::Instruction& p : copy.params) params.insert(p.result);
+    std::size_t& size = sizes_[copy.id()];
+    for (const ir::Block& b : copy.blocks)
+        for (const ir::Instruction& i : b.body)
+            size += i.opcode != spv::Op::OpReturnValue && i.opcode != spv::Op::OpReturn &&
+                    !(i.opcode == spv::Op::OpLoad && params.contains(i.operandWord(0)));
     target_.functions.push_back(std::move(copy));
     // Named without the parameter mangling, so that dumps read %blc_sin_moments.
     if (const auto name = names_.find(function.def.result); name != names_.end()) {

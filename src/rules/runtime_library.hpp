@@ -21,6 +21,9 @@ public:
     // The id in the target of the runtime function `name` (its GLSL name, e.g.
     // "blc_sin_moments"), linked with everything it calls on first use; 0 if there is none.
     ir::Id function(const std::string& name);
+    // The instructions that inlining a call of the linked function `linked` adds (its body but
+    // the return and the loads of its parameters, codegen/inline_calls.hpp).
+    std::size_t instructions(ir::Id linked) const { return sizes_.at(linked); }
 
 private:
     ir::Id global(ir::Id libraryId);
@@ -33,6 +36,7 @@ private:
     std::map<ir::Id, std::string> names_;  // library function id -> its unmangled name
     std::map<ir::Id, ir::Id> globals_;     // library id -> target id
     std::map<ir::Id, ir::Id> functions_;   // library function id -> target function id
+    std::map<ir::Id, std::size_t> sizes_;  // target function id -> its instructions
 };
 
 }  // namespace blc::rules

@@ -138,6 +138,10 @@ void sourceOptions(CLI::App* app, Invocation& inv) {
                               SIZE_MAX,
                               "limit on the instructions of the inlined and unrolled function,\n"
                               "checked before inlining and unrolling (default: 200000)");
+    numberOption<std::size_t>(app, "--max-bandlimited", "N",
+                              &inv.options.maxBandlimitedInstructions, 1, SIZE_MAX,
+                              "limit on the instructions of the band-limited function, checked\n"
+                              "while it is written (default: 150000)");
     app->add_flag("--exact", inv.options.exactArithmetic,
                   "forbid fusing and reordering float operations (NoContraction on each,\n"
                   "as GLSL's 'precise'): bitwise the arithmetic of the source, maybe slower");
