@@ -10,6 +10,7 @@
 
 #include <pthread.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -63,6 +64,46 @@ struct IncludeSite {
 };
 using IncludeSites = std::map<std::string, IncludeSite>;  // by the included file's name
 
+// The text of each line glslang can name in a message: the composed unit's and the included
+// files', numbered as their #line directives make glslang number them.
+class SourceLines {
+public:
+    void add(const std::string& text, std::string file) {
+        static const std::regex directive(R"re(^\s*#\s*line\s+(\d+)(?:\s+"((?:[^"\\]|\\.)*)")?)re");
+        std::istringstream in(text);
+        std::string line;
+        unsigned number = 1;
+        std::smatch m;
+        while (std::getline(in, line)) {
+            if (std::regex_search(line, m, directive)) {
+                number = static_cast<unsigned>(std::stoul(m[1].str().substr(0, 9)));
+                if (m[2].matched)
+                    file = std::regex_replace(m[2].str(), std::regex(R"(\\(.))"), "$1");
+                continue;
+            }
+            lines_[{file, number++}] = line;
+        }
+    }
+
+    // The column (from 1) where `token` first stands on the line as a whole word, 0 if nowhere.
+    unsigned column(const std::string& file, unsigned line, const std::string& token) const {
+        const auto text = lines_.find({file, line});
+        if (text == lines_.end() || token.empty()) return 0;
+        auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+        const std::string& t = text->second;
+        for (std::size_t at = t.find(token); at != std::string::npos; at = t.find(token, at + 1)) {
+            const bool starts = at == 0 || !word(t[at - 1]) || !word(token.front());
+            const std::size_t end = at + token.size();
+            const bool ends = end == t.size() || !word(t[end]) || !word(token.back());
+            if (starts && ends) return static_cast<unsigned>(at + 1);
+        }
+        return 0;
+    }
+
+private:
+    std::map<std::pair<std::string, unsigned>, std::string> lines_;
+};
+
 // The line of `file` that includes `header` (glslang does not say which), 0 if none is found.
 unsigned includeLine(const std::string& file, const std::string& header) {
     std::ifstream in(file, std::ios::binary);
@@ -80,8 +121,12 @@ unsigned includeLine(const std::string& file, const std::string& header) {
 class Includer : public glslang::TShader::Includer {
 public:
     Includer(const std::string& userFile, const std::vector<std::string>& dirs,
-             std::vector<std::string>* dependencies, IncludeSites* sites)
-        : userFile_(userFile), dirs_(dirs), dependencies_(dependencies), sites_(sites) {}
+             std::vector<std::string>* dependencies, IncludeSites* sites, SourceLines* lines)
+        : userFile_(userFile),
+          dirs_(dirs),
+          dependencies_(dependencies),
+          sites_(sites),
+          lines_(lines) {}
 
     IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
         const fs::path beside = from(includer).parent_path() / header;
@@ -119,6 +164,7 @@ private:
         dependencies_->push_back(name);
         const std::string site = from(includer).string();
         sites_->emplace(name, IncludeSite{site, includeLine(site, header), header});
+        lines_->add(*content, name);
         return new IncludeResult(name, content->data(), content->size(), content);
     }
 
@@ -126,6 +172,7 @@ private:
     const std::vector<std::string>& dirs_;
     std::vector<std::string>* dependencies_;
     IncludeSites* sites_;
+    SourceLines* lines_;
 };
 
 // glslang's "not supported in this stage" for constructs blc refuses on purpose.
@@ -188,7 +235,7 @@ void reportIncludeChain(const std::string& file, const IncludeSites& sites,
 
 // Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
 Status reportLog(const std::string& log, const std::string& userFile, const IncludeSites& sites,
-                 const DiagnosticConsumer& sink) {
+                 const SourceLines& source, const DiagnosticConsumer& sink) {
     static const std::regex located(R"(^(ERROR|WARNING): (.+?):(-?\d+): (.*)$)");
     static const std::regex sourceNumber(R"(^\d+$)");
     static const std::regex unlocated(R"(^(ERROR|WARNING): (.*)$)");
@@ -219,6 +266,10 @@ Status reportLog(const std::string& log, const std::string& userFile, const Incl
         }
         if (std::regex_search(d.message, summary)) continue;
         explain(d, all, i, userFile);
+        // glslang gives no column: the token it names, found on its line.
+        static const std::regex token(R"(^'([^']+)' :)");
+        if (std::smatch t; d.line != 0 && std::regex_search(d.message, t, token))
+            d.column = source.column(d.file, d.line, t[1].str());
         // "'' :  syntax error" has no token to name; glslang pads some messages with blanks.
         if (d.message.rfind("'' : ", 0) == 0) d.message.erase(0, 5);
         static const std::regex padding("^ +| +$");
@@ -268,9 +319,11 @@ Status findEntryHere(const GlslInput& input, EntrySignature* entry,
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
     IncludeSites sites;
-    Includer includer(input.userFile, input.options->includeDirs, dependencies, &sites);
+    SourceLines lines;
+    lines.add(input.text, "");
+    Includer includer(input.userFile, input.options->includeDirs, dependencies, &sites, &lines);
     const bool parsed = shader->parse(GetDefaultResources(), 450, false, kMessages, includer);
-    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sites, sink);
+    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sites, lines, sink);
     if (!parsed) return logStatus == Status::Ok ? Status::GlslError : logStatus;
     return analyzeEntry(*shader->getIntermediate(), input.options->entry, input.userFile,
                         input.options->smooth, entry, sink);
@@ -283,7 +336,9 @@ Status generateSpirvHere(const GlslInput& input, std::vector<std::uint32_t>* spi
     auto shader = makeShader(&text);
     std::vector<std::string> ignored;
     IncludeSites sites;
-    Includer includer(input.userFile, input.options->includeDirs, &ignored, &sites);
+    SourceLines lines;
+    lines.add(input.text, "");
+    Includer includer(input.userFile, input.options->includeDirs, &ignored, &sites, &lines);
     // The first parse already reported the user's warnings: report errors only, with their
     // notes.
     bool afterError = false;
@@ -294,13 +349,13 @@ Status generateSpirvHere(const GlslInput& input, std::vector<std::uint32_t>* spi
     const auto messages = static_cast<EShMessages>(
         kMessages | (input.keepUncalled ? EShMsgKeepUncalled : EShMsgDefault));
     if (!shader->parse(GetDefaultResources(), 450, false, messages, includer)) {
-        const Status s = reportLog(shader->getInfoLog(), input.userFile, sites, errorsOnly);
+        const Status s = reportLog(shader->getInfoLog(), input.userFile, sites, lines, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::TProgram program;
     program.addShader(shader.get());
     if (!program.link(messages)) {
-        const Status s = reportLog(program.getInfoLog(), input.userFile, sites, errorsOnly);
+        const Status s = reportLog(program.getInfoLog(), input.userFile, sites, lines, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::SpvOptions options;

@@ -137,7 +137,7 @@ blc_cli_test(entry_option EXIT 0 ARGS compile tests/corpus/include/other_entry.g
 blc_cli_test(define_option EXIT 0 ARGS compile tests/corpus/include/needs_define.glsl -DBLC_TEST_SCALE=2.0
   --mode original STDOUT "normalized: 1 block")
 blc_cli_test(define_missing EXIT 2 ARGS compile tests/corpus/include/needs_define.glsl
-  STDERR "^tests/corpus/include/needs_define.glsl:5: error: 'BLC_TEST_SCALE' : undeclared identifier")
+  STDERR "^tests/corpus/include/needs_define.glsl:5:22: error: 'BLC_TEST_SCALE' : undeclared identifier")
 blc_cli_test(include_dir EXIT 0 ARGS compile tests/corpus/include/uses_include.glsl -I ${inc}/lib
   --mode original STDOUT "normalized: 1 block")
 # -MD -MF: a make rule naming the output, the shader and its include.
@@ -150,7 +150,7 @@ blc_cli_test(depfile_attached EXIT 0 ARGS compile tests/corpus/include/uses_incl
 blc_cli_test(depfile_needs_output EXIT 1 ARGS compile tests/corpus/include/uses_include.glsl -MD LINES 1
   STDERR "options '-MD' and '-MF' need an output file")
 blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/uses_broken_include.glsl -I${inc}/lib
-  STDERR "^tests/corpus/include/lib/broken.glsl:4: error: .*tests/corpus/include/uses_broken_include.glsl:4: note: 'broken.glsl' is included here")
+  STDERR "^tests/corpus/include/lib/broken.glsl:4:5: error: .*tests/corpus/include/uses_broken_include.glsl:4: note: 'broken.glsl' is included here")
 blc_cli_test(print_after_all EXIT 0 ARGS compile ${demo} --print-after-all -o ${cli_out}/p.spv
   STDERR "; ---- after glslang ----.*; ---- after merge-return ----.*; ---- after flatten-branches ----")
 
