@@ -160,11 +160,11 @@ public:
             line = d.file + ":" + std::to_string(d.line);
         }
         d.message = "the band-limited function would have more than " +
-                    std::to_string(maxInstructions_) + " instructions, " +
+                    std::to_string(maxInstructions_) + " instructions; this line's code is " +
                     std::to_string(largest->second) +
-                    " of them for this line; use fewer iterations, a cheaper rule set for the "
-                    "line (--rule-at " +
-                    line + "=li20:box, or =mean), or raise the limit with --max-bandlimited N";
+                    " of them, the most of any line; use fewer iterations or statements, a "
+                    "cheaper rule set (--rules li20:box, or --rule-at " +
+                    line + "=li20:box or =mean), or raise the limit with --max-bandlimited N";
         sink_(d);
         return Status::Unsupported;
     }

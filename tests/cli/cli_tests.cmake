@@ -53,7 +53,7 @@ blc_cli_test(missing_value EXIT 1 ARGS compile ${demo} -o LINES 1 STDERR "option
 # at its largest line, before anything is written.
 blc_cli_test(max_bandlimited EXIT 3 ARGS compile ${demo} --max-bandlimited 1000 -o ${cli_out}/max_bandlimited.spv
   ABSENT ${cli_out}/max_bandlimited.spv
-  STDERR "^shaders/default.glsl:[0-9]+: error: the band-limited function would have more than 1000 instructions, [0-9]+ of them for this line; .*--rule-at shaders/default.glsl:[0-9]+=li20:box")
+  STDERR "^shaders/default.glsl:[0-9]+: error: the band-limited function would have more than 1000 instructions; this line.s code is [0-9]+ of them, the most of any line; .*--rule-at shaders/default.glsl:[0-9]+=li20:box")
 blc_cli_test(bad_max_unrolled EXIT 1 ARGS compile ${demo} --max-unrolled=many LINES 1 STDERR "option .--max-unrolled. needs a number from 1 to [0-9]+, not .many.")
 blc_cli_test(missing_file EXIT 1 ARGS compile no/such/file.glsl
   STDERR "^blc: error: cannot read 'no/such/file.glsl': No such file or directory\n1 error generated\\.\n$")
