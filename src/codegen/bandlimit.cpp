@@ -23,11 +23,13 @@
 #include <spirv-tools/libspirv.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <string_view>
 
 namespace blc::codegen {
 
@@ -46,6 +48,68 @@ std::string instructionName(const ir::Instruction& inst) {
         return name != nullptr ? name : "an extended instruction";
     }
     return std::string("Op") + spvOpcodeString(static_cast<std::uint32_t>(inst.opcode));
+}
+
+// How GLSL writes an instruction, for messages: "'^'", "sinh()"; its SPIR-V name where GLSL has
+// no one spelling for it.
+std::string glslSpelling(const ir::Instruction& inst) {
+    if (inst.opcode == Op::OpExtInst) {
+        static const std::map<std::string, std::string> renamed = {
+            {"SmoothStep", "smoothstep"}, {"InverseSqrt", "inversesqrt"},
+            {"MatrixInverse", "inverse"}, {"FaceForward", "faceforward"},
+            {"FindILsb", "findLSB"},      {"FindSMsb", "findMSB"},
+            {"FindUMsb", "findMSB"},      {"ModfStruct", "modf"},
+            {"FrexpStruct", "frexp"},     {"Atan2", "atan"}};
+        std::string name = instructionName(inst);
+        if (const auto r = renamed.find(name); r != renamed.end()) return r->second + "()";
+        // FAbs, SMin, UClamp, NMax: the type prefix GLSL leaves out.
+        if (name.size() > 2 && std::string_view("FSUN").find(name[0]) != std::string::npos &&
+            std::isupper(static_cast<unsigned char>(name[1])))
+            name.erase(0, 1);
+        name[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
+        return name + "()";
+    }
+    static const std::map<Op, const char*> spelled = {
+        {Op::OpIAdd, "'+' on integers"},
+        {Op::OpISub, "'-' on integers"},
+        {Op::OpIMul, "'*' on integers"},
+        {Op::OpSNegate, "'-' on an integer"},
+        {Op::OpSDiv, "'/' on integers"},
+        {Op::OpUDiv, "'/' on integers"},
+        {Op::OpSRem, "'%' on integers"},
+        {Op::OpSMod, "'%' on integers"},
+        {Op::OpUMod, "'%' on integers"},
+        {Op::OpFRem, "a truncated remainder"},
+        {Op::OpShiftLeftLogical, "'<<'"},
+        {Op::OpShiftRightLogical, "'>>'"},
+        {Op::OpShiftRightArithmetic, "'>>'"},
+        {Op::OpBitwiseAnd, "'&'"},
+        {Op::OpBitwiseOr, "'|'"},
+        {Op::OpBitwiseXor, "'^'"},
+        {Op::OpNot, "'~'"},
+        {Op::OpBitFieldInsert, "bitfieldInsert()"},
+        {Op::OpBitFieldSExtract, "bitfieldExtract()"},
+        {Op::OpBitFieldUExtract, "bitfieldExtract()"},
+        {Op::OpBitReverse, "bitfieldReverse()"},
+        {Op::OpBitCount, "bitCount()"},
+        {Op::OpConvertFToS, "int()"},
+        {Op::OpConvertFToU, "uint()"},
+        {Op::OpConvertSToF, "float() of an integer"},
+        {Op::OpConvertUToF, "float() of an integer"},
+        {Op::OpBitcast, "a bit cast (floatBitsToInt(), intBitsToFloat(), ...)"},
+        {Op::OpTranspose, "transpose()"},
+        {Op::OpMatrixTimesScalar, "a matrix times a scalar"},
+        {Op::OpMatrixTimesMatrix, "a matrix times a matrix"},
+        {Op::OpOuterProduct, "outerProduct()"},
+        {Op::OpIsNan, "isnan()"},
+        {Op::OpIsInf, "isinf()"},
+        {Op::OpAny, "any()"},
+        {Op::OpAll, "all()"},
+        {Op::OpVectorExtractDynamic, "a vector indexed by a computed index"},
+        {Op::OpVectorInsertDynamic, "a vector indexed by a computed index"},
+    };
+    const auto s = spelled.find(inst.opcode);
+    return s != spelled.end() ? s->second : instructionName(inst);
 }
 
 const rules::Rule kNoOperandVaries{"none: no operand varies", true, 0, nullptr};
@@ -413,7 +477,7 @@ private:
         const std::string marked =
             mark != nullptr ? std::string(" (") + mark + ": deterministic only)" : "";
         const std::string what =
-            !why.empty() ? why : instructionName(inst) + " of a varying value" + marked;
+            !why.empty() ? why : glslSpelling(inst) + " of a varying value" + marked;
         if (!unsupported_.insert({inst.loc.file, inst.loc.line, what}).second) return;
         // A rule set other than blc may lack a rule that blc has.
         const bool blcHasOne =

@@ -63,11 +63,11 @@ blc_cli_test(stats_bandlimited EXIT 0 ARGS compile ${demo}
   STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nbandlimited: [0-9]+ blocks?, [0-9]+ instructions")
 blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/integer_hash.glsl -o ${cli_out}/hash.spv
   ABSENT ${cli_out}/hash.spv
-  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5: error: no band-limiting rule for OpBitwiseAnd of a varying value \\(bit operations \\(on floats, write mod\\(x, 2.0\\) for x & 1.*\n1 error generated.\n$")
+  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5: error: no band-limiting rule for '&' of a varying value \\(bit operations \\(on floats, write mod\\(x, 2.0\\) for x & 1.*\n1 error generated.\n$")
 # Its own output path: bandlimit_unsupported checks that hash.spv is not written, in parallel.
 blc_cli_test(bandlimit_fallback EXIT 0 ARGS compile tests/corpus/bandlimit/integer_hash.glsl --fallback=mean
   -o ${cli_out}/hash_fallback.spv EXISTS ${cli_out}/hash_fallback.spv
-  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5: warning: no band-limiting rule for OpBitwiseAnd of a varying value [^\n]*; evaluated at the mean \\(--fallback=mean\\)\n")
+  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5: warning: no band-limiting rule for '&' of a varying value [^\n]*; evaluated at the mean \\(--fallback=mean\\)\n")
 # The band-limited checkerboard and its dorn variant, with the original and ground truth to judge
 # them by (compare_bandlimited, compare_rules below).
 blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --size 48x32
@@ -114,7 +114,7 @@ blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
-  STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for Log of a varying value; use --rules blc")
+  STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for log\\(\\) of a varying value; use --rules blc")
 blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,q LINES 2
   STDERR "two_inputs.glsl:3:[0-9]+: error: --smooth names 'q', which is no parameter of 'shade' \\(its parameters: p, t\\)")
 blc_cli_test(smooth_export EXIT 0 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,t -S -o -
