@@ -54,6 +54,12 @@ blc_cli_test(missing_value EXIT 1 ARGS compile ${demo} -o LINES 1 STDERR "option
 blc_cli_test(max_bandlimited EXIT 3 ARGS compile ${demo} --max-bandlimited 1000 -o ${cli_out}/max_bandlimited.spv
   ABSENT ${cli_out}/max_bandlimited.spv
   STDERR "^shaders/default.glsl:[0-9]+: error: the band-limited function would have more than 1000 instructions; this line.s code is [0-9]+ of them, the most of any line; .*--rule-at shaders/default.glsl:[0-9]+=li20:box")
+# A body over the limit without a loop or a call to blame: refused at its first line, before
+# normalization where glslang's code is over 4 times the limit, else after it.
+blc_cli_test(body_over_limit_early EXIT 3 ARGS compile tests/cli/points/correlated.glsl --max-unrolled 2
+  STDERR "^tests/cli/points/correlated.glsl:3:[0-9]+: error: 'shade' has [0-9]+ instructions as glslang writes it, more than 4 times the limit of 2")
+blc_cli_test(body_over_limit EXIT 3 ARGS compile tests/cli/points/correlated.glsl --max-unrolled 8
+  STDERR "^tests/cli/points/correlated.glsl:3: error: the shader has [0-9]+ instructions after inlining, more than the limit of 8; write it shorter")
 blc_cli_test(bad_max_unrolled EXIT 1 ARGS compile ${demo} --max-unrolled=many LINES 1 STDERR "option .--max-unrolled. needs a number from 1 to [0-9]+, not .many.")
 blc_cli_test(missing_file EXIT 1 ARGS compile no/such/file.glsl
   STDERR "^blc: error: cannot read 'no/such/file.glsl': No such file or directory\n1 error generated\\.\n$")

@@ -23,7 +23,8 @@ public:
         if (inlinedSize(*entry) <= limit_) return Status::Ok;
         // The call to blame: from the entry down, the largest call, first in the user's code.
         const ir::Instruction* blame = nullptr;
-        for (const ir::Function* f = entry; f != nullptr && blame == nullptr;) {
+        const ir::Function* last = entry;  // the deepest function the largest calls lead to
+        for (const ir::Function* f = entry; f != nullptr && blame == nullptr; last = f) {
             const ir::Instruction* largest = nullptr;
             for (const ir::Block& b : f->blocks)
                 for (const ir::Instruction& inst : b.body)
@@ -37,9 +38,12 @@ public:
             const auto callee = functions_.find(largest->operandWord(0));
             f = callee == functions_.end() ? nullptr : callee->second;
         }
-        // No call of the user's: the shader's own body is over the limit, which the size check
-        // after unrolling reports at its loop.
-        if (blame == nullptr) return Status::Ok;
+        // No call of the user's: the shader's own body is over the limit. Promotion to SSA
+        // values shrinks glslang's code (a load and a store per use of a local), by 2 times on
+        // straight-line arithmetic, so a body is refused here only beyond 4 times the limit,
+        // before the passes spend most of a minute and gigabytes on it; the checks after
+        // unrolling see the rest.
+        if (blame == nullptr) return refuseBody(module, *last, context);
         std::string callee = module.nameOf(blame->operandWord(0));
         callee = callee.substr(0, callee.find('('));
         reportAt(module, blame->loc,
@@ -51,6 +55,31 @@ public:
     }
 
 private:
+    static constexpr std::uint64_t kBeforePromotion = 4;
+
+    Status refuseBody(const ir::Module& module, const ir::Function& f, NormalizeContext& context) {
+        std::uint64_t size = 0;
+        ir::SourceLoc first;
+        for (const ir::Block& b : f.blocks) {
+            size += b.body.size() + 1;
+            for (const ir::Instruction& inst : b.body)
+                if (!first.valid() && inst.loc.valid()) first = inst.loc;
+        }
+        if (size / kBeforePromotion <= limit_ || module.stringOf(first.file) == kWrapperName)
+            return Status::Ok;
+        std::string name = module.nameOf(f.def.result);
+        name = name.substr(0, name.find('('));
+        reportAt(module, first,
+                 "'" + name + "' has " + std::to_string(size) +
+                     " instructions as glslang writes it, more than " +
+                     std::to_string(kBeforePromotion) + " times the limit of " +
+                     std::to_string(limit_) +
+                     " (normalization halves straight-line code); write a shorter function, or "
+                     "raise the limit with --max-unrolled N",
+                 context);
+        return Status::Unsupported;
+    }
+
     std::uint64_t calleeSize(const ir::Instruction& call) {
         const auto callee = functions_.find(call.operandWord(0));
         return callee == functions_.end() ? 0 : inlinedSize(*callee->second);

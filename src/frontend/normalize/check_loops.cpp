@@ -4,6 +4,7 @@
 // loop may remain, and the unrolled function must stay within the size limit. A loop that remains
 // (neither spirv-opt's unroller nor unroll-loops-with-exits found its counter) is refused at its
 // header's line.
+#include "frontend/composer.hpp"
 #include "frontend/normalize/loops.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/def_use.hpp"
@@ -142,12 +143,26 @@ public:
         std::size_t size = 0;
         for (const ir::Block& b : entry->blocks) size += b.body.size() + 1;
         if (size > context.options.maxUnrolledInstructions) {
-            const ir::SourceLoc loc = context.loops.empty() ? ir::SourceLoc{} : context.loops[0];
-            reportAt(module, loc,
-                     "unrolling the loops gives " + std::to_string(size) +
-                         " instructions, more than the limit of " +
-                         std::to_string(context.options.maxUnrolledInstructions) +
-                         "; use fewer iterations or raise the limit with --max-unrolled N",
+            const std::string limit = std::to_string(context.options.maxUnrolledInstructions);
+            if (!context.loops.empty()) {
+                reportAt(module, context.loops[0],
+                         "unrolling the loops gives " + std::to_string(size) +
+                             " instructions, more than the limit of " + limit +
+                             "; use fewer iterations or raise the limit with --max-unrolled N",
+                         context);
+                return Status::Unsupported;
+            }
+            // No loop: the shader's own code, at its first line.
+            ir::SourceLoc first;
+            for (const ir::Block& b : entry->blocks)
+                for (const ir::Instruction& inst : b.body)
+                    if (!first.valid() && inst.loc.valid() &&
+                        module.stringOf(inst.loc.file) != kWrapperName)
+                        first = inst.loc;
+            reportAt(module, first,
+                     "the shader has " + std::to_string(size) +
+                         " instructions after inlining, more than the limit of " + limit +
+                         "; write it shorter or raise the limit with --max-unrolled N",
                      context);
             return Status::Unsupported;
         }
