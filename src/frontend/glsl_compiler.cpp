@@ -65,28 +65,15 @@ struct IncludeSite {
 using IncludeSites = std::map<std::string, IncludeSite>;  // by the included file's name
 
 // The text of each line glslang can name in a message: the composed unit's and the included
-// files', numbered as their #line directives make glslang number them.
+// files', numbered as their #line directives make glslang number them. Indexed on the first
+// message that asks, so a compile without one pays nothing.
 class SourceLines {
 public:
-    void add(const std::string& text, std::string file) {
-        static const std::regex directive(R"re(^\s*#\s*line\s+(\d+)(?:\s+"((?:[^"\\]|\\.)*)")?)re");
-        std::istringstream in(text);
-        std::string line;
-        unsigned number = 1;
-        std::smatch m;
-        while (std::getline(in, line)) {
-            if (std::regex_search(line, m, directive)) {
-                number = static_cast<unsigned>(std::stoul(m[1].str().substr(0, 9)));
-                if (m[2].matched)
-                    file = std::regex_replace(m[2].str(), std::regex(R"(\\(.))"), "$1");
-                continue;
-            }
-            lines_[{file, number++}] = line;
-        }
-    }
+    void add(const std::string& text, const std::string& file) { texts_.push_back({text, file}); }
 
     // The column (from 1) where `token` first stands on the line as a whole word, 0 if nowhere.
     unsigned column(const std::string& file, unsigned line, const std::string& token) const {
+        index();
         const auto text = lines_.find({file, line});
         if (text == lines_.end() || token.empty()) return 0;
         auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
@@ -101,7 +88,29 @@ public:
     }
 
 private:
-    std::map<std::pair<std::string, unsigned>, std::string> lines_;
+    void index() const {
+        static const std::regex directive(R"re(^\s*#\s*line\s+(\d+)(?:\s+"((?:[^"\\]|\\.)*)")?)re");
+        for (; indexed_ < texts_.size(); ++indexed_) {
+            std::string file = texts_[indexed_].second;
+            std::istringstream in(texts_[indexed_].first);
+            std::string line;
+            unsigned number = 1;
+            std::smatch m;
+            while (std::getline(in, line)) {
+                if (line.find('#') != std::string::npos && std::regex_search(line, m, directive)) {
+                    number = static_cast<unsigned>(std::stoul(m[1].str().substr(0, 9)));
+                    if (m[2].matched)
+                        file = std::regex_replace(m[2].str(), std::regex(R"(\\(.))"), "$1");
+                    continue;
+                }
+                lines_[{file, number++}] = line;
+            }
+        }
+    }
+
+    std::vector<std::pair<std::string, std::string>> texts_;  // (text, its file's name)
+    mutable std::size_t indexed_ = 0;
+    mutable std::map<std::pair<std::string, unsigned>, std::string> lines_;
 };
 
 // The line of `file` that includes `header` (glslang does not say which), 0 if none is found.
