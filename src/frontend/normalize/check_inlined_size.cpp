@@ -59,14 +59,9 @@ private:
 
     Status refuseBody(const ir::Module& module, const ir::Function& f, NormalizeContext& context) {
         std::uint64_t size = 0;
-        ir::SourceLoc first;
-        for (const ir::Block& b : f.blocks) {
-            size += b.body.size() + 1;
-            for (const ir::Instruction& inst : b.body)
-                if (!first.valid() && inst.loc.valid()) first = inst.loc;
-        }
-        if (size / kBeforePromotion <= limit_ || module.stringOf(first.file) == kWrapperName)
-            return Status::Ok;
+        for (const ir::Block& b : f.blocks) size += b.body.size() + 1;
+        const ir::SourceLoc first = firstUserLocation(module, f);
+        if (size / kBeforePromotion <= limit_ || !first.valid()) return Status::Ok;
         std::string name = module.nameOf(f.def.result);
         name = name.substr(0, name.find('('));
         reportAt(module, first,

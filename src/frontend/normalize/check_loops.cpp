@@ -4,7 +4,6 @@
 // loop may remain, and the unrolled function must stay within the size limit. A loop that remains
 // (neither spirv-opt's unroller nor unroll-loops-with-exits found its counter) is refused at its
 // header's line.
-#include "frontend/composer.hpp"
 #include "frontend/normalize/loops.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/def_use.hpp"
@@ -153,13 +152,7 @@ public:
                 return Status::Unsupported;
             }
             // No loop: the shader's own code, at its first line.
-            ir::SourceLoc first;
-            for (const ir::Block& b : entry->blocks)
-                for (const ir::Instruction& inst : b.body)
-                    if (!first.valid() && inst.loc.valid() &&
-                        module.stringOf(inst.loc.file) != kWrapperName)
-                        first = inst.loc;
-            reportAt(module, first,
+            reportAt(module, firstUserLocation(module, *entry),
                      "the shader has " + std::to_string(size) +
                          " instructions after inlining, more than the limit of " + limit +
                          "; write it shorter or raise the limit with --max-unrolled N",

@@ -1,5 +1,7 @@
 #include "frontend/normalize/pipeline.hpp"
 
+#include "frontend/composer.hpp"
+
 #include "ir/binary.hpp"
 #include "ir/text.hpp"
 
@@ -56,6 +58,13 @@ void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::str
         d.column = loc.column;
     }
     context.sink(d);
+}
+
+ir::SourceLoc firstUserLocation(const ir::Module& module, const ir::Function& f) {
+    for (const ir::Block& b : f.blocks)
+        for (const ir::Instruction& inst : b.body)
+            if (inst.loc.valid() && module.stringOf(inst.loc.file) != kWrapperName) return inst.loc;
+    return {};
 }
 
 ir::Function* entryFunction(ir::Module& module) {

@@ -49,6 +49,9 @@ Status runSteps(const std::vector<std::unique_ptr<Step>>& steps, ir::Module& mod
 void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::string& message,
               const NormalizeContext& context);
 
+// The first source position in `f` that is the user's (not the kernel wrapper's); none if none.
+ir::SourceLoc firstUserLocation(const ir::Module& module, const ir::Function& f);
+
 // The function the entry point names (the wrapper main, with the shader inlined into it).
 ir::Function* entryFunction(ir::Module& module);
 
