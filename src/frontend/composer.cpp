@@ -3,6 +3,7 @@
 #include "ir/kernel_abi.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <regex>
 #include <sstream>
 
@@ -40,13 +41,18 @@ bool composeSource(const std::string& userText, const std::string& userName,
         if (lineEnd == std::string::npos) lineEnd = body.size();
         const std::string line = body.substr(lineStart, lineEnd - lineStart);
         if (std::regex_search(line, match, versionLine)) {
-            out->glslVersion = static_cast<unsigned>(std::stoul(match[1].str()));
-            if (out->glslVersion < 450) {
+            const std::string digits = match[1].str();
+            unsigned version = 0;
+            const auto [end, error] =
+                std::from_chars(digits.data(), digits.data() + digits.size(), version);
+            // glslang knows 450 and 460 of the versions blc needs (compute, GL_GOOGLE_*).
+            if (error != std::errc() || (version != 450 && version != 460)) {
                 sink({Severity::Error, userName, lineNumber, 0,
-                      "blc compiles GLSL 450 or later; this file asks for version " +
-                          match[1].str() + " (write '#version 450')"});
+                      "blc compiles GLSL 450 or 460; this file asks for version " + digits +
+                          " (write '#version 450')"});
                 return false;
             }
+            out->glslVersion = version;
             body.replace(lineStart, line.size(), std::string(line.size(), ' '));
             break;
         }
