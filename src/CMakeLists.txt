@@ -29,6 +29,7 @@ blc_layer(blc_ir FOLDERS ir
 blc_layer(blc_frontend FOLDERS frontend ir
   SOURCES
     frontend/source_file.cpp
+    frontend/source_index.cpp
     frontend/composer.cpp
     frontend/front_end.cpp
     frontend/glsl_compiler.cpp

@@ -167,6 +167,8 @@ struct RuleChoice {
     std::string file;
     unsigned line = 0;        // 0: no line known
     std::string instruction;  // "OpFMul", "Sin"
+    std::string glsl;         // how GLSL writes it: "'*'", "sin()"
+    std::string type;         // its value's GLSL type: "float", "vec3", "bool"
     std::string range;        // the value's interval, "[0, 1]", "(-inf, inf)"; "" for a bool
     std::string domain;       // the argument's range within the instruction's domain, if it has
                               // one; "none: ..." when the two do not meet

@@ -90,11 +90,15 @@ namespace {
 
 using frontend::timed;
 
-// The front end and, where the kernel takes it, normalization: the module in *module, and the
-// result's status, entry, dependencies and kernel.
+CompileResult compileLocated(std::string_view source, const std::string& name,
+                             const CompileOptions& options, const DiagnosticConsumer& diagnostics,
+                             frontend::SourceIndex* sources);
+
+// The front end and, where the kernel takes it, normalization: the module in *module, the texts
+// read in *sources, and the result's status, entry, dependencies and kernel.
 CompileResult frontEnd(std::string_view source, const std::string& name,
                        const CompileOptions& options, const DiagnosticConsumer& diagnostics,
-                       std::optional<ir::Module>* module) {
+                       frontend::SourceIndex* sources, std::optional<ir::Module>* module) {
     if (options.glsl && !options.exportFunction) {
         diagnostics({Severity::Error, "", 0, 0,
                      "GLSL is written for an exported function: set exportFunction too"});
@@ -117,14 +121,14 @@ CompileResult frontEnd(std::string_view source, const std::string& name,
         point.kernel = Kernel::Point;
         point.normalize = true;
         point.afterStep = nullptr;
-        CompileResult checked = compileSource(source, name, point, diagnostics);
+        CompileResult checked = compileLocated(source, name, point, diagnostics, sources);
         if (checked.status != Status::Ok) return checked;
     }
     CompileResult result;
     frontend::FrontEndOutput glsl;
     timed(options, "glslang", [&] {
         result.status =
-            frontend::compileGlsl(std::string(source), name, options, &glsl, diagnostics);
+            frontend::compileGlsl(std::string(source), name, options, sources, &glsl, diagnostics);
     });
     result.entry = glsl.entry;
     result.dependencies = glsl.dependencies;
@@ -230,6 +234,16 @@ CompileResult finish(ir::Module& module, CompileResult result, const CompileOpti
     return result;
 }
 
+// compileSource with `diagnostics` already located by `sources`.
+CompileResult compileLocated(std::string_view source, const std::string& name,
+                             const CompileOptions& options, const DiagnosticConsumer& diagnostics,
+                             frontend::SourceIndex* sources) {
+    std::optional<ir::Module> module;
+    CompileResult result = frontEnd(source, name, options, diagnostics, sources, &module);
+    if (result.status != Status::Ok) return result;
+    return finish(*module, std::move(result), options, diagnostics);
+}
+
 DiagnosticConsumer orDiscard(const DiagnosticConsumer& consumer) {
     return consumer ? consumer : [](const Diagnostic&) {};
 }
@@ -238,14 +252,12 @@ DiagnosticConsumer orDiscard(const DiagnosticConsumer& consumer) {
 
 CompileResult compileSource(std::string_view source, const std::string& name,
                             const CompileOptions& options, const DiagnosticConsumer& consumer) {
-    const DiagnosticConsumer diagnostics = orDiscard(consumer);
-    std::optional<ir::Module> module;
-    CompileResult result = frontEnd(source, name, options, diagnostics, &module);
-    if (result.status != Status::Ok) return result;
-    return finish(*module, std::move(result), options, diagnostics);
+    frontend::SourceIndex sources;
+    return compileLocated(source, name, options, sources.locating(orDiscard(consumer)), &sources);
 }
 
 struct NormalizedShader::State {
+    frontend::SourceIndex sources;  // for the later compiles' diagnostics
     CompileOptions options;
     CompileResult result;  // the front end's: status, entry, dependencies
     ir::Module module;
@@ -269,7 +281,8 @@ std::unique_ptr<NormalizedShader> normalizeFile(const std::string& path,
     state->options = options;
     state->options.kernel = Kernel::Bandlimited;
     std::optional<ir::Module> module;
-    state->result = frontEnd(*text, path, state->options, diagnostics, &module);
+    state->result = frontEnd(*text, path, state->options, state->sources.locating(diagnostics),
+                             &state->sources, &module);
     *status = state->result.status;
     if (*status != Status::Ok) return nullptr;
     state->module = std::move(*module);
@@ -286,7 +299,7 @@ CompileResult compileNormalized(const NormalizedShader& shader, const CompileOpt
     options.stepTime = rules.stepTime;
     options.afterStep = rules.afterStep;
     ir::Module module = state.module;
-    return finish(module, state.result, options, orDiscard(consumer));
+    return finish(module, state.result, options, state.sources.locating(orDiscard(consumer)));
 }
 
 CompileResult compileFile(const std::string& path, const CompileOptions& options,

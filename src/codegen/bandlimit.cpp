@@ -11,6 +11,7 @@
 #include "codegen/kernel_layout.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/binary.hpp"
+#include "ir/builder.hpp"
 #include "ir/glsl_std_450_names.hpp"
 #include "ir/kernel_abi.hpp"
 #include "ir/text.hpp"
@@ -70,6 +71,45 @@ std::string glslSpelling(const ir::Instruction& inst) {
         return name + "()";
     }
     static const std::map<Op, const char*> spelled = {
+        {Op::OpFAdd, "'+'"},
+        {Op::OpFSub, "'-'"},
+        {Op::OpFNegate, "'-' (negation)"},
+        {Op::OpFMul, "'*'"},
+        {Op::OpVectorTimesScalar, "'*' (vector by scalar)"},
+        {Op::OpMatrixTimesVector, "'*' (matrix by vector)"},
+        {Op::OpVectorTimesMatrix, "'*' (vector by matrix)"},
+        {Op::OpFDiv, "'/'"},
+        {Op::OpFMod, "mod()"},
+        {Op::OpDot, "dot()"},
+        {Op::OpCompositeConstruct, "a constructor"},
+        {Op::OpCompositeExtract, "a component (.x)"},
+        {Op::OpCompositeInsert, "a component assigned"},
+        {Op::OpVectorShuffle, "a swizzle"},
+        {Op::OpCopyObject, "a copy"},
+        {Op::OpSelect, "'?:' or an if/else"},
+        {Op::OpFOrdLessThan, "'<'"},
+        {Op::OpFUnordLessThan, "'<'"},
+        {Op::OpFOrdLessThanEqual, "'<='"},
+        {Op::OpFUnordLessThanEqual, "'<='"},
+        {Op::OpFOrdGreaterThan, "'>'"},
+        {Op::OpFUnordGreaterThan, "'>'"},
+        {Op::OpFOrdGreaterThanEqual, "'>='"},
+        {Op::OpFUnordGreaterThanEqual, "'>='"},
+        {Op::OpFOrdEqual, "'=='"},
+        {Op::OpFUnordEqual, "'=='"},
+        {Op::OpFOrdNotEqual, "'!='"},
+        {Op::OpFUnordNotEqual, "'!='"},
+        {Op::OpIEqual, "'==' on integers"},
+        {Op::OpINotEqual, "'!=' on integers"},
+        {Op::OpSLessThan, "'<' on integers"},
+        {Op::OpSLessThanEqual, "'<=' on integers"},
+        {Op::OpSGreaterThan, "'>' on integers"},
+        {Op::OpSGreaterThanEqual, "'>=' on integers"},
+        {Op::OpLogicalAnd, "'&&'"},
+        {Op::OpLogicalOr, "'||'"},
+        {Op::OpLogicalNot, "'!'"},
+        {Op::OpLogicalEqual, "'==' on bools"},
+        {Op::OpLogicalNotEqual, "'!=' on bools"},
         {Op::OpIAdd, "'+' on integers"},
         {Op::OpISub, "'-' on integers"},
         {Op::OpIMul, "'*' on integers"},
@@ -110,6 +150,43 @@ std::string glslSpelling(const ir::Instruction& inst) {
     };
     const auto s = spelled.find(inst.opcode);
     return s != spelled.end() ? s->second : instructionName(inst);
+}
+
+// How GLSL writes a type: "float", "vec3", "ivec2", "bool", "mat2".
+std::string glslTypeName(const ir::Builder& types, Id type) {
+    const ir::Instruction* t = types.findGlobal(type);
+    if (t == nullptr) return "?";
+    switch (t->opcode) {
+        case Op::OpTypeBool: return "bool";
+        case Op::OpTypeFloat: return t->operandWord(0) == 64 ? "double" : "float";
+        case Op::OpTypeInt: return t->operandWord(1) == 1 ? "int" : "uint";
+        case Op::OpTypeVector: {
+            const std::string element = glslTypeName(types, t->operandWord(0));
+            const std::string n = std::to_string(t->operandWord(1));
+            if (element == "float") return "vec" + n;
+            return (element == "double" ? "d" : element.substr(0, 1)) + "vec" + n;
+        }
+        case Op::OpTypeMatrix: {
+            const ir::Instruction* column = types.findGlobal(t->operandWord(0));
+            const std::string rows =
+                column != nullptr ? std::to_string(column->operandWord(1)) : "?";
+            const std::string columns = std::to_string(t->operandWord(1));
+            return "mat" + (rows == columns ? columns : columns + "x" + rows);
+        }
+        case Op::OpTypeArray: return glslTypeName(types, t->operandWord(0)) + "[]";
+        case Op::OpTypeStruct: return "a struct";
+        default: return "?";
+    }
+}
+
+// What a spelling's column is found by on its line: "^" for "'^'", "int(" for "int()"; "" for
+// a description ("a matrix times a scalar").
+std::string glslToken(const std::string& spelling) {
+    if (spelling.size() > 2 && spelling[0] == '\'')
+        return spelling.substr(1, spelling.find('\'', 1) - 1);
+    const std::size_t call = spelling.find("()");
+    if (call != std::string::npos && spelling.find(' ') > call) return spelling.substr(0, call + 1);
+    return "";
 }
 
 const rules::Rule kNoOperandVaries{"none: no operand varies", true, 0, nullptr};
@@ -447,6 +524,10 @@ private:
             c.line = inst.loc.line;
         }
         c.instruction = instructionName(inst);
+        c.glsl = glslSpelling(inst);
+        auto [name, fresh] = typeNames_.try_emplace(inst.type);
+        if (fresh) name->second = glslTypeName(ir::Builder(module_), inst.type);
+        c.type = name->second;
         const auto result = ranges_.find(inst.result);
         if (!e.isBoolType(inst.type))  // a condition's value is its probability
             c.range =
@@ -494,6 +575,7 @@ private:
         if (inst.loc.valid()) {
             d.file = module_.stringOf(inst.loc.file);
             d.line = inst.loc.line;
+            d.token = glslToken(glslSpelling(inst));
         }
         sink_(d);
     }
@@ -518,6 +600,7 @@ private:
     unsigned inputComponents_ = 0;                     // k, the smoothed components main reads
     std::unordered_map<Id, unsigned> inputComponent_;  // a smoothed load -> its normal, 0 to k - 1
     std::set<std::tuple<Id, unsigned, std::string>> unsupported_;
+    std::map<Id, std::string> typeNames_;  // for the report, by type id
 };
 
 class BandlimitStep : public frontend::Step {

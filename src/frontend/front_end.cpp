@@ -7,12 +7,13 @@
 namespace blc::frontend {
 
 Status compileGlsl(const std::string& text, const std::string& name, const CompileOptions& options,
-                   FrontEndOutput* out, const DiagnosticConsumer& sink) {
+                   SourceIndex* sources, FrontEndOutput* out, const DiagnosticConsumer& sink) {
     out->dependencies = {name};
+    sources->addFile(text, name);
     if (!checkIsText(text, name, sink)) return Status::GlslError;
     ComposedSource composed;
     if (!composeSource(text, name, options.defines, &composed, sink)) return Status::GlslError;
-    GlslInput input{composed.text, name, &options};
+    GlslInput input{composed.text, name, &options, sources};
     const Status found = findEntry(input, &out->entry, &out->dependencies, sink);
     if (found != Status::Ok) return found;
     input.text =

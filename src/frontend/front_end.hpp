@@ -3,6 +3,7 @@
 #pragma once
 
 #include "blc/compiler.hpp"
+#include "frontend/source_index.hpp"
 
 #include <cstdint>
 #include <string>
@@ -16,7 +17,8 @@ struct FrontEndOutput {
     std::vector<std::string> dependencies;  // the shader and every file it includes
 };
 
+// `sources` receives the shader's text and every file it includes (for SourceIndex::locating).
 Status compileGlsl(const std::string& text, const std::string& name, const CompileOptions& options,
-                   FrontEndOutput* out, const DiagnosticConsumer& sink);
+                   SourceIndex* sources, FrontEndOutput* out, const DiagnosticConsumer& sink);
 
 }  // namespace blc::frontend

@@ -55,64 +55,6 @@ void onLargeStack(const std::function<void()>& work) {
         work();
 }
 
-// Where a file was included: the including file, the line of its #include (0 if not found),
-// and the name as the directive wrote it.
-struct IncludeSite {
-    std::string file;
-    unsigned line = 0;
-    std::string header;
-};
-using IncludeSites = std::map<std::string, IncludeSite>;  // by the included file's name
-
-// The text of each line glslang can name in a message: the composed unit's and the included
-// files', numbered as their #line directives make glslang number them. Indexed on the first
-// message that asks, so a compile without one pays nothing.
-class SourceLines {
-public:
-    void add(const std::string& text, const std::string& file) { texts_.push_back({text, file}); }
-
-    // The column (from 1) where `token` first stands on the line as a whole word, 0 if nowhere.
-    unsigned column(const std::string& file, unsigned line, const std::string& token) const {
-        index();
-        const auto text = lines_.find({file, line});
-        if (text == lines_.end() || token.empty()) return 0;
-        auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-        const std::string& t = text->second;
-        for (std::size_t at = t.find(token); at != std::string::npos; at = t.find(token, at + 1)) {
-            const bool starts = at == 0 || !word(t[at - 1]) || !word(token.front());
-            const std::size_t end = at + token.size();
-            const bool ends = end == t.size() || !word(t[end]) || !word(token.back());
-            if (starts && ends) return static_cast<unsigned>(at + 1);
-        }
-        return 0;
-    }
-
-private:
-    void index() const {
-        static const std::regex directive(R"re(^\s*#\s*line\s+(\d+)(?:\s+"((?:[^"\\]|\\.)*)")?)re");
-        for (; indexed_ < texts_.size(); ++indexed_) {
-            std::string file = texts_[indexed_].second;
-            std::istringstream in(texts_[indexed_].first);
-            std::string line;
-            unsigned number = 1;
-            std::smatch m;
-            while (std::getline(in, line)) {
-                if (line.find('#') != std::string::npos && std::regex_search(line, m, directive)) {
-                    number = static_cast<unsigned>(std::stoul(m[1].str().substr(0, 9)));
-                    if (m[2].matched)
-                        file = std::regex_replace(m[2].str(), std::regex(R"(\\(.))"), "$1");
-                    continue;
-                }
-                lines_[{file, number++}] = line;
-            }
-        }
-    }
-
-    std::vector<std::pair<std::string, std::string>> texts_;  // (text, its file's name)
-    mutable std::size_t indexed_ = 0;
-    mutable std::map<std::pair<std::string, unsigned>, std::string> lines_;
-};
-
 // The line of `file` that includes `header` (glslang does not say which), 0 if none is found.
 unsigned includeLine(const std::string& file, const std::string& header) {
     std::ifstream in(file, std::ios::binary);
@@ -130,12 +72,8 @@ unsigned includeLine(const std::string& file, const std::string& header) {
 class Includer : public glslang::TShader::Includer {
 public:
     Includer(const std::string& userFile, const std::vector<std::string>& dirs,
-             std::vector<std::string>* dependencies, IncludeSites* sites, SourceLines* lines)
-        : userFile_(userFile),
-          dirs_(dirs),
-          dependencies_(dependencies),
-          sites_(sites),
-          lines_(lines) {}
+             std::vector<std::string>* dependencies, SourceIndex* sources)
+        : userFile_(userFile), dirs_(dirs), dependencies_(dependencies), sources_(sources) {}
 
     IncludeResult* includeLocal(const char* header, const char* includer, size_t) override {
         const fs::path beside = from(includer).parent_path() / header;
@@ -172,16 +110,15 @@ private:
         const std::string name = path.lexically_normal().string();
         dependencies_->push_back(name);
         const std::string site = from(includer).string();
-        sites_->emplace(name, IncludeSite{site, includeLine(site, header), header});
-        lines_->add(*content, name);
+        sources_->addFile(*content, name);
+        sources_->addInclude(name, site, includeLine(site, header), header);
         return new IncludeResult(name, content->data(), content->size(), content);
     }
 
     const std::string& userFile_;
     const std::vector<std::string>& dirs_;
     std::vector<std::string>* dependencies_;
-    IncludeSites* sites_;
-    SourceLines* lines_;
+    SourceIndex* sources_;
 };
 
 // glslang's "not supported in this stage" for constructs blc refuses on purpose.
@@ -228,23 +165,9 @@ void explain(Diagnostic& d, const std::vector<std::string>& log, std::size_t at,
     }
 }
 
-// After a diagnostic in an included file, a note at each #include that led to it, innermost
-// first, as C compilers give the chain.
-void reportIncludeChain(const std::string& file, const IncludeSites& sites,
-                        const DiagnosticConsumer& sink) {
-    std::string at = file;
-    for (unsigned depth = 0; depth < 64; ++depth) {
-        const auto site = sites.find(at);
-        if (site == sites.end()) return;
-        sink({Severity::Note, site->second.file, site->second.line, 0,
-              "'" + site->second.header + "' is included here"});
-        at = site->second.file;
-    }
-}
-
 // Turns glslang's info log ("ERROR: file:line: 'token' : message") into diagnostics.
-Status reportLog(const std::string& log, const std::string& userFile, const IncludeSites& sites,
-                 const SourceLines& source, const DiagnosticConsumer& sink) {
+Status reportLog(const std::string& log, const std::string& userFile,
+                 const DiagnosticConsumer& sink) {
     static const std::regex located(R"(^(ERROR|WARNING): (.+?):(-?\d+): (.*)$)");
     static const std::regex sourceNumber(R"(^\d+$)");
     static const std::regex unlocated(R"(^(ERROR|WARNING): (.*)$)");
@@ -275,10 +198,9 @@ Status reportLog(const std::string& log, const std::string& userFile, const Incl
         }
         if (std::regex_search(d.message, summary)) continue;
         explain(d, all, i, userFile);
-        // glslang gives no column: the token it names, found on its line.
+        // glslang gives no column: the token it names is found on its line.
         static const std::regex token(R"(^'([^']+)' :)");
-        if (std::smatch t; d.line != 0 && std::regex_search(d.message, t, token))
-            d.column = source.column(d.file, d.line, t[1].str());
+        if (std::smatch t; std::regex_search(d.message, t, token)) d.token = t[1].str();
         // "'' :  syntax error" has no token to name; glslang pads some messages with blanks.
         if (d.message.rfind("'' : ", 0) == 0) d.message.erase(0, 5);
         static const std::regex padding("^ +| +$");
@@ -305,7 +227,6 @@ Status reportLog(const std::string& log, const std::string& userFile, const Incl
             }
         }
         sink(d);
-        reportIncludeChain(d.file, sites, sink);
     }
     return status;
 }
@@ -327,12 +248,9 @@ Status findEntryHere(const GlslInput& input, EntrySignature* entry,
     initializeGlslang();
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
-    IncludeSites sites;
-    SourceLines lines;
-    lines.add(input.text, "");
-    Includer includer(input.userFile, input.options->includeDirs, dependencies, &sites, &lines);
+    Includer includer(input.userFile, input.options->includeDirs, dependencies, input.sources);
     const bool parsed = shader->parse(GetDefaultResources(), 450, false, kMessages, includer);
-    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sites, lines, sink);
+    const Status logStatus = reportLog(shader->getInfoLog(), input.userFile, sink);
     if (!parsed) return logStatus == Status::Ok ? Status::GlslError : logStatus;
     return analyzeEntry(*shader->getIntermediate(), input.options->entry, input.userFile,
                         input.options->smooth, entry, sink);
@@ -344,10 +262,7 @@ Status generateSpirvHere(const GlslInput& input, std::vector<std::uint32_t>* spi
     const char* text = input.text.c_str();
     auto shader = makeShader(&text);
     std::vector<std::string> ignored;
-    IncludeSites sites;
-    SourceLines lines;
-    lines.add(input.text, "");
-    Includer includer(input.userFile, input.options->includeDirs, &ignored, &sites, &lines);
+    Includer includer(input.userFile, input.options->includeDirs, &ignored, input.sources);
     // The first parse already reported the user's warnings: report errors only, with their
     // notes.
     bool afterError = false;
@@ -358,13 +273,13 @@ Status generateSpirvHere(const GlslInput& input, std::vector<std::uint32_t>* spi
     const auto messages = static_cast<EShMessages>(
         kMessages | (input.keepUncalled ? EShMsgKeepUncalled : EShMsgDefault));
     if (!shader->parse(GetDefaultResources(), 450, false, messages, includer)) {
-        const Status s = reportLog(shader->getInfoLog(), input.userFile, sites, lines, errorsOnly);
+        const Status s = reportLog(shader->getInfoLog(), input.userFile, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::TProgram program;
     program.addShader(shader.get());
     if (!program.link(messages)) {
-        const Status s = reportLog(program.getInfoLog(), input.userFile, sites, lines, errorsOnly);
+        const Status s = reportLog(program.getInfoLog(), input.userFile, errorsOnly);
         return s == Status::Ok ? Status::GlslError : s;
     }
     glslang::SpvOptions options;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "blc/compiler.hpp"
+#include "frontend/source_index.hpp"
 
 #include <cstdint>
 #include <string>
@@ -13,7 +14,8 @@ struct GlslInput {
     std::string text;      // the composed translation unit
     std::string userFile;  // the shader's own file, for messages that carry no position
     const CompileOptions* options = nullptr;
-    bool keepUncalled = false;  // keep functions nothing calls (for the runtime library)
+    SourceIndex* sources = nullptr;  // where the included files' texts go
+    bool keepUncalled = false;       // keep functions nothing calls (for the runtime library)
 };
 
 // Parses without linking and checks the entry function against the shader contract (README.md,

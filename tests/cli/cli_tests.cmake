@@ -69,11 +69,11 @@ blc_cli_test(stats_bandlimited EXIT 0 ARGS compile ${demo}
   STDOUT "entry: shade \\(1 parameter, 3 result components\\)\nbandlimited: [0-9]+ blocks?, [0-9]+ instructions")
 blc_cli_test(bandlimit_unsupported EXIT 3 ARGS compile tests/corpus/bandlimit/integer_hash.glsl -o ${cli_out}/hash.spv
   ABSENT ${cli_out}/hash.spv
-  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5: error: no band-limiting rule for '&' of a varying value \\(bit operations \\(on floats, write mod\\(x, 2.0\\) for x & 1.*\n1 error generated.\n$")
+  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5:30: error: no band-limiting rule for '&' of a varying value \\(bit operations \\(on floats, write mod\\(x, 2.0\\) for x & 1[^\n]*\n        return float\\(\\(cell \\* 73\\) & 1\\).\n                                 \\^\n1 error generated.\n$")
 # Its own output path: bandlimit_unsupported checks that hash.spv is not written, in parallel.
 blc_cli_test(bandlimit_fallback EXIT 0 ARGS compile tests/corpus/bandlimit/integer_hash.glsl --fallback=mean
   -o ${cli_out}/hash_fallback.spv EXISTS ${cli_out}/hash_fallback.spv
-  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5: warning: no band-limiting rule for '&' of a varying value [^\n]*; evaluated at the mean \\(--fallback=mean\\)\n")
+  STDERR "^tests/corpus/bandlimit/integer_hash.glsl:5:30: warning: no band-limiting rule for '&' of a varying value [^\n]*; evaluated at the mean \\(--fallback=mean\\)\n")
 # The band-limited checkerboard and its dorn variant, with the original and ground truth to judge
 # them by (compare_bandlimited, compare_rules below).
 blc_cli_test(render_bandlimited EXIT 0 ARGS render shaders/checkerboard_none.glsl --mode bandlimited --size 48x32
@@ -120,8 +120,8 @@ blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18
-  STDERR "log_of_input.glsl:3: error: no band-limiting rule in the yb18 rules for log\\(\\) of a varying value; use --rules blc")
-blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,q LINES 2
+  STDERR "log_of_input.glsl:3:[0-9]+: error: no band-limiting rule in the yb18 rules for log\\(\\) of a varying value; use --rules blc")
+blc_cli_test(smooth_unknown EXIT 1 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,q LINES 4
   STDERR "two_inputs.glsl:3:[0-9]+: error: --smooth names 'q', which is no parameter of 'shade' \\(its parameters: p, t\\)")
 blc_cli_test(smooth_export EXIT 0 ARGS compile tests/corpus/bandlimit/two_inputs.glsl --smooth p,t -S -o -
   STDOUT "%shade_bl = OpFunction %float None %[0-9]+\n( *OpNoLine\n)? *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %v2float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpFunctionParameter %float\n *%[0-9]+ = OpLabel")
@@ -156,7 +156,7 @@ blc_cli_test(depfile_attached EXIT 0 ARGS compile tests/corpus/include/uses_incl
 blc_cli_test(depfile_needs_output EXIT 1 ARGS compile tests/corpus/include/uses_include.glsl -MD LINES 1
   STDERR "options '-MD' and '-MF' need an output file")
 blc_cli_test(include_error_location EXIT 2 ARGS compile tests/corpus/include/uses_broken_include.glsl -I${inc}/lib
-  STDERR "^tests/corpus/include/lib/broken.glsl:4:5: error: .*tests/corpus/include/uses_broken_include.glsl:4: note: 'broken.glsl' is included here")
+  STDERR "^tests/corpus/include/lib/broken.glsl:4:5: error: .*tests/corpus/include/uses_broken_include.glsl:4:11: note: 'broken.glsl' is included here\n    #include \"broken.glsl\"\n              \\^\n")
 blc_cli_test(print_after_all EXIT 0 ARGS compile ${demo} --print-after-all -o ${cli_out}/p.spv
   STDERR "; ---- after glslang ----.*; ---- after merge-return ----.*; ---- after flatten-branches ----")
 
@@ -241,7 +241,7 @@ blc_cli_test(eval_beyond_float EXIT 1 ARGS eval ${points}/worked_example.glsl --
 # 8 and of 27: 4e-6, 8e-6), the variances' square roots and squares 4 ulp (2e-8, 3e-8).
 blc_cli_test(fallback_variance EXIT 0 ARGS eval ${points}/fallback.glsl --mode bandlimited --fallback=mean
   STDIN ${points}/fallback.txt NUMBERS 8+-4e-6 27+-8e-6 0.0625+-2e-8 0.09+-3e-8
-  STDERR "^tests/cli/points/fallback.glsl:4: warning: no band-limiting rule for pow\\(\\) with a varying exponent")
+  STDERR "^tests/cli/points/fallback.glsl:4:[0-9]+: warning: no band-limiting rule for pow\\(\\) with a varying exponent")
 
 blc_cli_test(compare_same EXIT 0 ARGS compare ${cli_out}/original.png ${cli_out}/original.png NEEDS images
   STDOUT "^rms 0.000000\nrms_8bit 0.000000\npsnr inf dB\nmax_abs 0.000000\n$")
@@ -314,13 +314,13 @@ add_test(NAME cli.report_browser
 set_tests_properties(cli.report_browser PROPERTIES FIXTURES_REQUIRED bench_report)
 # Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
 blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
-  STDOUT "lighting.glsl:22: [^\n]*\n(    [^\n]*\n)*    OpFSub  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: 3 instructions[^\n]*\n    OpDot  range \\[-1.00001, 1.00001\\][^\n]*\n    FMax  range \\[0, 1.00001\\][^\n]*\n    Pow  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
+  STDOUT "lighting.glsl:22: [^\n]*\n(    [^\n]*\n)*    '-'  vec3  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: 3 instructions[^\n]*\n    dot\\(\\)  float  range \\[-1.00001, 1.00001\\][^\n]*\n    max\\(\\)  float  range \\[0, 1.00001\\][^\n]*\n    pow\\(\\)  float  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
 # The benchmark's variant names the specular line of the scenes' lighting: its three varying
 # instructions take li20:taylor, and every other line keeps blc. The report is per source line:
 # each line's total cost, then its instructions grouped by kind, range and rule.
 blc_cli_test(bench_specular_variant EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl
   --variant bench/specular_taylor.json --report
-  STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions on [0-9]+ source lines:\n(  [^\n]*: [0-9]+ instructions?, cost [0-9]+\n(    [^\n]*' of blc \\([^\n]*\n)+)+  shaders/plane/lighting.glsl:23: 3 instructions, cost 76\n    [^\n]*' of li20:taylor \\([^\n]*\n    [^\n]*' of li20:taylor \\([^\n]*\n    Pow [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*: [0-9]+ instructions?, cost [0-9]+\n(    [^\n]*' of blc \\([^\n]*\n)+)+$")
+  STDOUT "^rules \\(blc\\) for [0-9]+ varying instructions on [0-9]+ source lines:\n(  [^\n]*: [0-9]+ instructions?, cost [0-9]+\n(    [^\n]*' of blc \\([^\n]*\n)+)+  shaders/plane/lighting.glsl:23: 3 instructions, cost 76\n    [^\n]*' of li20:taylor \\([^\n]*\n    [^\n]*' of li20:taylor \\([^\n]*\n    pow\\(\\) [^\n]* rule 'Taylor expansion of the expression \\(Rule #3\\), else Rule #1' of li20:taylor \\([^\n]*\n(  [^\n]*: [0-9]+ instructions?, cost [0-9]+\n(    [^\n]*' of blc \\([^\n]*\n)+)+$")
 # The kernel figure: the largest error over the 121 means m = -3, -2.95, ..., 3 at v = 1/4, printed
 # to 3 significant digits. Computed independently in double precision from the closed forms
 # (yb18: x^2's Gaussian composed with exp or sin; the box: docs/rules.md's renormalised box,
@@ -356,7 +356,7 @@ blc_cli_test(bench_handwritten_shape EXIT 2 ARGS bench shaders/default.glsl --si
   --methods tests/cli/points/checkerboard_filtered.glsl -o ${cli_out}/b
   STDERR "\ntests/cli/points/checkerboard_filtered.glsl: error: its entry returns 1 component and the scene 'default' 3 components: a hand-written method must return what its scene returns\n")
 blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.glsl --report
-  STDOUT "^rules \\(blc\\) for 7 varying instructions on 2 source lines:\n  tests/corpus/bandlimit/ranges.glsl:5: 3 instructions, cost 175\n    Fract  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n    OpFMul  range \\[0, 2\\][^\n]*\n    Sqrt  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*Log  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
+  STDOUT "^rules \\(blc\\) for 7 varying instructions on 2 source lines:\n  tests/corpus/bandlimit/ranges.glsl:5: 3 instructions, cost 175\n    fract\\(\\)  float  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n    '\\*'  float  range \\[0, 2\\][^\n]*\n    sqrt\\(\\)  float  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*log\\(\\)  float  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
 # A sum of 30,000 terms: glslang's recursive walk of it overflowed an 8 MiB stack (SIGSEGV, no

@@ -27,7 +27,8 @@ std::vector<std::uint32_t> glslangModule(const std::string& path) {
     const DiagnosticConsumer sink = [&](const Diagnostic& d) { failure += format(d) + "\n"; };
     const auto text = frontend::readSourceFile(path, sink);
     frontend::FrontEndOutput out;
-    if (!text || frontend::compileGlsl(*text, path, {}, &out, sink) != Status::Ok)
+    frontend::SourceIndex sources;
+    if (!text || frontend::compileGlsl(*text, path, {}, &sources, &out, sink) != Status::Ok)
         throw std::runtime_error(failure);
     return out.spirv;
 }

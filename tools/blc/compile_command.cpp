@@ -91,8 +91,10 @@ void printReport(const CompileResult& r, const RuleSet& rules) {
         return c.line == 0 || c.file.starts_with('<') ? Line{} : Line{c.file, c.line};
     };
     auto row = [](const RuleChoice& c) {
-        std::string text = c.instruction;
+        std::string text = c.glsl + "  " + c.type;
         if (!c.range.empty()) text += "  range " + c.range;
+        if (c.type.starts_with("bool") || c.type.starts_with("bvec"))
+            text += "  carried as its probability";
         if (!c.domain.empty()) text += "  argument within the domain " + c.domain;
         if (c.rule.empty()) return text + "  no rule";
         return text + "  rule '" + c.rule + "' of " + c.set + " (" +

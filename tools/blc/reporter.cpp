@@ -7,7 +7,7 @@ namespace blc::cli {
 DiagnosticConsumer Reporter::consumer() {
     return [this](const Diagnostic& d) {
         if (d.severity == Severity::Error) ++errors_;
-        std::cerr << format(d) << '\n';
+        std::cerr << format(d) << '\n' << excerpt(d);
     };
 }
 

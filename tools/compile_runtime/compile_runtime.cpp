@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
         fileName + "\"\n" + source.str() + "\nlayout(local_size_x = 1) in;\nvoid main() {}\n";
     input.userFile = fileName;
     input.options = &options;
+    blc::frontend::SourceIndex sources;
+    input.sources = &sources;
     input.keepUncalled = true;  // every function, called by the rules, not by this main
     std::vector<std::uint32_t> words;
     bool failed = false;

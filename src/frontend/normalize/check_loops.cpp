@@ -132,8 +132,8 @@ public:
             reportAt(module, loopLocation(cfg, backEdge.second),
                      "loops need a trip count known at compile time: blc unrolls every loop, so "
                      "give it constant bounds (e.g. for (int i = 0; i < 8; ++i)), test the "
-                     "counter alone in its condition ('break' out for anything else) and do not "
-                     "change the counter in the body",
+                     "counter against a constant in its condition, alone or in an '&&' ('break' "
+                     "out for anything else), and do not change the counter in the body",
                      context);
             status = Status::Unsupported;
         }

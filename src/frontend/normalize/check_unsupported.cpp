@@ -45,8 +45,9 @@ public:
     Status run(ir::Module& module, NormalizeContext& context) override {
         ir::DefUse du(module);
         Status status = Status::Ok;
-        auto refuse = [&](const ir::Instruction& inst, const std::string& message) {
-            reportAt(module, inst.loc, message, context);
+        auto refuse = [&](const ir::Instruction& inst, const std::string& message,
+                          const std::string& token = "") {
+            reportAt(module, inst.loc, message, context, token);
             status = Status::Unsupported;
         };
         for (const ir::Function& f : module.functions)
@@ -79,7 +80,8 @@ public:
                                "writes to memory are not supported (here: " +
                                    (name.empty() ? std::string("a buffer") : "'" + name + "'") +
                                    "); a band-limited shader may only return its result, "
-                                   "so return the value instead of storing it");
+                                   "so return the value instead of storing it",
+                               module.nameOf(var->result));
                     }
                 }
         return status;
@@ -102,7 +104,7 @@ public:
                              "the call to '" + callee +
                                  "' cannot be inlined; blc inlines every call, so the function "
                                  "must return from its end or from an if, not from inside a loop",
-                             context);
+                             context, callee + "(");
                     status = Status::Unsupported;
                 }
         return status;

@@ -62,6 +62,33 @@ std::uint64_t iterations(Op op, std::int64_t first, std::int64_t step, std::int6
     }
 }
 
+// The operands of `value` if it is a && b: an OpLogicalAnd, or the phi of a short circuit,
+// phi(a from P, b from Q) where P branches on a to Q or else to the phi's block (glslang's form
+// where b is not trivial to evaluate).
+std::optional<std::pair<ir::Id, ir::Id>> conjunctionOperands(const Cfg& cfg, const ir::DefUse& defs,
+                                                             ir::Id value) {
+    const ir::Instruction* def = defs.def(value);
+    if (def == nullptr) return std::nullopt;
+    if (def->opcode == Op::OpLogicalAnd) return std::pair{def->operandWord(0), def->operandWord(1)};
+    if (def->opcode != Op::OpPhi || def->operands.size() != 4) return std::nullopt;
+    const ir::Block* phiBlock = nullptr;
+    for (const ir::Block* b : cfg.blocks)
+        for (const ir::Instruction& inst : b->body)
+            if (&inst == def) phiBlock = b;
+    for (std::size_t i = 0; i < 4 && phiBlock != nullptr; i += 2) {
+        const auto from = cfg.index.find(def->operandWord(i + 1));
+        if (from == cfg.index.end()) continue;
+        const ir::Instruction& branch = cfg.blocks[from->second]->terminator();
+        const std::size_t other = 2 - i;
+        if (branch.opcode == Op::OpBranchConditional &&
+            branch.operandWord(0) == def->operandWord(i) &&
+            branch.operandWord(1) == def->operandWord(other + 1) &&
+            branch.operandWord(2) == phiBlock->id())
+            return std::pair{def->operandWord(i), def->operandWord(other)};
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 std::set<std::size_t> loopBlocks(const Cfg& cfg, std::size_t latch, std::size_t header) {
@@ -136,16 +163,33 @@ std::optional<CountedLoop> countedLoop(const Cfg& cfg, const std::set<std::size_
             if (leaves(b)) branches.push_back(b);
         for (std::size_t b : loop)
             if (!leaves(b)) branches.push_back(b);
+        // `value` compares the counter or its update with a constant.
+        auto comparesCounter = [&](ir::Id value) {
+            const ir::Instruction* test = defs.def(value);
+            return test != nullptr && isCounterComparison(test->opcode) &&
+                   test->operands.size() == 2 &&
+                   (test->operandWord(0) == counted.counter ||
+                    test->operandWord(0) == counted.update) &&
+                   integerConstant(defs, test->operandWord(1));
+        };
         for (std::size_t b : branches) {
             const ir::Instruction& branch = cfg.blocks[b]->body.back();
             if (branch.opcode != Op::OpBranchConditional) continue;
-            const ir::Instruction* test = defs.def(branch.operandWord(0));
-            if (test == nullptr || !isCounterComparison(test->opcode) || test->operands.size() != 2)
-                continue;
+            // Down the 'and's to the comparison, each 'and' taking the operand that leads to it.
+            ir::Id condition = branch.operandWord(0);
+            counted.conjunctions.clear();
+            for (auto operands = conjunctionOperands(cfg, defs, condition);
+                 operands && !comparesCounter(condition);
+                 operands = conjunctionOperands(cfg, defs, condition)) {
+                counted.conjunctions.push_back(condition);
+                const bool leftLeads = comparesCounter(operands->first) ||
+                                       conjunctionOperands(cfg, defs, operands->first);
+                condition = leftLeads ? operands->first : operands->second;
+            }
+            if (!comparesCounter(condition)) continue;
+            const ir::Instruction* test = defs.def(condition);
             const ir::Id compared = test->operandWord(0);
-            if (compared != counted.counter && compared != counted.update) continue;
             const std::optional<std::int64_t> limit = integerConstant(defs, test->operandWord(1));
-            if (!limit) continue;
             counted.test = test->result;
             counted.op = test->opcode;
             counted.limit = *limit;

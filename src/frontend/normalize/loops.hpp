@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <set>
+#include <vector>
 
 namespace blc::frontend {
 
@@ -20,13 +21,16 @@ ir::SourceLoc loopLocation(const Cfg& cfg, std::size_t header);
 
 // A loop with a counter: a header phi(init, counter + step) that a branch inside the loop
 // compares with a constant, either the counter itself (for, while) or counter + step
-// (do-while, whose test follows the update).
+// (do-while, whose test follows the update), alone or in an 'and' with other conditions.
 struct CountedLoop {
     ir::Id counter = 0;  // the header's phi
     ir::Id update = 0;   // counter + step, the phi's value from the latch
     std::int64_t init = 0;
     std::int64_t step = 0;
     ir::Id test = 0;  // the comparison
+    // The 'and's that the branch tests with the comparison in them (i < 8 && d > eps), the
+    // branch's condition first: each is false where the comparison fails.
+    std::vector<ir::Id> conjunctions;
     spv::Op op = spv::Op::OpNop;
     std::int64_t limit = 0;
     bool testsUpdate = false;

@@ -50,8 +50,9 @@ std::vector<std::unique_ptr<Step>> makeSteps() {
 }  // namespace
 
 void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::string& message,
-              const NormalizeContext& context) {
+              const NormalizeContext& context, const std::string& token) {
     Diagnostic d{Severity::Error, "", 0, 0, message};
+    d.token = token;
     if (loc.valid()) {
         d.file = module.stringOf(loc.file);
         d.line = loc.line;

@@ -45,9 +45,10 @@ void timed(const CompileOptions& options, std::string_view step, Work&& work) {
 Status runSteps(const std::vector<std::unique_ptr<Step>>& steps, ir::Module& module,
                 NormalizeContext& context);
 
-// Sends an error at an instruction's source position (OpLine), or at the user's file.
+// Sends an error at an instruction's source position (OpLine), or at the user's file; `token`
+// is the construct as written, for its column (Diagnostic::token).
 void reportAt(const ir::Module& module, const ir::SourceLoc& loc, const std::string& message,
-              const NormalizeContext& context);
+              const NormalizeContext& context, const std::string& token = "");
 
 // The first source position in `f` that is the user's (not the kernel wrapper's); none if none.
 ir::SourceLoc firstUserLocation(const ir::Module& module, const ir::Function& f);

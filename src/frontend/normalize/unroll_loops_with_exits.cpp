@@ -97,11 +97,19 @@ private:
         return true;
     }
 
+    // The 'and' of the test with other conditions, which is false where the test fails.
+    bool conjunction(Id value) const {
+        return std::ranges::count(counted_.conjunctions, value) != 0;
+    }
+
     // The blocks a block may branch to in iteration k, where the test is a constant.
     std::vector<Id> targetsAt(const ir::Block& block, std::uint64_t k) const {
         const ir::Instruction& t = block.terminator();
         if (t.opcode == Op::OpBranchConditional && t.operandWord(0) == counted_.test)
             return {t.operandWord(counted_.holdsAt(k) ? 1 : 2)};
+        if (t.opcode == Op::OpBranchConditional && conjunction(t.operandWord(0)) &&
+            !counted_.holdsAt(k))
+            return {t.operandWord(2)};
         return branchTargets(block);
     }
 
@@ -162,11 +170,15 @@ private:
             maps_[k][counted_.counter] = integer(counted_.counterAt(k));
             maps_[k][counted_.update] = integer(counted_.counterAt(k + 1));
             maps_[k][counted_.test] = builder_.constantBool(counted_.holdsAt(k));
+            if (!counted_.holdsAt(k))
+                for (const Id a : counted_.conjunctions) maps_[k][a] = builder_.constantBool(false);
         }
     }
 
-    bool substituted(Id result) const {
-        return result == counted_.counter || result == counted_.update || result == counted_.test;
+    // Whether copy k replaces `result` by a constant.
+    bool substituted(Id result, std::uint64_t k) const {
+        return result == counted_.counter || result == counted_.update || result == counted_.test ||
+               (conjunction(result) && !counted_.holdsAt(k));
     }
 
     ir::Block copyBlock(const ir::Block& block, std::uint64_t k) {
@@ -177,7 +189,7 @@ private:
         copy.label.result = resolve(k, block.id());
         for (const ir::Instruction& inst : block.body) {
             if (isHeader && (inst.opcode == Op::OpPhi || inst.opcode == Op::OpLoopMerge)) continue;
-            if (substituted(inst.result)) continue;
+            if (substituted(inst.result, k)) continue;
             ir::Instruction c = inst;
             if (c.result != 0) c.result = resolve(k, c.result);
             const bool terminator = ir::isBlockTerminator(c.opcode);
@@ -204,8 +216,9 @@ private:
         for (std::size_t a = 0; a < count; ++a) {
             if (annotations[a].opcode != Op::OpDecorate) continue;
             const Id target = annotations[a].operandWord(0);
-            if (!maps_[0].contains(target) || substituted(target) || headerPhi(target)) continue;
+            if (!maps_[0].contains(target) || substituted(target, 0) || headerPhi(target)) continue;
             for (std::uint64_t k = 1; k < copies_; ++k) {
+                if (substituted(target, k)) continue;
                 ir::Instruction d = annotations[a];
                 d.operands[0].value = resolve(k, target);
                 annotations.push_back(std::move(d));
@@ -220,9 +233,12 @@ private:
         });
     }
 
-    // Names and decorations of the header's phis, the update and the test, which no copy keeps.
+    // Names and decorations of what no copy keeps: the header's phis, the update, the test (and
+    // its 'and's if the first copy leaves).
     void forgetRemoved() {
         std::set<Id> removed{counted_.update, counted_.test};
+        if (!counted_.holdsAt(0))
+            removed.insert(counted_.conjunctions.begin(), counted_.conjunctions.end());
         for (const ir::Instruction& phi : cfg_.blocks[header_]->body)
             if (phi.opcode == Op::OpPhi) removed.insert(phi.result);
         for (const ir::Section s : {ir::Section::DebugName, ir::Section::Annotation})
