@@ -55,6 +55,41 @@ std::optional<Moments> compared(Emitter& e, const ir::Instruction& inst,
     return bySetRule(e, comparison, shifted, context);
 }
 
+// Why an integer add, subtract or multiply cannot be carried in floats, "" if it can. Floats
+// hold integers exactly up to 2^24: a constant beyond that is not exact, and a product by a
+// constant of 2^16 or more (a hash's multiplier) leaves them, and wraps around 2^32 in the
+// integer instruction, unless the range analysis bounds the other factor.
+std::string beyondFloats(Emitter& e, const ir::Instruction& original, const RuleContext& context) {
+    constexpr double kExact = 16777216.0;  // 2^24
+    constexpr double kLargeFactor = 65536.0;
+    for (std::size_t i = 0; i < original.operands.size() && i < 2; ++i) {
+        const ir::Instruction* c = e.builder().findGlobal(original.operands[i].value);
+        if (c == nullptr || c->opcode != Op::OpConstant) continue;
+        const double value = e.isSignedIntType(c->type)
+                                 ? double(static_cast<std::int32_t>(c->operandWord(0)))
+                                 : double(c->operandWord(0));
+        const double other =
+            context.ranges.size() == 2
+                ? std::max(std::fabs(context.ranges[1 - i].lo), std::fabs(context.ranges[1 - i].hi))
+                : INFINITY;
+        const bool product = original.opcode == Op::OpIMul;
+        const std::string written = std::to_string(static_cast<long long>(value));
+        if (std::fabs(value) >= kExact)
+            return std::string(product                         ? "'*'"
+                               : original.opcode == Op::OpISub ? "'-'"
+                               : original.opcode == Op::OpIAdd ? "'+'"
+                                                               : "'%'") +
+                   " on integers with the constant " + written +
+                   ", beyond 2^24, below which integers carried as floats are exact (a hash's "
+                   "arithmetic wraps around 2^32)";
+        if (product && std::fabs(value) >= kLargeFactor && other * std::fabs(value) >= kExact)
+            return "'*' on integers by " + written +
+                   ", whose product can pass 2^24, where integers carried as floats stop being "
+                   "exact (a hash's product wraps around 2^32)";
+    }
+    return "";
+}
+
 }  // namespace
 
 Id nearestInteger(Emitter& e, Id mean, Id type) {
@@ -86,13 +121,17 @@ void toFloatTwin(Emitter& e, ir::Instruction& inst, std::vector<Moments>& operan
 std::optional<Moments> integerArithmetic(Emitter& e, const ir::Instruction& inst,
                                          const std::vector<Moments>& operands,
                                          RuleContext& context) {
+    const Values* values = context.values;
+    const ir::Instruction* original = values != nullptr ? values->definition(inst.result) : nullptr;
+    if (original != nullptr) {
+        context.why = beyondFloats(e, *original, context);
+        if (!context.why.empty()) return std::nullopt;
+    }
     ir::Instruction twin = inst;
     twin.opcode = kFloatArithmetic.at(inst.opcode);
     context.integral.assign(operands.size(), true);  // mod goes over the integers
     const std::optional<Moments> rule = bySetRule(e, twin, operands, context);
     const bool mod = inst.opcode == Op::OpSMod || inst.opcode == Op::OpUMod;
-    const Values* values = context.values;
-    const ir::Instruction* original = values != nullptr ? values->definition(inst.result) : nullptr;
     if (!rule || !mod || original == nullptr) return rule;
     // At zero variance the integer mod itself on the means (GLSL leaves % of negative values to
     // the implementation; the rule is mod()'s, floored), as a float.
