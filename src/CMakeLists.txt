@@ -50,7 +50,7 @@ blc_layer(blc_frontend FOLDERS frontend ir
     SPIRV-Tools-static)
 
 blc_layer(blc_analysis FOLDERS analysis ir
-  SOURCES analysis/dependence.cpp analysis/ranges.cpp
+  SOURCES analysis/dependence.cpp analysis/ranges.cpp analysis/integer_cells.cpp
   BELOW blc_ir)
 
 # The runtime atomics, compiled to SPIR-V when blc is built (tools/compile_runtime).
@@ -70,6 +70,7 @@ blc_layer(blc_rules FOLDERS rules analysis ir numeric
     rules/rule_helpers.cpp
     rules/linear_part.cpp
     rules/integer_rules.cpp
+    rules/cell_enumeration.cpp
     rules/blc_rules.cpp
     rules/first_order_rules.cpp
     rules/yb18_rules.cpp

@@ -6,6 +6,7 @@
 #include "codegen/bandlimit.hpp"
 
 #include "analysis/dependence.hpp"
+#include "analysis/integer_cells.hpp"
 #include "analysis/ranges.hpp"
 #include "codegen/inline_calls.hpp"
 #include "codegen/kernel_layout.hpp"
@@ -15,6 +16,7 @@
 #include "ir/glsl_std_450_names.hpp"
 #include "ir/kernel_abi.hpp"
 #include "ir/text.hpp"
+#include "rules/cell_enumeration.hpp"
 #include "rules/emitter.hpp"
 #include "rules/integer_rules.hpp"
 #include "rules/rule_helpers.hpp"
@@ -230,6 +232,9 @@ public:
         const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
         ranges_ = analysis::valueRanges(module_, *main);
         integral_ = analysis::integerValues(module_, *main);
+        cells_ = analysis::integerCells(module_, *main, varying, integral_);
+        rules::CellEnumeration cellLaws(cells_.cellOf);
+        cellLaws_ = &cellLaws;
 
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
@@ -285,7 +290,20 @@ public:
             moments_[inst.result] = {inst.result, var, linear};
         } else {
             apply(e, inst);
+            if (cells_.frontier.count(inst.result) != 0) fromCell(e, inst);
         }
+    }
+
+    // A value of one integer cell, read by code that depends on more (a hash of the cell): its
+    // law from the cell's under blc, where its rule gave one.
+    void fromCell(Emitter& e, const ir::Instruction& inst) {
+        const auto m = moments_.find(inst.result);
+        if (m == moments_.end() || !m->second.varying() || setFor(inst).kind != RuleSet::Kind::Blc)
+            return;
+        m->second =
+            cellLaws_->moments(e, *this, inst.result, cells_.cellOf.at(inst.result), m->second);
+        if (choices_ != nullptr && !choices_->empty())
+            choices_->back().rule += ", then the law of its integer cell";
     }
 
     // The band-limited code grew past the limit: refused at the line whose code is largest.
@@ -591,6 +609,8 @@ private:
     std::vector<RuleChoice>* choices_;
     std::unordered_map<Id, analysis::Range> ranges_;
     std::unordered_set<Id> integral_;
+    analysis::IntegerCells cells_;
+    rules::CellEnumeration* cellLaws_ = nullptr;  // run()'s, while it runs
     Id results_ = 0;
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;

@@ -237,6 +237,14 @@ TEST_CASE("zero variance gives the original shader: 13_loop_16_octaves_fbm", "[l
 TEST_CASE("zero variance gives the original shader: 14_loop_64_iterations", "[lavapipe][large]") {
     checkLargeProgram("14_loop_64_iterations.glsl");
 }
+// The styles corpus under blc, its large variants left out (two are over the limit: the
+// domain-warped fbm and the repeated boxes).
+TEST_CASE("zero variance gives the original shader: the styles corpus", "[lavapipe]") {
+    for (const std::string& file : test::styleFiles()) {
+        const CompileResult variant = test::compileOrFail(file, exactVariant("blc"));
+        if (variant.spirv.size() <= kLargeKernelWords) checkZeroVarianceOf(file, variant);
+    }
+}
 TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe]") {
     checkZeroVariance("yb18");
 }

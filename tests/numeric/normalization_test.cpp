@@ -57,7 +57,9 @@ std::uint64_t allowedUlps(const CompileResult& normalized) {
 }  // namespace
 
 TEST_CASE("normalized modules compute what glslang's modules compute", "[lavapipe]") {
-    for (const std::string& file : test::corpusFiles()) {
+    std::vector<std::string> files = test::corpusFiles();
+    for (const std::string& style : test::styleFiles()) files.push_back(style);
+    for (const std::string& file : files) {
         INFO(file);
         CompileOptions exact;
         exact.exactArithmetic = true;
@@ -65,7 +67,8 @@ TEST_CASE("normalized modules compute what glslang's modules compute", "[lavapip
         raw.normalize = false;
         const CompileResult normalized = test::compileOrFail(file, exact);
         const CompileResult original = test::compileOrFail(file, raw);
-        const bool scene = std::filesystem::path(file).parent_path().filename() == "shaders";
+        const std::string dir = std::filesystem::path(file).parent_path().filename();
+        const bool scene = dir == "shaders" || dir == "styles";
         const std::vector<float> inputs = inputGrid(normalized.entry, scene);
         const std::vector<float> a = test::evaluateOrFail(normalized, inputs);
         const std::vector<float> b = test::evaluateOrFail(original, inputs);

@@ -25,8 +25,9 @@ CompileResult compileQuietly(const std::string& path, const CompileOptions& opti
 }  // namespace
 
 TEST_CASE("every corpus shader normalizes to one valid block", "[normalize]") {
-    const auto files = test::corpusFiles();
+    auto files = test::corpusFiles();
     REQUIRE(files.size() >= 20);
+    for (const std::string& style : test::styleFiles()) files.push_back(style);
     for (const std::string& file : files) {
         INFO(file);
         const CompileResult r = compileQuietly(file);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <initializer_list>
 #include <stdexcept>
 
 namespace blc::test {
@@ -13,14 +14,22 @@ std::string sourcePath(const std::string& relative) {
     return std::string(BLC_SOURCE_DIR) + "/" + relative;
 }
 
-std::vector<std::string> corpusFiles() {
+namespace {
+
+std::vector<std::string> shadersIn(std::initializer_list<const char*> dirs) {
     std::vector<std::string> files;
-    for (const char* dir : {"tests/corpus/normalize", "shaders"})
+    for (const char* dir : dirs)
         for (const auto& entry : std::filesystem::directory_iterator(sourcePath(dir)))
             if (entry.path().extension() == ".glsl") files.push_back(entry.path().string());
     std::sort(files.begin(), files.end());
     return files;
 }
+
+}  // namespace
+
+std::vector<std::string> corpusFiles() { return shadersIn({"tests/corpus/normalize", "shaders"}); }
+
+std::vector<std::string> styleFiles() { return shadersIn({"tests/corpus/styles"}); }
 
 std::vector<std::uint32_t> glslangModule(const std::string& path) {
     std::string failure;

@@ -9,6 +9,9 @@ namespace blc::test {
 
 std::string sourcePath(const std::string& relative);
 std::vector<std::string> corpusFiles();  // tests/corpus/normalize/*.glsl and shaders/*.glsl
+// tests/corpus/styles/*.glsl: shaders in the styles people write, at pixel scale; normalized and
+// zero-variance tested under blc (not under every set, for the suite's time), and benchmarked.
+std::vector<std::string> styleFiles();
 std::vector<std::uint32_t> glslangModule(const std::string& path);
 
 }  // namespace blc::test
