@@ -192,6 +192,7 @@ std::string glslToken(const std::string& spelling) {
 }
 
 const rules::Rule kNoOperandVaries{"none: no operand varies", true, 0, nullptr};
+const rules::Rule kByCellLaw{"none: its integer cell's law where it is read", false, 0, nullptr};
 
 class Transform : public rules::Values {
 public:
@@ -298,10 +299,12 @@ public:
     // law from the cell's under blc, where its rule gave one.
     void fromCell(Emitter& e, const ir::Instruction& inst) {
         const auto m = moments_.find(inst.result);
-        if (m == moments_.end() || !m->second.varying() || setFor(inst).kind != RuleSet::Kind::Blc)
+        const Id cell = cells_.cellOf.at(inst.result);
+        const bool alone = lawAloneCells_.count(cell) != 0;
+        if (m == moments_.end() || (!m->second.varying() && !alone) ||
+            setFor(inst).kind != RuleSet::Kind::Blc)
             return;
-        m->second =
-            cellLaws_->moments(e, *this, inst.result, cells_.cellOf.at(inst.result), m->second);
+        m->second = cellLaws_->moments(e, *this, inst.result, cell, m->second, alone);
         if (choices_ != nullptr && !choices_->empty())
             choices_->back().rule += ", then the law of its integer cell";
     }
@@ -468,6 +471,16 @@ private:
         if (result && std::none_of(operands.begin(), operands.end(),
                                    [&](const Moments& m) { return m.var == result->var; }))
             result->var = rules::heldToFloats(e, result->var);
+        if (!result && set.kind == RuleSet::Kind::Blc && cells_.cellOf.count(inst.result) != 0) {
+            // A value of one integer cell needs no rule of its own (a bit operation of a cell
+            // hash): where it is read, its cell's law gives it alone (fromCell).
+            lawAloneCells_.insert(cells_.cellOf.at(inst.result));
+            asOriginalOperands(e, inst, &remapped);
+            e.keep(remapped);
+            moments_[inst.result] = {inst.result, 0};
+            record(e, inst, &kByCellLaw, set);
+            return;
+        }
         record(e, inst, result ? rule : nullptr, set);
         if (!result) {
             report(inst, rule == nullptr ? "" : context.why, set);
@@ -611,6 +624,7 @@ private:
     std::unordered_set<Id> integral_;
     analysis::IntegerCells cells_;
     rules::CellEnumeration* cellLaws_ = nullptr;  // run()'s, while it runs
+    std::set<Id> lawAloneCells_;  // cells with a value that has no rule: their law alone
     Id results_ = 0;
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;

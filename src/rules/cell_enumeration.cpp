@@ -73,7 +73,7 @@ Id CellEnumeration::at(Emitter& e, const Values& values, Id value, Id cell, std:
 }
 
 Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id cell,
-                                 const Moments& gaussian) {
+                                 const Moments& gaussian, bool alone) {
     const Law& l = law(e, values, cell);
     const Id type = values.definition(value)->type;
     const Id floats = e.typeOf(gaussian.mean);  // integers and bools are carried as floats
@@ -99,9 +99,13 @@ Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id 
     const Id zero = e.constant(floats, 0.0F);
     Id shift = zero;
     Id second = zero;
+    // Past three integers (s > 1) the probabilities sum to s: renormalised, for the law alone.
+    Id total = 0;
+    if (alone)
+        for (const Id w : l.weights) total = e.add(total, w);
     for (std::size_t j = 0; j < l.points.size(); ++j) {
         if (j == middle) continue;
-        const Id w = l.weights[j];
+        const Id w = alone ? e.op(Op::OpFDiv, e.floatType(), {l.weights[j], total}) : l.weights[j];
         const Id possible = perComponent(e.op(Op::OpFOrdGreaterThan, e.asBool(e.floatType()),
                                               {w, e.constant(e.floatType(), 0.0F)}));
         auto weighted = [&](Id y) {
@@ -114,6 +118,7 @@ Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id 
     }
     const Id mean = e.add(centre, shift);
     const Id var = e.ext(GLSLstd450FMax, floats, {zero, e.sub(second, e.square(shift))});
+    if (alone) return {mean, var, {}};
     const Id condition = perComponent(l.onThreeIntegers);
     return {e.op(Op::OpSelect, floats, {condition, mean, gaussian.mean}),
             e.op(Op::OpSelect, floats, {condition, var, e.materialize(gaussian.var, floats)}),

@@ -20,9 +20,11 @@ public:
     explicit CellEnumeration(const std::unordered_map<ir::Id, ir::Id>& cellOf) : cellOf_(cellOf) {}
 
     // The moments of `value` (of cell `cell`) from the cell's law, where the law lies on three
-    // integers per component, and `gaussian` (its rule's) where it spreads wider. No linear part.
+    // integers per component, and `gaussian` (its rule's) where it spreads wider; from the law
+    // alone if `alone` (some value of the cell has no rule), its probabilities renormalised
+    // where it spreads wider. No linear part.
     Moments moments(Emitter& e, const Values& values, ir::Id value, ir::Id cell,
-                    const Moments& gaussian);
+                    const Moments& gaussian, bool alone);
 
 private:
     struct Law {

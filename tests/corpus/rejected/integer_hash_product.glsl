@@ -1,8 +1,7 @@
 #version 450
-// a hash multiplier on cell indices: the product passes 2^24, which floats hold exactly
+// a hash multiplier on the sum of two cells: the product passes 2^24, which floats hold exactly
 float shade(vec2 p)
 {
-    ivec2 c = ivec2(floor(p / 4.0));
-    int h = c.x * 1597334 + c.y;
+    int h = (int(floor(p.x / 4.0)) + int(floor(p.y / 4.0))) * 1597334;
     return float(h % 7) / 7.0;
 }
