@@ -1,7 +1,5 @@
 #include "analysis/integer_cells.hpp"
 
-#include "ir/glsl_std_450_names.hpp"
-
 #include <spirv/unified1/GLSL.std.450.h>
 
 namespace blc::analysis {

@@ -2,6 +2,8 @@
 
 #include <spirv/unified1/GLSL.std.450.h>
 
+#include <array>
+
 namespace blc::rules {
 
 using ir::Id;
@@ -67,16 +69,33 @@ Id CellEnumeration::at(Emitter& e, const Values& values, Id value, Id cell, std:
                                                           : values.moments(w.value).mean;
     }
     copy.result = e.builder().freshId();
+    decorateLike(e, copy.result, value);
     e.keep(copy);
     copies_[{value, point}] = copy.result;
     return copy.result;
+}
+
+void CellEnumeration::decorateLike(Emitter& e, Id copy, Id original) {
+    std::vector<ir::Instruction>& annotations = e.module().section(ir::Section::Annotation);
+    if (!decorationsRead_) {
+        for (const ir::Instruction& a : annotations)
+            if (a.opcode == Op::OpDecorate) decorations_.emplace(a.operandWord(0), a);
+        decorationsRead_ = true;
+    }
+    const auto [first, last] = decorations_.equal_range(original);
+    for (auto d = first; d != last; ++d) {
+        ir::Instruction decoration = d->second;
+        decoration.operands[0].value = copy;
+        annotations.push_back(std::move(decoration));
+    }
 }
 
 Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id cell,
                                  const Moments& gaussian, bool alone) {
     const Law& l = law(e, values, cell);
     const Id type = values.definition(value)->type;
-    const Id floats = e.typeOf(gaussian.mean);  // integers and bools are carried as floats
+    // Integers and bools are carried as floats (a value without a rule still has its own type).
+    const Id floats = e.floatVector(e.components(type));
     const bool vector = e.components(floats) > 1;
     auto asFloats = [&](Id x) {
         if (e.isBoolType(type))

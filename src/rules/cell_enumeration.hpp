@@ -35,7 +35,12 @@ private:
     const Law& law(Emitter& e, const Values& values, ir::Id cell);
     ir::Id at(Emitter& e, const Values& values, ir::Id value, ir::Id cell, std::size_t point);
 
+    // The decorations of the original values (NoContraction under --exact), for their copies.
+    void decorateLike(Emitter& e, ir::Id copy, ir::Id original);
+
     const std::unordered_map<ir::Id, ir::Id>& cellOf_;
+    std::multimap<ir::Id, ir::Instruction> decorations_;  // by target, read on first use
+    bool decorationsRead_ = false;
     std::map<ir::Id, Law> laws_;
     std::map<std::pair<ir::Id, std::size_t>, ir::Id> copies_;  // (value, point) -> its copy
 };

@@ -32,6 +32,7 @@ public:
     Emitter(ir::Module& module, RuntimeLinker& runtime);
 
     ir::Builder& builder() { return builder_; }
+    ir::Module& module() { return module_; }
     std::vector<ir::Instruction>& body() { return body_; }
     std::vector<ir::Instruction>& variables() { return variables_; }
     // The body's instructions as they will be once the runtime's calls are inlined.

@@ -119,8 +119,12 @@ TEST_CASE("a hash of an integer cell takes the cell's law", "[lavapipe]") {
     // sums). A mass q beyond them (at k - 2, say) is moved onto them by matching the moments:
     // k - 1 gains 3q, k loses 3q, k + 1 gains q, so E[h] moves by at most 4q (h in [0, 1]).
     // Gaussian rules gave h a uniform law (mean 1/2, variance 1/12) up to 8 sigma inside the
-    // cell.
-    const std::string hash = "return fract(sin(floor(p.x) * 12.9898) * 43758.5453);";
+    // cell. The same for an integer hash by bit operations, which have no rule of their own.
+    const std::string hash =
+        GENERATE(std::string("return fract(sin(floor(p.x) * 12.9898) * 43758.5453);"),
+                 std::string("int c = int(floor(p.x)); int h = (c * 7919) ^ (c >> 2); "
+                             "return float(h & 255) / 255.0;"));
+    INFO(hash);
     std::vector<std::array<double, 3>> points;
     for (const double m : {0.5, 0.9, 1.02, 3.3, -2.7, 7.95})
         for (const double v : {1e-6, 0.004, 0.0225, 0.0625}) points.push_back({m, 0.0, v});
