@@ -48,7 +48,8 @@ target_compile_definitions(blc_numeric_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_S
 catch_discover_tests(blc_numeric_tests TEST_SPEC "~[large]" PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")
 # The corpus's two largest variants take LLVM's optimizer in lavapipe minutes (four for one of
 # them); their zero-variance tests compare the original with the variant compiled alike, so they
-# run without it (GALLIVM_PERF=nopt: 40 s instead of 245).
+# run without it (GALLIVM_PERF=nopt: 40 s instead of 245), as does the styles corpus's (a third of
+# the time).
 catch_discover_tests(blc_numeric_tests TEST_SPEC "[large]"
                      PROPERTIES ENVIRONMENT "BLC_VALIDATION=1"
                                 ENVIRONMENT_MODIFICATION "GALLIVM_PERF=set:nopt" COST 50)

@@ -238,8 +238,9 @@ TEST_CASE("zero variance gives the original shader: 14_loop_64_iterations", "[la
     checkLargeProgram("14_loop_64_iterations.glsl");
 }
 // The styles corpus under blc, its large variants left out (two are over the limit: the
-// domain-warped fbm and the repeated boxes).
-TEST_CASE("zero variance gives the original shader: the styles corpus", "[lavapipe]") {
+// domain-warped fbm and the repeated boxes); without LLVM's optimizer, as the large programs
+// (tests/CMakeLists.txt).
+TEST_CASE("zero variance gives the original shader: the styles corpus", "[lavapipe][large]") {
     for (const std::string& file : test::styleFiles()) {
         const CompileResult variant = test::compileOrFail(file, exactVariant("blc"));
         if (variant.spirv.size() <= kLargeKernelWords) checkZeroVarianceOf(file, variant);

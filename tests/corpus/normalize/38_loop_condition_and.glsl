@@ -5,7 +5,7 @@ float shade(vec2 p)
 {
     float t = 0.0;
     float d = 1.0;
-    for (int i = 0; i < 8 && d > 0.01; ++i) {
+    for (int i = 0; i < 4 && d > 0.01; ++i) {
         d = length(fract(vec2(p.x * 0.1 + t, p.y * 0.1)) - 0.5) - 0.2;
         t += max(d, 0.05);
     }
