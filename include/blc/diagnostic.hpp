@@ -25,8 +25,9 @@ struct Diagnostic {
     unsigned column = 0;  // 0: unknown
     std::string message;
     std::string sourceLine;  // the text of `line`, where the compiler has it (for excerpt())
-    // The construct as the source writes it ("int(", "^"): where the stage that reports it knows
-    // no column, the column is where this first stands on the line.
+    // The construct as the source writes it ("int(", "^"), or spellings separated by '|'
+    // ("for|while|do"): where the stage that reports it knows no column, the column is where the
+    // first of them that the line holds first stands on it.
     std::string token;
 };
 

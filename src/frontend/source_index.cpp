@@ -45,6 +45,10 @@ const std::string* SourceIndex::text(const std::string& file, unsigned line) con
 
 unsigned SourceIndex::column(const std::string& file, unsigned line,
                              const std::string& token) const {
+    if (const std::size_t bar = token.find('|'); bar != std::string::npos && bar > 0) {
+        const unsigned first = column(file, line, token.substr(0, bar));
+        return first != 0 ? first : column(file, line, token.substr(bar + 1));
+    }
     const std::string* t = text(file, line);
     if (t == nullptr || token.empty()) return 0;
     auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };

@@ -21,7 +21,8 @@ public:
     void addInclude(const std::string& file, const std::string& includer, unsigned line,
                     const std::string& header);
 
-    // The column (from 1) where `token` first stands on the line as a whole word, 0 if nowhere.
+    // The column (from 1) where `token` first stands on the line as a whole word, 0 if nowhere;
+    // of alternatives "a|b", the first that the line holds.
     unsigned column(const std::string& file, unsigned line, const std::string& token) const;
     // Completes a diagnostic at a known line: its text, and its column from its token.
     void locate(Diagnostic& d) const;

@@ -29,6 +29,8 @@ TEST_CASE("a diagnostic is completed with its line's text and its token's column
     // A token is found as a whole word only: "loat" is not in "float".
     CHECK(sources.column("a.glsl", 1, "loat") == 0);
     CHECK(sources.column("a.glsl", 1, "x") == 15);
+    // Of alternatives, the first that the line holds (a lone '|' is the operator itself).
+    CHECK(sources.column("a.glsl", 2, "for|while|return") == 2);
     // A line the file does not have: no text, no caret.
     Diagnostic past{Severity::Error, "a.glsl", 99, 0, "no rule"};
     sources.locate(past);

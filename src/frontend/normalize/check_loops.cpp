@@ -16,6 +16,9 @@
 namespace blc::frontend {
 namespace {
 
+// A loop's keyword, for the column of its reports: SPIR-V does not say which it was.
+const char* const kLoopKeywords = "for|while|do";
+
 std::size_t exitEdges(const Cfg& cfg, const std::set<std::size_t>& loop) {
     std::size_t exits = 0;
     for (std::size_t b : loop) {
@@ -52,7 +55,7 @@ public:
                 reportAt(module, loopLocation(cfg, header),
                          "this loop never ends: nothing leaves it (its condition is always true "
                          "and no 'break' or 'return' is reached); give it a bound",
-                         context);
+                         context, kLoopKeywords);
                 status = Status::Unsupported;
             }
         }
@@ -115,7 +118,7 @@ public:
                      std::to_string(limit) +
                      " (its trip count times its body); use fewer iterations or raise the "
                      "limit with --max-unrolled N",
-                 context);
+                 context, kLoopKeywords);
         return Status::Unsupported;
     }
 };
@@ -134,7 +137,7 @@ public:
                      "give it constant bounds (e.g. for (int i = 0; i < 8; ++i)), test the "
                      "counter against a constant in its condition, alone or in an '&&' ('break' "
                      "out for anything else), and do not change the counter in the body",
-                     context);
+                     context, kLoopKeywords);
             status = Status::Unsupported;
         }
         if (status != Status::Ok) return status;
@@ -148,7 +151,7 @@ public:
                          "unrolling the loops gives " + std::to_string(size) +
                              " instructions, more than the limit of " + limit +
                              "; use fewer iterations or raise the limit with --max-unrolled N",
-                         context);
+                         context, kLoopKeywords);
                 return Status::Unsupported;
             }
             // No loop: the shader's own code, at its first line.
