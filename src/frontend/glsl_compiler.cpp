@@ -55,17 +55,6 @@ void onLargeStack(const std::function<void()>& work) {
         work();
 }
 
-// The line of `file` that includes `header` (glslang does not say which), 0 if none is found.
-unsigned includeLine(const std::string& file, const std::string& header) {
-    std::ifstream in(file, std::ios::binary);
-    static const std::regex directive(R"(^\s*#\s*include\s*["<]([^">]*)[">])");
-    std::string text;
-    std::smatch m;
-    for (unsigned line = 1; std::getline(in, text); ++line)
-        if (std::regex_search(text, m, directive) && m[1].str() == header) return line;
-    return 0;
-}
-
 // Resolves #include "x" next to the including file, then in the -I directories, and
 // #include <x> in the -I directories only; records every file it reads, and where it was
 // included.
@@ -111,7 +100,7 @@ private:
         dependencies_->push_back(name);
         const std::string site = from(includer).string();
         sources_->addFile(*content, name);
-        sources_->addInclude(name, site, includeLine(site, header), header);
+        sources_->addInclude(name, site, header);
         return new IncludeResult(name, content->data(), content->size(), content);
     }
 

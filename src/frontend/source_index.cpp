@@ -10,9 +10,9 @@ void SourceIndex::addFile(const std::string& text, const std::string& file) {
     if (files_.insert(file).second) texts_.emplace_back(text, file);
 }
 
-void SourceIndex::addInclude(const std::string& file, const std::string& includer, unsigned line,
+void SourceIndex::addInclude(const std::string& file, const std::string& includer,
                              const std::string& header) {
-    includes_.emplace(file, Include{includer, line, header});
+    includes_.emplace(file, Include{includer, header});
 }
 
 // Indexed on the first question, so a compile without a diagnostic pays nothing.
@@ -41,6 +41,16 @@ const std::string* SourceIndex::text(const std::string& file, unsigned line) con
     index();
     const auto found = lines_.find({file, line});
     return found == lines_.end() ? nullptr : &found->second;
+}
+
+unsigned SourceIndex::includeLine(const std::string& file, const std::string& header) const {
+    static const std::regex directive(R"(^\s*#\s*include\s*["<]([^">]*)[">])");
+    index();
+    std::smatch m;
+    for (auto l = lines_.lower_bound({file, 0}); l != lines_.end() && l->first.first == file; ++l)
+        if (std::regex_search(l->second, m, directive) && m[1].str() == header)
+            return l->first.second;
+    return 0;
 }
 
 unsigned SourceIndex::column(const std::string& file, unsigned line,
@@ -74,7 +84,8 @@ std::vector<Diagnostic> SourceIndex::includeChain(const std::string& file) const
     for (unsigned depth = 0; depth < 64; ++depth) {
         const auto site = includes_.find(at);
         if (site == includes_.end()) break;
-        Diagnostic note{Severity::Note, site->second.includer, site->second.line, 0,
+        Diagnostic note{Severity::Note, site->second.includer,
+                        includeLine(site->second.includer, site->second.header), 0,
                         "'" + site->second.header + "' is included here"};
         note.token = site->second.header;
         locate(note);

@@ -17,8 +17,9 @@ public:
     // The text of `file`, numbered from 1 and as its own #line directives renumber it (the
     // user's file; each file it includes). A file added twice keeps its first text.
     void addFile(const std::string& text, const std::string& file);
-    // `file` was included by `includer` at `line` (0: not found), written as `header`.
-    void addInclude(const std::string& file, const std::string& includer, unsigned line,
+    // `file` was included by `includer`, written as `header` (glslang does not say at which
+    // line: includeChain finds the directive in the includer's text).
+    void addInclude(const std::string& file, const std::string& includer,
                     const std::string& header);
 
     // The column (from 1) where `token` first stands on the line as a whole word, 0 if nowhere;
@@ -36,10 +37,11 @@ public:
 private:
     struct Include {
         std::string includer;
-        unsigned line = 0;
         std::string header;
     };
     const std::string* text(const std::string& file, unsigned line) const;
+    // The line of `file` whose #include names `header`, 0 if none.
+    unsigned includeLine(const std::string& file, const std::string& header) const;
     void index() const;
 
     std::vector<std::pair<std::string, std::string>> texts_;  // (text, its file's name)

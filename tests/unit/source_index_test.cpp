@@ -43,8 +43,8 @@ TEST_CASE("an error in an included file is followed by the chain of includes", "
     sources.addFile("#include \"mid.glsl\"\nfloat shade(vec2 p) { return f(p.x); }\n", "main.glsl");
     sources.addFile("\n#include \"leaf.glsl\"\n", "mid.glsl");
     sources.addFile("float f(float x) { return x; }\n", "leaf.glsl");
-    sources.addInclude("mid.glsl", "main.glsl", 1, "mid.glsl");
-    sources.addInclude("leaf.glsl", "mid.glsl", 2, "leaf.glsl");
+    sources.addInclude("mid.glsl", "main.glsl", "mid.glsl");
+    sources.addInclude("leaf.glsl", "mid.glsl", "leaf.glsl");
     std::vector<Diagnostic> seen;
     const auto sink = sources.locating([&](const Diagnostic& d) { seen.push_back(d); });
     sink({Severity::Error, "leaf.glsl", 1, 0, "bad"});
