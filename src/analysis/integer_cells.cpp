@@ -65,8 +65,10 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
                           const std::unordered_set<Id>& varying,
                           const std::unordered_set<Id>& integral) {
     IntegerCells cells;
+    std::unordered_map<Id, const ir::Instruction*> definitions;
     for (const ir::Block& block : function.blocks)
         for (const ir::Instruction& inst : block.body) {
+            definitions[inst.result] = &inst;
             if (inst.result == 0 || varying.count(inst.result) == 0) continue;
             if (isCell(module, inst, integral)) {
                 cells.cellOf[inst.result] = inst.result;
@@ -86,9 +88,6 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
             });
             if (one && cell != 0) cells.cellOf[inst.result] = cell;
         }
-    std::unordered_map<Id, const ir::Instruction*> definitions;
-    for (const ir::Block& block : function.blocks)
-        for (const ir::Instruction& inst : block.body) definitions[inst.result] = &inst;
     for (const ir::Block& block : function.blocks)
         for (const ir::Instruction& inst : block.body) {
             const auto own = cells.cellOf.find(inst.result);

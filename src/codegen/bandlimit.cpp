@@ -234,8 +234,6 @@ public:
         ranges_ = analysis::valueRanges(module_, *main);
         integral_ = analysis::integerValues(module_, *main);
         cells_ = analysis::integerCells(module_, *main, varying, integral_);
-        rules::CellEnumeration cellLaws(cells_.cellOf);
-        cellLaws_ = &cellLaws;
 
         ir::Block& block = main->blocks[0];
         for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
@@ -304,7 +302,7 @@ public:
         if (m == moments_.end() || (!m->second.varying() && !alone) ||
             setFor(inst).kind != RuleSet::Kind::Blc)
             return;
-        m->second = cellLaws_->moments(e, *this, inst.result, cell, m->second, alone);
+        m->second = cellLaws_.moments(e, *this, inst.result, cell, m->second, alone);
         if (choices_ != nullptr && !choices_->empty())
             choices_->back().rule += ", then the law of its integer cell";
     }
@@ -471,22 +469,19 @@ private:
         if (result && std::none_of(operands.begin(), operands.end(),
                                    [&](const Moments& m) { return m.var == result->var; }))
             result->var = rules::heldToFloats(e, result->var);
-        if (!result && set.kind == RuleSet::Kind::Blc && cells_.cellOf.count(inst.result) != 0) {
-            // A value of one integer cell needs no rule of its own (a bit operation of a cell
-            // hash): where it is read, its cell's law gives it alone (fromCell).
-            lawAloneCells_.insert(cells_.cellOf.at(inst.result));
-            asOriginalOperands(e, inst, &remapped);
-            e.keep(remapped);
-            moments_[inst.result] = {inst.result, 0};
-            record(e, inst, &kByCellLaw, set);
-            return;
-        }
-        record(e, inst, result ? rule : nullptr, set);
+        // A value of one integer cell needs no rule of its own (a bit operation of a cell hash):
+        // where it is read, its cell's law gives it alone (fromCell).
+        const bool byCell =
+            !result && set.kind == RuleSet::Kind::Blc && cells_.cellOf.count(inst.result) != 0;
+        record(e, inst, result ? rule : byCell ? &kByCellLaw : nullptr, set);
         if (!result) {
-            report(inst, rule == nullptr ? "" : context.why, set);
+            if (byCell)
+                lawAloneCells_.insert(cells_.cellOf.at(inst.result));
+            else
+                report(inst, rule == nullptr ? "" : context.why, set);
             asOriginalOperands(e, inst, &remapped);
             e.keep(remapped);
-            const bool spread = fallbackToMean_ && !e.isIntType(inst.type);
+            const bool spread = !byCell && fallbackToMean_ && !e.isIntType(inst.type);
             result = Moments{inst.result,
                              spread ? rules::meanDeviationVariance(e, inst.type, operands) : 0};
         }
@@ -623,7 +618,7 @@ private:
     std::unordered_map<Id, analysis::Range> ranges_;
     std::unordered_set<Id> integral_;
     analysis::IntegerCells cells_;
-    rules::CellEnumeration* cellLaws_ = nullptr;  // run()'s, while it runs
+    rules::CellEnumeration cellLaws_{cells_.cellOf};
     std::set<Id> lawAloneCells_;  // cells with a value that has no rule: their law alone
     Id results_ = 0;
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance

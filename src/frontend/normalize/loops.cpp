@@ -1,5 +1,7 @@
 #include "frontend/normalize/loops.hpp"
 
+#include <algorithm>
+
 namespace blc::frontend {
 namespace {
 
@@ -71,19 +73,21 @@ std::optional<std::pair<ir::Id, ir::Id>> conjunctionOperands(const Cfg& cfg, con
     if (def == nullptr) return std::nullopt;
     if (def->opcode == Op::OpLogicalAnd) return std::pair{def->operandWord(0), def->operandWord(1)};
     if (def->opcode != Op::OpPhi || def->operands.size() != 4) return std::nullopt;
-    const ir::Block* phiBlock = nullptr;
-    for (const ir::Block* b : cfg.blocks)
-        for (const ir::Instruction& inst : b->body)
-            if (&inst == def) phiBlock = b;
-    for (std::size_t i = 0; i < 4 && phiBlock != nullptr; i += 2) {
+    // The phi's block is the one P branches to when a fails.
+    auto holdsPhi = [&](ir::Id label) {
+        const auto block = cfg.index.find(label);
+        return block != cfg.index.end() &&
+               std::ranges::any_of(cfg.blocks[block->second]->body,
+                                   [&](const ir::Instruction& inst) { return &inst == def; });
+    };
+    for (std::size_t i = 0; i < 4; i += 2) {
         const auto from = cfg.index.find(def->operandWord(i + 1));
         if (from == cfg.index.end()) continue;
         const ir::Instruction& branch = cfg.blocks[from->second]->terminator();
         const std::size_t other = 2 - i;
         if (branch.opcode == Op::OpBranchConditional &&
             branch.operandWord(0) == def->operandWord(i) &&
-            branch.operandWord(1) == def->operandWord(other + 1) &&
-            branch.operandWord(2) == phiBlock->id())
+            branch.operandWord(1) == def->operandWord(other + 1) && holdsPhi(branch.operandWord(2)))
             return std::pair{def->operandWord(i), def->operandWord(other)};
     }
     return std::nullopt;
