@@ -633,6 +633,34 @@ vec4 blc_truncated_central_moments(float m, float v, float a, float b) {
     return vec4(partial.y / partial.x, partial.z / partial.x, v * s * i3, v * v * i4);
 }
 
+// A two-point Gauss rule for X ~ N(m, v) on one piece [lo, hi) of a cell's edges (docs/rules.md,
+// "Values of a cell and its fraction"): vec4(P(lo <= X < hi), x0, x1, w0), where
+// w0 f(x0) + (1 - w0) f(x1) is E[f(X) | lo <= X < hi], exactly for a polynomial of degree 3. The
+// nodes are the roots of the second orthogonal polynomial of the truncated law: its mean plus
+// h -+ sqrt(h^2 + c), with c its variance and h = t / 2c (t its third central moment), in
+// standard deviations. At v = 0, X is m (the piece that holds it has mass 1).
+vec4 blc_piece_nodes(float m, float v, float lo, float hi) {
+    if (v == 0.0) return vec4((lo <= m && m < hi) ? 1.0 : 0.0, m, m, 1.0);
+    float s = sqrt(v);
+    float alpha = clamp((lo - m) / s, -40.0, 40.0);
+    float beta = clamp((hi - m) / s, -40.0, 40.0);
+    float mass = blc_normal_mass(alpha, beta);
+    float nearest = clamp(m, lo, hi);
+    if (mass < 1e-30) return vec4(0.0, nearest, nearest, 1.0);
+    float pa = blc_normal_pdf(alpha) / mass;
+    float pb = blc_normal_pdf(beta) / mass;
+    float i1 = pa - pb;  // E[Z^k | alpha <= Z < beta] for k = 1, 2, 3
+    float i2 = 1.0 + alpha * pa - beta * pb;
+    float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
+    float c = i2 - i1 * i1;
+    if (!(c > 1e-12)) return vec4(mass, clamp(m + s * i1, lo, hi), nearest, 1.0);
+    float h = (i3 - 3.0 * i1 * i2 + 2.0 * i1 * i1 * i1) / (2.0 * c);
+    float r = sqrt(h * h + c);
+    float x0 = clamp(m + s * (i1 + h - r), lo, hi);
+    float x1 = clamp(m + s * (i1 + h + r), lo, hi);
+    return vec4(mass, x0, x1, clamp((h + r) / (2.0 * r), 0.0, 1.0));
+}
+
 // log(Phi(beta) - Phi(alpha)), also deep in a tail where the mass itself underflows: there
 // log Q(z) = log phi(z) - log z + log(1 - 1/z^2 + 3/z^4) (Mills' ratio, z > 5).
 float blc_log_upper_tail(float z) {

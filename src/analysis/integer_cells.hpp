@@ -19,6 +19,21 @@ struct IntegerCells {
     // written out): where the band-limited code takes their law from the cell's. Cells
     // themselves are not among them (their rules are exact).
     std::unordered_set<ir::Id> frontier;
+
+    // Values computed from a varying x and its cells together (a mix of the hashes of a cell's
+    // corners by fract(x)): each is a smooth function of x on every piece between two edges of
+    // the cells, and the band-limited code integrates it piece by piece (docs/rules.md, "Values
+    // of a cell and its fraction").
+    struct Piecewise {
+        ir::Id source = 0;        // x
+        bool onCell = false;      // depends on a cell of x
+        bool onFraction = false;  // depends on x other than through a cell (fract(x), x - floor(x))
+    };
+    std::unordered_map<ir::Id, Piecewise> pieceOf;  // x's cells, fractions and what follows
+    std::unordered_map<ir::Id, float> edgeOffset;   // x -> where its cells' edges lie: k + offset
+    // The values on both a cell and the fraction of x read by code not on x alone (or written
+    // out): where they take their law from the pieces.
+    std::unordered_set<ir::Id> pieceFrontier;
 };
 
 // The cells of `function` among its `varying` values: floor, ceil, round and roundEven of a

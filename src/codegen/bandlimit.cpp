@@ -290,7 +290,22 @@ public:
         } else {
             apply(e, inst);
             if (cells_.frontier.count(inst.result) != 0) fromCell(e, inst);
+            if (cells_.pieceFrontier.count(inst.result) != 0) fromPieces(e, inst);
         }
+    }
+
+    // A value of a cell and the fraction of x, read by code that depends on more (value noise):
+    // its law from x's pieces under blc, where its rule gave one.
+    void fromPieces(Emitter& e, const ir::Instruction& inst) {
+        const auto m = moments_.find(inst.result);
+        const Id source = cells_.pieceOf.at(inst.result).source;
+        const bool alone = lawAloneSources_.count(source) != 0;
+        if (m == moments_.end() || (!m->second.varying() && !alone) ||
+            setFor(inst).kind != RuleSet::Kind::Blc)
+            return;
+        m->second = cellLaws_.pieceMoments(e, *this, inst.result, source, m->second, alone);
+        if (choices_ != nullptr && !choices_->empty())
+            choices_->back().rule += ", then integrated over the pieces of its cells";
     }
 
     // A value of one integer cell, read by code that depends on more (a hash of the cell): its
@@ -471,11 +486,16 @@ private:
             result->var = rules::heldToFloats(e, result->var);
         // A value of one integer cell needs no rule of its own (a bit operation of a cell hash):
         // where it is read, its cell's law gives it alone (fromCell).
-        const bool byCell =
-            !result && set.kind == RuleSet::Kind::Blc && cells_.cellOf.count(inst.result) != 0;
+        const auto piece = cells_.pieceOf.find(inst.result);
+        const bool onPieces =
+            piece != cells_.pieceOf.end() && piece->second.onCell && piece->second.onFraction;
+        const bool byCell = !result && set.kind == RuleSet::Kind::Blc &&
+                            (cells_.cellOf.count(inst.result) != 0 || onPieces);
         record(e, inst, result ? rule : byCell ? &kByCellLaw : nullptr, set);
         if (!result) {
-            if (byCell)
+            if (byCell && onPieces)
+                lawAloneSources_.insert(piece->second.source);
+            else if (byCell)
                 lawAloneCells_.insert(cells_.cellOf.at(inst.result));
             else
                 report(inst, rule == nullptr ? "" : context.why, set);
@@ -618,8 +638,9 @@ private:
     std::unordered_map<Id, analysis::Range> ranges_;
     std::unordered_set<Id> integral_;
     analysis::IntegerCells cells_;
-    rules::CellEnumeration cellLaws_{cells_.cellOf};
-    std::set<Id> lawAloneCells_;  // cells with a value that has no rule: their law alone
+    rules::CellEnumeration cellLaws_{cells_};
+    std::set<Id> lawAloneCells_;    // cells with a value that has no rule: their law alone
+    std::set<Id> lawAloneSources_;  // the same for the pieces of a cell and its fraction
     Id results_ = 0;
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;

@@ -55,24 +55,107 @@ const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& value
     return laws_.emplace(cell, std::move(law)).first->second;
 }
 
+Id CellEnumeration::copy(Emitter& e, const Values& values, Id value,
+                         const std::function<Id(Id)>& operandAt) {
+    ir::Instruction copy = *values.definition(value);
+    for (ir::Word& w : copy.operands)
+        if (w.isId) w.value = operandAt(w.value);
+    copy.result = e.builder().freshId();
+    decorateLike(e, copy.result, value);
+    e.keep(copy);
+    return copy.result;
+}
+
 // A copy of `value`'s original instruction at the law's point `point`, its operands of the same
 // cell copied likewise.
 Id CellEnumeration::at(Emitter& e, const Values& values, Id value, Id cell, std::size_t point) {
     if (value == cell) return law(e, values, cell).points[point];
     if (const auto copied = copies_.find({value, point}); copied != copies_.end())
         return copied->second;
-    ir::Instruction copy = *values.definition(value);
-    for (ir::Word& w : copy.operands) {
-        if (!w.isId) continue;
-        const auto c = cellOf_.find(w.value);
-        w.value = c != cellOf_.end() && c->second == cell ? at(e, values, w.value, cell, point)
-                                                          : values.moments(w.value).mean;
+    const Id result = copy(e, values, value, [&](Id operand) {
+        const auto c = cells_.cellOf.find(operand);
+        return c != cells_.cellOf.end() && c->second == cell ? at(e, values, operand, cell, point)
+                                                             : values.moments(operand).mean;
+    });
+    copies_[{value, point}] = result;
+    return result;
+}
+
+const CellEnumeration::Pieces& CellEnumeration::pieces(Emitter& e, const Values& values,
+                                                       Id source) {
+    if (const auto known = pieces_.find(source); known != pieces_.end()) return known->second;
+    const Moments m = values.moments(source);
+    const Id type = e.typeOf(m.mean);
+    const unsigned n = e.components(type);
+    const Id scalar = e.floatType();
+    const Id offset = e.constant(scalar, cells_.edgeOffset.at(source));
+    const Id one = e.constant(scalar, 1.0F);
+    // Per component: the pieces [b - 1, b), [b, b + 1) and [b + 1, b + 2) around the edge b
+    // below the mean, two nodes each; their weights divided by the three pieces' mass.
+    std::vector<std::array<Id, 6>> nodes(n);
+    std::vector<std::array<Id, 6>> weights(n);
+    Pieces p;
+    for (unsigned c = 0; c < n; ++c) {
+        const Id mean = n == 1 ? m.mean : e.extract(m.mean, c);
+        const Id var =
+            e.materialize(n == 1 ? m.var : (m.var == 0 ? 0 : e.extract(m.var, c)), scalar);
+        const Id edge = e.add(e.ext(GLSLstd450Floor, scalar, {e.sub(mean, offset)}), offset);
+        Id total = 0;
+        for (unsigned piece = 0; piece < 3; ++piece) {
+            const Id lo = e.add(edge, e.constant(scalar, static_cast<float>(piece) - 1.0F));
+            const Id rule =
+                e.call("blc_piece_nodes", e.floatVector(4), {mean, var, lo, e.add(lo, one)});
+            const Id mass = e.extract(rule, 0);
+            const Id w0 = e.extract(rule, 3);
+            nodes[c][2 * piece] = e.extract(rule, 1);
+            nodes[c][2 * piece + 1] = e.extract(rule, 2);
+            weights[c][2 * piece] = e.mul(mass, w0);
+            weights[c][2 * piece + 1] = e.mul(mass, e.sub(one, w0));
+            total = e.add(total, mass);
+        }
+        // No mass in float (an infinite variance): every weight 0, the value at the mean.
+        total = e.ext(GLSLstd450FMax, scalar, {total, e.constant(scalar, 1e-30F)});
+        for (Id& w : weights[c]) w = e.op(Op::OpFDiv, scalar, {w, total});
+        const Id narrow =
+            e.op(Op::OpFOrdLessThanEqual, e.asBool(scalar), {var, e.constant(scalar, 0.25F)});
+        p.narrow = c == 0 ? narrow : e.op(Op::OpLogicalAnd, e.asBool(scalar), {p.narrow, narrow});
     }
-    copy.result = e.builder().freshId();
-    decorateLike(e, copy.result, value);
-    e.keep(copy);
-    copies_[{value, point}] = copy.result;
-    return copy.result;
+    const std::size_t count = n == 1 ? 6 : 36;
+    for (std::size_t j = 0; j < count; ++j) {
+        std::vector<Id> parts;
+        Id weight = 0;
+        std::size_t start = 0;
+        for (unsigned c = 0, rest = static_cast<unsigned>(j), scale = 1; c < n;
+             ++c, rest /= 6, scale *= 6) {
+            parts.push_back(nodes[c][rest % 6]);
+            weight = weight == 0 ? weights[c][rest % 6] : e.mul(weight, weights[c][rest % 6]);
+            start += scale * (rest % 6 - rest % 2);
+        }
+        p.points.push_back(e.construct(type, parts));
+        p.weights.push_back(weight);
+        p.pieceStart.push_back(start);
+    }
+    p.middle = n == 1 ? 2 : 2 + 6 * 2;
+    return pieces_.emplace(source, std::move(p)).first->second;
+}
+
+// A copy of `value`'s original instruction at node `node` of its source's pieces, its operands
+// on the source copied likewise; a value of the cells alone once per piece.
+Id CellEnumeration::atNode(Emitter& e, const Values& values, Id value, Id source,
+                           std::size_t node) {
+    const Pieces& p = pieces(e, values, source);
+    if (value == source) return p.points[node];
+    if (!cells_.pieceOf.at(value).onFraction) node = p.pieceStart[node];
+    if (const auto copied = nodeCopies_.find({value, node}); copied != nodeCopies_.end())
+        return copied->second;
+    const Id result = copy(e, values, value, [&](Id operand) {
+        const auto on = cells_.pieceOf.find(operand);
+        const bool ofSource =
+            operand == source || (on != cells_.pieceOf.end() && on->second.source == source);
+        return ofSource ? atNode(e, values, operand, source, node) : values.moments(operand).mean;
+    });
+    nodeCopies_[{value, node}] = result;
+    return result;
 }
 
 void CellEnumeration::decorateLike(Emitter& e, Id copy, Id original) {
@@ -90,10 +173,9 @@ void CellEnumeration::decorateLike(Emitter& e, Id copy, Id original) {
     }
 }
 
-Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id cell,
-                                 const Moments& gaussian, bool alone) {
-    const Law& l = law(e, values, cell);
-    const Id type = values.definition(value)->type;
+Moments CellEnumeration::weighted(Emitter& e, Id type, const std::vector<Id>& weights,
+                                  std::size_t middle,
+                                  const std::function<Id(std::size_t)>& valueAt) {
     // Integers and bools are carried as floats (a value without a rule still has its own type).
     const Id floats = e.floatVector(e.components(type));
     const bool vector = e.components(floats) > 1;
@@ -106,42 +188,67 @@ Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id 
                         {x});
         return x;
     };
-    auto perComponent = [&](Id condition) {
-        return vector
-                   ? e.construct(e.asBool(floats), std::vector<Id>(e.components(floats), condition))
-                   : condition;
-    };
-    // Moments about the value at k (the middle point), so that a large value with a small
-    // spread keeps its variance; a point of probability 0 adds nothing, even an infinite value.
-    const std::size_t middle = l.points.size() / 2;
-    const Id centre = asFloats(at(e, values, value, cell, middle));
+    const Id centre = asFloats(valueAt(middle));
     const Id zero = e.constant(floats, 0.0F);
     Id shift = zero;
     Id second = zero;
-    // Past three integers (s > 1) the probabilities sum to s: renormalised, for the law alone.
-    Id total = 0;
-    if (alone)
-        for (const Id w : l.weights) total = e.add(total, w);
-    for (std::size_t j = 0; j < l.points.size(); ++j) {
+    for (std::size_t j = 0; j < weights.size(); ++j) {
         if (j == middle) continue;
-        const Id w = alone ? e.op(Op::OpFDiv, e.floatType(), {l.weights[j], total}) : l.weights[j];
-        const Id possible = perComponent(e.op(Op::OpFOrdGreaterThan, e.asBool(e.floatType()),
-                                              {w, e.constant(e.floatType(), 0.0F)}));
+        const Id w = weights[j];
+        const Id possible = e.op(Op::OpFOrdGreaterThan, e.asBool(e.floatType()),
+                                 {w, e.constant(e.floatType(), 0.0F)});
+        const Id each =
+            vector ? e.construct(e.asBool(floats), std::vector<Id>(e.components(floats), possible))
+                   : possible;
         auto weighted = [&](Id y) {
             const Id product = vector ? e.op(Op::OpVectorTimesScalar, floats, {y, w}) : e.mul(y, w);
-            return e.op(Op::OpSelect, floats, {possible, product, zero});
+            return e.op(Op::OpSelect, floats, {each, product, zero});
         };
-        const Id x = e.sub(asFloats(at(e, values, value, cell, j)), centre);
+        const Id x = e.sub(asFloats(valueAt(j)), centre);
         shift = e.add(shift, weighted(x));
         second = e.add(second, weighted(e.square(x)));
     }
-    const Id mean = e.add(centre, shift);
-    const Id var = e.ext(GLSLstd450FMax, floats, {zero, e.sub(second, e.square(shift))});
-    if (alone) return {mean, var, {}};
-    const Id condition = perComponent(l.onThreeIntegers);
-    return {e.op(Op::OpSelect, floats, {condition, mean, gaussian.mean}),
-            e.op(Op::OpSelect, floats, {condition, var, e.materialize(gaussian.var, floats)}),
+    return {e.add(centre, shift),
+            e.ext(GLSLstd450FMax, floats, {zero, e.sub(second, e.square(shift))}),
             {}};
+}
+
+namespace {
+
+// Where `narrow`, `exact`; elsewhere `gaussian`, per component.
+Moments chosen(Emitter& e, Id narrow, const Moments& exact, const Moments& gaussian) {
+    const Id floats = e.typeOf(exact.mean);
+    const unsigned n = e.components(floats);
+    const Id condition = n > 1 ? e.construct(e.asBool(floats), std::vector<Id>(n, narrow)) : narrow;
+    return {e.op(Op::OpSelect, floats, {condition, exact.mean, gaussian.mean}),
+            e.op(Op::OpSelect, floats, {condition, exact.var, e.materialize(gaussian.var, floats)}),
+            {}};
+}
+
+}  // namespace
+
+Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id cell,
+                                 const Moments& gaussian, bool alone) {
+    const Law& l = law(e, values, cell);
+    // Past three integers (s > 1) the probabilities sum to s: renormalised, for the law alone.
+    std::vector<Id> weights = l.weights;
+    if (alone) {
+        Id total = 0;
+        for (const Id w : l.weights) total = e.add(total, w);
+        for (Id& w : weights) w = e.op(Op::OpFDiv, e.floatType(), {w, total});
+    }
+    const Moments exact = weighted(e, values.definition(value)->type, weights, l.points.size() / 2,
+                                   [&](std::size_t j) { return at(e, values, value, cell, j); });
+    return alone ? exact : chosen(e, l.onThreeIntegers, exact, gaussian);
+}
+
+Moments CellEnumeration::pieceMoments(Emitter& e, const Values& values, Id value, Id source,
+                                      const Moments& gaussian, bool alone) {
+    const Pieces& p = pieces(e, values, source);
+    const Moments exact =
+        weighted(e, values.definition(value)->type, p.weights, p.middle,
+                 [&](std::size_t j) { return atNode(e, values, value, source, j); });
+    return alone ? exact : chosen(e, p.narrow, exact, gaussian);
 }
 
 }  // namespace blc::rules

@@ -5,11 +5,18 @@
 // (x within a unit of its mean), the usual case at pixel scale. Gaussian rules cannot carry a
 // hash of the cell: its tiny variance near a cell edge, times a hash's gain, became a uniform law
 // several pixels into the cell (docs/rules.md, "Functions of an integer cell").
+//
+// A value on both a cell of x and x's fraction (value noise: the cell's corner hashes mixed by
+// fract(x)) is smooth on each piece between two edges of the cells but jumps across them; it is
+// integrated piece by piece instead: a two-point Gauss rule of x's Gaussian on each of the three
+// pieces per component nearest x's mean (docs/rules.md, "Values of a cell and its fraction").
 #pragma once
 
+#include "analysis/integer_cells.hpp"
 #include "rules/emitter.hpp"
 #include "rules/rule_table.hpp"
 
+#include <functional>
 #include <map>
 #include <unordered_map>
 
@@ -17,7 +24,7 @@ namespace blc::rules {
 
 class CellEnumeration {
 public:
-    explicit CellEnumeration(const std::unordered_map<ir::Id, ir::Id>& cellOf) : cellOf_(cellOf) {}
+    explicit CellEnumeration(const analysis::IntegerCells& cells) : cells_(cells) {}
 
     // The moments of `value` (of cell `cell`) from the cell's law, where the law lies on three
     // integers per component, and `gaussian` (its rule's) where it spreads wider; from the law
@@ -25,6 +32,12 @@ public:
     // where it spreads wider. No linear part.
     Moments moments(Emitter& e, const Values& values, ir::Id value, ir::Id cell,
                     const Moments& gaussian, bool alone);
+
+    // The moments of `value`, on a cell and the fraction of `source`, from the pieces where
+    // every component of the source spreads over at most half a cell (a standard deviation),
+    // and `gaussian` where it spreads wider; from the pieces alone if `alone`. No linear part.
+    Moments pieceMoments(Emitter& e, const Values& values, ir::Id value, ir::Id source,
+                         const Moments& gaussian, bool alone);
 
 private:
     struct Law {
@@ -35,14 +48,36 @@ private:
     const Law& law(Emitter& e, const Values& values, ir::Id cell);
     ir::Id at(Emitter& e, const Values& values, ir::Id value, ir::Id cell, std::size_t point);
 
+    struct Pieces {
+        std::vector<ir::Id> points;   // the source's value at each node (float or vec2)
+        std::vector<ir::Id> weights;  // each node's probability, the pieces' total made 1
+        // Per node, the first node of its pieces, where a value of the cells alone is computed.
+        std::vector<std::size_t> pieceStart;
+        std::size_t middle = 0;  // the first node of the pieces that hold the mean
+        ir::Id narrow = 0;       // bool: every component's standard deviation is at most 1/2
+    };
+    const Pieces& pieces(Emitter& e, const Values& values, ir::Id source);
+    ir::Id atNode(Emitter& e, const Values& values, ir::Id value, ir::Id source, std::size_t node);
+
+    // mean and variance of `value` of `type` from its values at weighted points, about the
+    // value at `middle`: a large value of small spread keeps its variance, and a point of
+    // probability 0 adds nothing, even an infinite value.
+    Moments weighted(Emitter& e, ir::Id type, const std::vector<ir::Id>& weights,
+                     std::size_t middle, const std::function<ir::Id(std::size_t)>& valueAt);
+    // A copy of `value`'s original instruction with its operands given by `operandAt`.
+    ir::Id copy(Emitter& e, const Values& values, ir::Id value,
+                const std::function<ir::Id(ir::Id)>& operandAt);
+
     // The decorations of the original values (NoContraction under --exact), for their copies.
     void decorateLike(Emitter& e, ir::Id copy, ir::Id original);
 
-    const std::unordered_map<ir::Id, ir::Id>& cellOf_;
+    const analysis::IntegerCells& cells_;
     std::multimap<ir::Id, ir::Instruction> decorations_;  // by target, read on first use
     bool decorationsRead_ = false;
     std::map<ir::Id, Law> laws_;
     std::map<std::pair<ir::Id, std::size_t>, ir::Id> copies_;  // (value, point) -> its copy
+    std::map<ir::Id, Pieces> pieces_;
+    std::map<std::pair<ir::Id, std::size_t>, ir::Id> nodeCopies_;  // (value, node) -> its copy
 };
 
 }  // namespace blc::rules

@@ -156,3 +156,112 @@ TEST_CASE("a hash of an integer cell takes the cell's law", "[lavapipe]") {
         CHECK(std::abs(got[i].second - (second - mean * mean)) <= tolerance);
     }
 }
+
+namespace {
+
+// The mass of N(m, v) outside the three pieces [b - 1, b + 2) around the integer b <= m.
+double beyondPieces(double m, double v) {
+    const double b = std::floor(m);
+    const double s = std::sqrt(v);
+    return test::normalCdf((b - 1.0 - m) / s) + test::normalCdf((m - b - 2.0) / s);
+}
+
+// The hash of cell k, as the tests below write it.
+const std::string kHash1 = "fract(sin(k * 12.9898) * 43758.5453)";
+
+}  // namespace
+
+TEST_CASE("a value of a cell and its fraction is integrated piece by piece", "[lavapipe]") {
+    // mix(h(k), h(k + 1), w(f)) of k = floor(x), f = fract(x): linear in w on each piece, so that
+    // two Gauss nodes per piece give E exactly for w of degree 3 (the cubic ramp), and also E[y^2]
+    // for w linear (degree 2). The pieces are the three nearest the mean, renormalised: a mass q
+    // beyond them moves the mean by at most 2q (y in [0, 1]) and the variance by at most 6q;
+    // 1e-5 for the float sums and the erf approximation. Gaussian rules took h(k) and f as
+    // independent, a mixture of the neighbouring cells' hashes at every cell edge.
+    const bool cubic = GENERATE(false, true);
+    const std::string w = cubic ? "f * f * (3.0 - 2.0 * f)" : "f";
+    INFO(w);
+    const std::string body = "float k = floor(p.x); float f = fract(p.x); float a = " + kHash1 +
+                             "; k += 1.0; float b = " + kHash1 + "; return mix(a, b, " + w + ");";
+    // h(k) as the shader computes it: at x = k with zero variance, where fract is 0.
+    std::vector<std::array<double, 3>> integers;
+    for (int k = -12; k <= 16; ++k) integers.push_back({static_cast<double>(k), 0.0, 0.0});
+    const auto h = at(body, integers);
+    auto hash = [&](int k) { return h.at(static_cast<std::size_t>(k + 12)).first; };
+    auto y = [&](double x) {
+        const double k = std::floor(x);
+        const double t = x - k;
+        const double u = cubic ? t * t * (3.0 - 2.0 * t) : t;
+        return hash(static_cast<int>(k)) * (1.0 - u) + hash(static_cast<int>(k) + 1) * u;
+    };
+    std::vector<std::array<double, 3>> points;
+    for (const double m : {0.5, 0.9, 1.02, 3.3, -2.7, 7.95})
+        for (const double v : {1e-6, 0.004, 0.0225, 0.0625, 0.2}) points.push_back({m, 0.0, v});
+    const auto got = at(body, points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, unused, v] = points[i];
+        const auto [mean, var] = test::quadrature(y, m, std::sqrt(v), test::integers);
+        const double q = beyondPieces(m, v);
+        INFO("m = " << m << ", v = " << v << ": " << got[i].first << ", " << got[i].second << " vs "
+                    << mean << ", " << var << " (beyond the pieces " << q << ")");
+        CHECK(std::abs(got[i].first - mean) <= 1e-5 + 2.0 * q);
+        if (!cubic) CHECK(std::abs(got[i].second - var) <= 1e-5 + 6.0 * q);
+    }
+}
+
+TEST_CASE("2-D value noise is integrated over the pieces of both components", "[lavapipe]") {
+    // Bilinear value noise on the lattice, its weights the cubic ramps of fract(p): on each cell a
+    // sum of corner hashes times products of a ramp in x and one in y, so that E is the sum over
+    // cells and corners of h(corner) A(kx, dx) B(ky, dy), A and B 1-D integrals (in double) of a
+    // ramp over one integer's interval. The tensor product of the two-node rules is exact for
+    // degree 3 per component: E within 1e-5 + 2 (qx + qy), the masses beyond the pieces.
+    const std::string hash = "fract(sin(dot(c, vec2(127.1, 311.7))) * 43758.5453)";
+    const std::string body =
+        "vec2 i = floor(p); vec2 f = fract(p); vec2 u = f * f * (3.0 - 2.0 * f); vec2 c = i; "
+        "float a = " +
+        hash + "; c = i + vec2(1.0, 0.0); float b = " + hash +
+        "; c = i + vec2(0.0, 1.0); float d = " + hash +
+        "; c = i + vec2(1.0, 1.0); float e = " + hash +
+        "; return mix(mix(a, b, u.x), mix(d, e, u.x), u.y);";
+    constexpr int lo = -4;
+    constexpr int hi = 6;
+    std::vector<std::array<double, 3>> corners;
+    for (int ky = lo; ky <= hi; ++ky)
+        for (int kx = lo; kx <= hi; ++kx)
+            corners.push_back({static_cast<double>(kx), static_cast<double>(ky), 0.0});
+    const auto h = at(body, corners);
+    auto hash2 = [&](int kx, int ky) {
+        return h.at(static_cast<std::size_t>((ky - lo) * (hi - lo + 1) + (kx - lo))).first;
+    };
+    // E[ramp_d(fract X) [floor X = k]], ramp_0 = 1 - u and ramp_1 = u.
+    auto weight = [](int k, int d, double m, double s) {
+        return test::quadrature(
+                   [&](double x) {
+                       if (std::floor(x) != k) return 0.0;
+                       const double t = x - k;
+                       const double u = t * t * (3.0 - 2.0 * t);
+                       return d == 0 ? 1.0 - u : u;
+                   },
+                   m, s, test::integers)
+            .first;
+    };
+    std::vector<test::Point2> points;
+    for (const auto& [mx, my] : std::vector<std::pair<double, double>>{
+             {0.5, 0.5}, {0.97, 2.1}, {-1.02, 3.6}, {2.5, -1.99}})
+        for (const double v : {1e-6, 0.0225, 0.0625, 0.2}) points.push_back({mx, my, v, v * 0.5});
+    const auto got = test::moments2(body, "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const test::Point2& p = points[i];
+        double mean = 0.0;
+        for (int ky = lo; ky < hi; ++ky)
+            for (int kx = lo; kx < hi; ++kx)
+                for (int dy = 0; dy <= 1; ++dy)
+                    for (int dx = 0; dx <= 1; ++dx)
+                        mean += hash2(kx + dx, ky + dy) * weight(kx, dx, p.mx, std::sqrt(p.vx)) *
+                                weight(ky, dy, p.my, std::sqrt(p.vy));
+        const double q = beyondPieces(p.mx, p.vx) + beyondPieces(p.my, p.vy);
+        INFO("(" << p.mx << ", " << p.my << "), v = (" << p.vx << ", " << p.vy
+                 << "): " << got[i].first << " vs " << mean << " (beyond the pieces " << q << ")");
+        CHECK(std::abs(got[i].first - mean) <= 1e-5 + 2.0 * q);
+    }
+}
