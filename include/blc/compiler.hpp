@@ -35,9 +35,11 @@ struct Define {
 // one) and writes binding 1.
 enum class Kernel {
     Point,               // the entry function once, at the input's mean
-    SampleMean,          // the mean of N samples drawn around the mean: N is a push constant, the
-                         // standard normal offsets are in binding 2
-    SampleMeanAndError,  // the same, followed by the standard error of each result component
+    SampleMean,          // the mean of samples drawn around the mean, per dispatch those from
+                         // the push constants' first to first + count - 1, written at their
+                         // slice; the standard normal offsets are in binding 2
+    SampleMeanAndError,  // the same kernel, run per batch of samples: evaluate() gives the mean
+                         // of the batches' means, then the standard error of each component
     Bandlimited,         // the band-limited variant: the mean of each result component, then its
                          // variance, for an input Gaussian around the mean with the given variance
 };

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -25,6 +26,56 @@ bool reportValidation(const std::vector<std::string>& messages,
     for (const std::string& m : messages)
         if (diagnostics) diagnostics({Severity::Error, "", 0, 0, "Vulkan validation: " + m});
     return messages.empty();
+}
+
+// lavapipe ends a shader's loops after 65,535 iterations in all (the loop limiter of its LLVM
+// back end), silently: a sampled kernel therefore draws its samples in passes of at most that
+// many, one dispatch each, every pass writing its own slice of the results.
+constexpr unsigned kSamplesPerPass = 65535;
+
+// The first sample of each of `passes` near-equal parts of `samples`, and `samples` last: part
+// b holds the samples i with i * passes / samples == b, as numeric::gaussianOffsets's batches.
+std::vector<unsigned> passStarts(unsigned samples, unsigned passes) {
+    std::vector<unsigned> starts;
+    for (unsigned b = 0; b <= passes; ++b)
+        starts.push_back(static_cast<unsigned>((std::uint64_t{b} * samples + passes - 1) / passes));
+    return starts;
+}
+
+// The passes' means combined per point and component: their average weighted by their samples
+// (a sampled mean), or ground truth's mean of the batches' means followed by its standard error
+// from their spread.
+std::vector<float> combinedPasses(const std::vector<float>& slices,
+                                  const std::vector<unsigned>& starts, std::size_t points,
+                                  unsigned components, bool withError) {
+    const std::size_t passes = starts.size() - 1;
+    const std::size_t slice = slices.size() / passes;
+    std::vector<float> values;
+    values.reserve(points * components * (withError ? 2 : 1));
+    std::vector<float> errors;
+    for (std::size_t p = 0; p < points; ++p) {
+        errors.clear();
+        for (unsigned c = 0; c < components; ++c) {
+            auto mean = [&](std::size_t b) {
+                return double{slices[b * slice + p * components + c]};
+            };
+            double weighted = 0.0;
+            double average = 0.0;
+            for (std::size_t b = 0; b < passes; ++b) {
+                weighted += mean(b) * (starts[b + 1] - starts[b]);
+                average += mean(b);
+            }
+            average /= static_cast<double>(passes);
+            double spread = 0.0;
+            for (std::size_t b = 0; b < passes; ++b)
+                spread += (mean(b) - average) * (mean(b) - average);
+            const auto n = static_cast<double>(passes);
+            values.push_back(static_cast<float>(withError ? average : weighted / starts.back()));
+            errors.push_back(static_cast<float>(std::sqrt(spread / (n * std::max(n - 1.0, 1.0)))));
+        }
+        if (withError) values.insert(values.end(), errors.begin(), errors.end());
+    }
+    return values;
 }
 
 }  // namespace
@@ -123,9 +174,15 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
         (points + eval::kWorkgroupSize - 1) / eval::kWorkgroupSize * eval::kWorkgroupSize;
     std::vector<float> paddedInputs(padded * stride, 0.0F);
     std::copy(inputs.begin(), inputs.end(), paddedInputs.begin());
-    // Ground truth estimates its standard error from 16 independently randomized batches.
+    // Ground truth estimates its standard error from 16 independently randomized batches (more
+    // where a batch would exceed a pass), one pass each; a sampled mean is one randomization.
+    const bool withError = kernel.kernel == Kernel::SampleMeanAndError;
+    const unsigned minimumPasses = (options.samples + kSamplesPerPass - 1) / kSamplesPerPass;
     const unsigned batches =
-        kernel.kernel == Kernel::SampleMeanAndError ? std::min(options.samples, 16U) : 1;
+        withError ? std::max(std::min(options.samples, 16U), minimumPasses) : 1;
+    const std::vector<unsigned> starts =
+        sampled ? passStarts(options.samples, withError ? batches : minimumPasses)
+                : std::vector<unsigned>{};
     std::vector<float> offsets;
     if (sampled)
         offsets = numeric::gaussianOffsets(options.samples, smoothedComponents(kernel.entry),
@@ -136,7 +193,13 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     request.inputs = paddedInputs;
     request.resultFloats = padded * resultFloats;
     request.offsets = offsets;
-    if (sampled) request.pushConstants = {options.samples, batches};
+    if (sampled) {
+        const unsigned components = kernel.entry.resultComponents;
+        request.resultFloats = padded * components * (starts.size() - 1);
+        for (std::size_t b = 0; b + 1 < starts.size(); ++b)
+            request.passes.push_back({starts[b], starts[b + 1] - starts[b],
+                                      static_cast<std::uint32_t>(b * padded * components)});
+    }
     request.workgroups = static_cast<std::uint32_t>(padded / eval::kWorkgroupSize);
     request.timedRuns = options.timedRuns;
     eval::DispatchResult run;
@@ -150,8 +213,12 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
         return result;
     }
 
-    run.results.resize(points * resultFloats);
-    result.values = std::move(run.results);
+    if (sampled)
+        result.values =
+            combinedPasses(run.results, starts, padded, kernel.entry.resultComponents, withError);
+    else
+        result.values = std::move(run.results);
+    result.values.resize(points * resultFloats);
     result.dispatchSeconds = run.seconds;
     if (!run.seconds.empty()) {
         std::vector<double> sorted = run.seconds;

@@ -112,8 +112,8 @@ bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResu
     if (sampled)
         std::memcpy(buffers[2].mapped, request.offsets.data(), request.offsets.size_bytes());
 
-    const auto pushBytes =
-        static_cast<std::uint32_t>(request.pushConstants.size() * sizeof(std::uint32_t));
+    const auto pushBytes = static_cast<std::uint32_t>(
+        request.passes.empty() ? 0 : request.passes[0].size() * sizeof(std::uint32_t));
     std::optional<Pipeline> pipeline;
     if (!attempt("creating the compute pipeline", device, error, [&] {
             pipeline.emplace(makePipeline(d, request.spirv, sampled ? 3 : 2, pushBytes));
@@ -166,10 +166,12 @@ bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResu
             commands.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline->pipeline);
             commands.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline->layout, 0,
                                         *(*sets)[0], nullptr);
-            if (pushBytes > 0)
+            for (const std::vector<std::uint32_t>& constants : request.passes) {
                 commands.pushConstants<std::uint32_t>(
-                    *pipeline->layout, vk::ShaderStageFlagBits::eCompute, 0, request.pushConstants);
-            commands.dispatch(request.workgroups, 1, 1);
+                    *pipeline->layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
+                commands.dispatch(request.workgroups, 1, 1);
+            }
+            if (request.passes.empty()) commands.dispatch(request.workgroups, 1, 1);
             if (timed)
                 commands.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, **queries, 1);
             const vk::MemoryBarrier toHost(vk::AccessFlagBits::eShaderWrite,

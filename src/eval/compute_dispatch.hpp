@@ -1,5 +1,6 @@
-// One compute kernel run on a device: upload the storage buffers, dispatch once to warm up (the
-// driver may compile lazily), then time further dispatches with timestamp queries.
+// One compute kernel run on a device: upload the storage buffers, run once to warm up (the
+// driver may compile lazily), then time further runs with timestamp queries. A run is one
+// dispatch per pass, each with its push constants.
 #pragma once
 
 #include "eval/vulkan_device.hpp"
@@ -18,14 +19,15 @@ struct DispatchRequest {
     std::span<const float> inputs;   // binding 0
     std::size_t resultFloats = 0;    // binding 1
     std::span<const float> offsets;  // binding 2, when not empty
-    std::vector<std::uint32_t> pushConstants;
+    // Each pass's push constants (all of one size); no passes: one dispatch without them.
+    std::vector<std::vector<std::uint32_t>> passes;
     std::uint32_t workgroups = 0;
     unsigned timedRuns = 0;  // dispatches timed after the warm-up one
 };
 
 struct DispatchResult {
     std::vector<float> results;
-    std::vector<double> seconds;  // each timed dispatch
+    std::vector<double> seconds;  // each timed run
 };
 
 // Whether the workgroups and buffers of `request` are within the device's limits; if not, says

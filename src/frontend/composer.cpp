@@ -101,7 +101,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     if (sampled) {
         block("readonly", abi::kOffsetsBinding, abi::kOffsetsBlock, abi::kOffsetsArray);
         w << "layout(push_constant) uniform " << abi::kSamplingBlock
-          << " { uint blc_samples; uint blc_batches; };\n";
+          << " { uint blc_first; uint blc_count; uint blc_slice; };\n";
     }
     w << "void main() {\n"
       << "    uint blc_in = " << point << inputStride(entry) << "u;\n";
@@ -138,25 +138,19 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     if (!sampled) {
         w << "    " << resultType << " blc_result = " << call(false) << ";\n";
     } else {
-        // The running mean of the samples; for the standard error, Welford's update over the
-        // means of the batches, each an independent randomization of the sample sequence.
+        // The mean of the samples blc_first to blc_first + blc_count - 1, summed with
+        // compensation (a running mean in float drifts by 1e-5 over 100,000 samples).
         const std::string zero = resultType + "(0.0)";
-        const bool error = kernel == Kernel::SampleMeanAndError;
-        w << "    " << resultType << " blc_result = " << zero << ";\n";
         for (std::size_t k = 0; k < smoothed.size(); ++k) {
             const std::size_t p = smoothed[k];
             w << "    " << glslType(params[p]) << " blc_sigma" << p << " = sqrt("
               << load(abi::kInputsArray, "blc_in", layout.variances[k], params[p]) << ");\n";
         }
-        if (error)
-            w << "    " << resultType << " blc_batch_sum = " << zero << ";\n"
-              << "    " << resultType << " blc_batch_means = " << zero << ";\n"
-              << "    " << resultType << " blc_batch_squares = " << zero << ";\n"
-              << "    uint blc_batch_size = 0u;\n"
-              << "    uint blc_batches_done = 0u;\n";
+        w << "    precise " << resultType << " blc_sum = " << zero << ";\n"
+          << "    precise " << resultType << " blc_carry = " << zero << ";\n";
         // Each sample's offsets: the smoothed parameters' components, one after the other.
         const std::string sampleAt = "blc_k * " + std::to_string(smoothedComponents(entry)) + "u";
-        w << "    for (uint blc_k = 0u; blc_k < blc_samples; ++blc_k) {\n";
+        w << "    for (uint blc_k = blc_first; blc_k < blc_first + blc_count; ++blc_k) {\n";
         unsigned dimension = 0;
         for (const std::size_t p : smoothed) {
             w << "        " << glslType(params[p]) << " blc_x" << p << " = blc_arg" << p
@@ -164,36 +158,19 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
               << load(abi::kOffsetsArray, sampleAt, dimension, params[p]) << ";\n";
             dimension += params[p];
         }
-        w << "        " << resultType << " blc_value = " << call(true) << ";\n"
-          << "        blc_result += (blc_value - blc_result) / float(blc_k + 1u);\n";
-        if (error)
-            w << "        blc_batch_sum += blc_value;\n"
-              << "        ++blc_batch_size;\n"
-              << "        if ((blc_k + 1u) * blc_batches / blc_samples != blc_k * blc_batches / "
-                 "blc_samples) {\n"
-              << "            " << resultType
-              << " blc_batch = blc_batch_sum / float(blc_batch_size);\n"
-              << "            ++blc_batches_done;\n"
-              << "            " << resultType << " blc_delta = blc_batch - blc_batch_means;\n"
-              << "            blc_batch_means += blc_delta / float(blc_batches_done);\n"
-              << "            blc_batch_squares += blc_delta * (blc_batch - blc_batch_means);\n"
-              << "            blc_batch_sum = " << zero << ";\n"
-              << "            blc_batch_size = 0u;\n"
-              << "        }\n";
-        w << "    }\n";
-        if (error)
-            w << "    float blc_b = float(blc_batches_done);\n"
-              << "    " << resultType
-              << " blc_error = sqrt(blc_batch_squares / (blc_b * max(blc_b - 1.0, 1.0)));\n";
+        w << "        precise " << resultType << " blc_addend = " << call(true) << " - blc_carry;\n"
+          << "        precise " << resultType << " blc_total = blc_sum + blc_addend;\n"
+          << "        blc_carry = (blc_total - blc_sum) - blc_addend;\n"
+          << "        blc_sum = blc_total;\n"
+          << "    }\n"
+          << "    " << resultType << " blc_result = blc_sum / float(blc_count);\n";
     }
-    w << "    uint blc_out = " << point << resultStride(entry, kernel) << "u;\n";
-    auto store = [&](const char* value, unsigned first) {
-        for (unsigned c = 0; c < results; ++c)
-            w << "    " << abi::kResultsArray << "[blc_out + " << first + c << "u] = " << value
-              << (results == 1 ? "" : "[" + std::to_string(c) + "]") << ";\n";
-    };
-    store("blc_result", 0);
-    if (kernel == Kernel::SampleMeanAndError) store("blc_error", results);
+    // A sampled kernel writes the pass's slice of the results: per point, its mean.
+    w << "    uint blc_out = " << (sampled ? "blc_slice + " : "") << point
+      << (sampled ? results : resultStride(entry, kernel)) << "u;\n";
+    for (unsigned c = 0; c < results; ++c)
+        w << "    " << abi::kResultsArray << "[blc_out + " << c << "u] = blc_result"
+          << (results == 1 ? "" : "[" + std::to_string(c) + "]") << ";\n";
     w << "}\n";
     return w.str();
 }

@@ -1,7 +1,8 @@
 // Ground truth is right: on programs whose Gaussian convolution has a closed form, the
 // groundtruth kernel agrees with it within 5 of its own standard errors, its error and standard
-// error shrink at least as 1/sqrt(N), and runs are reproducible.
+// error shrink at least as 1/sqrt(N), runs are reproducible, and every sample drawn counts.
 #include "lavapipe.hpp"
+#include "numeric/gaussian_samples.hpp"
 #include "quadrature.hpp"
 
 #include <catch2/catch.hpp>
@@ -227,4 +228,33 @@ TEST_CASE("sampled results are cached by content", "[lavapipe]") {
     CHECK_FALSE(run(inputs, 65, 1).fromCache);
     CHECK_FALSE(run(otherInputs, 64, 1).fromCache);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("every sample counts, also beyond lavapipe's loop limit", "[lavapipe]") {
+    // lavapipe stops a shader's loops after 65,535 iterations without a word; 100,000 samples of
+    // x itself (x = m + s z) must still average every offset drawn: the mean of the 16 batches'
+    // means of z, from the same offsets in double, within float rounding of the sums (1e-6 of
+    // the sample spread). The supersampling kernel's plain mean likewise.
+    constexpr unsigned kMany = 100000;
+    const char* glsl = "float shade(float x) { return x; }";
+    const std::vector<float> inputs = {0.25F, 1.0F};
+    for (const bool batched : {true, false}) {
+        CompileOptions options;
+        options.kernel = batched ? Kernel::SampleMeanAndError : Kernel::SampleMean;
+        const unsigned batches = batched ? 16 : 1;
+        const std::vector<float> z = numeric::gaussianOffsets(kMany, 1, 3, batches);
+        std::vector<double> sums(batches, 0.0);
+        std::vector<double> counts(batches, 0.0);
+        for (std::size_t i = 0; i < kMany; ++i) {
+            sums[i * batches / kMany] += z[i];
+            counts[i * batches / kMany] += 1.0;
+        }
+        double expected = 0.0;
+        for (unsigned b = 0; b < batches; ++b) expected += sums[b] / counts[b] / batches;
+        const std::vector<float> got = test::evaluateOrFail(
+            test::compileSourceOrFail(glsl, options), inputs, test::sampling(kMany, 3));
+        INFO((batched ? "ground truth" : "supersampling") << ": " << got[0] - 0.25 << " vs "
+                                                           << expected);
+        CHECK(std::abs((got[0] - 0.25) - expected) <= 1e-6);
+    }
 }
