@@ -289,37 +289,27 @@ public:
             moments_[inst.result] = {inst.result, var, linear};
         } else {
             apply(e, inst);
-            if (cells_.frontier.count(inst.result) != 0) fromCell(e, inst);
-            if (cells_.pieceFrontier.count(inst.result) != 0) fromPieces(e, inst);
+            if (cells_.frontier.count(inst.result) != 0) fromCells(e, inst, false);
+            if (cells_.pieceFrontier.count(inst.result) != 0) fromCells(e, inst, true);
         }
     }
 
-    // A value of a cell and the fraction of x, read by code that depends on more (value noise):
-    // its law from x's pieces under blc, where its rule gave one.
-    void fromPieces(Emitter& e, const ir::Instruction& inst) {
+    // A value of one integer cell (a hash of the cell), or of a cell and the fraction of x
+    // (value noise: `pieces`), read by code that depends on more: its law from the cell's or from
+    // x's pieces under blc, where its rule gave one.
+    void fromCells(Emitter& e, const ir::Instruction& inst, bool pieces) {
         const auto m = moments_.find(inst.result);
-        const Id source = cells_.pieceOf.at(inst.result).source;
-        const bool alone = lawAloneSources_.count(source) != 0;
+        const Id of =
+            pieces ? cells_.pieceOf.at(inst.result).source : cells_.cellOf.at(inst.result);
+        const bool alone = (pieces ? lawAloneSources_ : lawAloneCells_).count(of) != 0;
         if (m == moments_.end() || (!m->second.varying() && !alone) ||
             setFor(inst).kind != RuleSet::Kind::Blc)
             return;
-        m->second = cellLaws_.pieceMoments(e, *this, inst.result, source, m->second, alone);
+        m->second = pieces ? cellLaws_.pieceMoments(e, *this, inst.result, of, m->second, alone)
+                           : cellLaws_.moments(e, *this, inst.result, of, m->second, alone);
         if (choices_ != nullptr && !choices_->empty())
-            choices_->back().rule += ", then integrated over the pieces of its cells";
-    }
-
-    // A value of one integer cell, read by code that depends on more (a hash of the cell): its
-    // law from the cell's under blc, where its rule gave one.
-    void fromCell(Emitter& e, const ir::Instruction& inst) {
-        const auto m = moments_.find(inst.result);
-        const Id cell = cells_.cellOf.at(inst.result);
-        const bool alone = lawAloneCells_.count(cell) != 0;
-        if (m == moments_.end() || (!m->second.varying() && !alone) ||
-            setFor(inst).kind != RuleSet::Kind::Blc)
-            return;
-        m->second = cellLaws_.moments(e, *this, inst.result, cell, m->second, alone);
-        if (choices_ != nullptr && !choices_->empty())
-            choices_->back().rule += ", then the law of its integer cell";
+            choices_->back().rule += pieces ? ", then integrated over the pieces of its cells"
+                                            : ", then the law of its integer cell";
     }
 
     // The band-limited code grew past the limit: refused at the line whose code is largest.
@@ -485,7 +475,7 @@ private:
                                    [&](const Moments& m) { return m.var == result->var; }))
             result->var = rules::heldToFloats(e, result->var);
         // A value of one integer cell needs no rule of its own (a bit operation of a cell hash):
-        // where it is read, its cell's law gives it alone (fromCell).
+        // where it is read, its cell's law gives it alone (fromCells).
         const auto piece = cells_.pieceOf.find(inst.result);
         const bool onPieces =
             piece != cells_.pieceOf.end() && piece->second.onCell && piece->second.onFraction;

@@ -9,6 +9,18 @@ namespace blc::rules {
 using ir::Id;
 using spv::Op;
 
+namespace {
+
+// The mean and variance of component c of a value of n components, floats (a variance of 0
+// materialized).
+std::pair<Id, Id> componentMoments(Emitter& e, const Moments& m, unsigned c, unsigned n) {
+    const Id mean = n == 1 ? m.mean : e.extract(m.mean, c);
+    const Id var = n == 1 ? m.var : (m.var == 0 ? 0 : e.extract(m.var, c));
+    return {mean, e.materialize(var, e.floatType())};
+}
+
+}  // namespace
+
 const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& values, Id cell) {
     if (const auto known = laws_.find(cell); known != laws_.end()) return known->second;
     const Moments m = values.moments(cell);
@@ -25,9 +37,7 @@ const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& value
     std::vector<std::array<Id, 3>> probabilities(n);
     Law law;
     for (unsigned c = 0; c < n; ++c) {
-        const Id mean = n == 1 ? m.mean : e.extract(m.mean, c);
-        const Id var =
-            e.materialize(n == 1 ? m.var : (m.var == 0 ? 0 : e.extract(m.var, c)), scalar);
+        const auto [mean, var] = componentMoments(e, m, c, n);
         const Id k = e.ext(GLSLstd450RoundEven, scalar, {mean});
         const Id d = e.sub(mean, k);
         const Id s = e.add(var, e.square(d));
@@ -96,9 +106,7 @@ const CellEnumeration::Pieces& CellEnumeration::pieces(Emitter& e, const Values&
     std::vector<std::array<Id, 6>> weights(n);
     Pieces p;
     for (unsigned c = 0; c < n; ++c) {
-        const Id mean = n == 1 ? m.mean : e.extract(m.mean, c);
-        const Id var =
-            e.materialize(n == 1 ? m.var : (m.var == 0 ? 0 : e.extract(m.var, c)), scalar);
+        const auto [mean, var] = componentMoments(e, m, c, n);
         const Id edge = e.add(e.ext(GLSLstd450Floor, scalar, {e.sub(mean, offset)}), offset);
         Id total = 0;
         for (unsigned piece = 0; piece < 3; ++piece) {
