@@ -65,8 +65,10 @@ std::uint64_t iterations(Op op, std::int64_t first, std::int64_t step, std::int6
 }
 
 // The operands of `value` if it is a && b: an OpLogicalAnd, or the phi of a short circuit,
-// phi(a from P, b from Q) where P branches on a to Q or else to the phi's block (glslang's form
-// where b is not trivial to evaluate).
+// phi(a from P, b from Q) where P branches on a to the phi's block when it fails (glslang's form
+// where b is not trivial to evaluate). Q is where b's evaluation ends: P's other target, or a
+// block after it where b branches itself (b = c || d). The phi's block merges that selection, so
+// every path from P's other target reaches it through Q.
 std::optional<std::pair<ir::Id, ir::Id>> conjunctionOperands(const Cfg& cfg, const ir::DefUse& defs,
                                                              ir::Id value) {
     const ir::Instruction* def = defs.def(value);
@@ -86,8 +88,8 @@ std::optional<std::pair<ir::Id, ir::Id>> conjunctionOperands(const Cfg& cfg, con
         const ir::Instruction& branch = cfg.blocks[from->second]->terminator();
         const std::size_t other = 2 - i;
         if (branch.opcode == Op::OpBranchConditional &&
-            branch.operandWord(0) == def->operandWord(i) &&
-            branch.operandWord(1) == def->operandWord(other + 1) && holdsPhi(branch.operandWord(2)))
+            branch.operandWord(0) == def->operandWord(i) && holdsPhi(branch.operandWord(2)) &&
+            branch.operandWord(1) != branch.operandWord(2))
             return std::pair{def->operandWord(i), def->operandWord(other)};
     }
     return std::nullopt;
