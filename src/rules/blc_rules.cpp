@@ -423,15 +423,40 @@ Result composite(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     return Moments{rebuild(false), rebuild(true)};
 }
 
+// The value of the bool `arm` of select(condition, ...) where the select takes it (`taken`
+// says which arm: true for the first), if the condition decides it there: the arm is the
+// condition or its negation. glslang's short circuits are such selects: a && b is
+// select(a, b, a), a || b is select(!a, b, a), whose last arm is a where a is false (true).
+std::optional<bool> armGivenCondition(const Values* values, Id condition, Id arm, bool taken) {
+    if (values == nullptr) return std::nullopt;
+    auto negation = [&](Id x, Id of) {
+        const ir::Instruction* def = values->definition(x);
+        return def != nullptr && def->opcode == Op::OpLogicalNot && def->operandWord(0) == of;
+    };
+    if (arm == condition) return taken;
+    if (negation(arm, condition) || negation(condition, arm)) return !taken;
+    return std::nullopt;
+}
+
 // select(c, a, b): per component, with a varying condition, the mixture of a and b.
-Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     const Moments& c = ops[0];
     const Moments& a = ops[1];
     const Moments& b = ops[2];
-    if (e.isBoolType(inst.type)) {  // of probabilities: P(c) P(a) + (1 - P(c)) P(b)
+    if (e.isBoolType(inst.type)) {  // of probabilities: P(c) P(a | c) + (1 - P(c)) P(b | not c)
         const Id type = e.asFloat(inst.type);
-        const Id pa = probability(e, a, inst.type);
-        const Id pb = probability(e, b, inst.type);
+        const ir::Instruction* original =
+            context.values != nullptr ? context.values->definition(inst.result) : nullptr;
+        auto armProbability = [&](const Moments& arm, std::size_t operand) {
+            const std::optional<bool> known =
+                original == nullptr
+                    ? std::nullopt
+                    : armGivenCondition(context.values, original->operandWord(0),
+                                        original->operandWord(operand), operand == 1);
+            return known ? e.constant(type, *known ? 1.0F : 0.0F) : probability(e, arm, inst.type);
+        };
+        const Id pa = armProbability(a, 1);
+        const Id pb = armProbability(b, 2);
         if (!c.varying()) return bernoulli(e, e.op(Op::OpSelect, type, {c.mean, pa, pb}));
         return bernoulli(e, e.ext(GLSLstd450FMix, type, {pb, pa, c.mean}));
     }

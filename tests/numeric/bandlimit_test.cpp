@@ -391,6 +391,31 @@ TEST_CASE("a product of bounded values keeps moments that a distribution on its 
     }
 }
 
+TEST_CASE("short circuits are the probabilities of both and of either", "[lavapipe]") {
+    // glslang writes a && b and a || b with a right operand that is more than a name as
+    // select(a, b, a) and select(!a, b, a): their last arm is a where a has failed (held). Of
+    // independent x and y, P(a && b) = Pa Pb and P(a || b) = Pa + Pb - Pa Pb, with Pa and Pb the
+    // normal probabilities of two affine tests (exact rules: within 1e-5, the erf
+    // approximation's error). Taking the last arm at its unconditioned probability gave
+    // Pa Pb + (1 - Pa) Pa for the 'and': 0.75 for 0.25 at the first point.
+    const std::vector<Point2> points = {{3.0, 2.0, 0.04, 0.09},
+                                        {3.1, 1.8, 0.04, 0.09},
+                                        {2.7, 2.5, 0.25, 0.01},
+                                        {-1.0, 2.0, 1e-6, 0.09}};
+    const auto both = moments2("return (p.x > 3.0 && p.y * 0.5 > 1.0) ? 1.0 : 0.0;", "blc", points);
+    const auto either =
+        moments2("return (p.x > 3.0 || p.y * 0.5 > 1.0) ? 1.0 : 0.0;", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Point2& p = points[i];
+        const double pa = normalCdf((p.mx - 3.0) / std::sqrt(p.vx));
+        const double pb = normalCdf((p.my - 2.0) / std::sqrt(p.vy));
+        INFO("(" << p.mx << ", " << p.my << "): " << both[i].first << ", " << either[i].first
+                 << " vs " << pa * pb << ", " << pa + pb - pa * pb);
+        CHECK(std::abs(both[i].first - pa * pb) <= 1e-5);
+        CHECK(std::abs(either[i].first - (pa + pb - pa * pb)) <= 1e-5);
+    }
+}
+
 TEST_CASE("atan's second-order Taylor rule is within its remainder bounds", "[lavapipe]") {
     // With d = X - m: atan X = T3(d) + R4, |R4| <= M4 d^4 / 24, M4 = sup |atan''''| = 4.6686, so
     // |E atan X - (atan m + atan''(m) v / 2)| <= M4 3 v^2 / 24. And atan X = atan m + atan'(m) d
