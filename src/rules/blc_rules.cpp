@@ -223,7 +223,24 @@ Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops,
         if (Result square = squareOfFract(e, inst, inst.result, 0, context)) return square;
         return square(e, inst.result, ops[0]);
     }
-    return product(e, inst.result, ops[0], ops[1]);
+    const Moments rule = product(e, inst.result, ops[0], ops[1]);
+    // Of two values within [0, 1] (steps, masks, weights), E[AB] lies within
+    // [max(0, E A + E B - 1), min(E A, E B)] whatever their joint law, as (1 - A)(1 - B) >= 0 and
+    // AB <= A, B: step(a, x) * step(x, b) is an interval's probability, which the product of
+    // their linear parts misses by the rest of the bivariate normal's series.
+    // (The ranges are widened by float rounding: a step's is [-1e-7, 1 + 1e-7] or so.)
+    auto unit = [](const analysis::Interval& i) { return i.lo >= -1e-6 && i.hi <= 1.0 + 1e-6; };
+    if (context.ranges.size() != 2 || !unit(context.ranges[0]) || !unit(context.ranges[1]) ||
+        !ops[0].varying() || !ops[1].varying())
+        return rule;
+    const Id one = e.constant(inst.type, 1.0F);
+    const Id lowest =
+        e.ext(GLSLstd450FMax, inst.type,
+              {e.sub(e.add(ops[0].mean, ops[1].mean), one), e.constant(inst.type, 0.0F)});
+    const Id highest = e.ext(GLSLstd450FMin, inst.type, {ops[0].mean, ops[1].mean});
+    const Moments held{e.ext(GLSLstd450FClamp, inst.type, {rule.mean, lowest, highest}), rule.var,
+                       rule.linear};
+    return exactAtZero(e, inst.result, held, {ops[0].var, ops[1].var});
 }
 
 Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
@@ -423,6 +440,33 @@ Result composite(Emitter& e, const ir::Instruction& inst, const Operands& ops, R
     return Moments{rebuild(false), rebuild(true)};
 }
 
+// P(A and B) of two events carried as probabilities: with linear parts pa pb + Cov(A, B), held
+// to the bounds that any joint law of two events obeys, [max(0, pa + pb - 1), min(pa, pb)];
+// otherwise the events are independent. Its linear part pb gA + pa gB.
+struct Joint {
+    Id pa = 0;
+    Id pb = 0;
+    Id both = 0;
+    Linear bothLinear;
+    bool correlated = false;
+};
+Joint joint(Emitter& e, Id boolType, const Moments& a, const Moments& b) {
+    const Id type = e.asFloat(boolType);
+    Joint j{probability(e, a, boolType), probability(e, b, boolType), 0, {}, false};
+    j.both = e.mul(j.pa, j.pb);
+    if (const Id c = covariance(e, a, b); c != 0) {
+        const Id lowest =
+            e.ext(GLSLstd450FMax, type,
+                  {e.sub(e.add(j.pa, j.pb), e.constant(type, 1.0F)), e.constant(type, 0.0F)});
+        const Id highest = e.ext(GLSLstd450FMin, type, {j.pa, j.pb});
+        j.both = e.ext(GLSLstd450FClamp, type, {e.add(j.both, c), lowest, highest});
+        j.correlated = true;
+    }
+    if (!a.linear.empty() || !b.linear.empty())
+        j.bothLinear = combine(e, j.pb, a.linear, j.pa, b.linear);
+    return j;
+}
+
 // The value of the bool `arm` of select(condition, ...) where the select takes it (`taken`
 // says which arm: true for the first), if the condition decides it there: the arm is the
 // condition or its negation. glslang's short circuits are such selects: a && b is
@@ -438,6 +482,35 @@ std::optional<bool> armGivenCondition(const Values* values, Id condition, Id arm
     return std::nullopt;
 }
 
+// select(c, a, b) of bools with one arm known where it is taken (armGivenCondition): a
+// conjunction or a disjunction of c and the other arm, which the covariance of their linear
+// parts joins as in `logical`. Second arm false: c && a; true: !c || a. First arm true: c || b;
+// false: !c && b.
+Result shortCircuit(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                    const std::optional<bool>& ka, const std::optional<bool>& kb) {
+    const Id type = e.asFloat(inst.type);
+    const Moments& c = ops[0];
+    const Moments& other = ka ? ops[2] : ops[1];
+    const Joint j = joint(e, inst.type, c, other);
+    const Linear negated =
+        eachCoefficient(c.linear, [&](Id g) { return e.op(Op::OpFNegate, type, {g}); });
+    Moments r;
+    if (kb && !*kb) {  // P(c and a)
+        r = bernoulli(e, j.both);
+        r.linear = j.bothLinear;
+    } else if (kb) {  // 1 - P(c) + P(c and a)
+        r = bernoulli(e, e.add(e.sub(e.constant(type, 1.0F), j.pa), j.both));
+        r.linear = plus(e, negated, j.bothLinear);
+    } else if (*ka) {  // P(c) + P(b) - P(c and b)
+        r = bernoulli(e, e.sub(e.add(j.pa, j.pb), j.both));
+        r.linear = minus(e, plus(e, c.linear, other.linear), j.bothLinear);
+    } else {  // P(b) - P(c and b)
+        r = bernoulli(e, e.sub(j.pb, j.both));
+        r.linear = minus(e, other.linear, j.bothLinear);
+    }
+    return r;
+}
+
 // select(c, a, b): per component, with a varying condition, the mixture of a and b.
 Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     const Moments& c = ops[0];
@@ -447,16 +520,21 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
         const Id type = e.asFloat(inst.type);
         const ir::Instruction* original =
             context.values != nullptr ? context.values->definition(inst.result) : nullptr;
-        auto armProbability = [&](const Moments& arm, std::size_t operand) {
-            const std::optional<bool> known =
-                original == nullptr
-                    ? std::nullopt
-                    : armGivenCondition(context.values, original->operandWord(0),
-                                        original->operandWord(operand), operand == 1);
-            return known ? e.constant(type, *known ? 1.0F : 0.0F) : probability(e, arm, inst.type);
+        auto known = [&](std::size_t operand) {
+            return original == nullptr
+                       ? std::nullopt
+                       : armGivenCondition(context.values, original->operandWord(0),
+                                           original->operandWord(operand), operand == 1);
         };
-        const Id pa = armProbability(a, 1);
-        const Id pb = armProbability(b, 2);
+        const std::optional<bool> ka = known(1);
+        const std::optional<bool> kb = known(2);
+        if (c.varying() && ka.has_value() != kb.has_value())
+            return shortCircuit(e, inst, ops, ka, kb);
+        auto p = [&](const Moments& arm, const std::optional<bool>& k) {
+            return k ? e.constant(type, *k ? 1.0F : 0.0F) : probability(e, arm, inst.type);
+        };
+        const Id pa = p(a, ka);
+        const Id pb = p(b, kb);
         if (!c.varying()) return bernoulli(e, e.op(Op::OpSelect, type, {c.mean, pa, pb}));
         return bernoulli(e, e.ext(GLSLstd450FMix, type, {pb, pa, c.mean}));
     }
@@ -498,32 +576,22 @@ Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     return orderingProbability(e, inst, ops, spread, var);
 }
 
-// With linear parts, P(A and B) = pa pb + Cov(A, B) held to the bounds that any joint law of
-// two events obeys, [max(0, pa + pb - 1), min(pa, pb)]; otherwise the conditions are
-// independent.
+// Not, and, or, equal and not equal of events, from their joint probability (`joint`).
 Result logical(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     const Id type = e.asFloat(inst.type);
     const Id one = e.constant(type, 1.0F);
     const Moments& a = ops[0];
-    const Id pa = probability(e, a, inst.type);
     if (inst.opcode == Op::OpLogicalNot) {
-        Moments r = bernoulli(e, e.sub(one, pa));
+        Moments r = bernoulli(e, e.sub(one, probability(e, a, inst.type)));
         r.linear = eachCoefficient(a.linear, [&](Id g) { return e.op(Op::OpFNegate, type, {g}); });
         return r;
     }
     const Moments& b = ops[1];
-    const Id pb = probability(e, b, inst.type);
-    const Id independent = e.mul(pa, pb);
-    Id both = independent;
-    Linear bothLinear;
-    const Id c = covariance(e, a, b);
-    if (c != 0) {
-        const Id zero = e.constant(type, 0.0F);
-        const Id lowest = e.ext(GLSLstd450FMax, type, {e.sub(e.add(pa, pb), one), zero});
-        const Id highest = e.ext(GLSLstd450FMin, type, {pa, pb});
-        both = e.ext(GLSLstd450FClamp, type, {e.add(both, c), lowest, highest});
-    }
-    if (!a.linear.empty() || !b.linear.empty()) bothLinear = combine(e, pb, a.linear, pa, b.linear);
+    const Joint j = joint(e, inst.type, a, b);
+    const Id pa = j.pa;
+    const Id pb = j.pb;
+    const Id both = j.both;
+    const Linear& bothLinear = j.bothLinear;
     if (inst.opcode == Op::OpLogicalAnd) {
         Moments r = bernoulli(e, both);
         r.linear = bothLinear;
@@ -537,7 +605,7 @@ Result logical(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     }
     // Equal: both or neither, 1 - pa - pb + 2 P(A and B).
     const Id equal = e.add(both, e.mul(e.sub(one, pa), e.sub(one, pb)));
-    const Id p = c == 0 ? equal : e.add(equal, e.sub(both, independent));
+    const Id p = j.correlated ? e.add(equal, e.sub(both, e.mul(pa, pb))) : equal;
     Moments r = bernoulli(e, inst.opcode == Op::OpLogicalEqual ? p : e.sub(one, p));
     Linear linear = minus(e, scaled(e, bothLinear, e.constant(type, 2.0F)), sum);
     if (inst.opcode != Op::OpLogicalEqual)

@@ -391,6 +391,25 @@ TEST_CASE("a product of bounded values keeps moments that a distribution on its 
     }
 }
 
+TEST_CASE("a product of values in [0, 1] keeps a mean that a joint law can have", "[lavapipe]") {
+    // step(0.5, x) step(x, 0.7) is the indicator of [0.5, 0.7]: E[AB] >= E A + E B - 1, which is
+    // its probability here, as the two events cover the line. The product of the steps' linear
+    // parts is only the first term of the bivariate normal's series: 0.354 for 0.383 at
+    // x ~ N(0.6, 0.04). Within 1e-5, the erf approximation's error, wherever the linear parts'
+    // estimate falls below the bound (so up to sigma near the interval's width; at sigma = 1 it
+    // is 0.134, within the bounds, for 0.080); where the interval is far from the mean the
+    // probability is 0.
+    const std::vector<std::pair<double, double>> points = {
+        {0.6, 0.04}, {0.52, 0.01}, {0.6, 1e-4}, {3.0, 0.04}, {0.45, 0.02}};
+    const auto values = moments("return step(0.5, x) * step(x, 0.7);", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const double p = normalCdf((0.7 - m) / std::sqrt(v)) - normalCdf((0.5 - m) / std::sqrt(v));
+        INFO("m = " << m << ", v = " << v << ": " << values[i].first << " vs " << p);
+        CHECK(std::abs(values[i].first - p) <= 1e-5);
+    }
+}
+
 TEST_CASE("short circuits are the probabilities of both and of either", "[lavapipe]") {
     // glslang writes a && b and a || b with a right operand that is more than a name as
     // select(a, b, a) and select(!a, b, a): their last arm is a where a has failed (held). Of
@@ -413,6 +432,20 @@ TEST_CASE("short circuits are the probabilities of both and of either", "[lavapi
                  << " vs " << pa * pb << ", " << pa + pb - pa * pb);
         CHECK(std::abs(both[i].first - pa * pb) <= 1e-5);
         CHECK(std::abs(either[i].first - (pa + pb - pa * pb)) <= 1e-5);
+    }
+    // Of one input, the covariance of their linear parts joins the two tests as for an
+    // OpLogicalAnd, held to the bounds of any joint law: inside (0.5, 0.7) and outside it, the
+    // bounds max(0, pa + pb - 1) and 0 are the exact probabilities (the events cover the line, or
+    // are disjoint). Independent, the first came out Pa Pb: 0.478 for 0.383 at x ~ N(0.6, 0.04).
+    const std::vector<Point2> one = {{0.6, 0.0, 0.04, 0.0}, {0.52, 0.0, 0.01, 0.0}};
+    const auto inside = moments2("return (p.x > 0.5 && p.x < 0.7) ? 1.0 : 0.0;", "blc", one);
+    const auto outside = moments2("return (p.x < 0.5 || p.x > 0.7) ? 1.0 : 0.0;", "blc", one);
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        const double s = std::sqrt(one[i].vx);
+        const double p = normalCdf((0.7 - one[i].mx) / s) - normalCdf((0.5 - one[i].mx) / s);
+        INFO(one[i].mx << ": " << inside[i].first << ", " << outside[i].first << " vs " << p);
+        CHECK(std::abs(inside[i].first - p) <= 1e-5);
+        CHECK(std::abs(outside[i].first - (1.0 - p)) <= 1e-5);
     }
 }
 
