@@ -294,9 +294,11 @@ vec3 blc_fract_terms(float m, float v) {
 
 // Whether X ~ N(m, v) stays in one unit interval [k, k + 1) but for a mass below 1e-15 (8
 // standard deviations): there floor X is the constant k and fract X = X - k, exactly in float.
+// The 16 deviations must be narrower than the interval: beyond 2^24 m +- 8 s rounds to m (at
+// m = 1e30, v = 1e30 fract X had come out as X - k, of variance 1e30).
 bool blc_within_one_interval(float m, float v) {
     float s = sqrt(v);
-    return floor(m - 8.0 * s) == floor(m + 8.0 * s);
+    return 16.0 * s < 1.0 && floor(m - 8.0 * s) == floor(m + 8.0 * s);
 }
 
 vec2 blc_fract_moments(float m, float v) {

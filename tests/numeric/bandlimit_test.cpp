@@ -583,6 +583,14 @@ void checkExtremes(const char* rules) {
         {"return length(vec2(x, 1.0));", -3.4e38, 3.4e38},
         {"return normalize(vec2(x, 1.0)).x;", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
         {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
+        // Short circuits (selects with an arm known), a product of values in [0, 1], and a value
+        // of a cell and its fraction (integrated over the pieces).
+        {"return (x < 0.5 && sin(x) > 0.0 ? 1.0 : 0.0) + (x > 1.5 || sin(x) < 0.0 ? 2.0 : 0.0);",
+         -3.4e38, 3.4e38, 3.4e38, 0.0, 3.0},
+        {"return step(0.5, x) * step(x, 0.7);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
+        {"float k = floor(x); float f = fract(x); return mix(fract(sin(k * 12.9898) * 43758.5),"
+         " fract(sin((k + 1.0) * 12.9898) * 43758.5), f * f * (3.0 - 2.0 * f));",
+         -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
     };
     constexpr double kInf = std::numeric_limits<double>::infinity();
     constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
