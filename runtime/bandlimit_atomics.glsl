@@ -133,6 +133,15 @@ float blc_normal_mass(float alpha, float beta) {
     return blc_normal_cdf(beta) - blc_normal_cdf(alpha);
 }
 
+// |X| < c for X ~ N(m, s^2): P(-c < X < c) as a Bernoulli value (a band, a box's side); at s = 0
+// the comparison itself, strict or not.
+vec2 blc_inside_moments(float m, float s, float c, bool strict) {
+    if (s <= 0.0) return vec2((strict ? abs(m) < c : abs(m) <= c) ? 1.0 : 0.0, 0.0);
+    if (!(c > 0.0)) return vec2(0.0);
+    return blc_bernoulli(
+        blc_normal_mass(clamp((-c - m) / s, -40.0, 40.0), clamp((c - m) / s, -40.0, 40.0)));
+}
+
 // The integral over [a, b) of p(x) times the N(m, s^2) density, for the polynomial
 // p(x) = c0 + c1 x + ... + c6 x^6. Over an interval narrower than s the integrand is smooth
 // and 5-point Gauss-Legendre is exact to float precision. Otherwise, with x = m + s z, it is
@@ -1190,6 +1199,12 @@ float blc_bounded_power_slope(float m, float v, float q, float a, float b) {
 // The density of D ~ N(d, s^2) at 0: the slope of P(D > 0) in d.
 float blc_comparison_slope(float d, float s) { return s > 0.0 ? blc_normal_pdf(d / s) / s : 0.0; }
 float blc_step_slope(float d, float s) { return blc_comparison_slope(d, s); }
+// dP/dm of P(-c < X < c): (phi((-c - m) / s) - phi((c - m) / s)) / s.
+float blc_inside_slope(float m, float s, float c) {
+    if (!(s > 0.0) || !(c > 0.0)) return 0.0;
+    return (blc_normal_pdf(clamp((-c - m) / s, -40.0, 40.0)) -
+            blc_normal_pdf(clamp((c - m) / s, -40.0, 40.0))) / s;
+}
 
 // max(A, B) of correlated Gaussians of covariance c (Clark 1961): as blc_max_moments with
 // theta^2 = va + vb - 2c. Where theta is 0, A - B is a constant and the larger is the maximum.

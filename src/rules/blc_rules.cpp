@@ -570,7 +570,40 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     return r;
 }
 
-Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+// |u| against a deterministic c: the normal mass of u between -c and c (or beyond), where the
+// comparison of |u|'s own moments took the folded normal for a normal (P(|x - 0.6| < 0.1) at
+// x ~ N(0.6, 0.04) came out 0.31 for 0.38). `absolute` is the operand that is abs(u).
+Moments absoluteComparison(Emitter& e, const ir::Instruction& inst, const Moments& u, Id c,
+                           std::size_t absolute) {
+    const Op op = inst.opcode;
+    const bool less = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
+                      op == Op::OpFOrdLessThanEqual || op == Op::OpFUnordLessThanEqual;
+    const bool strict = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
+                        op == Op::OpFOrdGreaterThan || op == Op::OpFUnordGreaterThan;
+    // |u| < c and c > |u| are inside; the others the complement of inside, its strictness
+    // the other way round.
+    const bool inside = less == (absolute == 0);
+    const Id type = e.asFloat(inst.type);
+    const Id s = e.ext(GLSLstd450Sqrt, type, {e.materialize(u.var, type)});
+    const Moments in = e.callPerComponent("blc_inside_moments", type,
+                                          {u.mean, s, c, e.constantBool(inside == strict)});
+    const Id beta = e.callEach("blc_inside_slope", type, {u.mean, s, c});
+    if (inside) return {in.mean, in.var, throughSlopeValue(e, beta, u, in, type)};
+    const Id negated = e.op(Op::OpFNegate, type, {beta});
+    const Moments out{e.sub(e.constant(type, 1.0F), in.mean), in.var};
+    return {out.mean, out.var, throughSlopeValue(e, negated, u, out, type)};
+}
+
+Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
+    const ir::Instruction* original =
+        context.values != nullptr ? context.values->definition(inst.result) : nullptr;
+    for (std::size_t k = 0; original != nullptr && k < 2; ++k) {
+        const ir::Instruction* abs = context.values->definition(original->operandWord(k));
+        if (abs != nullptr && abs->opcode == Op::OpExtInst &&
+            abs->operandWord(1) == GLSLstd450FAbs && ops[k].varying() && !ops[1 - k].varying())
+            return absoluteComparison(e, inst, context.values->moments(abs->operandWord(2)),
+                                      ops[1 - k].mean, k);
+    }
     const Id var = differenceVariance(e, ops[0], ops[1]);
     const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type), {var});
     return orderingProbability(e, inst, ops, spread, var);

@@ -410,6 +410,24 @@ TEST_CASE("a product of values in [0, 1] keeps a mean that a joint law can have"
     }
 }
 
+TEST_CASE("abs(u) against a constant is the normal mass inside or beyond", "[lavapipe]") {
+    // P(|x - 0.6| < 0.1) = Phi((0.7 - m) / s) - Phi((0.5 - m) / s) exactly for x ~ N(m, s^2),
+    // within 1e-5 (the erf approximation); its complement for the other side. The comparison of
+    // |u|'s own moments took the folded normal for a normal: 0.31 for 0.38 at m = 0.6, s = 0.2.
+    const std::vector<std::pair<double, double>> points = {
+        {0.6, 0.04}, {0.75, 0.01}, {0.3, 1.0}, {0.6, 1e-6}, {2.0, 0.04}};
+    const auto inside = moments("return abs(x - 0.6) < 0.1 ? 1.0 : 0.0;", "blc", points);
+    const auto beyond = moments("return 0.1 <= abs(x - 0.6) ? 1.0 : 0.0;", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const double p = normalCdf((0.7 - m) / std::sqrt(v)) - normalCdf((0.5 - m) / std::sqrt(v));
+        INFO("m = " << m << ", v = " << v << ": " << inside[i].first << ", " << beyond[i].first
+                    << " vs " << p);
+        CHECK(std::abs(inside[i].first - p) <= 1e-5);
+        CHECK(std::abs(beyond[i].first - (1.0 - p)) <= 1e-5);
+    }
+}
+
 TEST_CASE("short circuits are the probabilities of both and of either", "[lavapipe]") {
     // glslang writes a && b and a || b with a right operand that is more than a name as
     // select(a, b, a) and select(!a, b, a): their last arm is a where a has failed (held). Of
@@ -587,7 +605,8 @@ void checkExtremes(const char* rules) {
         // of a cell and its fraction (integrated over the pieces).
         {"return (x < 0.5 && sin(x) > 0.0 ? 1.0 : 0.0) + (x > 1.5 || sin(x) < 0.0 ? 2.0 : 0.0);",
          -3.4e38, 3.4e38, 3.4e38, 0.0, 3.0},
-        {"return step(0.5, x) * step(x, 0.7);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
+        {"return step(0.5, x) * step(x, 0.7) + (abs(x - 0.5) < 0.25 ? 2.0 : 0.0);", -3.4e38,
+         3.4e38, 3.4e38, 0.0, 3.0},
         {"float k = floor(x); float f = fract(x); return mix(fract(sin(k * 12.9898) * 43758.5),"
          " fract(sin((k + 1.0) * 12.9898) * 43758.5), f * f * (3.0 - 2.0 * f));",
          -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},

@@ -384,6 +384,8 @@ TEST_CASE("each rule's slope agrees with quadrature", "[lavapipe]") {
         {"ceil(x)", [](double x) { return std::ceil(x); }, integers, 1e2},
         {"step(0.25, x)", [](double x) { return x < 0.25 ? 0.0 : 1.0; }, at({0.25}), 1e2},
         {"(x < 0.7 ? 2.0 : -1.0)", [](double x) { return x < 0.7 ? 2.0 : -1.0; }, at({0.7}), 1e2},
+        {"(abs(x - 0.2) < 0.5 ? 2.0 : -1.0)",
+         [](double x) { return std::abs(x - 0.2) < 0.5 ? 2.0 : -1.0; }, at({-0.3, 0.7}), 1e2},
         {"clamp(x, -0.5, 1.5)", [](double x) { return std::clamp(x, -0.5, 1.5); }, at({-0.5, 1.5}),
          1e2},
         {"smoothstep(-1.0, 2.0, x)",
