@@ -25,9 +25,11 @@ float blc_normal_cdf(float z) {
 
 float blc_normal_pdf(float z) { return BLC_INV_SQRT_2PI * exp(-0.5 * z * z); }
 
-// P(D > 0) (strict) or P(D >= 0) for D ~ N(d, s^2); at s = 0 the comparison itself.
+// P(D > 0) (strict) or P(D >= 0) for D ~ N(d, s^2); at s = 0 the comparison itself, and so for
+// an infinite or NaN d (inf / inf was a NaN where inf - inf came out of a mean at infinity; a NaN
+// compares false, as in the original).
 float blc_probability_positive(float d, float s, bool strict) {
-    if (s <= 0.0) return (strict ? d > 0.0 : d >= 0.0) ? 1.0 : 0.0;
+    if (s <= 0.0 || !(abs(d) <= 3.4e38)) return (strict ? d > 0.0 : d >= 0.0) ? 1.0 : 0.0;
     return blc_normal_cdf(d / s);
 }
 

@@ -594,15 +594,57 @@ Moments absoluteComparison(Emitter& e, const ir::Instruction& inst, const Moment
     return {out.mean, out.var, throughSlopeValue(e, negated, u, out, type)};
 }
 
+// `value` (of id `id`) against a deterministic c by `inst`'s comparison, `value` its first
+// operand if `left`: for abs(u) u's mass within or beyond c; for max(a, b) and min(a, b) the
+// 'and' or the 'or' of a's and b's comparisons with c (max(a, b) < c is a < c and b < c),
+// joined by their linear parts' covariance (`joint`): a box test max(abs(x), abs(y)) < w is
+// the product of two bands. Otherwise the normal probability of the difference.
+Moments comparisonWith(Emitter& e, const ir::Instruction& inst, const Values& values, Id id,
+                       const Moments& value, Id c, bool left, unsigned depth) {
+    const ir::Instruction* def = values.definition(id);
+    const std::uint32_t op =
+        def != nullptr && def->opcode == Op::OpExtInst ? def->operandWord(1) : 0;
+    if (op == GLSLstd450FAbs)
+        return absoluteComparison(e, inst, values.moments(def->operandWord(2)), c, left ? 0 : 1);
+    const bool maximum = op == GLSLstd450FMax || op == GLSLstd450NMax;
+    if ((maximum || op == GLSLstd450FMin || op == GLSLstd450NMin) && depth < 4) {
+        auto side = [&](Id x) {
+            return comparisonWith(e, inst, values, x, values.moments(x), c, left, depth + 1);
+        };
+        const Moments a = side(def->operandWord(2));
+        const Moments b = side(def->operandWord(3));
+        const Op o = inst.opcode;
+        const bool less = o == Op::OpFOrdLessThan || o == Op::OpFUnordLessThan ||
+                          o == Op::OpFOrdLessThanEqual || o == Op::OpFUnordLessThanEqual;
+        const Joint j = joint(e, inst.type, a, b);
+        if (maximum == (less == left)) {  // max below c, min above it: both
+            Moments r = bernoulli(e, j.both);
+            r.linear = j.bothLinear;
+            return r;
+        }
+        Moments r = bernoulli(e, e.sub(e.add(j.pa, j.pb), j.both));
+        r.linear = minus(e, plus(e, a.linear, b.linear), j.bothLinear);
+        return r;
+    }
+    const Moments constant{c, 0};
+    const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type),
+                            {e.materialize(value.var, e.asFloat(inst.type))});
+    return orderingProbability(
+        e, inst, left ? Operands{value, constant} : Operands{constant, value}, spread, value.var);
+}
+
 Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     const ir::Instruction* original =
         context.values != nullptr ? context.values->definition(inst.result) : nullptr;
     for (std::size_t k = 0; original != nullptr && k < 2; ++k) {
-        const ir::Instruction* abs = context.values->definition(original->operandWord(k));
-        if (abs != nullptr && abs->opcode == Op::OpExtInst &&
-            abs->operandWord(1) == GLSLstd450FAbs && ops[k].varying() && !ops[1 - k].varying())
-            return absoluteComparison(e, inst, context.values->moments(abs->operandWord(2)),
-                                      ops[1 - k].mean, k);
+        const ir::Instruction* def = context.values->definition(original->operandWord(k));
+        const std::uint32_t op =
+            def != nullptr && def->opcode == Op::OpExtInst ? def->operandWord(1) : 0;
+        const bool through = op == GLSLstd450FAbs || op == GLSLstd450FMax || op == GLSLstd450NMax ||
+                             op == GLSLstd450FMin || op == GLSLstd450NMin;
+        if (through && ops[k].varying() && !ops[1 - k].varying())
+            return comparisonWith(e, inst, *context.values, original->operandWord(k), ops[k],
+                                  ops[1 - k].mean, k == 0, 0);
     }
     const Id var = differenceVariance(e, ops[0], ops[1]);
     const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type), {var});

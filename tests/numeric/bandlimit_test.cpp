@@ -428,6 +428,36 @@ TEST_CASE("abs(u) against a constant is the normal mass inside or beyond", "[lav
     }
 }
 
+TEST_CASE("max and min against a constant are the and and the or of their sides", "[lavapipe]") {
+    // max(a, b) < c is a < c and b < c, min(a, b) > c both above, min(a, b) < c either below: of
+    // independent x and y, products of the sides' normal probabilities (a side abs(u) the mass
+    // of a band), within 1e-5. Clark's maximum of the two, compared as a normal, gave 0.218 for
+    // the box's 0.299 at the first point.
+    const std::vector<Point2> points = {{0.6, 0.5, 0.04, 0.04},
+                                        {0.7, 0.45, 0.01, 0.09},
+                                        {0.6, 0.5, 1e-6, 1e-6},
+                                        {2.0, -1.0, 0.25, 0.25}};
+    const auto box =
+        moments2("return max(abs(p.x - 0.6), abs(p.y - 0.5)) < 0.15 ? 1.0 : 0.0;", "blc", points);
+    const auto above = moments2("return min(p.x, p.y) > 0.55 ? 1.0 : 0.0;", "blc", points);
+    const auto below = moments2("return 0.55 > min(p.x, p.y) ? 1.0 : 0.0;", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Point2& p = points[i];
+        const double sx = std::sqrt(p.vx);
+        const double sy = std::sqrt(p.vy);
+        auto band = [](double m, double s, double centre) {
+            return normalCdf((centre + 0.15 - m) / s) - normalCdf((centre - 0.15 - m) / s);
+        };
+        const double inBox = band(p.mx, sx, 0.6) * band(p.my, sy, 0.5);
+        const double bothAbove = normalCdf((p.mx - 0.55) / sx) * normalCdf((p.my - 0.55) / sy);
+        INFO("(" << p.mx << ", " << p.my << "): " << box[i].first << ", " << above[i].first << ", "
+                 << below[i].first << " vs " << inBox << ", " << bothAbove);
+        CHECK(std::abs(box[i].first - inBox) <= 1e-5);
+        CHECK(std::abs(above[i].first - bothAbove) <= 1e-5);
+        CHECK(std::abs(below[i].first - (1.0 - bothAbove)) <= 1e-5);
+    }
+}
+
 TEST_CASE("short circuits are the probabilities of both and of either", "[lavapipe]") {
     // glslang writes a && b and a || b with a right operand that is more than a name as
     // select(a, b, a) and select(!a, b, a): their last arm is a where a has failed (held). Of
@@ -605,8 +635,11 @@ void checkExtremes(const char* rules) {
         // of a cell and its fraction (integrated over the pieces).
         {"return (x < 0.5 && sin(x) > 0.0 ? 1.0 : 0.0) + (x > 1.5 || sin(x) < 0.0 ? 2.0 : 0.0);",
          -3.4e38, 3.4e38, 3.4e38, 0.0, 3.0},
-        {"return step(0.5, x) * step(x, 0.7) + (abs(x - 0.5) < 0.25 ? 2.0 : 0.0);", -3.4e38,
-         3.4e38, 3.4e38, 0.0, 3.0},
+        {"return step(0.5, x) * step(x, 0.7) + (abs(x - 0.5) < 0.25 ? 2.0 : 0.0);", -3.4e38, 3.4e38,
+         3.4e38, 0.0, 3.0},
+        {"return (max(abs(x - 0.5), 0.3 * x) < 0.25 ? 1.0 : 0.0)"
+         " + (min(x, 2.0 * x) > 0.1 ? 2.0 : 0.0);",
+         -3.4e38, 3.4e38, 3.4e38, 0.0, 3.0},
         {"float k = floor(x); float f = fract(x); return mix(fract(sin(k * 12.9898) * 43758.5),"
          " fract(sin((k + 1.0) * 12.9898) * 43758.5), f * f * (3.0 - 2.0 * f));",
          -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
