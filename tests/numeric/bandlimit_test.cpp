@@ -631,8 +631,8 @@ void checkExtremes(const char* rules) {
         {"return length(vec2(x, 1.0));", -3.4e38, 3.4e38},
         {"return normalize(vec2(x, 1.0)).x;", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
         {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
-        // Short circuits (selects with an arm known), a product of values in [0, 1], and a value
-        // of a cell and its fraction (integrated over the pieces).
+        // Short circuits (selects with an arm known), a product of values in [0, 1], comparisons
+        // through abs, max and min, and a value of a cell and its fraction (over the pieces).
         {"return (x < 0.5 && sin(x) > 0.0 ? 1.0 : 0.0) + (x > 1.5 || sin(x) < 0.0 ? 2.0 : 0.0);",
          -3.4e38, 3.4e38, 3.4e38, 0.0, 3.0},
         {"return step(0.5, x) * step(x, 0.7) + (abs(x - 0.5) < 0.25 ? 2.0 : 0.0);", -3.4e38, 3.4e38,
