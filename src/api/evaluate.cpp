@@ -71,9 +71,11 @@ std::vector<float> combinedPasses(const std::vector<float>& slices,
                 spread += (mean(b) - average) * (mean(b) - average);
             const auto n = static_cast<double>(passes);
             values.push_back(static_cast<float>(withError ? average : weighted / starts.back()));
-            errors.push_back(static_cast<float>(std::sqrt(spread / (n * std::max(n - 1.0, 1.0)))));
+            if (withError)
+                errors.push_back(
+                    static_cast<float>(std::sqrt(spread / (n * std::max(n - 1.0, 1.0)))));
         }
-        if (withError) values.insert(values.end(), errors.begin(), errors.end());
+        values.insert(values.end(), errors.begin(), errors.end());
     }
     return values;
 }

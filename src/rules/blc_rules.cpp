@@ -467,6 +467,18 @@ Joint joint(Emitter& e, Id boolType, const Moments& a, const Moments& b) {
     return j;
 }
 
+// a and b, and a or b, of the events joined in `j`, with their linear parts.
+Moments bothOf(Emitter& e, const Joint& j) {
+    Moments r = bernoulli(e, j.both);
+    r.linear = j.bothLinear;
+    return r;
+}
+Moments eitherOf(Emitter& e, const Joint& j, const Moments& a, const Moments& b) {
+    Moments r = bernoulli(e, e.sub(e.add(j.pa, j.pb), j.both));
+    r.linear = minus(e, plus(e, a.linear, b.linear), j.bothLinear);
+    return r;
+}
+
 // The value of the bool `arm` of select(condition, ...) where the select takes it (`taken`
 // says which arm: true for the first), if the condition decides it there: the arm is the
 // condition or its negation. glslang's short circuits are such selects: a && b is
@@ -494,16 +506,12 @@ Result shortCircuit(Emitter& e, const ir::Instruction& inst, const Operands& ops
     const Joint j = joint(e, inst.type, c, other);
     const Linear negated =
         eachCoefficient(c.linear, [&](Id g) { return e.op(Op::OpFNegate, type, {g}); });
+    if (kb && !*kb) return bothOf(e, j);             // P(c and a)
+    if (ka && *ka) return eitherOf(e, j, c, other);  // P(c) + P(b) - P(c and b)
     Moments r;
-    if (kb && !*kb) {  // P(c and a)
-        r = bernoulli(e, j.both);
-        r.linear = j.bothLinear;
-    } else if (kb) {  // 1 - P(c) + P(c and a)
+    if (kb) {  // 1 - P(c) + P(c and a)
         r = bernoulli(e, e.add(e.sub(e.constant(type, 1.0F), j.pa), j.both));
         r.linear = plus(e, negated, j.bothLinear);
-    } else if (*ka) {  // P(c) + P(b) - P(c and b)
-        r = bernoulli(e, e.sub(e.add(j.pa, j.pb), j.both));
-        r.linear = minus(e, plus(e, c.linear, other.linear), j.bothLinear);
     } else {  // P(b) - P(c and b)
         r = bernoulli(e, e.sub(j.pb, j.both));
         r.linear = minus(e, other.linear, j.bothLinear);
@@ -575,11 +583,8 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 // x ~ N(0.6, 0.04) came out 0.31 for 0.38). `absolute` is the operand that is abs(u).
 Moments absoluteComparison(Emitter& e, const ir::Instruction& inst, const Moments& u, Id c,
                            std::size_t absolute) {
-    const Op op = inst.opcode;
-    const bool less = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
-                      op == Op::OpFOrdLessThanEqual || op == Op::OpFUnordLessThanEqual;
-    const bool strict = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
-                        op == Op::OpFOrdGreaterThan || op == Op::OpFUnordGreaterThan;
+    const bool less = comparesLess(inst.opcode);
+    const bool strict = comparesStrictly(inst.opcode);
     // |u| < c and c > |u| are inside; the others the complement of inside, its strictness
     // the other way round.
     const bool inside = less == (absolute == 0);
@@ -613,18 +618,9 @@ Moments comparisonWith(Emitter& e, const ir::Instruction& inst, const Values& va
         };
         const Moments a = side(def->operandWord(2));
         const Moments b = side(def->operandWord(3));
-        const Op o = inst.opcode;
-        const bool less = o == Op::OpFOrdLessThan || o == Op::OpFUnordLessThan ||
-                          o == Op::OpFOrdLessThanEqual || o == Op::OpFUnordLessThanEqual;
         const Joint j = joint(e, inst.type, a, b);
-        if (maximum == (less == left)) {  // max below c, min above it: both
-            Moments r = bernoulli(e, j.both);
-            r.linear = j.bothLinear;
-            return r;
-        }
-        Moments r = bernoulli(e, e.sub(e.add(j.pa, j.pb), j.both));
-        r.linear = minus(e, plus(e, a.linear, b.linear), j.bothLinear);
-        return r;
+        // max below c, min above it: both
+        return maximum == (comparesLess(inst.opcode) == left) ? bothOf(e, j) : eitherOf(e, j, a, b);
     }
     const Moments constant{c, 0};
     const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type),
@@ -636,16 +632,10 @@ Moments comparisonWith(Emitter& e, const ir::Instruction& inst, const Values& va
 Result compare(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     const ir::Instruction* original =
         context.values != nullptr ? context.values->definition(inst.result) : nullptr;
-    for (std::size_t k = 0; original != nullptr && k < 2; ++k) {
-        const ir::Instruction* def = context.values->definition(original->operandWord(k));
-        const std::uint32_t op =
-            def != nullptr && def->opcode == Op::OpExtInst ? def->operandWord(1) : 0;
-        const bool through = op == GLSLstd450FAbs || op == GLSLstd450FMax || op == GLSLstd450NMax ||
-                             op == GLSLstd450FMin || op == GLSLstd450NMin;
-        if (through && ops[k].varying() && !ops[1 - k].varying())
+    for (std::size_t k = 0; original != nullptr && k < 2; ++k)
+        if (ops[k].varying() && !ops[1 - k].varying())
             return comparisonWith(e, inst, *context.values, original->operandWord(k), ops[k],
                                   ops[1 - k].mean, k == 0, 0);
-    }
     const Id var = differenceVariance(e, ops[0], ops[1]);
     const Id spread = e.ext(GLSLstd450Sqrt, e.asFloat(inst.type), {var});
     return orderingProbability(e, inst, ops, spread, var);
@@ -667,17 +657,9 @@ Result logical(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     const Id pb = j.pb;
     const Id both = j.both;
     const Linear& bothLinear = j.bothLinear;
-    if (inst.opcode == Op::OpLogicalAnd) {
-        Moments r = bernoulli(e, both);
-        r.linear = bothLinear;
-        return r;
-    }
+    if (inst.opcode == Op::OpLogicalAnd) return bothOf(e, j);
+    if (inst.opcode == Op::OpLogicalOr) return eitherOf(e, j, a, b);
     const Linear sum = plus(e, a.linear, b.linear);
-    if (inst.opcode == Op::OpLogicalOr) {
-        Moments r = bernoulli(e, e.sub(e.add(pa, pb), both));
-        r.linear = minus(e, sum, bothLinear);
-        return r;
-    }
     // Equal: both or neither, 1 - pa - pb + 2 P(A and B).
     const Id equal = e.add(both, e.mul(e.sub(one, pa), e.sub(one, pb)));
     const Id p = j.correlated ? e.add(equal, e.sub(both, e.mul(pa, pb))) : equal;

@@ -223,13 +223,20 @@ std::optional<Moments> powerBy(Emitter& e, const ir::Instruction& inst,
     return momentsWithSlope(e, function, inst.type, args, x);
 }
 
+bool comparesLess(Op op) {
+    return op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
+           op == Op::OpFOrdLessThanEqual || op == Op::OpFUnordLessThanEqual;
+}
+
+bool comparesStrictly(Op op) {
+    return op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan || op == Op::OpFOrdGreaterThan ||
+           op == Op::OpFUnordGreaterThan;
+}
+
 Moments orderingProbability(Emitter& e, const ir::Instruction& inst,
                             const std::vector<Moments>& operands, Id spread, Id variance) {
-    const Op op = inst.opcode;
-    const bool less = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
-                      op == Op::OpFOrdLessThanEqual || op == Op::OpFUnordLessThanEqual;
-    const bool strict = op == Op::OpFOrdLessThan || op == Op::OpFUnordLessThan ||
-                        op == Op::OpFOrdGreaterThan || op == Op::OpFUnordGreaterThan;
+    const bool less = comparesLess(inst.opcode);
+    const bool strict = comparesStrictly(inst.opcode);
     const Id a = operands[0].mean;
     const Id b = operands[1].mean;
     const Id d = less ? e.sub(b, a) : e.sub(a, b);

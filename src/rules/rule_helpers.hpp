@@ -97,6 +97,11 @@ std::optional<Moments> power(Emitter& e, const ir::Instruction& inst,
     return powerBy(e, inst, operands, context, kBounded);
 }
 
+// Of a float comparison: whether it asks a < b or a <= b (else a > b or a >= b), and whether
+// it is strict (< or >).
+bool comparesLess(spv::Op op);
+bool comparesStrictly(spv::Op op);
+
 // A comparison of operands a and b as a probability: P(a - b > 0) or the like for the difference
 // of normals, whose standard deviation is `spread` (and variance `variance`, for the linear part
 // through the density of the difference at 0 where the operands have linear parts).
