@@ -414,6 +414,35 @@ vec2 blc_sqrt_moments(float m, float v) {
     return v == 0.0 ? vec2(sqrt(m), 0.0) : blc_power_moments(m, v, 0.5);
 }
 
+// |x| from the mean m and variance v of S = |x|^2, by the Gamma law of those moments (shape
+// k = m^2 / v, scale v / m; Patnaik's approximation of a noncentral chi-square): exact for a
+// Gaussian vector of zero mean and equal variances in any dimension, within 0.7% on the mean
+// and 8% on the variance of a 2-D one off its mean (docs/rules.md, "Lengths"). E sqrt S =
+// sqrt(m) g(k) for g(k) = Gamma(k + 1/2) / (Gamma(k) sqrt k), and Var = m - E^2 = m (1 - g^2).
+// g by its series 1 - a(k) for k >= 8 (within 5e-8), by the recurrence
+// g(k) = g(k + 1) sqrt(k (k + 1)) / (k + 1/2) below. Returns (g, m (1 - g^2)).
+vec2 blc_gamma_length_terms(float m, float v) {
+    float k = m / v * m;  // not m * m / v, which overflows first
+    float product = 1.0;
+    for (int i = 0; i < 8 && k < 8.0; ++i) {
+        product *= sqrt(k * (k + 1.0)) / (k + 0.5);
+        k += 1.0;
+    }
+    float u = 1.0 / k;
+    // k a(k) = 1/8 - 1/(128 k) - 5/(1024 k^2) + 21/(32768 k^3); m a = (v / m) k a.
+    float ka = 0.125 - u * (0.0078125 + u * (0.0048828125 - u * 0.000640869140625));
+    float a = ka * u;
+    float g = product * (1.0 - a);
+    if (product < 1.0) return vec2(g, m * (1.0 - g * g));
+    return vec2(g, v / m * ka * (2.0 - a));  // m (1 - (1 - a)^2), without the cancellation
+}
+
+vec2 blc_length_moments(float m, float v) {
+    if (!(v > 0.0) || !(m > 0.0) || isinf(m)) return vec2(sqrt(m), 0.0);
+    vec2 terms = blc_gamma_length_terms(m, v);
+    return vec2(sqrt(m) * terms.x, terms.y);
+}
+
 vec2 blc_inversesqrt_moments(float m, float v) {
     return v == 0.0 ? vec2(inversesqrt(m), 0.0) : blc_power_moments(m, v, -0.5);
 }
@@ -438,23 +467,6 @@ vec2 blc_log_moments(float m, float v) {
     float mean = (hi * lhi - lo * llo) / (2.0 * r) - 1.0;
     float second = (hi * (lhi * lhi - 2.0 * lhi + 2.0) - lo * (llo * llo - 2.0 * llo + 2.0)) / (2.0 * r);
     return vec2(lm + mean, max(second - mean * mean, 0.0));
-}
-
-// atan2(y, x) by its second-order Taylor expansion about the means (approximate).
-// In units of the larger |mean| s, so that neither r^2 nor r^4 overflows (x = mx / s, u = v / s^2:
-// mx my (vx - vy) / r^4 = x y (ux - uy) / (x^2 + y^2)^2); held to atan2's range [-pi, pi], whose
-// variance is at most pi^2.
-vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
-    float angle = atan(my, mx);
-    float s = max(abs(mx), abs(my));
-    if (vx + vy == 0.0 || s == 0.0) return vec2(angle, 0.0);
-    float x = mx / s;
-    float y = my / s;
-    float ux = vx / s / s;
-    float uy = vy / s / s;
-    float r4 = (x * x + y * y) * (x * x + y * y);  // in [1, 4]
-    return vec2(clamp(angle + x * y * (ux - uy) / r4, -BLC_PI, BLC_PI),
-                min((x * x * uy + y * y * ux) / r4, BLC_PI * BLC_PI));
 }
 
 // ---- Yang & Barnes 2018 (the yb18 and dorn rule sets) ---------------------------------------
@@ -1167,6 +1179,13 @@ float blc_power_slope(float m, float v, float q) {
 float blc_sqrt_slope(float m, float v) { return blc_power_slope(m, v, 0.5); }
 float blc_inversesqrt_slope(float m, float v) { return blc_power_slope(m, v, -0.5); }
 
+// sqrt S under blc_length_moments' Gamma law: Cov(sqrt S, S) = E[sqrt S] / 2 times the scale,
+// so beta = E[sqrt S] / (2 m) = g / (2 sqrt m).
+float blc_length_slope(float m, float v) {
+    if (!(v > 0.0) || !(m > 0.0) || isinf(m)) return 0.0;
+    return 0.5 * blc_gamma_length_terms(m, v).x / sqrt(m);
+}
+
 // log x under blc_log_moments' box.
 float blc_log_slope(float m, float v) {  // in units of m, as blc_log_moments
     if (v == 0.0) return 0.0;
@@ -1381,6 +1400,43 @@ vec3 blc_fract_linear(float m, float v) {
     vec3 t = blc_fract_terms(m, v);
     return vec3(blc_from_second_moment(t.x, t.y, v), 1.0 - t.z);
 }
+// The angle of (x, y) about the means' direction by its second-order Taylor expansion
+// (approximate), the mean t and variance u of a normal, not wrapped: for an angle read only
+// through functions of period 2 pi (docs/rules.md, "Angles"). In units of the larger |mean| s,
+// so that neither r^2 nor r^4 overflows (x = mx / s, u = v / s^2:
+// mx my (vx - vy) / r^4 = x y (ux - uy) / (x^2 + y^2)^2). About the origin, and beyond the
+// floats, a spread of many turns, over which a function of period 2 pi takes its average.
+vec2 blc_angle_moments(float my, float vy, float mx, float vx) {
+    float angle = atan(my, mx);
+    if (vx + vy == 0.0) return vec2(angle, 0.0);
+    float s = max(abs(mx), abs(my));
+    if (!(s > 0.0) || isinf(s)) return vec2(0.0, 3.4e38);
+    float x = mx / s;
+    float y = my / s;
+    float ux = vx / s / s;
+    float uy = vy / s / s;
+    float r4 = (x * x + y * y) * (x * x + y * y);  // in [1, 4]
+    float u = min((x * x * uy + y * y * ux) / r4, 3.4e38);
+    return vec2(angle + x * y * (ux - uy) / r4, u);
+}
+
+// atan2(y, x) (approximate): blc_angle_moments' normal wrapped into (-pi, pi] as atan2 wraps it,
+// 2 pi (fract(Y) - 1/2) for Y ~ N(t / 2 pi + 1/2, u / 4 pi^2), by fract's exact moments. A spread
+// across the cut at +-pi (the means' angle near pi) takes both ends, as atan2 does; one much wider
+// than a turn, as about the origin, the uniform angle's mean 0 and variance pi^2 / 3. Returns the
+// mean, the variance and fract's slope there, the factor on the gradient at the means.
+vec3 blc_atan2_terms(float my, float vy, float mx, float vx) {
+    vec2 n = blc_angle_moments(my, vy, mx, vx);
+    if (n.y == 0.0) return vec3(n.x, 0.0, 0.0);
+    // fract is uniform to float precision long before u = 1e8
+    if (!(n.y < 1e8)) return vec3(0.0, BLC_PI * BLC_PI / 3.0, 0.0);
+    vec3 f = blc_fract_linear(n.x / (2.0 * BLC_PI) + 0.5, n.y / (4.0 * BLC_PI * BLC_PI));
+    return vec3(2.0 * BLC_PI * (f.x - 0.5), 4.0 * BLC_PI * BLC_PI * f.y, f.z);
+}
+vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
+    return blc_atan2_terms(my, vy, mx, vx).xy;
+}
+
 // fract X for X of mean m and variance v on its range [a, b], through Rule #1's renormalised
 // box: the Gaussian on the whole line would spread X over periods it never reaches.
 // fract(1.7 q + 0.13) for a uniform q lives on [0.13, 1.83] and comes out twice as dense on

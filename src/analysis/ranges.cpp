@@ -79,13 +79,16 @@ public:
         }
     }
 
-    std::unordered_map<Id, Range> run(const ir::Function& function) {
+    std::unordered_map<Id, Range> run(const ir::Function& function,
+                                      const std::unordered_set<Id>& unbounded = {}) {
         for (const ir::Block& block : function.blocks)
             for (const ir::Instruction& inst : block.body)
                 if (inst.result != 0 && inst.type != 0) {
                     types_[inst.result] = inst.type;
                     definitions_[inst.result] = &inst;
-                    Range r = rangeOf(inst);
+                    Range r = unbounded.count(inst.result) != 0
+                                  ? Range(components(inst.type), Interval{})
+                                  : rangeOf(inst);
                     for (Interval& i : r) i = rounded(i);
                     if (isFloat(inst.type) && components(inst.type) > 1) {
                         // |x| bounds every component of x
@@ -549,8 +552,9 @@ private:
 }  // namespace
 
 std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
-                                              const ir::Function& function) {
-    return Analysis(module).run(function);
+                                              const ir::Function& function,
+                                              const std::unordered_set<ir::Id>& unbounded) {
+    return Analysis(module).run(function, unbounded);
 }
 
 std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Function& function) {

@@ -32,9 +32,11 @@ inline Interval intersect(Interval a, Interval b) {
 // Per component (one for a scalar).
 using Range = std::vector<Interval>;
 
-// The ranges of the results of `function`'s instructions; loads of inputs are unbounded.
+// The ranges of the results of `function`'s instructions; loads of inputs are unbounded, and so
+// are the values in `unbounded` (angles the band-limited code carries unwrapped).
 std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
-                                              const ir::Function& function);
+                                              const ir::Function& function,
+                                              const std::unordered_set<ir::Id>& unbounded = {});
 
 // The values of `function` that only take integer values (in every component): those of
 // integer types, floor, ceil and round of anything, integers converted, and sums, differences,

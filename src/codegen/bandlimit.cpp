@@ -7,6 +7,7 @@
 
 #include "analysis/dependence.hpp"
 #include "analysis/integer_cells.hpp"
+#include "analysis/periodic_angles.hpp"
 #include "analysis/ranges.hpp"
 #include "codegen/inline_calls.hpp"
 #include "codegen/kernel_layout.hpp"
@@ -231,12 +232,17 @@ public:
                 varianceDelta_[v] = layout.variances[k] - layout.means[entry_.smoothed[k]];
             }
         const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
-        ranges_ = analysis::valueRanges(module_, *main);
+        ir::Block& block = main->blocks[0];
+        for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
+        // Under blc an angle read only periodically is carried unwrapped, beyond atan2's range.
+        for (const Id angle : analysis::periodicAngles(module_, *main))
+            if (varying.count(angle) != 0 &&
+                setFor(*definitions_.at(angle)).kind == RuleSet::Kind::Blc)
+                periodicAngles_.insert(angle);
+        ranges_ = analysis::valueRanges(module_, *main, periodicAngles_);
         integral_ = analysis::integerValues(module_, *main);
         cells_ = analysis::integerCells(module_, *main, varying, integral_);
 
-        ir::Block& block = main->blocks[0];
-        for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
         numberInputComponents(e, block, smoothed);
         SizeOfLines sizeOfLine;
         for (const ir::Instruction& inst : block.body) {
@@ -342,6 +348,7 @@ public:
         const auto m = moments_.find(value);
         return m != moments_.end() ? m->second : Moments{value, 0};
     }
+    bool readPeriodically(Id angle) const override { return periodicAngles_.count(angle) != 0; }
     analysis::Interval range(Id value) const override {
         const auto r = ranges_.find(value);
         return r == ranges_.end() ? analysis::Interval{} : analysis::hull(r->second);
@@ -628,6 +635,7 @@ private:
     std::unordered_map<Id, analysis::Range> ranges_;
     std::unordered_set<Id> integral_;
     analysis::IntegerCells cells_;
+    std::unordered_set<Id> periodicAngles_;
     rules::CellEnumeration cellLaws_{cells_};
     std::set<Id> lawAloneCells_;    // cells with a value that has no rule: their law alone
     std::set<Id> lawAloneSources_;  // the same for the pieces of a cell and its fraction

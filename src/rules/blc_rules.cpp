@@ -259,18 +259,30 @@ Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     return exactAtZero(e, inst.result, rule, {ops[0].var, ops[1].var});
 }
 
-// The moments of x . x for a varying x, given the dot product of its means: E = |m|^2 + sum v,
-// Var = sum 4 m^2 v + 2 v^2 for independent components. With a linear part g = 2 m . g_i, and
-// Var = |g|^2 + sum 4 m^2 r + 2 v^2 (r the residuals; the components' covariances enter the
-// linear part, their squares, second order, are left out).
+// The moments of x . x for a Gaussian x, given the dot product of its means: E = |m|^2 + sum v
+// and Var = 4 m . S m + 2 tr(S^2) for its covariance S. With a linear part G (a coefficient
+// vector g_j per input) and residuals r, S = G G^T + diag(r): the linear part of x . x is
+// 2 m . g_j, and tr(S^2) = sum_jl (g_j . g_l)^2 + 2 sum_j (g_j g_j) . r + r . r, so components
+// correlated through their linear parts count as they are (distance(p, p.yx), a rotated offset).
 Moments squaredLength(Emitter& e, const Moments& x, Id meansSquared) {
     const Id mean = e.add(meansSquared, sumComponents(e, x.var));
-    const Id quadratic = e.scale(dotOf(e, x.var, x.var), 2.0F);
     if (x.linear.empty())
-        return {mean, e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), x.var), quadratic)};
+        return {mean, e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), x.var),
+                            e.scale(dotOf(e, x.var, x.var), 2.0F))};
+    const Id r = residual(e, x);
+    Id trace = dotOf(e, r, r);
+    for (std::size_t j = 0; j < x.linear.size(); ++j) {
+        const Id gj = x.linear[j];
+        if (gj == 0) continue;
+        trace = e.add(trace, e.scale(dotOf(e, e.mul(gj, gj), r), 2.0F));
+        for (std::size_t l = 0; l <= j; ++l)
+            if (x.linear[l] != 0)
+                trace = e.add(trace,
+                              e.scale(e.square(dotOf(e, gj, x.linear[l])), l == j ? 1.0F : 2.0F));
+    }
     const Id twice = e.scale(x.mean, 2.0F);
     const Linear linear = eachCoefficient(x.linear, [&](Id g) { return dotOf(e, twice, g); });
-    const Id rest = e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), residual(e, x)), quadratic);
+    const Id rest = e.add(dotOf(e, e.scale(e.square(x.mean), 4.0F), r), e.scale(trace, 2.0F));
     return {mean, e.add(rest, squaredNorm(e, linear)), linear};
 }
 
@@ -279,15 +291,16 @@ Moments squaredLength(Emitter& e, const Moments& x, Id meansSquared) {
 // cell coordinate for a Gaussian: length(fract(p) - 0.5) is a circle grid's distance. The
 // squares' residuals are independent, their linear parts add. `x` is the original id of the
 // vector, `moments` its moments, `meansSquared` the dot product of its means.
-Moments squaredLengthOf(Emitter& e, const ir::Instruction& inst, Id x, const Moments& moments,
-                        Id meansSquared, const RuleContext& context) {
+// Nothing where no component is such a fract.
+std::optional<Moments> squaredLengthOfFract(Emitter& e, const ir::Instruction& inst, Id x,
+                                            const Moments& moments, const RuleContext& context) {
     const unsigned n = e.components(e.typeOf(moments.mean));
-    if (!isBlcSet(inst, context) || n == 1) return squaredLength(e, moments, meansSquared);
+    if (!isBlcSet(inst, context) || n == 1 || context.values == nullptr) return std::nullopt;
     std::vector<std::optional<AffineOfFract>> affine(n);
     bool any = false;
     for (unsigned i = 0; i < n; ++i)
         any = (affine[i] = squarableFract(e, *context.values, x, i)).has_value() || any;
-    if (!any) return squaredLength(e, moments, meansSquared);
+    if (!any) return std::nullopt;
     Id mean = 0;
     Id residuals = 0;
     Linear linear;
@@ -301,17 +314,27 @@ Moments squaredLengthOf(Emitter& e, const ir::Instruction& inst, Id x, const Mom
         residuals = e.add(residuals, residual(e, square));
         linear = plus(e, linear, square.linear);
     }
-    return {mean, e.add(residuals, squaredNorm(e, linear)), linear};
+    return Moments{mean, e.add(residuals, squaredNorm(e, linear)), linear};
+}
+
+Moments squaredLengthOf(Emitter& e, const ir::Instruction& inst, Id x, const Moments& moments,
+                        Id meansSquared, const RuleContext& context) {
+    const std::optional<Moments> fract = squaredLengthOfFract(e, inst, x, moments, context);
+    return fract ? *fract : squaredLength(e, moments, meansSquared);
+}
+
+// The vector argument of length or normalize, in the original module.
+Id argumentOf(const ir::Instruction& inst, const RuleContext& context) {
+    const ir::Instruction* source =
+        context.values != nullptr ? context.values->definition(inst.result) : nullptr;
+    return source == nullptr ? 0 : argument(*source, 0);
 }
 
 // |x|^2 of the vector argument of length or normalize.
 Moments squaredLengthOfArgument(Emitter& e, const ir::Instruction& inst, const Moments& x,
                                 const RuleContext& context) {
-    const Id meansSquared = dotOf(e, x.mean, x.mean);
-    const ir::Instruction* source =
-        context.values != nullptr ? context.values->definition(inst.result) : nullptr;
-    if (source == nullptr) return squaredLength(e, x, meansSquared);
-    return squaredLengthOf(e, inst, argument(*source, 0), x, meansSquared, context);
+    return squaredLengthOf(e, inst, argumentOf(inst, context), x, dotOf(e, x.mean, x.mean),
+                           context);
 }
 
 // a . b: the sum of the components' products. With linear parts each product by Isserlis, the
@@ -709,6 +732,7 @@ constexpr char kFract[] = "blc_fract_moments";
 constexpr char kFloor[] = "blc_floor_moments";
 constexpr char kSqrt[] = "blc_sqrt_moments";
 constexpr char kInverseSqrt[] = "blc_inversesqrt_moments";
+constexpr char kLength[] = "blc_length_moments";
 constexpr char kLog[] = "blc_log_moments";
 constexpr char kClamp[] = "blc_clamp_moments";
 constexpr char kCeil[] = "blc_ceil_moments";
@@ -962,12 +986,61 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     return Moments{inst.result, var};
 }
 
+// |x| = sqrt(x . x) from the moments of x and of x . x. Under blc by the Gamma law of the
+// squared length, which a sum of squared Gaussians follows exactly where they are centred and
+// alike (blc_length_moments), and for a float x as abs, the folded normal; li20 keeps sqrt's box
+// kernel, as published.
+Moments lengthOf(Emitter& e, const ir::Instruction& inst, const Moments& x,
+                 const std::function<Moments()>& squared, RuleContext& context) {
+    const bool blc = isBlcSet(inst, context);
+    if (blc && e.components(e.typeOf(x.mean)) == 1) return *unary<kAbs>(e, inst, {x}, context);
+    const Moments s = squared();
+    return momentsWithSlope(e, blc ? kLength : kSqrt, inst.type, {s.mean, s.var}, s);
+}
+
+// lengthOf with x . x by squaredLength, for x in units of c = max(1, |mean_i|, sd_i) and the
+// result scaled back (the length is homogeneous): a vector beyond 1e19, whose squared length
+// leaves the floats, keeps a finite length; where c = 1 nothing changes.
+Moments scaledLength(Emitter& e, const ir::Instruction& inst, const Moments& x,
+                     RuleContext& context) {
+    const Id type = e.typeOf(x.mean);
+    const Id f = e.floatType();
+    const unsigned n = e.components(type);
+    const Id sizes =
+        e.ext(GLSLstd450FMax, type,
+              {e.ext(GLSLstd450FAbs, type, {x.mean}), e.ext(GLSLstd450Sqrt, type, {x.var})});
+    Id c = e.constant(f, 1.0F);
+    for (unsigned i = 0; i < n; ++i)
+        c = e.ext(GLSLstd450FMax, f, {c, n == 1 ? sizes : e.extract(sizes, i)});
+    const Id inverse = e.op(Op::OpFDiv, f, {e.constant(f, 1.0F), c});
+    const auto times = scalingOf(e, type);
+    const Moments unit{times(x.mean, inverse), times(times(x.var, inverse), inverse),
+                       eachCoefficient(x.linear, [&](Id g) { return times(g, inverse); })};
+    const Moments r = lengthOf(
+        e, inst, unit, [&] { return squaredLength(e, unit, dotOf(e, unit.mean, unit.mean)); },
+        context);
+    return {e.mul(r.mean, c), e.mul(e.mul(r.var, c), c),
+            eachCoefficient(r.linear, [&](Id g) { return e.mul(g, c); })};
+}
+
 Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     e.keep(inst);
-    const Moments squared = squaredLengthOfArgument(e, inst, ops[0], context);
-    const std::vector<Id> args = {squared.mean, squared.var};
-    Moments rule = momentsWithSlope(e, kSqrt, inst.type, args, squared);
-    return exactAtZero(e, inst.result, rule, {ops[0].var});
+    const Moments& x = ops[0];
+    const std::optional<Moments> fract =
+        squaredLengthOfFract(e, inst, argumentOf(inst, context), x, context);
+    const Moments rule = fract ? lengthOf(
+                                     e, inst, x, [&] { return *fract; }, context)
+                               : scaledLength(e, inst, x, context);
+    return exactAtZero(e, inst.result, rule, {x.var});
+}
+
+// distance(a, b) = |a - b|, the difference exact on the moments and the linear parts.
+Result distance(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                RuleContext& context) {
+    e.keep(inst);
+    const Moments d{e.sub(ops[0].mean, ops[1].mean), differenceVariance(e, ops[0], ops[1]),
+                    minus(e, ops[0].linear, ops[1].linear)};
+    return exactAtZero(e, inst.result, scaledLength(e, inst, d, context), {d.var});
 }
 
 // x / |x| as x * |x|^-1, the two treated as independent (approximate), then held to the
@@ -1007,14 +1080,28 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 
-// The second-order Taylor form's moments; its linear part from the gradient at the means.
-Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
-    Moments r = e.callPerComponent("blc_atan2_moments", inst.type,
-                                   {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
-                                    e.materialize(ops[1].var, inst.type)});
-    if (ops[0].linear.empty() && ops[1].linear.empty()) return r;
-    const std::vector<Id> gradient =
+// The second-order Taylor form, wrapped as atan2 wraps (blc_atan2_terms); its linear part from
+// the gradient at the means times the wrap's slope. Under blc an angle read only through
+// functions of period 2 pi is not wrapped (blc_angle_moments): its cut at +-pi is invisible to
+// them, and the wrapped law, bimodal there, would pass for a normal of a turn's spread.
+Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
+    const std::vector<Id> args = {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
+                                  e.materialize(ops[1].var, inst.type)};
+    const bool periodic =
+        context.values != nullptr && context.values->readPeriodically(inst.result);
+    const char* const moments = periodic ? "blc_angle_moments" : "blc_atan2_moments";
+    if (ops[0].linear.empty() && ops[1].linear.empty())
+        return e.callPerComponent(moments, inst.type, args);
+    std::vector<Id> gradient =
         e.callParts("blc_atan2_gradient", inst.type, {ops[0].mean, ops[1].mean}, 2);
+    Moments r;
+    if (periodic) {
+        r = e.callPerComponent(moments, inst.type, args);
+    } else {
+        const std::vector<Id> terms = e.callParts("blc_atan2_terms", inst.type, args, 3);
+        r = {terms[0], terms[1]};
+        for (Id& g : gradient) g = e.mul(g, terms[2]);
+    }
     r.linear = combine(e, gradient[0], ops[0].linear, gradient[1], ops[1].linear);
     return r;
 }
@@ -1127,9 +1214,12 @@ const RuleTables& blcRules() {
             {GLSLstd450SmoothStep,
              {"clamped polynomial moments", true, 80, smoothstep<kSmoothStep>}},
             {GLSLstd450FMix, {"linear, independent weight", false, 8, mix, true}},
-            {GLSLstd450Length, {"box kernel on the squared length", false, 30, length}},
+            {GLSLstd450Length,
+             {"Gamma law of the squared length (box kernel of sqrt but under blc)", false, 30,
+              length}},
+            {GLSLstd450Distance, {"length of the difference", false, 32, distance}},
             {GLSLstd450Normalize, {"box kernel on the squared length", false, 40, normalize}},
-            {GLSLstd450Atan2, {"second-order Taylor", false, 20, atan2}},
+            {GLSLstd450Atan2, {"second-order Taylor, wrapped as atan2 wraps", false, 24, atan2}},
         }};
     return tables;
 }

@@ -146,7 +146,6 @@ const char* deterministicOnly(const ir::Instruction& inst) {
         {GLSLstd450FrexpStruct, kParts},
         {GLSLstd450Ldexp, kParts},
         {GLSLstd450Cross, kGeometry},
-        {GLSLstd450Distance, kGeometry},
         {GLSLstd450Reflect, kGeometry},
         {GLSLstd450Refract, kGeometry},
         {GLSLstd450FaceForward, kGeometry},

@@ -25,6 +25,8 @@ public:
     virtual const ir::Instruction* definition(ir::Id value) const = 0;
     virtual Moments moments(ir::Id value) const = 0;           // of the band-limited code
     virtual analysis::Interval range(ir::Id value) const = 0;  // the hull of its components
+    // An atan2 read only through functions of period 2 pi (analysis/periodic_angles.hpp).
+    virtual bool readPeriodically(ir::Id angle) const = 0;
     virtual RuleSet setFor(const ir::Instruction& inst) const = 0;
 };
 

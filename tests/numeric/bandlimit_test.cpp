@@ -628,7 +628,8 @@ void checkExtremes(const char* rules) {
         {"return roundEven(x) + degrees(x) + radians(x);", -3.4e38, 3.4e38},
         {"return max(x, 0.5 * x) + min(x, 2.0 * x);", -3.4e38, 3.4e38},
         {"return mix(x, 2.0, 0.25) + mix(1.0, 2.0, fract(x));", -3.4e38, 3.4e38},
-        {"return length(vec2(x, 1.0));", -3.4e38, 3.4e38},
+        {"return length(vec2(x, 1.0)) + distance(x, 0.5);", -3.4e38, 3.4e38},
+        {"return distance(vec2(x, 0.5), vec2(1.0, x));", -3.4e38, 3.4e38},
         {"return normalize(vec2(x, 1.0)).x;", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
         {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
         // Short circuits (selects with an arm known), a product of values in [0, 1], comparisons

@@ -308,6 +308,114 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
     for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
 
+TEST_CASE("a length takes the Gamma law of its square", "[lavapipe]") {
+    // |q| for q = p - c: with the mean at c and equal variances s^2, |q|^2 / s^2 is chi-square of
+    // two degrees, a Gamma law, so E = s sqrt(pi / 2) and Var = (2 - pi / 2) s^2 exactly (the
+    // series and recurrence of blc_gamma_length_terms within 5e-8, then the float rounding).
+    const std::string length = "return length(p - vec2(0.3, 0.7));";
+    const std::vector<Point> centred = {
+        {0.3, 0.7, 1e-4, 1e-4}, {0.3, 0.7, 0.25, 0.25}, {0.3, 0.7, 4.0, 4.0}};
+    // distance() takes the same law of the difference, and distance(p, p.yx) =
+    // sqrt(2) |p.x - p.y| is a centred chi of one degree: its components' correlation counts.
+    const auto exact = moments2(length, "blc", centred);
+    const auto apart = moments2("return distance(vec2(0.3, 0.7), p);", "blc", centred);
+    std::vector<Point> diagonal = centred;
+    for (Point& p : diagonal) p.my = p.mx;
+    const auto swapped = moments2("return distance(p, p.yx);", "blc", diagonal);
+    for (std::size_t i = 0; i < centred.size(); ++i) {
+        const double v = centred[i].vx;
+        const std::pair<double, double> chi2 = {std::sqrt(v * std::numbers::pi / 2.0),
+                                                (2.0 - std::numbers::pi / 2.0) * v};
+        checkClose(exact[i], chi2);
+        checkClose(apart[i], chi2);
+        // sqrt(2) |d| for d of variance 2 v: E = 2 sqrt(v) sqrt(2 / pi), Var = 4 v (1 - 2 / pi).
+        checkClose(swapped[i], {2.0 * std::sqrt(2.0 * v / std::numbers::pi),
+                                4.0 * v * (1.0 - 2.0 / std::numbers::pi)});
+    }
+    // Off the centre, or with unequal variances, the Gamma law is Patnaik's approximation of
+    // the noncentral law. Measured against 2-D quadrature over means within 5 standard
+    // deviations of c and variance ratios down to 1/100 (docs/rules.md, "Lengths"): the mean
+    // within 0.06 of the length's standard deviation, where sqrt's box kernel missed by up to
+    // 0.26; the variance within 8% for equal variances (the most, 8.0%, two standard deviations
+    // off), checked within 10%, and the slope through the sum with 2 p.x within the same share of
+    // that sum's variance.
+    const std::vector<Point> off = {{1.3, 0.7, 0.25, 0.25}, {0.8, 1.2, 0.25, 0.25},
+                                    {2.3, 0.7, 0.25, 0.25}, {0.3, 0.7, 1.0, 0.1},
+                                    {1.3, 0.7, 1.0, 0.01},  {0.3, 2.7, 1.0, 0.01}};
+    auto q = [](double x, double y) { return std::hypot(x - 0.3, y - 0.7); };
+    auto noBreaks = [](double, double, double) { return std::vector<double>{}; };
+    const auto got = moments2(length, "blc", off);
+    const auto sum = moments2("return length(p - vec2(0.3, 0.7)) + 2.0 * p.x;", "blc", off);
+    for (std::size_t i = 0; i < off.size(); ++i) {
+        const Point& p = off[i];
+        INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
+        const auto [mean, variance] = quadrature2(q, p, noBreaks);
+        const auto sumTruth =
+            quadrature2([&](double x, double y) { return q(x, y) + 2.0 * x; }, p, noBreaks);
+        INFO("mean " << got[i].first << " vs " << mean << ", variance " << got[i].second << " vs "
+                     << variance << "; with 2 p.x " << sum[i].second << " vs " << sumTruth.second);
+        CHECK(std::abs(got[i].first - mean) <= 0.06 * std::sqrt(variance));
+        if (p.vx == p.vy) {
+            CHECK(std::abs(got[i].second - variance) <= 0.1 * variance);
+            CHECK(std::abs(sum[i].second - sumTruth.second) <= 0.1 * sumTruth.second);
+        }
+    }
+    // A float's length is its abs: the folded normal, exact; so is a float's distance.
+    const std::vector<Point> scalar = {{0.3, 0.0, 0.04, 0.0}, {0.1, 0.0, 1.0, 0.0}};
+    const auto folded = moments2("return length(p.x - 0.3);", "blc", scalar);
+    const auto across = moments2("return distance(0.3, p.x);", "blc", scalar);
+    for (std::size_t i = 0; i < scalar.size(); ++i)
+        for (const auto& got : {folded[i], across[i]})
+            checkClose(got, quadrature([](double x) { return std::abs(x - 0.3); }, scalar[i].mx,
+                                       std::sqrt(scalar[i].vx), at({0.3})));
+}
+
+TEST_CASE("atan2 wraps at its cut and is uniform about the origin", "[lavapipe]") {
+    // The angle of q = p - c about a mean at c with equal variances is uniform on (-pi, pi]:
+    // mean 0 and variance pi^2 / 3 exactly.
+    const std::string angle = "return atan(p.y - 0.7, p.x - 0.3);";
+    const std::vector<Point> centred = {{0.3, 0.7, 1e-4, 1e-4}, {0.3, 0.7, 4.0, 4.0}};
+    for (const auto& got : moments2(angle, "blc", centred))
+        checkClose(got, {0.0, std::numbers::pi * std::numbers::pi / 3.0});
+    // Means on and beside the cut at +-pi (q.x < 0, q.y near 0), where atan2 takes both ends,
+    // and one off it, against 2-D quadrature split at the cut. The angle about the means'
+    // direction is a normal by the Taylor form, wrapped: within 2% of pi on the mean and 5% on
+    // the variance where the means are 10 standard deviations from the origin, 5% of pi and
+    // 12.5% from 4 or with unequal variances (the Taylor form's error there). sin(6 atan2) is
+    // continuous across the cut and reads the angle unwrapped (analysis/periodic_angles.hpp):
+    // its mean within 0.02, where the wrapped law, taken for a normal, gave 0.
+    // (-0.05 at the second point; the Taylor form's variance leaves 0.018 at the last.)
+    struct Case {
+        Point p;
+        double tolerance;
+    };
+    const std::vector<Case> cases = {{{-0.7, 0.7, 0.01, 0.01}, 0.02},
+                                     {{-0.7, 0.71, 0.01, 0.01}, 0.02},
+                                     {{-0.7, 0.68, 0.01, 0.01}, 0.02},
+                                     {{-0.1, 0.75, 0.01, 0.01}, 0.05},
+                                     {{1.3, 1.2, 0.04, 0.01}, 0.05}};
+    auto atan2Of = [](double x, double y) { return std::atan2(y - 0.7, x - 0.3); };
+    auto cut = [](double x, double lo, double hi) {
+        return x < 0.3 && lo < 0.7 && 0.7 < hi ? std::vector<double>{0.7} : std::vector<double>{};
+    };
+    std::vector<Point> points;
+    for (const Case& c : cases) points.push_back(c.p);
+    const auto got = moments2(angle, "blc", points);
+    const auto waves = moments2("return sin(6.0 * atan(p.y - 0.7, p.x - 0.3));", "blc", points);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Point& p = cases[i].p;
+        INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
+        const auto [mean, variance] = quadrature2(atan2Of, p, cut);
+        const auto wave = quadrature2(
+            [&](double x, double y) { return std::sin(6.0 * atan2Of(x, y)); }, p, cut);
+        INFO("mean " << got[i].first << " vs " << mean << ", variance " << got[i].second << " vs "
+                     << variance << "; sin(6 atan2) " << waves[i].first << " vs " << wave.first);
+        CHECK(std::abs(got[i].first - mean) <= cases[i].tolerance * std::numbers::pi);
+        CHECK(std::abs(got[i].second - variance) <= 2.5 * cases[i].tolerance * variance + 1e-6);
+        CHECK(std::abs(waves[i].first - wave.first) <= 0.02);
+    }
+}
+
 TEST_CASE("exp of a negative square is the Gaussian integral exactly", "[lavapipe]") {
     // exp(k y^2) for y affine in x and k <= 0, however written: against the closed form
     // E[e^(c Y^2)] = e^(c mu^2 / d) / sqrt(d), d = 1 - 2 c s^2, in double, to the relative 1e-5
