@@ -414,35 +414,6 @@ vec2 blc_sqrt_moments(float m, float v) {
     return v == 0.0 ? vec2(sqrt(m), 0.0) : blc_power_moments(m, v, 0.5);
 }
 
-// |x| from the mean m and variance v of S = |x|^2, by the Gamma law of those moments (shape
-// k = m^2 / v, scale v / m; Patnaik's approximation of a noncentral chi-square): exact for a
-// Gaussian vector of zero mean and equal variances in any dimension, within 0.7% on the mean
-// and 8% on the variance of a 2-D one off its mean (docs/rules.md, "Lengths"). E sqrt S =
-// sqrt(m) g(k) for g(k) = Gamma(k + 1/2) / (Gamma(k) sqrt k), and Var = m - E^2 = m (1 - g^2).
-// g by its series 1 - a(k) for k >= 8 (within 5e-8), by the recurrence
-// g(k) = g(k + 1) sqrt(k (k + 1)) / (k + 1/2) below. Returns (g, m (1 - g^2)).
-vec2 blc_gamma_length_terms(float m, float v) {
-    float k = m / v * m;  // not m * m / v, which overflows first
-    float product = 1.0;
-    for (int i = 0; i < 8 && k < 8.0; ++i) {
-        product *= sqrt(k * (k + 1.0)) / (k + 0.5);
-        k += 1.0;
-    }
-    float u = 1.0 / k;
-    // k a(k) = 1/8 - 1/(128 k) - 5/(1024 k^2) + 21/(32768 k^3); m a = (v / m) k a.
-    float ka = 0.125 - u * (0.0078125 + u * (0.0048828125 - u * 0.000640869140625));
-    float a = ka * u;
-    float g = product * (1.0 - a);
-    if (product < 1.0) return vec2(g, m * (1.0 - g * g));
-    return vec2(g, v / m * ka * (2.0 - a));  // m (1 - (1 - a)^2), without the cancellation
-}
-
-vec2 blc_length_moments(float m, float v) {
-    if (!(v > 0.0) || !(m > 0.0) || isinf(m)) return vec2(sqrt(m), 0.0);
-    vec2 terms = blc_gamma_length_terms(m, v);
-    return vec2(sqrt(m) * terms.x, terms.y);
-}
-
 vec2 blc_inversesqrt_moments(float m, float v) {
     return v == 0.0 ? vec2(inversesqrt(m), 0.0) : blc_power_moments(m, v, -0.5);
 }
@@ -1178,13 +1149,6 @@ float blc_power_slope(float m, float v, float q) {
 }
 float blc_sqrt_slope(float m, float v) { return blc_power_slope(m, v, 0.5); }
 float blc_inversesqrt_slope(float m, float v) { return blc_power_slope(m, v, -0.5); }
-
-// sqrt S under blc_length_moments' Gamma law: Cov(sqrt S, S) = E[sqrt S] / 2 times the scale,
-// so beta = E[sqrt S] / (2 m) = g / (2 sqrt m).
-float blc_length_slope(float m, float v) {
-    if (!(v > 0.0) || !(m > 0.0) || isinf(m)) return 0.0;
-    return 0.5 * blc_gamma_length_terms(m, v).x / sqrt(m);
-}
 
 // log x under blc_log_moments' box.
 float blc_log_slope(float m, float v) {  // in units of m, as blc_log_moments

@@ -337,6 +337,29 @@ Moments squaredLengthOfArgument(Emitter& e, const ir::Instruction& inst, const M
                            context);
 }
 
+// a . b of two values (not one value with itself), given the dot product of their means.
+Moments dotProduct(Emitter& e, Id meanDot, const Moments& a, const Moments& b) {
+    if (a.linear.empty() && b.linear.empty()) {
+        const Id var =
+            e.add(e.add(dotOf(e, e.square(a.mean), b.var), dotOf(e, e.square(b.mean), a.var)),
+                  dotOf(e, a.var, b.var));
+        return Moments{meanDot, var};
+    }
+    const std::size_t k = std::max(a.linear.size(), b.linear.size());
+    Linear linear(k, 0);
+    for (std::size_t i = 0; i < k; ++i) {
+        const Id ga = coefficient(a.linear, i);
+        const Id gb = coefficient(b.linear, i);
+        linear[i] = e.add(dotOf(e, b.mean, ga), dotOf(e, a.mean, gb));
+    }
+    const Id c = covariance(e, a, b);
+    const Id rest = e.add(e.add(dotOf(e, e.square(a.mean), residual(e, b)),
+                                dotOf(e, e.square(b.mean), residual(e, a))),
+                          e.add(dotOf(e, a.var, b.var), dotOf(e, c, c)));
+    return Moments{e.add(meanDot, sumComponents(e, c)), e.add(rest, squaredNorm(e, linear)),
+                   linear};
+}
+
 // a . b: the sum of the components' products. With linear parts each product by Isserlis, the
 // covariances between products through their linear parts (their second-order terms left out).
 Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
@@ -352,25 +375,7 @@ Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
             e, inst.result,
             squaredLengthOf(e, inst, source->operandWord(0), a, inst.result, context), {a.var});
     }
-    if (a.linear.empty() && b.linear.empty()) {
-        const Id var =
-            e.add(e.add(dotOf(e, e.square(a.mean), b.var), dotOf(e, e.square(b.mean), a.var)),
-                  dotOf(e, a.var, b.var));
-        return Moments{inst.result, var};
-    }
-    const std::size_t k = std::max(a.linear.size(), b.linear.size());
-    Linear linear(k, 0);
-    for (std::size_t i = 0; i < k; ++i) {
-        const Id ga = coefficient(a.linear, i);
-        const Id gb = coefficient(b.linear, i);
-        linear[i] = e.add(dotOf(e, b.mean, ga), dotOf(e, a.mean, gb));
-    }
-    const Id c = covariance(e, a, b);
-    const Id rest = e.add(e.add(dotOf(e, e.square(a.mean), residual(e, b)),
-                                dotOf(e, e.square(b.mean), residual(e, a))),
-                          e.add(dotOf(e, a.var, b.var), dotOf(e, c, c)));
-    return Moments{e.add(inst.result, sumComponents(e, c)), e.add(rest, squaredNorm(e, linear)),
-                   linear};
+    return dotProduct(e, inst.result, a, b);
 }
 
 // v s for a vector (or float) v and a float s, given the product of the means: per component
@@ -732,7 +737,6 @@ constexpr char kFract[] = "blc_fract_moments";
 constexpr char kFloor[] = "blc_floor_moments";
 constexpr char kSqrt[] = "blc_sqrt_moments";
 constexpr char kInverseSqrt[] = "blc_inversesqrt_moments";
-constexpr char kLength[] = "blc_length_moments";
 constexpr char kLog[] = "blc_log_moments";
 constexpr char kClamp[] = "blc_clamp_moments";
 constexpr char kCeil[] = "blc_ceil_moments";
@@ -986,16 +990,14 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     return Moments{inst.result, var};
 }
 
-// |x| = sqrt(x . x) from the moments of x and of x . x. Under blc by the Gamma law of the
-// squared length, which a sum of squared Gaussians follows exactly where they are centred and
-// alike (blc_length_moments), and for a float x as abs, the folded normal; li20 keeps sqrt's box
-// kernel, as published.
+// |x| = sqrt(x . x) from the moments of x and of x . x, by sqrt's box kernel; under blc a float
+// x's as abs, the folded normal.
 Moments lengthOf(Emitter& e, const ir::Instruction& inst, const Moments& x,
                  const std::function<Moments()>& squared, RuleContext& context) {
-    const bool blc = isBlcSet(inst, context);
-    if (blc && e.components(e.typeOf(x.mean)) == 1) return *unary<kAbs>(e, inst, {x}, context);
+    if (isBlcSet(inst, context) && e.components(e.typeOf(x.mean)) == 1)
+        return *unary<kAbs>(e, inst, {x}, context);
     const Moments s = squared();
-    return momentsWithSlope(e, blc ? kLength : kSqrt, inst.type, {s.mean, s.var}, s);
+    return momentsWithSlope(e, kSqrt, inst.type, {s.mean, s.var}, s);
 }
 
 // lengthOf with x . x by squaredLength, for x in units of c = max(1, |mean_i|, sd_i) and the
@@ -1041,6 +1043,54 @@ Result distance(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Moments d{e.sub(ops[0].mean, ops[1].mean), differenceVariance(e, ops[0], ops[1]),
                     minus(e, ops[0].linear, ops[1].linear)};
     return exactAtZero(e, inst.result, scaledLength(e, inst, d, context), {d.var});
+}
+
+// x with its components picked by `components`, as a swizzle of x alone picks them.
+Moments swizzled(Emitter& e, const Moments& x, const std::vector<std::uint32_t>& components) {
+    auto pick = [&](Id v) {
+        if (v == 0) return Id{0};
+        std::vector<ir::Word> words = {ir::id(v), ir::id(v)};
+        for (const std::uint32_t c : components) words.push_back(ir::literal(c));
+        return e.op(Op::OpVectorShuffle, e.typeOf(v), words);
+    };
+    return {pick(x.mean), pick(x.var), eachCoefficient(x.linear, pick)};
+}
+
+// cross(a, b) = a.yzx b.zxy - a.zxy b.yzx: two componentwise products by Isserlis, with the
+// operands' covariance, and their difference, whose terms are correlated through their linear
+// parts (their second-order covariance left out, as a dot product's). Exact for a deterministic
+// b, or a.
+Result cross(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    e.keep(inst);
+    const std::vector<std::uint32_t> yzx = {1, 2, 0};
+    const std::vector<std::uint32_t> zxy = {2, 0, 1};
+    auto term = [&](const std::vector<std::uint32_t>& left,
+                    const std::vector<std::uint32_t>& right) {
+        const Moments a = swizzled(e, ops[0], left);
+        const Moments b = swizzled(e, ops[1], right);
+        return product(e, e.mul(a.mean, b.mean), a, b);
+    };
+    const Moments p = term(yzx, zxy);
+    const Moments q = term(zxy, yzx);
+    const Moments rule{e.sub(p.mean, q.mean), differenceVariance(e, p, q),
+                       minus(e, p.linear, q.linear)};
+    return exactAtZero(e, inst.result, rule, {ops[0].var, ops[1].var});
+}
+
+// reflect(i, n) = i - 2 dot(n, i) n: the dot product, its product with n and the difference,
+// each with the covariances of the linear parts. Exact for a deterministic n.
+Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    e.keep(inst);
+    const Moments& i = ops[0];
+    const Moments& n = ops[1];
+    const Moments d = dotProduct(e, dotOf(e, n.mean, i.mean), n, i);
+    const Moments twice{e.scale(d.mean, 2.0F), e.scale(d.var, 4.0F),
+                        eachCoefficient(d.linear, [&](Id g) { return e.scale(g, 2.0F); })};
+    const auto times = scalingOf(e, inst.type);
+    const Moments t = vectorScalarProduct(e, times(n.mean, twice.mean), n, twice, times);
+    const Moments rule{e.sub(i.mean, t.mean), differenceVariance(e, i, t),
+                       minus(e, i.linear, t.linear)};
+    return exactAtZero(e, inst.result, rule, {i.var, n.var});
 }
 
 // x / |x| as x * |x|^-1, the two treated as independent (approximate), then held to the
@@ -1214,10 +1264,10 @@ const RuleTables& blcRules() {
             {GLSLstd450SmoothStep,
              {"clamped polynomial moments", true, 80, smoothstep<kSmoothStep>}},
             {GLSLstd450FMix, {"linear, independent weight", false, 8, mix, true}},
-            {GLSLstd450Length,
-             {"Gamma law of the squared length (box kernel of sqrt but under blc)", false, 30,
-              length}},
-            {GLSLstd450Distance, {"length of the difference", false, 32, distance}},
+            {GLSLstd450Length, {"box kernel on the squared length", false, 30, length}},
+            {GLSLstd450Distance, {"box kernel on the squared difference", false, 32, distance}},
+            {GLSLstd450Cross, {"products and their difference", false, 30, cross}},
+            {GLSLstd450Reflect, {"dot product, product and difference", false, 30, reflect}},
             {GLSLstd450Normalize, {"box kernel on the squared length", false, 40, normalize}},
             {GLSLstd450Atan2, {"second-order Taylor, wrapped as atan2 wraps", false, 24, atan2}},
         }};

@@ -127,7 +127,8 @@ const char* deterministicOnly(const ir::Instruction& inst) {
     static const char* const kTrig =
         "trigonometric and hyperbolic functions besides sin, cos, atan";
     static const char* const kParts = "splitting a float into parts";
-    static const char* const kGeometry = "geometry with two varying vectors";
+    static const char* const kGeometry =
+        "refraction and facing (write them with dot, a select and sqrt)";
     static const char* const kPacking = "packing, integer and interpolation functions";
     static const std::map<std::uint32_t, const char*> glsl = {
         {GLSLstd450Trunc, "truncation (write floor() or ceil() for a known sign)"},
@@ -145,8 +146,6 @@ const char* deterministicOnly(const ir::Instruction& inst) {
         {GLSLstd450Frexp, kParts},
         {GLSLstd450FrexpStruct, kParts},
         {GLSLstd450Ldexp, kParts},
-        {GLSLstd450Cross, kGeometry},
-        {GLSLstd450Reflect, kGeometry},
         {GLSLstd450Refract, kGeometry},
         {GLSLstd450FaceForward, kGeometry},
         {GLSLstd450Determinant, kMatrix},

@@ -308,59 +308,44 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
     for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
 
-TEST_CASE("a length takes the Gamma law of its square", "[lavapipe]") {
-    // |q| for q = p - c: with the mean at c and equal variances s^2, |q|^2 / s^2 is chi-square of
-    // two degrees, a Gamma law, so E = s sqrt(pi / 2) and Var = (2 - pi / 2) s^2 exactly (the
-    // series and recurrence of blc_gamma_length_terms within 5e-8, then the float rounding).
-    const std::string length = "return length(p - vec2(0.3, 0.7));";
-    const std::vector<Point> centred = {
-        {0.3, 0.7, 1e-4, 1e-4}, {0.3, 0.7, 0.25, 0.25}, {0.3, 0.7, 4.0, 4.0}};
-    // distance() takes the same law of the difference, and distance(p, p.yx) =
-    // sqrt(2) |p.x - p.y| is a centred chi of one degree: its components' correlation counts.
-    const auto exact = moments2(length, "blc", centred);
-    const auto apart = moments2("return distance(vec2(0.3, 0.7), p);", "blc", centred);
-    std::vector<Point> diagonal = centred;
-    for (Point& p : diagonal) p.my = p.mx;
-    const auto swapped = moments2("return distance(p, p.yx);", "blc", diagonal);
-    for (std::size_t i = 0; i < centred.size(); ++i) {
-        const double v = centred[i].vx;
-        const std::pair<double, double> chi2 = {std::sqrt(v * std::numbers::pi / 2.0),
-                                                (2.0 - std::numbers::pi / 2.0) * v};
-        checkClose(exact[i], chi2);
-        checkClose(apart[i], chi2);
-        // sqrt(2) |d| for d of variance 2 v: E = 2 sqrt(v) sqrt(2 / pi), Var = 4 v (1 - 2 / pi).
-        checkClose(swapped[i], {2.0 * std::sqrt(2.0 * v / std::numbers::pi),
-                                4.0 * v * (1.0 - 2.0 / std::numbers::pi)});
-    }
-    // Off the centre, or with unequal variances, the Gamma law is Patnaik's approximation of
-    // the noncentral law. Measured against 2-D quadrature over means within 5 standard
-    // deviations of c and variance ratios down to 1/100 (docs/rules.md, "Lengths"): the mean
-    // within 0.06 of the length's standard deviation, where sqrt's box kernel missed by up to
-    // 0.26; the variance within 8% for equal variances (the most, 8.0%, two standard deviations
-    // off), checked within 10%, and the slope through the sum with 2 p.x within the same share of
-    // that sum's variance.
-    const std::vector<Point> off = {{1.3, 0.7, 0.25, 0.25}, {0.8, 1.2, 0.25, 0.25},
-                                    {2.3, 0.7, 0.25, 0.25}, {0.3, 0.7, 1.0, 0.1},
-                                    {1.3, 0.7, 1.0, 0.01},  {0.3, 2.7, 1.0, 0.01}};
-    auto q = [](double x, double y) { return std::hypot(x - 0.3, y - 0.7); };
-    auto noBreaks = [](double, double, double) { return std::vector<double>{}; };
-    const auto got = moments2(length, "blc", off);
-    const auto sum = moments2("return length(p - vec2(0.3, 0.7)) + 2.0 * p.x;", "blc", off);
-    for (std::size_t i = 0; i < off.size(); ++i) {
-        const Point& p = off[i];
-        INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
-        const auto [mean, variance] = quadrature2(q, p, noBreaks);
-        const auto sumTruth =
-            quadrature2([&](double x, double y) { return q(x, y) + 2.0 * x; }, p, noBreaks);
-        INFO("mean " << got[i].first << " vs " << mean << ", variance " << got[i].second << " vs "
-                     << variance << "; with 2 p.x " << sum[i].second << " vs " << sumTruth.second);
-        CHECK(std::abs(got[i].first - mean) <= 0.06 * std::sqrt(variance));
-        if (p.vx == p.vy) {
-            CHECK(std::abs(got[i].second - variance) <= 0.1 * variance);
-            CHECK(std::abs(sum[i].second - sumTruth.second) <= 0.1 * sumTruth.second);
+TEST_CASE("a squared length counts its components' covariances", "[lavapipe]") {
+    // x . x of a Gaussian x of covariance S: E = |m|^2 + tr S and Var = 4 m . S m + 2 tr(S^2),
+    // exactly. Components correlated through their linear parts: q = (x + y, x - 2y) and
+    // d = p - p.yx, whose components are each other's negation.
+    const std::vector<Point> points = {
+        {0.3, 0.7, 0.05, 0.02}, {-1.2, 2.5, 0.7, 1.3}, {0.5, 0.5, 0.25, 0.25}};
+    struct Case {
+        const char* body;
+        std::array<double, 4> map;  // the vector's components as (a x + b y, c x + d y)
+    };
+    const std::vector<Case> cases = {
+        {"vec2 q = vec2(p.x + p.y, p.x - 2.0 * p.y); return dot(q, q);", {1.0, 1.0, 1.0, -2.0}},
+        {"vec2 d = p - p.yx; return dot(d, d);", {1.0, -1.0, -1.0, 1.0}}};
+    for (const Case& c : cases) {
+        INFO(c.body);
+        const auto got = moments2(c.body, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const Point& p = points[i];
+            const auto [a, b, cc, d] = c.map;
+            const double m0 = a * p.mx + b * p.my;
+            const double m1 = cc * p.mx + d * p.my;
+            const double s00 = a * a * p.vx + b * b * p.vy;
+            const double s11 = cc * cc * p.vx + d * d * p.vy;
+            const double s01 = a * cc * p.vx + b * d * p.vy;
+            const double mean = m0 * m0 + m1 * m1 + s00 + s11;
+            const double variance = 4.0 * (m0 * m0 * s00 + 2.0 * m0 * m1 * s01 + m1 * m1 * s11) +
+                                    2.0 * (s00 * s00 + 2.0 * s01 * s01 + s11 * s11);
+            checkClose(got[i], {mean, variance});
         }
     }
-    // A float's length is its abs: the folded normal, exact; so is a float's distance.
+    // distance(a, b) is the length of a - b, and a float's length and distance are abs of it
+    // and of the difference: the folded normal, exact.
+    const auto lengths = moments2("return length(p - vec2(0.3, 0.7));", "blc", points);
+    const auto distances = moments2("return distance(vec2(0.3, 0.7), p);", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        CHECK(distances[i].first == Approx(lengths[i].first).epsilon(1e-6));
+        CHECK(distances[i].second == Approx(lengths[i].second).epsilon(1e-5));
+    }
     const std::vector<Point> scalar = {{0.3, 0.0, 0.04, 0.0}, {0.1, 0.0, 1.0, 0.0}};
     const auto folded = moments2("return length(p.x - 0.3);", "blc", scalar);
     const auto across = moments2("return distance(0.3, p.x);", "blc", scalar);
@@ -368,6 +353,53 @@ TEST_CASE("a length takes the Gamma law of its square", "[lavapipe]") {
         for (const auto& got : {folded[i], across[i]})
             checkClose(got, quadrature([](double x) { return std::abs(x - 0.3); }, scalar[i].mx,
                                        std::sqrt(scalar[i].vx), at({0.3})));
+}
+
+TEST_CASE("cross and reflect are exact where one vector is deterministic", "[lavapipe]") {
+    // With one vector deterministic both are linear in the other: w . cross(a, b) = a . (b x w),
+    // w . reflect(i, n) = i . (w - 2 (n . w) n). For a = i = (x, y, 1) the mean is that form at
+    // the means, the variance its x and y coefficients squared times vx and vy.
+    const std::vector<Point> points = {
+        {0.3, 0.7, 0.05, 0.02}, {-1.2, 2.5, 0.7, 1.3}, {0.5, 0.5, 0.25, 0.25}};
+    const std::array<double, 3> b = {0.2, -0.5, 0.7};
+    const std::array<double, 3> w = {1.0, 2.0, 3.0};
+    const std::array<double, 3> n = {1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0};
+    const double nw = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
+    struct Case {
+        const char* body;
+        std::array<double, 3> form;  // the coefficients of (x, y, 1)
+    };
+    const std::vector<Case> cases = {
+        {"return dot(cross(vec3(p, 1.0), vec3(0.2, -0.5, 0.7)), vec3(1.0, 2.0, 3.0));",
+         {b[1] * w[2] - b[2] * w[1], b[2] * w[0] - b[0] * w[2], b[0] * w[1] - b[1] * w[0]}},
+        {"return dot(cross(vec3(0.2, -0.5, 0.7), vec3(p, 1.0)), vec3(1.0, 2.0, 3.0));",
+         {b[2] * w[1] - b[1] * w[2], b[0] * w[2] - b[2] * w[0], b[1] * w[0] - b[0] * w[1]}},
+        {"return dot(reflect(vec3(p, 1.0), vec3(1.0, 2.0, 2.0) / 3.0), vec3(1.0, 2.0, 3.0));",
+         {w[0] - 2.0 * nw * n[0], w[1] - 2.0 * nw * n[1], w[2] - 2.0 * nw * n[2]}}};
+    for (const Case& c : cases) {
+        INFO(c.body);
+        const auto got = moments2(c.body, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const Point& p = points[i];
+            const auto [fx, fy, f1] = c.form;
+            checkClose(got[i], {fx * p.mx + fy * p.my + f1, fx * fx * p.vx + fy * fy * p.vy});
+        }
+    }
+    // Both vectors varying: cross((x, y, 1), (y, 1, x)) = (xy - 1, y - x^2, x - y^2), each
+    // component exact by Isserlis (its two terms independent or one constant).
+    for (const Point& p : points) {
+        INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
+        const std::vector<Point> one = {p};
+        const std::string cross = "cross(vec3(p, 1.0), vec3(p.y, 1.0, p.x))";
+        const auto x = moments2("return " + cross + ".x;", "blc", one)[0];
+        const auto y = moments2("return " + cross + ".y;", "blc", one)[0];
+        const auto z = moments2("return " + cross + ".z;", "blc", one)[0];
+        checkClose(x, {p.mx * p.my - 1.0, p.mx * p.mx * p.vy + p.my * p.my * p.vx + p.vx * p.vy});
+        checkClose(
+            y, {p.my - p.mx * p.mx - p.vx, p.vy + 4.0 * p.mx * p.mx * p.vx + 2.0 * p.vx * p.vx});
+        checkClose(
+            z, {p.mx - p.my * p.my - p.vy, p.vx + 4.0 * p.my * p.my * p.vy + 2.0 * p.vy * p.vy});
+    }
 }
 
 TEST_CASE("atan2 wraps at its cut and is uniform about the origin", "[lavapipe]") {
@@ -406,8 +438,8 @@ TEST_CASE("atan2 wraps at its cut and is uniform about the origin", "[lavapipe]"
         const Point& p = cases[i].p;
         INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
         const auto [mean, variance] = quadrature2(atan2Of, p, cut);
-        const auto wave = quadrature2(
-            [&](double x, double y) { return std::sin(6.0 * atan2Of(x, y)); }, p, cut);
+        const auto wave =
+            quadrature2([&](double x, double y) { return std::sin(6.0 * atan2Of(x, y)); }, p, cut);
         INFO("mean " << got[i].first << " vs " << mean << ", variance " << got[i].second << " vs "
                      << variance << "; sin(6 atan2) " << waves[i].first << " vs " << wave.first);
         CHECK(std::abs(got[i].first - mean) <= cases[i].tolerance * std::numbers::pi);
