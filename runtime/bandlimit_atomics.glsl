@@ -1397,8 +1397,11 @@ vec3 blc_atan2_terms(float my, float vy, float mx, float vx) {
     vec3 f = blc_fract_linear(n.x / (2.0 * BLC_PI) + 0.5, n.y / (4.0 * BLC_PI * BLC_PI));
     return vec3(2.0 * BLC_PI * (f.x - 0.5), 4.0 * BLC_PI * BLC_PI * f.y, f.z);
 }
+// atan2 under the other sets that share blc's table (li20): blc_angle_moments' normal held to
+// atan2's range [-pi, pi], whose variance is at most pi^2, as blc had it before the wrap.
 vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
-    return blc_atan2_terms(my, vy, mx, vx).xy;
+    vec2 n = blc_angle_moments(my, vy, mx, vx);
+    return vec2(clamp(n.x, -BLC_PI, BLC_PI), min(n.y, BLC_PI * BLC_PI));
 }
 
 // fract X for X of mean m and variance v on its range [a, b], through Rule #1's renormalised

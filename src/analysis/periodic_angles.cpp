@@ -63,6 +63,16 @@ private:
             }
             case Op::OpExtInst: {
                 const std::uint32_t f = use.operandWord(1);
+                if (f == GLSLstd450Fma) {  // fma(x, y, z) = x y + z, arguments from word 2
+                    if (use.operandWord(4) == value) {
+                        if (use.operandWord(2) == value || use.operandWord(3) == value)
+                            return false;
+                        return periodic(use.result, period, depth + 1);
+                    }
+                    const bool first = use.operandWord(2) == value;
+                    const auto c = constant(use.operandWord(first ? 3 : 2));
+                    return c && *c != 0.0 && periodic(use.result, period * std::abs(*c), depth + 1);
+                }
                 if (f == GLSLstd450Sin || f == GLSLstd450Cos)
                     return wholeNumber(period / (2.0 * std::numbers::pi));
                 if (f == GLSLstd450Fract) return wholeNumber(period);

@@ -1130,28 +1130,30 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 
-// The second-order Taylor form, wrapped as atan2 wraps (blc_atan2_terms); its linear part from
-// the gradient at the means times the wrap's slope. Under blc an angle read only through
-// functions of period 2 pi is not wrapped (blc_angle_moments): its cut at +-pi is invisible to
-// them, and the wrapped law, bimodal there, would pass for a normal of a turn's spread.
+// The second-order Taylor form; its linear part from the gradient at the means. Under blc the
+// normal is wrapped as atan2 wraps (blc_atan2_terms), the gradient times the wrap's slope, but
+// for an angle read only through functions of period 2 pi (blc_angle_moments): its cut at +-pi
+// is invisible to them, and the wrapped law, bimodal there, would pass for a normal of a turn's
+// spread. Other sets hold the normal to atan2's range (blc_atan2_moments).
 Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     const std::vector<Id> args = {ops[0].mean, e.materialize(ops[0].var, inst.type), ops[1].mean,
                                   e.materialize(ops[1].var, inst.type)};
-    const bool periodic =
-        context.values != nullptr && context.values->readPeriodically(inst.result);
-    const char* const moments = periodic ? "blc_angle_moments" : "blc_atan2_moments";
-    if (ops[0].linear.empty() && ops[1].linear.empty())
-        return e.callPerComponent(moments, inst.type, args);
-    std::vector<Id> gradient =
-        e.callParts("blc_atan2_gradient", inst.type, {ops[0].mean, ops[1].mean}, 2);
+    const bool blc = isBlcSet(inst, context);
+    const bool wrapped = blc && !context.values->readPeriodically(inst.result);
     Moments r;
-    if (periodic) {
-        r = e.callPerComponent(moments, inst.type, args);
-    } else {
+    Id slope = 0;
+    if (wrapped) {
         const std::vector<Id> terms = e.callParts("blc_atan2_terms", inst.type, args, 3);
         r = {terms[0], terms[1]};
-        for (Id& g : gradient) g = e.mul(g, terms[2]);
+        slope = terms[2];
+    } else {
+        r = e.callPerComponent(blc ? "blc_angle_moments" : "blc_atan2_moments", inst.type, args);
     }
+    if (ops[0].linear.empty() && ops[1].linear.empty()) return r;
+    std::vector<Id> gradient =
+        e.callParts("blc_atan2_gradient", inst.type, {ops[0].mean, ops[1].mean}, 2);
+    if (slope != 0)
+        for (Id& g : gradient) g = e.mul(g, slope);
     r.linear = combine(e, gradient[0], ops[0].linear, gradient[1], ops[1].linear);
     return r;
 }
@@ -1269,7 +1271,9 @@ const RuleTables& blcRules() {
             {GLSLstd450Cross, {"products and their difference", false, 30, cross}},
             {GLSLstd450Reflect, {"dot product, product and difference", false, 30, reflect}},
             {GLSLstd450Normalize, {"box kernel on the squared length", false, 40, normalize}},
-            {GLSLstd450Atan2, {"second-order Taylor, wrapped as atan2 wraps", false, 24, atan2}},
+            {GLSLstd450Atan2,
+             {"second-order Taylor, wrapped as atan2 wraps but where read periodically", false, 24,
+              atan2}},
         }};
     return tables;
 }

@@ -630,6 +630,12 @@ void checkExtremes(const char* rules) {
         {"return mix(x, 2.0, 0.25) + mix(1.0, 2.0, fract(x));", -3.4e38, 3.4e38},
         {"return length(vec2(x, 1.0)) + distance(x, 0.5);", -3.4e38, 3.4e38},
         {"return distance(vec2(x, 0.5), vec2(1.0, x));", -3.4e38, 3.4e38},
+        // cross's z is x * x - 0.5, whose mean at v = 3.4e38 is the largest float: a larger
+        // multiple of it leaves the floats, as its true mean does.
+        {"return dot(cross(vec3(x, 1.0, 0.5), vec3(0.5, x, 2.0)), vec3(1.0, 2.0, 0.25));",
+         -3.4e38, 3.4e38},
+        {"return dot(reflect(vec3(x, 1.0, 0.5), vec3(0.6, 0.0, 0.8) * sin(x)), vec3(1.0));",
+         -3.4e38, 3.4e38},
         {"return normalize(vec2(x, 1.0)).x;", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
         {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},
         // Short circuits (selects with an arm known), a product of values in [0, 1], comparisons
