@@ -990,24 +990,20 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     return Moments{inst.result, var};
 }
 
-// |x| = sqrt(x . x) from the moments of x and of x . x, by sqrt's box kernel; under blc a float
-// x's as abs, the folded normal.
-Moments lengthOf(Emitter& e, const ir::Instruction& inst, const Moments& x,
-                 const std::function<Moments()>& squared, RuleContext& context) {
-    if (isBlcSet(inst, context) && e.components(e.typeOf(x.mean)) == 1)
-        return *unary<kAbs>(e, inst, {x}, context);
-    const Moments s = squared();
-    return momentsWithSlope(e, kSqrt, inst.type, {s.mean, s.var}, s);
+// |x| = sqrt(x . x) from the moments of x . x, by sqrt's box kernel.
+Moments squareRootOf(Emitter& e, const ir::Instruction& inst, const Moments& squared) {
+    return momentsWithSlope(e, kSqrt, inst.type, {squared.mean, squared.var}, squared);
 }
 
-// lengthOf with x . x by squaredLength, for x in units of c = max(1, |mean_i|, sd_i) and the
-// result scaled back (the length is homogeneous): a vector beyond 1e19, whose squared length
-// leaves the floats, keeps a finite length; where c = 1 nothing changes.
-Moments scaledLength(Emitter& e, const ir::Instruction& inst, const Moments& x,
-                     RuleContext& context) {
+// |x| with x . x by squaredLength, for x in units of c = max(1, |mean_i|, sd_i) and the result
+// scaled back (the length is homogeneous): a vector beyond 1e19, whose squared length leaves the
+// floats, keeps a finite length; where c = 1 nothing changes. Under blc a float x's is abs, the
+// folded normal.
+Moments lengthOf(Emitter& e, const ir::Instruction& inst, const Moments& x, RuleContext& context) {
     const Id type = e.typeOf(x.mean);
-    const Id f = e.floatType();
     const unsigned n = e.components(type);
+    if (isBlcSet(inst, context) && n == 1) return *unary<kAbs>(e, inst, {x}, context);
+    const Id f = e.floatType();
     const Id sizes =
         e.ext(GLSLstd450FMax, type,
               {e.ext(GLSLstd450FAbs, type, {x.mean}), e.ext(GLSLstd450Sqrt, type, {x.var})});
@@ -1018,9 +1014,7 @@ Moments scaledLength(Emitter& e, const ir::Instruction& inst, const Moments& x,
     const auto times = scalingOf(e, type);
     const Moments unit{times(x.mean, inverse), times(times(x.var, inverse), inverse),
                        eachCoefficient(x.linear, [&](Id g) { return times(g, inverse); })};
-    const Moments r = lengthOf(
-        e, inst, unit, [&] { return squaredLength(e, unit, dotOf(e, unit.mean, unit.mean)); },
-        context);
+    const Moments r = squareRootOf(e, inst, squaredLength(e, unit, dotOf(e, unit.mean, unit.mean)));
     return {e.mul(r.mean, c), e.mul(e.mul(r.var, c), c),
             eachCoefficient(r.linear, [&](Id g) { return e.mul(g, c); })};
 }
@@ -1030,9 +1024,7 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     const Moments& x = ops[0];
     const std::optional<Moments> fract =
         squaredLengthOfFract(e, inst, argumentOf(inst, context), x, context);
-    const Moments rule = fract ? lengthOf(
-                                     e, inst, x, [&] { return *fract; }, context)
-                               : scaledLength(e, inst, x, context);
+    const Moments rule = fract ? squareRootOf(e, inst, *fract) : lengthOf(e, inst, x, context);
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 
@@ -1042,7 +1034,7 @@ Result distance(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     e.keep(inst);
     const Moments d{e.sub(ops[0].mean, ops[1].mean), differenceVariance(e, ops[0], ops[1]),
                     minus(e, ops[0].linear, ops[1].linear)};
-    return exactAtZero(e, inst.result, scaledLength(e, inst, d, context), {d.var});
+    return exactAtZero(e, inst.result, lengthOf(e, inst, d, context), {d.var});
 }
 
 // x with its components picked by `components`, as a swizzle of x alone picks them.
