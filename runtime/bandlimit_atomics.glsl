@@ -361,7 +361,9 @@ vec2 blc_scaled_clark_max(float ma, float va, float mb, float vb, float c) {
     float s = sqrt(max(va + vb - 2.0 * c, 0.0));
     // Where s is 0, A - B is a constant and the larger is the maximum.
     vec2 r = s == 0.0 ? (ma >= mb ? vec2(ma, va) : vec2(mb, vb)) : blc_clark_max(ma, va, mb, vb, s);
-    return vec2(r.x * k, min(r.y * k * k, 3.4028235e38));
+    // E max(A, B) >= max(E A, E B), which the formula's rounding can miss: max(w - 0.2, 0) far
+    // below its cut came out -1e-23, and sqrt's rule of it NaN.
+    return vec2(max(r.x, max(ma, mb)) * k, min(r.y * k * k, 3.4028235e38));
 }
 
 // max(A, B) of independent Gaussians exactly (Clark 1961); min(a, b) = -max(-a, -b).
@@ -1194,7 +1196,9 @@ float blc_inside_slope(float m, float s, float c) {
 // max(A, B) of correlated Gaussians of covariance c (Clark 1961): as blc_max_moments with
 // theta^2 = va + vb - 2c. Where theta is 0, A - B is a constant and the larger is the maximum.
 vec2 blc_max_cov_moments(float ma, float va, float mb, float vb, float c) {
-    return blc_scaled_clark_max(ma, va, mb, vb, c);
+    // at zero variance the max itself: scaled by the operands' size, 0.2 against -3.4e38 had
+    // come back as 0.200000122
+    return va + vb == 0.0 ? vec2(max(ma, mb), 0.0) : blc_scaled_clark_max(ma, va, mb, vb, c);
 }
 
 // d E[max(A, B)] / d ma = P(A > B), the same at any scale.
@@ -1477,4 +1481,33 @@ vec2 blc_atan2_gradient(float my, float mx) {
     float r2 = mx * mx + my * my;
     if (!(r2 > 0.0) || isinf(r2)) return vec2(0.0);
     return vec2(mx, -my) / r2;
+}
+
+// x^q of max(u, c) for q > 0, c >= 0 and u ~ N(m, v): the point c with u's mass below it, and
+// x^q over the rest of u's normal by blc_power_cov's quadrature. A max that cuts u holds that
+// point mass, which x^q's rules on the max's own moments spread into a continuum
+// (sqrt(max(x - 0.5, 0)) at x ~ N(0.5, 0.01) had come out 0.192 for 0.130). The slope is
+// Cov(f, u) / v from E[f u], whose part above c is the same quadrature of x^(q + 1) and whose
+// point's part c E[u; u < c] is the partial moment m P - s phi. Where c lies 8 standard deviations
+// below m, the max is u itself: blc_power_moments' box, as for x^q of u.
+vec3 blc_power_of_max_linear(float m, float v, float c, float q) {
+    if (v == 0.0) return vec3(pow(max(m, c), q), 0.0, 0.0);
+    float s = sqrt(v);
+    float alpha = (c - m) / s;
+    if (alpha < -8.0) return vec3(blc_power_moments(m, v, q), blc_power_slope(m, v, q));
+    if (alpha > 8.0) return vec3(pow(c, q), 0.0, 0.0);  // all of u below c
+    float below = blc_normal_cdf(alpha);
+    float above = 1.0 - below;
+    float point = pow(c, q);
+    vec2 f = blc_power_cov(m, s, q, c, 3.4e38);  // E[u^q | u > c], E[u^2q | u > c]
+    float fu = blc_power_cov(m, s, q + 1.0, c, 3.4e38).x;
+    // Saturated at the largest float, as blc_bounded_power_moments is.
+    float mean = min(below * point + above * f.x, 3.4e38);
+    float second = min(below * point * point + above * f.y, 3.4e38);
+    float partial = m * below - s * blc_normal_pdf(alpha);  // E[u; u < c]
+    float slope = clamp((point * partial + above * fu - mean * m) / v, -3.4e38, 3.4e38);
+    return vec3(mean, max(second - mean * mean, 0.0), slope);
+}
+vec2 blc_power_of_max_moments(float m, float v, float c, float q) {
+    return blc_power_of_max_linear(m, v, c, q).xy;
 }

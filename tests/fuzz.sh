@@ -28,8 +28,12 @@ rm -rf "$seeds"
 mkdir -p "$seeds/compile_glsl" "$seeds/read_spirv"
 cp tests/corpus/*/*.glsl shaders/*.glsl "$seeds/compile_glsl/"
 # Left out: the loops that take seconds each under the sanitizers (64 and 16 iterations, a 4x4
-# nest); their mutations would take the run's time for few inputs.
+# nest); their mutations would take the run's time for few inputs. So is the 1,500-sine loop
+# that blc refuses for its band-limited size: the cheaper sets, which the target picks by the
+# input's length, accept it, and its validation took 26 s under the sanitizers (mc:4; 4.7 s
+# without), past the 20 s that counts as a finding.
 rm "$seeds"/compile_glsl/{14_loop_64_iterations,13_loop_16_octaves_fbm,15_nested_loops_4x4}.glsl
+rm "$seeds"/compile_glsl/bandlimited_size.glsl
 for shader in shaders/*.glsl tests/corpus/bandlimit/*.glsl; do
   name=$(basename "$shader" .glsl)
   build-fuzz/blc compile "$shader" -o "$seeds/read_spirv/$name.spv" 2> /dev/null || true

@@ -1150,6 +1150,50 @@ Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleC
     return r;
 }
 
+// x^q of max(u, c), for a float u unbounded above, a deterministic c >= 0 and q > 0 (sqrt:
+// q = 1/2): the point mass at c and x^q over u's normal above it (blc_power_of_max_moments),
+// under blc; nothing where the argument is no such max.
+std::optional<Moments> powerOfMax(Emitter& e, const ir::Instruction& inst, Id q,
+                                  const RuleContext& context) {
+    if (!isBlcSet(inst, context) || e.components(inst.type) != 1) return std::nullopt;
+    const ir::Instruction* source = context.values->definition(inst.result);
+    const ir::Instruction* max =
+        source != nullptr ? context.values->definition(argument(*source, 0)) : nullptr;
+    if (max == nullptr || max->opcode != Op::OpExtInst ||
+        (max->operandWord(1) != GLSLstd450FMax && max->operandWord(1) != GLSLstd450NMax))
+        return std::nullopt;
+    for (std::size_t k = 0; k < 2; ++k) {
+        const Id c = argument(*max, 1 - k);
+        Moments u = context.values->moments(argument(*max, k));
+        // u bounded above (a cosine R . V) keeps the max's bounded-base rule: u's normal on the
+        // whole line would put mass above the bound, which a large q turns into most of the mean.
+        if (!u.varying() || context.values->moments(c).varying() ||
+            !(context.values->range(c).lo >= 0.0) ||
+            std::isfinite(context.values->range(argument(*max, k)).hi))
+            continue;
+        if (!context.correlated) u.linear.clear();
+        const std::vector<Id> args = {u.mean, e.materialize(u.var, inst.type),
+                                      context.values->moments(c).mean, q};
+        e.keep(inst);
+        const Moments rule = momentsWithSlope(e, "blc_power_of_max_moments", inst.type, args, u);
+        return exactAtZero(e, inst.result, rule, {u.var});
+    }
+    return std::nullopt;
+}
+
+Result squareRoot(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                  RuleContext& context) {
+    if (auto r = powerOfMax(e, inst, e.constant(e.floatType(), 0.5F), context)) return r;
+    return unary<kSqrt>(e, inst, ops, context);
+}
+
+Result powerRule(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                 RuleContext& context) {
+    if (!ops[1].varying() && context.ranges.size() == 2 && context.ranges[1].lo > 0.0)
+        if (auto r = powerOfMax(e, inst, ops[1].mean, context)) return r;
+    return power<kBoundedPower>(e, inst, ops, context);
+}
+
 // ---- the table ------------------------------------------------------------------------------
 
 }  // namespace
@@ -1242,12 +1286,14 @@ const RuleTables& blcRules() {
             {GLSLstd450Degrees, {"constant factor", true, 2, scaled}},
             {GLSLstd450Radians, {"constant factor", true, 2, scaled}},
             {GLSLstd450Atan, {"second-order Taylor", false, 12, unary<kAtan>}},
-            {GLSLstd450Sqrt, {"box kernel", false, 20, unary<kSqrt>}},
+            {GLSLstd450Sqrt,
+             {"box kernel, or over the normal above a max's cut", false, 20, squareRoot}},
             {GLSLstd450InverseSqrt, {"box kernel", false, 20, unary<kInverseSqrt>}},
             {GLSLstd450Log, {"box kernel", false, 20, unary<kLog>}},
             {GLSLstd450Pow,
-             {"box kernel, or the truncated Gaussian on a base bounded above", false, 150,
-              power<kBoundedPower>}},
+             {"box kernel, or the truncated Gaussian on a base bounded above, or over the normal "
+              "above a max's cut",
+              false, 150, powerRule}},
             {GLSLstd450Step, {"normal probability", true, 20, step}},
             {GLSLstd450FMax, {"Clark's maximum", true, 30, maximum}},
             {GLSLstd450FMin, {"Clark's maximum", true, 30, maximum}},

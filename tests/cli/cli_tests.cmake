@@ -314,7 +314,7 @@ add_test(NAME cli.report_browser
 set_tests_properties(cli.report_browser PROPERTIES FIXTURES_REQUIRED bench_report)
 # Lengths of vectors bound the scenes' R.V to [-1, 1], and pow takes Rule #1 on it.
 blc_cli_test(report_reflection EXIT 0 ARGS compile shaders/checkerboard_bumps.glsl --report
-  STDOUT "lighting.glsl:22: [^\n]*\n(    [^\n]*\n)*    '-'  vec3  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: 3 instructions[^\n]*\n    dot\\(\\)  float  range \\[-1.00001, 1.00001\\][^\n]*\n    max\\(\\)  float  range \\[0, 1.00001\\][^\n]*\n    pow\\(\\)  float  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above'")
+  STDOUT "lighting.glsl:22: [^\n]*\n(    [^\n]*\n)*    '-'  vec3  range \\[-1, 1\\][^\n]*\n  shaders/plane/lighting.glsl:23: 3 instructions[^\n]*\n    dot\\(\\)  float  range \\[-1.00001, 1.00001\\][^\n]*\n    max\\(\\)  float  range \\[0, 1.00001\\][^\n]*\n    pow\\(\\)  float  range [^\n]* argument within the domain \\[0, 1.00001\\]  rule 'box kernel, or the truncated Gaussian on a base bounded above, or over the normal above a max's cut'")
 # The benchmark's variant names the specular line of the scenes' lighting: its three varying
 # instructions take li20:taylor, and every other line keeps blc. The report is per source line:
 # each line's total cost, then its instructions grouped by kind, range and rule.
@@ -356,7 +356,7 @@ blc_cli_test(bench_handwritten_shape EXIT 2 ARGS bench shaders/default.glsl --si
   --methods tests/cli/points/checkerboard_filtered.glsl -o ${cli_out}/b
   STDERR "\ntests/cli/points/checkerboard_filtered.glsl: error: its entry returns 1 component and the scene 'default' 3 components: a hand-written method must return what its scene returns\n")
 blc_cli_test(report_ranges EXIT 0 ARGS compile tests/corpus/bandlimit/ranges.glsl --report
-  STDOUT "^rules \\(blc\\) for 7 varying instructions on 2 source lines:\n  tests/corpus/bandlimit/ranges.glsl:5: 3 instructions, cost 175\n    fract\\(\\)  float  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n    '\\*'  float  range \\[0, 2\\][^\n]*\n    sqrt\\(\\)  float  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel' of blc \\(approximate, cost 20\\)\n.*log\\(\\)  float  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
+  STDOUT "^rules \\(blc\\) for 7 varying instructions on 2 source lines:\n  tests/corpus/bandlimit/ranges.glsl:5: 3 instructions, cost 175\n    fract\\(\\)  float  range \\[0, 1\\]  rule 'erf sum or Fourier series, or the renormalised box on a bounded range' of blc \\(approximate, cost 150\\)\n    '\\*'  float  range \\[0, 2\\][^\n]*\n    sqrt\\(\\)  float  range \\[0, 1.41422\\]  argument within the domain \\[0, 2\\]  rule 'box kernel, or over the normal above a max's cut' of blc \\(approximate, cost 20\\)\n.*log\\(\\)  float  range \\(-inf, inf\\)  argument within the domain none: the argument is never in \\[0, inf\\)")
 blc_cli_test(report_needs_bandlimited EXIT 1 ARGS compile tests/corpus/bandlimit/ranges.glsl --report --mode original
   LINES 1 STDERR "option '--report' needs --mode bandlimited")
 # A sum of 30,000 terms: glslang's recursive walk of it overflowed an 8 MiB stack (SIGSEGV, no

@@ -630,6 +630,8 @@ void checkExtremes(const char* rules) {
         {"return mix(x, 2.0, 0.25) + mix(1.0, 2.0, fract(x));", -3.4e38, 3.4e38},
         {"return length(vec2(x, 1.0)) + distance(x, 0.5);", -3.4e38, 3.4e38},
         {"return distance(vec2(x, 0.5), vec2(1.0, x));", -3.4e38, 3.4e38},
+        // x^3's moments leave the floats beyond v = 1e8 (mc:8's samples' cubes before that)
+        {"return sqrt(max(x - 0.5, 0.0)) + pow(max(x, 0.2), 3.0);", -3.4e38, 1e8},
         // cross's z is x * x - 0.5, whose mean at v = 3.4e38 is the largest float: a larger
         // multiple of it leaves the floats, as its true mean does.
         {"return dot(cross(vec3(x, 1.0, 0.5), vec3(0.5, x, 2.0)), vec3(1.0, 2.0, 0.25));",

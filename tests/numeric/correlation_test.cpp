@@ -402,6 +402,56 @@ TEST_CASE("cross and reflect are exact where one vector is deterministic", "[lav
     }
 }
 
+TEST_CASE("x^q of a max is its point mass and the normal above the cut", "[lavapipe]") {
+    // max(u, c) holds u's mass below c at c; x^q over the rest of the normal is
+    // blc_power_cov's Gauss-Legendre panels (6 nodes each), whose error at x^q's singularity at
+    // 0 (sqrt(max(x - 0.5, 0)), pow(max(0, x), 0.7)) is at most 2.2e-4 of the scale of x^q on
+    // this grid, 8e-5 of its square on the variance: checked within 4e-4 and 2e-4. The slope
+    // through E[x f] and Var(f + 2x), as in the slope test.
+    struct Case {
+        const char* f;
+        std::function<double(double)> reference;
+        double cut;
+    };
+    const std::vector<Case> cases = {
+        {"sqrt(max(x - 0.5, 0.0))", [](double x) { return std::sqrt(std::max(x - 0.5, 0.0)); },
+         0.5},
+        {"pow(max(x, 0.2), 3.0)", [](double x) { return std::pow(std::max(x, 0.2), 3.0); }, 0.2},
+        {"pow(max(0.0, x), 0.7)", [](double x) { return std::pow(std::max(x, 0.0), 0.7); }, 0.0},
+    };
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {-0.5, 0.0, 0.2, 0.45, 0.5, 0.6, 1.5})
+        for (const double v : {1e-4, 0.01, 0.3})
+            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    for (const Case& c : cases) {
+        INFO(c.f);
+        const std::string f = c.f;
+        const auto got = moments("return " + f + ";", "blc", points);
+        const auto product = moments("return x * " + f + ";", "blc", points);
+        const auto sum = moments("return " + f + " + 2.0 * x;", "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            INFO("m = " << m << ", v = " << v);
+            const double s = std::sqrt(v);
+            const Breaks breaks = at({c.cut});
+            const auto [fm, fv] = quadrature(c.reference, m, s, breaks);
+            const double xf =
+                quadrature([&](double x) { return x * c.reference(x); }, m, s, breaks).first;
+            const double sumVariance =
+                quadrature([&](double x) { return c.reference(x) + 2.0 * x; }, m, s, breaks).second;
+            INFO("E " << got[i].first << " vs " << fm << ", Var " << got[i].second << " vs " << fv
+                      << "; E[x f] " << product[i].first << " vs " << xf << "; Var(f + 2x) "
+                      << sum[i].second << " vs " << sumVariance);
+            const double scale = 1.0 + std::abs(fm) + std::sqrt(fv);
+            CHECK(std::abs(got[i].first - fm) <= 4e-4 * scale);
+            CHECK(std::abs(got[i].second - fv) <= 2e-4 * scale * scale);
+            CHECK(std::abs(product[i].first - xf) <= 4e-4 * (std::abs(m) + s) * scale);
+            const double sumScale = scale + 2.0 * (std::abs(m) + s);
+            CHECK(std::abs(sum[i].second - sumVariance) <= 2e-4 * sumScale * sumScale);
+        }
+    }
+}
+
 TEST_CASE("atan2 wraps at its cut and is uniform about the origin", "[lavapipe]") {
     // The angle of q = p - c about a mean at c with equal variances is uniform on (-pi, pi]:
     // mean 0 and variance pi^2 / 3 exactly.
