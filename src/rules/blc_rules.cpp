@@ -1085,6 +1085,27 @@ Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     return exactAtZero(e, inst.result, rule, {i.var, n.var});
 }
 
+// faceforward(n, i, nref) = dot(nref, i) < 0 ? n : -n = (2c - 1) n for c = [dot(nref, i) < 0]:
+// the probability that the dot product's normal lies below 0 (step's rule) and its product with
+// n, with the covariance of their linear parts. Given P(c) that is the mixture of n and -n
+// exactly where c and n are independent ((2c - 1)^2 = 1).
+Result faceForward(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+    e.keep(inst);
+    const Moments& n = ops[0];
+    const Moments d = dotProduct(e, dotOf(e, ops[2].mean, ops[1].mean), ops[2], ops[1]);
+    const Id f = e.floatType();
+    const Moments below{e.op(Op::OpFNegate, f, {d.mean}), d.var,
+                        eachCoefficient(d.linear, [&](Id g) { return e.scale(g, -1.0F); })};
+    const std::vector<Id> args = {below.mean, e.ext(GLSLstd450Sqrt, f, {e.materialize(d.var, f)})};
+    Moments c = e.callPerComponent("blc_step_moments", f, args);
+    c.linear = throughSlope(e, "blc_step_moments", args, below, c, f);
+    const Moments w{e.sub(e.scale(c.mean, 2.0F), e.constant(f, 1.0F)), e.scale(c.var, 4.0F),
+                    eachCoefficient(c.linear, [&](Id g) { return e.scale(g, 2.0F); })};
+    const auto times = scalingOf(e, inst.type);
+    const Moments rule = vectorScalarProduct(e, times(n.mean, w.mean), n, w, times);
+    return exactAtZero(e, inst.result, rule, {n.var, ops[1].var, ops[2].var});
+}
+
 // x / |x| as x * |x|^-1, the two treated as independent (approximate), then held to the
 // identity sum E[n_i^2] = 1 of a unit vector, which the independence breaks (by 20-30% on the
 // bumped normals): the means scaled by 1 / sqrt(s), the variances by 1 / s, for
@@ -1308,6 +1329,7 @@ const RuleTables& blcRules() {
             {GLSLstd450Distance, {"box kernel on the squared difference", false, 32, distance}},
             {GLSLstd450Cross, {"products and their difference", false, 30, cross}},
             {GLSLstd450Reflect, {"dot product, product and difference", false, 30, reflect}},
+            {GLSLstd450FaceForward, {"probability and product", false, 40, faceForward}},
             {GLSLstd450Normalize, {"box kernel on the squared length", false, 40, normalize}},
             {GLSLstd450Atan2,
              {"second-order Taylor, wrapped as atan2 wraps but where read periodically", false, 24,

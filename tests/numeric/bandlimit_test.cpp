@@ -634,9 +634,12 @@ void checkExtremes(const char* rules) {
         {"return sqrt(max(x - 0.5, 0.0)) + pow(max(x, 0.2), 3.0);", -3.4e38, 1e8},
         // cross's z is x * x - 0.5, whose mean at v = 3.4e38 is the largest float: a larger
         // multiple of it leaves the floats, as its true mean does.
-        {"return dot(cross(vec3(x, 1.0, 0.5), vec3(0.5, x, 2.0)), vec3(1.0, 2.0, 0.25));",
-         -3.4e38, 3.4e38},
+        {"return dot(cross(vec3(x, 1.0, 0.5), vec3(0.5, x, 2.0)), vec3(1.0, 2.0, 0.25));", -3.4e38,
+         3.4e38},
         {"return dot(reflect(vec3(x, 1.0, 0.5), vec3(0.6, 0.0, 0.8) * sin(x)), vec3(1.0));",
+         -3.4e38, 3.4e38},
+        {"return dot(faceforward(vec3(x, 1.0, 0.5), vec3(0.5, x, -1.0), vec3(0.2, 0.3, x)),"
+         " vec3(1.0, 2.0, 0.25));",
          -3.4e38, 3.4e38},
         {"return normalize(vec2(x, 1.0)).x;", -3.4e38, 3.4e38, 3.4e38, -1.0, 1.0},
         {"return step(x, 0.5);", -3.4e38, 3.4e38, 3.4e38, 0.0, 1.0},

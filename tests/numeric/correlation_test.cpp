@@ -355,7 +355,8 @@ TEST_CASE("a squared length counts its components' covariances", "[lavapipe]") {
                                        std::sqrt(scalar[i].vx), at({0.3})));
 }
 
-TEST_CASE("cross and reflect are exact where one vector is deterministic", "[lavapipe]") {
+TEST_CASE("cross, reflect and faceforward are exact where one vector is deterministic",
+          "[lavapipe]") {
     // With one vector deterministic both are linear in the other: w . cross(a, b) = a . (b x w),
     // w . reflect(i, n) = i . (w - 2 (n . w) n). For a = i = (x, y, 1) the mean is that form at
     // the means, the variance its x and y coefficients squared times vx and vy.
@@ -384,6 +385,18 @@ TEST_CASE("cross and reflect are exact where one vector is deterministic", "[lav
             const auto [fx, fy, f1] = c.form;
             checkClose(got[i], {fx * p.mx + fy * p.my + f1, fx * fx * p.vx + fy * fy * p.vy});
         }
+    }
+    // faceforward(n, i, nref) with n deterministic is n times 2c - 1, c = [nref . i < 0], a
+    // Bernoulli of the normal probability of the affine nref . i: E = (2P - 1) n,
+    // Var = 4 P (1 - P) n^2.
+    for (const Point& p : points) {
+        const std::vector<Point> one = {p};
+        const auto got = moments2(
+            "return faceforward(vec3(0.0, 0.0, 2.0), vec3(p, -0.5), vec3(0.3, 0.4, 1.0)).z;", "blc",
+            one)[0];
+        const double d = 0.3 * p.mx + 0.4 * p.my - 0.5;
+        const double P = normalCdf(-d / std::sqrt(0.09 * p.vx + 0.16 * p.vy));
+        checkClose(got, {2.0 * (2.0 * P - 1.0), 16.0 * P * (1.0 - P)});
     }
     // Both vectors varying: cross((x, y, 1), (y, 1, x)) = (xy - 1, y - x^2, x - y^2), each
     // component exact by Isserlis (its two terms independent or one constant).
