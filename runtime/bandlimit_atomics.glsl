@@ -1372,23 +1372,28 @@ vec3 blc_fract_linear(float m, float v) {
 // (approximate), the mean t and variance u of a normal, not wrapped: for an angle read only
 // through functions of period 2 pi (docs/rules.md, "Angles"). In units of the larger |mean| s,
 // so that neither r^2 nor r^4 overflows (x = mx / s, u = v / s^2:
-// mx my (vx - vy) / r^4 = x y (ux - uy) / (x^2 + y^2)^2). About the origin, and beyond the
-// floats, a spread of many turns, over which a function of period 2 pi takes its average.
+// mx my (vx - vy) / r^4 = x y (ux - uy) / (x^2 + y^2)^2). About the origin a spread of many
+// turns, over which a function of period 2 pi takes its average; for
+// means beyond the floats, the means' angle, which no spread turns.
 vec2 blc_angle_moments(float my, float vy, float mx, float vx) {
     float angle = atan(my, mx);
     if (vx + vy == 0.0) return vec2(angle, 0.0);
     float s = max(abs(mx), abs(my));
-    if (!(s > 0.0) || isinf(s)) return vec2(0.0, 3.4e38);
+    if (isinf(s)) return vec2(angle, 0.0);
+    if (!(s > 0.0)) return vec2(0.0, 3.4e38);
     float x = mx / s;
     float y = my / s;
     float ux = vx / s / s;
     float uy = vy / s / s;
     float r4 = (x * x + y * y) * (x * x + y * y);  // in [1, 4]
-    float u = min((x * x * uy + y * y * ux) / r4, 3.4e38);
-    return vec2(angle + x * y * (ux - uy) / r4, u);
+    float u = (x * x * uy + y * y * ux) / r4;
+    float t = angle + x * y * (ux - uy) / r4;
+    // A spread past the floats (ux and uy inf, their difference NaN): many turns.
+    if (!(u < 3.4e38) || isnan(t)) return vec2(0.0, 3.4e38);
+    return vec2(t, u);
 }
 
-// atan2(y, x) (approximate): blc_angle_moments' normal wrapped into (-pi, pi] as atan2 wraps it,
+// atan2(y, x) (approximate): blc_angle_moments' normal wrapped into [-pi, pi) as atan2 wraps it,
 // 2 pi (fract(Y) - 1/2) for Y ~ N(t / 2 pi + 1/2, u / 4 pi^2), by fract's exact moments. A spread
 // across the cut at +-pi (the means' angle near pi) takes both ends, as atan2 does; one much wider
 // than a turn, as about the origin, the uniform angle's mean 0 and variance pi^2 / 3. Returns the
@@ -1402,7 +1407,8 @@ vec3 blc_atan2_terms(float my, float vy, float mx, float vx) {
     return vec3(2.0 * BLC_PI * (f.x - 0.5), 4.0 * BLC_PI * BLC_PI * f.y, f.z);
 }
 // atan2 under the other sets that share blc's table (li20): blc_angle_moments' normal held to
-// atan2's range [-pi, pi], whose variance is at most pi^2, as blc had it before the wrap.
+// atan2's range [-pi, pi], whose variance is at most pi^2, as blc had it before the wrap (but
+// about the origin, where it had given the means' undefined angle with no variance: now pi^2).
 vec2 blc_atan2_moments(float my, float vy, float mx, float vx) {
     vec2 n = blc_angle_moments(my, vy, mx, vx);
     return vec2(clamp(n.x, -BLC_PI, BLC_PI), min(n.y, BLC_PI * BLC_PI));
@@ -1488,7 +1494,8 @@ vec2 blc_atan2_gradient(float my, float mx) {
 // point mass, which x^q's rules on the max's own moments spread into a continuum
 // (sqrt(max(x - 0.5, 0)) at x ~ N(0.5, 0.01) had come out 0.192 for 0.130). The slope is
 // Cov(f, u) / v from E[f u], whose part above c is the same quadrature of x^(q + 1) and whose
-// point's part c E[u; u < c] is the partial moment m P - s phi. Where c lies 8 standard deviations
+// point's part c^q E[u; u < c] has the partial moment m P - s phi (it loses digits where m / s is
+// large, for a cut within 8 standard deviations). Where c lies 8 standard deviations
 // below m, the max is u itself: blc_power_moments' box, as for x^q of u.
 vec3 blc_power_of_max_linear(float m, float v, float c, float q) {
     if (v == 0.0) return vec3(pow(max(m, c), q), 0.0, 0.0);
@@ -1497,7 +1504,7 @@ vec3 blc_power_of_max_linear(float m, float v, float c, float q) {
     if (alpha < -8.0) return vec3(blc_power_moments(m, v, q), blc_power_slope(m, v, q));
     if (alpha > 8.0) return vec3(pow(c, q), 0.0, 0.0);  // all of u below c
     float below = blc_normal_cdf(alpha);
-    float above = 1.0 - below;
+    float above = blc_normal_cdf(-alpha);  // not 1 - below, which loses the tail
     float point = pow(c, q);
     vec2 f = blc_power_cov(m, s, q, c, 3.4e38);  // E[u^q | u > c], E[u^2q | u > c]
     float fu = blc_power_cov(m, s, q + 1.0, c, 3.4e38).x;

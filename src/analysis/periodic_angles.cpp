@@ -4,6 +4,7 @@
 
 #include <bit>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <unordered_map>
@@ -26,18 +27,29 @@ public:
                 constants_[c.result] = std::bit_cast<float>(c.operandWord(0));
         for (const ir::Block& b : function.blocks)
             for (const ir::Instruction& inst : b.body)
-                for (std::size_t i = 0; i < inst.operands.size(); ++i)
-                    if (inst.operands[i].isId) uses_[inst.operands[i].value].push_back(&inst);
+                for (const ir::Word& w : inst.operands)
+                    if (w.isId) {  // an instruction that reads a value twice is one use
+                        std::vector<const ir::Instruction*>& uses = uses_[w.value];
+                        if (uses.empty() || uses.back() != &inst) uses.push_back(&inst);
+                    }
     }
 
-    // Whether every use of `value` is unchanged when it moves by `period`.
+    // Whether every use of `value` is unchanged when it moves by `period` (memoized: uses that
+    // meet again would otherwise be walked once per path).
     bool periodic(Id value, double period, unsigned depth = 0) const {
         if (depth > 16) return false;
+        const auto known = known_.find({value, period});
+        if (known != known_.end()) return known->second;
+        bool all = true;
         const auto found = uses_.find(value);
-        if (found == uses_.end()) return true;
-        for (const ir::Instruction* use : found->second)
-            if (!periodicUse(*use, value, period, depth)) return false;
-        return true;
+        if (found != uses_.end())
+            for (const ir::Instruction* use : found->second)
+                if (!periodicUse(*use, value, period, depth)) {
+                    all = false;
+                    break;
+                }
+        known_[{value, period}] = all;
+        return all;
     }
 
 private:
@@ -54,8 +66,8 @@ private:
             }
             case Op::OpFDiv: {
                 const auto c = constant(use.operandWord(1));
-                return use.operandWord(0) == value && use.operandWord(1) != value && c &&
-                       *c != 0.0 && periodic(use.result, period / std::abs(*c), depth + 1);
+                return use.operandWord(0) == value && c && *c != 0.0 &&
+                       periodic(use.result, period / std::abs(*c), depth + 1);
             }
             case Op::OpFMod: {
                 const auto c = constant(use.operandWord(1));
@@ -97,6 +109,7 @@ private:
 
     std::unordered_map<Id, float> constants_;
     std::unordered_map<Id, std::vector<const ir::Instruction*>> uses_;
+    mutable std::map<std::pair<Id, double>, bool> known_;
 };
 
 }  // namespace

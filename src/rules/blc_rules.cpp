@@ -295,7 +295,7 @@ Moments squaredLength(Emitter& e, const Moments& x, Id meansSquared) {
 std::optional<Moments> squaredLengthOfFract(Emitter& e, const ir::Instruction& inst, Id x,
                                             const Moments& moments, const RuleContext& context) {
     const unsigned n = e.components(e.typeOf(moments.mean));
-    if (!isBlcSet(inst, context) || n == 1 || context.values == nullptr) return std::nullopt;
+    if (!isBlcSet(inst, context) || n == 1) return std::nullopt;
     std::vector<std::optional<AffineOfFract>> affine(n);
     bool any = false;
     for (unsigned i = 0; i < n; ++i)
@@ -1070,7 +1070,9 @@ Result cross(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleC
 }
 
 // reflect(i, n) = i - 2 dot(n, i) n: the dot product, its product with n and the difference,
-// each with the covariances of the linear parts. Exact for a deterministic n.
+// each with the covariances of the linear parts, and the residuals' share of Cov(i, 2 (n . i) n),
+// 2 n^2 r per component (to first order in n), which the linear parts do not carry. Exact for a
+// deterministic n (the map I - 2 n n^T).
 Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const Moments& i = ops[0];
@@ -1080,27 +1082,27 @@ Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
                         eachCoefficient(d.linear, [&](Id g) { return e.scale(g, 2.0F); })};
     const auto times = scalingOf(e, inst.type);
     const Moments t = vectorScalarProduct(e, times(n.mean, twice.mean), n, twice, times);
-    const Moments rule{e.sub(i.mean, t.mean), differenceVariance(e, i, t),
-                       minus(e, i.linear, t.linear)};
+    Id var = differenceVariance(e, i, t);
+    if (const Id r = residual(e, i); r != 0)
+        var = nonNegative(e, e.sub(var, e.scale(e.mul(e.square(n.mean), r), 4.0F)));
+    const Moments rule{e.sub(i.mean, t.mean), var, minus(e, i.linear, t.linear)};
     return exactAtZero(e, inst.result, rule, {i.var, n.var});
 }
 
-// faceforward(n, i, nref) = dot(nref, i) < 0 ? n : -n = (2c - 1) n for c = [dot(nref, i) < 0]:
-// the probability that the dot product's normal lies below 0 (step's rule) and its product with
-// n, with the covariance of their linear parts. Given P(c) that is the mixture of n and -n
-// exactly where c and n are independent ((2c - 1)^2 = 1).
+// faceforward(n, i, nref) = dot(nref, i) < 0 ? n : -n = (1 - 2c) n for c = [dot(nref, i) >= 0]:
+// step's normal probability of the dot product and its product with n, with the covariance of
+// their linear parts. Given P(c) that is the mixture of n and -n exactly where c and n are
+// independent ((1 - 2c)^2 = 1); a dot product of exactly 0 gives -n, as GLSL's does.
 Result faceForward(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
     e.keep(inst);
     const Moments& n = ops[0];
     const Moments d = dotProduct(e, dotOf(e, ops[2].mean, ops[1].mean), ops[2], ops[1]);
     const Id f = e.floatType();
-    const Moments below{e.op(Op::OpFNegate, f, {d.mean}), d.var,
-                        eachCoefficient(d.linear, [&](Id g) { return e.scale(g, -1.0F); })};
-    const std::vector<Id> args = {below.mean, e.ext(GLSLstd450Sqrt, f, {e.materialize(d.var, f)})};
+    const std::vector<Id> args = {d.mean, e.ext(GLSLstd450Sqrt, f, {e.materialize(d.var, f)})};
     Moments c = e.callPerComponent("blc_step_moments", f, args);
-    c.linear = throughSlope(e, "blc_step_moments", args, below, c, f);
-    const Moments w{e.sub(e.scale(c.mean, 2.0F), e.constant(f, 1.0F)), e.scale(c.var, 4.0F),
-                    eachCoefficient(c.linear, [&](Id g) { return e.scale(g, 2.0F); })};
+    c.linear = throughSlope(e, "blc_step_moments", args, d, c, f);
+    const Moments w{e.sub(e.constant(f, 1.0F), e.scale(c.mean, 2.0F)), e.scale(c.var, 4.0F),
+                    eachCoefficient(c.linear, [&](Id g) { return e.scale(g, -2.0F); })};
     const auto times = scalingOf(e, inst.type);
     const Moments rule = vectorScalarProduct(e, times(n.mean, w.mean), n, w, times);
     return exactAtZero(e, inst.result, rule, {n.var, ops[1].var, ops[2].var});

@@ -357,9 +357,10 @@ TEST_CASE("a squared length counts its components' covariances", "[lavapipe]") {
 
 TEST_CASE("cross, reflect and faceforward are exact where one vector is deterministic",
           "[lavapipe]") {
-    // With one vector deterministic both are linear in the other: w . cross(a, b) = a . (b x w),
-    // w . reflect(i, n) = i . (w - 2 (n . w) n). For a = i = (x, y, 1) the mean is that form at
-    // the means, the variance its x and y coefficients squared times vx and vy.
+    // With one vector deterministic cross is linear in the other, w . cross(a, b) = a . (b x w),
+    // and with n deterministic reflect in i, w . reflect(i, n) = i . (w - 2 (n . w) n). For
+    // a = i = (x, y, 1) the mean is that form at the means, the variance its x and y
+    // coefficients squared times vx and vy.
     const std::vector<Point> points = {
         {0.3, 0.7, 0.05, 0.02}, {-1.2, 2.5, 0.7, 1.3}, {0.5, 0.5, 0.25, 0.25}};
     const std::array<double, 3> b = {0.2, -0.5, 0.7};
@@ -384,6 +385,27 @@ TEST_CASE("cross, reflect and faceforward are exact where one vector is determin
             const Point& p = points[i];
             const auto [fx, fy, f1] = c.form;
             checkClose(got[i], {fx * p.mx + fy * p.my + f1, fx * fx * p.vx + fy * fy * p.vy});
+        }
+    }
+    // reflect of an i with a residual (sin(x) carries part of its variance outside its linear
+    // part) about a deterministic n, per component (the representation takes residuals of
+    // different components as independent, so a sum of the components would not be exact):
+    // for i = (sin x, y, 1), reflect_k = sum_j M_kj i_j with M = I - 2 n n^T, of mean
+    // M_k0 E sin x + M_k1 m_y + M_k2 and variance M_k0^2 Var sin x + M_k1^2 vy.
+    const char* const components[] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const auto reflected = moments2(
+            std::string("return reflect(vec3(sin(p.x), p.y, 1.0), vec3(1.0, 2.0, 2.0) / 3.0).") +
+                components[k] + ";",
+            "blc", points);
+        auto m = [&](int j) { return (k == j ? 1.0 : 0.0) - 2.0 * n[k] * n[j]; };
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const Point& p = points[i];
+            const double sinMean = std::sin(p.mx) * std::exp(-0.5 * p.vx);
+            const double sinVariance =
+                0.5 - 0.5 * std::cos(2.0 * p.mx) * std::exp(-2.0 * p.vx) - sinMean * sinMean;
+            checkClose(reflected[i], {m(0) * sinMean + m(1) * p.my + m(2),
+                                      m(0) * m(0) * sinVariance + m(1) * m(1) * p.vy});
         }
     }
     // faceforward(n, i, nref) with n deterministic is n times 2c - 1, c = [nref . i < 0], a
