@@ -411,29 +411,30 @@ TEST_CASE("cross, reflect and faceforward are exact where one vector is determin
     // faceforward(n, i, nref) with n deterministic is n times 2c - 1, c = [nref . i < 0], a
     // Bernoulli of the normal probability of the affine nref . i: E = (2P - 1) n,
     // Var = 4 P (1 - P) n^2.
-    for (const Point& p : points) {
-        const std::vector<Point> one = {p};
-        const auto got = moments2(
-            "return faceforward(vec3(0.0, 0.0, 2.0), vec3(p, -0.5), vec3(0.3, 0.4, 1.0)).z;", "blc",
-            one)[0];
+    const auto faced =
+        moments2("return faceforward(vec3(0.0, 0.0, 2.0), vec3(p, -0.5), vec3(0.3, 0.4, 1.0)).z;",
+                 "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Point& p = points[i];
         const double d = 0.3 * p.mx + 0.4 * p.my - 0.5;
         const double P = normalCdf(-d / std::sqrt(0.09 * p.vx + 0.16 * p.vy));
-        checkClose(got, {2.0 * (2.0 * P - 1.0), 16.0 * P * (1.0 - P)});
+        checkClose(faced[i], {2.0 * (2.0 * P - 1.0), 16.0 * P * (1.0 - P)});
     }
     // Both vectors varying: cross((x, y, 1), (y, 1, x)) = (xy - 1, y - x^2, x - y^2), each
     // component exact by Isserlis (its two terms independent or one constant).
-    for (const Point& p : points) {
+    const std::string cross = "cross(vec3(p, 1.0), vec3(p.y, 1.0, p.x))";
+    const auto xs = moments2("return " + cross + ".x;", "blc", points);
+    const auto ys = moments2("return " + cross + ".y;", "blc", points);
+    const auto zs = moments2("return " + cross + ".z;", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Point& p = points[i];
         INFO("point " << p.mx << ", " << p.my << ", " << p.vx << ", " << p.vy);
-        const std::vector<Point> one = {p};
-        const std::string cross = "cross(vec3(p, 1.0), vec3(p.y, 1.0, p.x))";
-        const auto x = moments2("return " + cross + ".x;", "blc", one)[0];
-        const auto y = moments2("return " + cross + ".y;", "blc", one)[0];
-        const auto z = moments2("return " + cross + ".z;", "blc", one)[0];
-        checkClose(x, {p.mx * p.my - 1.0, p.mx * p.mx * p.vy + p.my * p.my * p.vx + p.vx * p.vy});
-        checkClose(
-            y, {p.my - p.mx * p.mx - p.vx, p.vy + 4.0 * p.mx * p.mx * p.vx + 2.0 * p.vx * p.vx});
-        checkClose(
-            z, {p.mx - p.my * p.my - p.vy, p.vx + 4.0 * p.my * p.my * p.vy + 2.0 * p.vy * p.vy});
+        checkClose(xs[i],
+                   {p.mx * p.my - 1.0, p.mx * p.mx * p.vy + p.my * p.my * p.vx + p.vx * p.vy});
+        checkClose(ys[i], {p.my - p.mx * p.mx - p.vx,
+                           p.vy + 4.0 * p.mx * p.mx * p.vx + 2.0 * p.vx * p.vx});
+        checkClose(zs[i], {p.mx - p.my * p.my - p.vy,
+                           p.vx + 4.0 * p.my * p.my * p.vy + 2.0 * p.vy * p.vy});
     }
 }
 
