@@ -19,12 +19,12 @@ using spv::Op;
 class PeriodicUses {
 public:
     PeriodicUses(const ir::Module& module, const ir::Function& function) {
-        std::unordered_set<Id> floats;
-        for (const ir::Instruction& t : module.section(ir::Section::Global))
-            if (t.opcode == Op::OpTypeFloat && t.operandWord(0) == 32) floats.insert(t.result);
-        for (const ir::Instruction& c : module.section(ir::Section::Global))
-            if (c.opcode == Op::OpConstant && floats.count(c.type) != 0)
-                constants_[c.result] = std::bit_cast<float>(c.operandWord(0));
+        std::unordered_set<Id> floats;  // a type is declared before the constants of it
+        for (const ir::Instruction& g : module.section(ir::Section::Global))
+            if (g.opcode == Op::OpTypeFloat && g.operandWord(0) == 32)
+                floats.insert(g.result);
+            else if (g.opcode == Op::OpConstant && floats.count(g.type) != 0)
+                constants_[g.result] = std::bit_cast<float>(g.operandWord(0));
         for (const ir::Block& b : function.blocks)
             for (const ir::Instruction& inst : b.body)
                 for (const ir::Word& w : inst.operands)

@@ -972,9 +972,8 @@ Result mix(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     const Moments& t = ops[2];
     if (!a.linear.empty() || !b.linear.empty() || !t.linear.empty()) {
         // a + t (b - a), as a sum and a product of correlated values.
-        const Id gap = e.sub(b.mean, a.mean);
-        const Moments d{gap, differenceVariance(e, b, a), minus(e, b.linear, a.linear)};
-        const Moments td = product(e, e.mul(t.mean, gap), t, d);
+        const Moments d = difference(e, b, a);
+        const Moments td = product(e, e.mul(t.mean, d.mean), t, d);
         const Id twice = e.scale(covariance(e, a, td), 2.0F);
         Id var = e.add(a.var, td.var);
         if (twice != 0) var = nonNegative(e, e.add(var, twice));
@@ -1032,8 +1031,7 @@ Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
 Result distance(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                 RuleContext& context) {
     e.keep(inst);
-    const Moments d{e.sub(ops[0].mean, ops[1].mean), differenceVariance(e, ops[0], ops[1]),
-                    minus(e, ops[0].linear, ops[1].linear)};
+    const Moments d = difference(e, ops[0], ops[1]);
     return exactAtZero(e, inst.result, lengthOf(e, inst, d, context), {d.var});
 }
 
@@ -1064,9 +1062,7 @@ Result cross(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleC
     };
     const Moments p = term(yzx, zxy);
     const Moments q = term(zxy, yzx);
-    const Moments rule{e.sub(p.mean, q.mean), differenceVariance(e, p, q),
-                       minus(e, p.linear, q.linear)};
-    return exactAtZero(e, inst.result, rule, {ops[0].var, ops[1].var});
+    return exactAtZero(e, inst.result, difference(e, p, q), {ops[0].var, ops[1].var});
 }
 
 // reflect(i, n) = i - 2 dot(n, i) n: the dot product, its product with n and the difference,
@@ -1082,10 +1078,9 @@ Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
                         eachCoefficient(d.linear, [&](Id g) { return e.scale(g, 2.0F); })};
     const auto times = scalingOf(e, inst.type);
     const Moments t = vectorScalarProduct(e, times(n.mean, twice.mean), n, twice, times);
-    Id var = differenceVariance(e, i, t);
+    Moments rule = difference(e, i, t);
     if (const Id r = residual(e, i); r != 0)
-        var = nonNegative(e, e.sub(var, e.scale(e.mul(e.square(n.mean), r), 4.0F)));
-    const Moments rule{e.sub(i.mean, t.mean), var, minus(e, i.linear, t.linear)};
+        rule.var = nonNegative(e, e.sub(rule.var, e.scale(e.mul(e.square(n.mean), r), 4.0F)));
     return exactAtZero(e, inst.result, rule, {i.var, n.var});
 }
 
@@ -1179,9 +1174,7 @@ Result atan2(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleC
 std::optional<Moments> powerOfMax(Emitter& e, const ir::Instruction& inst, Id q,
                                   const RuleContext& context) {
     if (!isBlcSet(inst, context) || e.components(inst.type) != 1) return std::nullopt;
-    const ir::Instruction* source = context.values->definition(inst.result);
-    const ir::Instruction* max =
-        source != nullptr ? context.values->definition(argument(*source, 0)) : nullptr;
+    const ir::Instruction* max = context.values->definition(argumentOf(inst, context));
     if (max == nullptr || max->opcode != Op::OpExtInst ||
         (max->operandWord(1) != GLSLstd450FMax && max->operandWord(1) != GLSLstd450NMax))
         return std::nullopt;

@@ -275,6 +275,10 @@ Id differenceVariance(Emitter& e, const Moments& a, const Moments& b) {
     return twice == 0 ? var : nonNegative(e, e.sub(var, twice));
 }
 
+Moments difference(Emitter& e, const Moments& a, const Moments& b) {
+    return {e.sub(a.mean, b.mean), differenceVariance(e, a, b), minus(e, a.linear, b.linear)};
+}
+
 bool isBlcSet(const ir::Instruction& inst, const RuleContext& context) {
     return context.values != nullptr && context.values->setFor(inst).kind == RuleSet::Kind::Blc;
 }

@@ -46,6 +46,9 @@ Id heldToFloats(Emitter& e, Id var);
 // Var(a - b) = Va + Vb - 2 Cov(a, b), held at 0 or above.
 Id differenceVariance(Emitter& e, const Moments& a, const Moments& b);
 
+// a - b with that variance and the difference of the linear parts.
+Moments difference(Emitter& e, const Moments& a, const Moments& b);
+
 // Var(a b) of independent operands, and of a * a for the same operand.
 Id productVariance(Emitter& e, const Moments& a, const Moments& b, bool same);
 
