@@ -838,13 +838,15 @@ void blc_power_node(float x, float weight, float mu, float s, float q, inout vec
 }
 vec2 blc_power_cov(float mu, float s, float q, float a, float b) {
     float hi = min(b, mu + 8.0 * s);
-    float lo = max(max(a, mu - 8.0 * s), hi * exp(-16.0 / q));
+    float lo = max(a, mu - 8.0 * s);
+    if (q > 0.0) lo = max(lo, hi * exp(-16.0 / q));  // x^q is negligible below
     float mass = blc_normal_mass(clamp((a - mu) / s, -40.0, 40.0), clamp((b - mu) / s, -40.0, 40.0));
     if (!(hi > lo) || !(mass > 1e-30)) {
         float x = clamp(mu, a, b);
         return vec2(pow(x, q), pow(x, 2.0 * q));
     }
-    float steps = max(0.5 * q * (hi - lo) / hi, 0.5 * (hi - lo) / s);
+    // Panels as short as x^q's relative change demands at the end where it is steepest.
+    float steps = max(0.5 * abs(q) * (hi - lo) / (q > 0.0 ? hi : lo), 0.5 * (hi - lo) / s);
     int panels = clamp(int(ceil(steps)), 1, 24);
     float width = (hi - lo) / float(panels);
     float half_width = 0.5 * width;
@@ -889,6 +891,120 @@ vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
     if (fit.z == 0.0) return blc_box_bounded_power_moments(m, v, q, a, b);
     vec2 c = blc_power_cov(fit.x, fit.y, q, a, b);
     return blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v);
+}
+
+// e^x E1(x) for x > 0, E1 the exponential integral: Abramowitz & Stegun 5.1.53 below 1
+// (E1(x) + ln x as a polynomial, error below 2e-7) and 5.1.56 above (x e^x E1(x) as a rational
+// function, error below 2e-8).
+float blc_scaled_exponential_integral(float x) {
+    if (x < 1.0) {
+        float p = -0.57721566 +
+                  x * (0.99999193 + x * (-0.24991055 + x * (0.05519968 + x * (-0.00976004 + x * 0.00107857))));
+        return exp(x) * (p - log(x));
+    }
+    float num = x * (x * (x * (x + 8.5733287401) + 18.0590169730) + 8.6347608925) + 0.2677737343;
+    float den = x * (x * (x * (x + 9.5733223454) + 25.6329561486) + 21.0996530827) + 3.9584969228;
+    return num / (den * x);
+}
+
+// Gamma(x) for 0 < x <= 1: Gamma(1 + x) / x, Gamma(1 + x) by Abramowitz & Stegun 6.1.36 (error
+// below 3e-7).
+float blc_gamma_function(float x) {
+    float p = x * (-0.577191652 + x * (0.988205891 + x * (-0.897056937 + x * (0.918206857 +
+              x * (-0.756704078 + x * (0.482199394 + x * (-0.193527818 + x * 0.035868343)))))));
+    return (1.0 + p) / x;
+}
+
+// E[1 / (r + T)] for T ~ Gamma(k, 1), k < 1, 0 < r <= 1: e^r r^(k-1) Gamma(1 - k, r), the upper
+// incomplete gamma function as Gamma(1 - k) less the lower one's series, r^s sum (-r)^n /
+// (n! (s + n)) with s = 1 - k (16 terms: the next is below 1e-14).
+float blc_gamma_reciprocal_series(float k, float r) {
+    float s = 1.0 - k;
+    float sum = 0.0;
+    float term = 1.0;
+    for (int n = 0; n < 16; ++n) {
+        sum += term / (s + float(n));
+        term *= -r / float(n + 1);
+    }
+    return exp(r) * pow(r, k - 1.0) * (blc_gamma_function(s) - pow(r, s) * sum);
+}
+
+// The same over 6-point Gauss-Legendre panels in u = T^k, whose density e^(-u^(1/k)) /
+// Gamma(k + 1) is bounded: 8 up to 4 r^k, where 1 / (r + T) bends, and 8 more up to 30^k, beyond
+// which T's mass is below 1e-12; the weights' own sum normalises. For r >= 1 within 7e-4 of
+// fine quadrature from k = 0.01 (1e-5 from k = 0.03).
+void blc_gamma_reciprocal_node(float u, float weight, float k, float r, inout vec3 sums) {
+    float t = pow(u, 1.0 / k);
+    float y = 1.0 / (r + t);
+    sums += weight * exp(-t) * vec3(1.0, y, y * y);
+}
+vec2 blc_gamma_reciprocal_quadrature(float k, float r) {
+    float end = pow(30.0, k);
+    float bend = min(end, 4.0 * pow(r, k));
+    vec3 sums = vec3(0.0);
+    for (int part = 0; part < 2; ++part) {
+        float lo = part == 0 ? 0.0 : bend;
+        float width = ((part == 0 ? bend : end) - lo) / 8.0;
+        float half_width = 0.5 * width;
+        for (int p = 0; p < 8; ++p) {
+            float centre = lo + (float(p) + 0.5) * width;
+            blc_gamma_reciprocal_node(centre - half_width * 0.932469514, 0.171324492 * width, k, r, sums);
+            blc_gamma_reciprocal_node(centre + half_width * 0.932469514, 0.171324492 * width, k, r, sums);
+            blc_gamma_reciprocal_node(centre - half_width * 0.661209386, 0.360761573 * width, k, r, sums);
+            blc_gamma_reciprocal_node(centre + half_width * 0.661209386, 0.360761573 * width, k, r, sums);
+            blc_gamma_reciprocal_node(centre - half_width * 0.238619186, 0.467913935 * width, k, r, sums);
+            blc_gamma_reciprocal_node(centre + half_width * 0.238619186, 0.467913935 * width, k, r, sums);
+        }
+    }
+    return sums.yz / sums.x;
+}
+
+// E[1 / X] and E[1 / X^2] for X = a + theta T, T ~ Gamma(k, 1), k < 1.02, r = a / theta: by the
+// series for r <= 1, the quadrature beyond, and within 0.02 of k = 1 as the exponential
+// (k = 1: e^r E1(r)), where the series' two terms would cancel. With F = E[1 / (r + T)],
+// E[1 / (r + T)^2] = -F'(r) = (1 - (r + k - 1) F) / r.
+vec2 blc_gamma_reciprocal_moments(float a, float theta, float k) {
+    float r = a / theta;
+    if (k < 0.98 && r > 1.0) return blc_gamma_reciprocal_quadrature(k, r) / vec2(theta, theta * theta);
+    if (k >= 0.98) k = 1.0;
+    float f = k == 1.0 ? blc_scaled_exponential_integral(r) : blc_gamma_reciprocal_series(k, r);
+    return vec2(f / theta, (1.0 - (r + k - 1.0) * f) / (r * theta * theta));
+}
+
+// 1 / x for a divisor bounded below by a > 0. Where a is within 8 standard deviations of the
+// mean m and the spread is not small against m, the divisor is taken as a + Y for a law of Y on
+// [0, inf) of its mean d = m - a and variance v: with k = d^2 / v, Rule #1's truncated Gaussian
+// on [a, inf) where k >= 1.02 (one fits there but close to k = 1), else a Gamma law (exact for a
+// sum of squares of centred normals of equal variances: x * x + c, dot(q, q) + c). The box of
+// blc_power_moments has to stay clear of the pole at 0 and so loses the variance of a divisor
+// piled up against a; it is taken elsewhere. Under each law the slope is
+// Cov(1 / X, X) / v = (1 - m E[1 / X]) / v, whatever the law, so that E[X / X] = 1.
+float blc_power_slope(float m, float v, float q);
+vec3 blc_bounded_reciprocal_linear(float m, float v, float a) {
+    float s = sqrt(v);
+    vec3 box = vec3(blc_power_moments(m, v, -1.0), blc_power_slope(m, v, -1.0));
+    if (v == 0.0 || !(a > 0.0) || !(m - a <= 8.0 * s) || s < 0.05 * m) return box;
+    m = max(m, a);
+    float d = m - a;
+    float k = d * d / v;
+    vec2 r;  // E[1 / X], E[1 / X^2]
+    if (k >= 1.02) {
+        vec3 fit = blc_truncated_gaussian_fit(m, v, a, 3.4e38);
+        if (fit.z == 0.0) return box;
+        r = blc_power_cov(fit.x, fit.y, -1.0, a, 3.4e38);
+    } else if (d > 0.0) {
+        r = blc_gamma_reciprocal_moments(a, v / d, k);
+    } else {
+        r = vec2(1.0 / a, 1.0 / (a * a));
+    }
+    r = blc_from_second_moment(min(r.x, 1.0 / a), min(r.y, 1.0 / (a * a)), v);
+    return vec3(r, (1.0 - m * r.x) / v);
+}
+vec2 blc_bounded_reciprocal_moments(float m, float v, float a) {
+    return blc_bounded_reciprocal_linear(m, v, a).xy;
+}
+float blc_bounded_reciprocal_slope(float m, float v, float a) {
+    return blc_bounded_reciprocal_linear(m, v, a).z;
 }
 
 // The renormalised kernels of Li et al. on [m - y.x, m + y.y] within [a, b]: mass 1, mean m and

@@ -51,7 +51,7 @@ blc_layer(blc_frontend FOLDERS frontend ir
 
 blc_layer(blc_analysis FOLDERS analysis ir
   SOURCES analysis/dependence.cpp analysis/ranges.cpp analysis/integer_cells.cpp
-          analysis/periodic_angles.cpp
+          analysis/periodic_angles.cpp analysis/shared_residuals.cpp
   BELOW blc_ir)
 
 # The runtime atomics, compiled to SPIR-V when blc is built (tools/compile_runtime).

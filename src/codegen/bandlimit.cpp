@@ -9,6 +9,7 @@
 #include "analysis/integer_cells.hpp"
 #include "analysis/periodic_angles.hpp"
 #include "analysis/ranges.hpp"
+#include "analysis/shared_residuals.hpp"
 #include "codegen/inline_calls.hpp"
 #include "codegen/kernel_layout.hpp"
 #include "frontend/normalize/step.hpp"
@@ -45,6 +46,10 @@ namespace {
 
 using ir::Id;
 using spv::Op;
+
+// At most this many residuals get a normal of their own: each adds a coefficient to every
+// value downstream of it.
+constexpr unsigned kOwnNormals = 4;
 
 std::string instructionName(const ir::Instruction& inst) {
     if (inst.opcode == Op::OpExtInst) {
@@ -239,6 +244,11 @@ public:
             if (varying.count(angle) != 0 &&
                 setFor(*definitions_.at(angle)).kind == RuleSet::Kind::Blc)
                 periodicAngles_.insert(angle);
+        // Under blc a residual that reaches two operands of one instruction gets a normal of its
+        // own, numbered after the inputs' (numberInputComponents).
+        for (const auto& [value, normal] :
+             analysis::sharedResiduals(module_, *main, varying, kOwnNormals))
+            if (setFor(*definitions_.at(value)).tracksCorrelation()) ownNormal_[value] = normal;
         ranges_ = analysis::valueRanges(module_, *main, periodicAngles_);
         integral_ = analysis::integerValues(module_, *main);
         cells_ = analysis::integerCells(module_, *main, varying, integral_);
@@ -297,7 +307,20 @@ public:
             apply(e, inst);
             if (cells_.frontier.count(inst.result) != 0) fromCells(e, inst, false);
             if (cells_.pieceFrontier.count(inst.result) != 0) fromCells(e, inst, true);
+            const auto own = ownNormal_.find(inst.result);
+            if (own != ownNormal_.end()) withOwnNormal(e, inst, inputComponents_ + own->second);
         }
+    }
+
+    // A value whose residual reaches two operands of a later instruction: the residual as a
+    // standard normal of its own (coefficient i of the linear part), so that the covariances
+    // downstream count it (analysis/shared_residuals.hpp).
+    void withOwnNormal(Emitter& e, const ir::Instruction& inst, std::size_t i) {
+        Moments& m = moments_.at(inst.result);
+        if (!m.varying()) return;
+        const Id r = rules::residual(e, m);
+        m.linear.resize(std::max(m.linear.size(), i + 1), 0);
+        m.linear[i] = e.ext(GLSLstd450Sqrt, inst.type, {r});
     }
 
     // A value of one integer cell (a hash of the cell), or of a cell and the fraction of x
@@ -645,7 +668,8 @@ private:
     std::map<Id, const ir::Instruction*> chains_;
     std::unordered_map<Id, const ir::Instruction*> definitions_;  // of the original entry
     std::map<Id, Id> variancePointers_;
-    unsigned inputComponents_ = 0;                     // k, the smoothed components main reads
+    unsigned inputComponents_ = 0;                // k, the smoothed components main reads
+    std::unordered_map<Id, unsigned> ownNormal_;  // a value -> its residual's normal after the k
     std::unordered_map<Id, unsigned> inputComponent_;  // a smoothed load -> its normal, 0 to k - 1
     std::set<std::tuple<Id, unsigned, std::string>> unsupported_;
     std::map<Id, std::string> typeNames_;  // for the report, by type id

@@ -243,7 +243,7 @@ Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     return exactAtZero(e, inst.result, held, {ops[0].var, ops[1].var});
 }
 
-Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     e.keep(inst);
     if (!ops[1].varying())
         return Moments{inst.result,
@@ -251,10 +251,16 @@ Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
                        eachCoefficient(ops[0].linear, [&](Id g) {
                            return e.op(Op::OpFDiv, inst.type, {g, ops[1].mean});
                        })};
-    // a * (1/b), with 1/b by the power rule (approximate).
-    const char* power = "blc_power_moments";
-    const std::vector<Id> args = {ops[1].mean, ops[1].var, e.constant(e.floatType(), -1.0F)};
-    Moments inverse = momentsWithSlope(e, power, inst.type, args, ops[1]);
+    // a * (1/b), with 1/b by the power rule (approximate); under blc, for a divisor bounded
+    // below by a positive a, by blc_bounded_reciprocal_moments.
+    const Id f = e.floatType();
+    const analysis::Interval divisor =
+        context.ranges.size() == 2 ? context.ranges[1] : analysis::Interval{};
+    const bool bounded = isBlcSet(inst, context) && divisor.lo > 0.0;
+    const char* function = bounded ? "blc_bounded_reciprocal_moments" : "blc_power_moments";
+    const std::vector<Id> args = std::vector<Id>{
+        ops[1].mean, ops[1].var, e.constant(f, bounded ? static_cast<float>(divisor.lo) : -1.0F)};
+    Moments inverse = momentsWithSlope(e, function, inst.type, args, ops[1]);
     const Moments rule = product(e, e.mul(ops[0].mean, inverse.mean), ops[0], inverse);
     return exactAtZero(e, inst.result, rule, {ops[0].var, ops[1].var});
 }

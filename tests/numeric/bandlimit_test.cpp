@@ -602,6 +602,11 @@ void checkExtremes(const char* rules) {
         {"return fract(1.7 * fract(x) + 0.13);", -3.4e38, 3.4e38},
         {"return fract(1.5 * sin(x) + 0.9);", -3.4e38, 3.4e38},
         {"return x / (1.0 + x * x);", -3.4e38, 3.4e38, 3.4e38},
+        // Divisors bounded below by a positive bound (a Gamma, exponential or truncated law),
+        // and a quotient whose operands share a residual.
+        {"return 1.0 / (x * x + 0.1) + (x * x + 0.3) / (x * x + 0.1);", -3.4e38, 3.4e38, 3.4e38,
+         0.0, 13.0},
+        {"return (sin(x) + 2.0) / (sin(x) + 3.0);", -3.4e38, 3.4e38, 3.4e38, 0.25, 1.5},
         {"return mod(floor(x), 2.0);", -3.4e38, 3.4e38},
         {"return float(int(floor(x)) % 3);", -1e6, 3.4e38, 1e6},
         // The rest of the table, so that every rule of every set is swept (checked below).

@@ -488,6 +488,70 @@ TEST_CASE("x^q of a max is its point mass and the normal above the cut", "[lavap
     }
 }
 
+TEST_CASE("a divisor piled against its lower bound, and a quotient sharing its residual",
+          "[lavapipe]") {
+    // x * x + c for a centred x is c plus a Gamma(1/2) law and dot(q, q) + c of a centred q
+    // with equal variances c plus an exponential: the laws blc_bounded_reciprocal_moments takes
+    // for them (from their mean and variance alone), so that 1 / (x * x + c) is exact up to its
+    // Gauss-Legendre panels and the E1 approximation: checked within 3e-4 of the mean and 1e-3
+    // of the second moment (the panels' bound; the box kernel before was 56% below the mean at
+    // v = 1). (x * x + 0.3) / (x * x + 0.1) reads x * x's residual twice, as two fmas of one
+    // product (analysis/shared_residuals.hpp): with it counted, and the reciprocal's slope that
+    // of its own law, the quotient's mean is 1 + 0.2 E[1 / (x * x + 0.1)] exactly, here against
+    // quadrature and, where the divisor's law is only a two-moment fit, against that identity
+    // within float rounding (2e-6 of its terms).
+    const auto reciprocal = [](double c) { return [c](double x) { return 1.0 / (x * x + c); }; };
+    const auto ratio = [](double x) { return (x * x + 0.3) / (x * x + 0.1); };
+    const auto checkExact = [](const std::pair<double, double>& got,
+                               const std::pair<double, double>& exact) {
+        INFO("mean " << got.first << " vs " << exact.first << ", variance " << got.second << " vs "
+                     << exact.second);
+        const double second = exact.second + exact.first * exact.first;
+        CHECK(std::abs(got.first - exact.first) <= 3e-4 * exact.first);
+        CHECK(std::abs(got.second - exact.second) <= 1e-3 * second);
+    };
+    std::vector<std::pair<double, double>> centred;
+    for (const double v : {0.01, 0.1, 1.0, 10.0}) centred.emplace_back(0.0, v);
+    for (const double c : {0.1, 1.0}) {
+        const std::string divisor = "(x * x + " + std::to_string(c) + ")";
+        const auto got = moments("return 1.0 / " + divisor + ";", "blc", centred);
+        for (std::size_t i = 0; i < centred.size(); ++i) {
+            INFO("1 / " << divisor << " at v = " << centred[i].second);
+            checkExact(got[i], quadrature(reciprocal(c), 0.0, std::sqrt(centred[i].second), none));
+        }
+    }
+    const auto quotients = moments("return (x * x + 0.3) / (x * x + 0.1);", "blc", centred);
+    for (std::size_t i = 0; i < centred.size(); ++i) {
+        INFO("the quotient at v = " << centred[i].second);
+        const auto [mean, unused] = quadrature(ratio, 0.0, std::sqrt(centred[i].second), none);
+        CHECK(std::abs(quotients[i].first - mean) <= 0.2 * 3e-4 * mean);
+    }
+    const std::vector<std::pair<double, double>> offCentre = {
+        {0.3, 0.01}, {0.3, 0.1}, {1.0, 0.1}, {2.0, 1.0}, {0.0, 0.5}};
+    const auto divided = moments("return (x * x + 0.3) / (x * x + 0.1);", "blc", offCentre);
+    const auto inverse = moments("return 1.0 / (x * x + 0.1);", "blc", offCentre);
+    for (std::size_t i = 0; i < offCentre.size(); ++i) {
+        INFO("m = " << offCentre[i].first << ", v = " << offCentre[i].second << ": "
+                    << divided[i].first << " vs 1 + 0.2 * " << inverse[i].first);
+        const double mean = offCentre[i].first * offCentre[i].first + offCentre[i].second + 0.3;
+        CHECK(std::abs(divided[i].first - (1.0 + 0.2 * inverse[i].first)) <=
+              2e-6 * (1.0 + mean * inverse[i].first));
+    }
+    const std::vector<Point> equal = {
+        {0.3, 0.7, 0.01, 0.01}, {0.3, 0.7, 0.1, 0.1}, {0.3, 0.7, 1.0, 1.0}};
+    const auto plane =
+        moments2("vec2 q = p - vec2(0.3, 0.7); return 1.0 / (dot(q, q) + 0.1);", "blc", equal);
+    for (std::size_t i = 0; i < equal.size(); ++i) {
+        INFO("1 / (dot(q, q) + 0.1) at v = " << equal[i].vx);
+        const auto f = [](double x, double y) {
+            return 1.0 / ((x - 0.3) * (x - 0.3) + (y - 0.7) * (y - 0.7) + 0.1);
+        };
+        checkExact(plane[i], quadrature2(f, equal[i], [](double, double, double) {
+                       return std::vector<double>{};
+                   }));
+    }
+}
+
 TEST_CASE("atan2 wraps at its cut and is uniform about the origin", "[lavapipe]") {
     // The angle of q = p - c about a mean at c with equal variances is uniform on (-pi, pi]:
     // mean 0 and variance pi^2 / 3 exactly.

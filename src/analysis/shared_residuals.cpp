@@ -1,0 +1,137 @@
+#include "analysis/shared_residuals.hpp"
+
+#include <spirv/unified1/GLSL.std.450.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace blc::analysis {
+namespace {
+
+using ir::Id;
+using spv::Op;
+
+// The values whose residuals a value carries, as indices of their instructions in the body,
+// ascending; held to the latest kLongest so that a sum of thousands of terms stays linear.
+using Carried = std::vector<unsigned>;
+constexpr std::size_t kLongest = 64;
+
+// Whether `inst` is affine in its varying operands, so that it only scales and adds their
+// residuals: sums, negation, composites and swizzles, products and quotients by deterministic
+// values, a select on a deterministic condition.
+bool affine(const ir::Instruction& inst, const std::unordered_set<Id>& varying) {
+    const auto varies = [&](std::size_t i) { return varying.count(inst.operandWord(i)) != 0; };
+    switch (inst.opcode) {
+        case Op::OpFAdd:
+        case Op::OpFSub:
+        case Op::OpFNegate:
+        case Op::OpCompositeConstruct:
+        case Op::OpCompositeExtract:
+        case Op::OpCompositeInsert:
+        case Op::OpVectorShuffle:
+        case Op::OpCopyObject: return true;
+        case Op::OpFMul:
+        case Op::OpVectorTimesScalar:
+        case Op::OpMatrixTimesScalar:
+        case Op::OpMatrixTimesVector:
+        case Op::OpVectorTimesMatrix:
+        case Op::OpDot: return !varies(0) || !varies(1);
+        case Op::OpFDiv: return !varies(1);
+        case Op::OpSelect: return !varies(0);
+        case Op::OpExtInst:
+            switch (inst.operandWord(1)) {
+                case GLSLstd450Radians:
+                case GLSLstd450Degrees: return true;
+                case GLSLstd450Fma: return !varies(2) || !varies(3);
+                default: return false;
+            }
+        default: return false;
+    }
+}
+
+Carried merged(const Carried& a, const Carried& b) {
+    Carried out;
+    std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+    if (out.size() > kLongest) out.erase(out.begin(), out.end() - kLongest);
+    return out;
+}
+
+// The residual a nonlinear instruction adds, named so that two instructions that add the same
+// one share its name: x y and fma(x, y, c) for a deterministic c (spirv-opt fuses x * x + c
+// into an fma, one per c) are the product of x and y; any other is its own.
+using Origin = std::pair<Id, Id>;  // {x, y} of a product, x <= y; {result, 0} of any other
+Origin originOf(const ir::Instruction& inst, const std::unordered_set<Id>& varying) {
+    const auto varies = [&](std::size_t i) { return varying.count(inst.operandWord(i)) != 0; };
+    const auto product = [&](std::size_t i) {
+        const Id x = inst.operandWord(i);
+        const Id y = inst.operandWord(i + 1);
+        return Origin{std::min(x, y), std::max(x, y)};
+    };
+    if (inst.opcode == Op::OpFMul && varies(0) && varies(1)) return product(0);
+    if (inst.opcode == Op::OpExtInst && inst.operandWord(1) == GLSLstd450Fma && varies(2) &&
+        varies(3) && !varies(4))
+        return product(2);
+    return {inst.result, 0};
+}
+
+}  // namespace
+
+std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
+                                                 const ir::Function& function,
+                                                 const std::unordered_set<Id>& varying,
+                                                 unsigned most) {
+    std::unordered_set<Id> scalarFloats;
+    for (const ir::Instruction& g : module.section(ir::Section::Global))
+        if (g.opcode == Op::OpTypeFloat && g.operandWord(0) == 32) scalarFloats.insert(g.result);
+    std::unordered_map<Id, Carried> carried;
+    std::map<Origin, unsigned> origins;            // -> its index, in the order of the body
+    std::map<unsigned, unsigned> shares;           // an origin's index -> instructions shared at
+    std::unordered_map<Id, unsigned> originIndex;  // a nonlinear value -> its origin's
+    for (const ir::Block& block : function.blocks)
+        for (const ir::Instruction& inst : block.body) {
+            if (inst.result == 0 || varying.count(inst.result) == 0) continue;
+            std::vector<const Carried*> operands;
+            for (const ir::Word& w : inst.operands) {
+                const auto c = carried.find(w.value);
+                if (!w.isId || c == carried.end() || c->second.empty()) continue;
+                if (std::find(operands.begin(), operands.end(), &c->second) == operands.end())
+                    operands.push_back(&c->second);
+            }
+            Carried all;
+            std::set<unsigned> sharedHere;
+            for (std::size_t i = 0; i < operands.size(); ++i) {
+                for (std::size_t j = i + 1; j < operands.size(); ++j)
+                    std::set_intersection(operands[i]->begin(), operands[i]->end(),
+                                          operands[j]->begin(), operands[j]->end(),
+                                          std::inserter(sharedHere, sharedHere.end()));
+                all = merged(all, *operands[i]);
+            }
+            for (const unsigned s : sharedHere) ++shares[s];
+            if (affine(inst, varying)) {
+                carried[inst.result] = std::move(all);
+            } else if (scalarFloats.count(inst.type) != 0) {
+                const auto origin =
+                    origins.emplace(originOf(inst, varying), static_cast<unsigned>(origins.size()));
+                originIndex[inst.result] = origin.first->second;
+                carried[inst.result] = {origin.first->second};
+            }
+        }
+    std::vector<std::pair<unsigned, unsigned>> ranked(shares.begin(), shares.end());
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    if (ranked.size() > most) ranked.resize(most);
+    std::sort(ranked.begin(), ranked.end());
+    std::map<unsigned, unsigned> normalOf;  // a chosen origin -> its normal, 0 to most - 1
+    for (const auto& [origin, count] : ranked)
+        normalOf.emplace(origin, static_cast<unsigned>(normalOf.size()));
+    std::unordered_map<Id, unsigned> chosen;
+    for (const auto& [value, origin] : originIndex) {
+        const auto normal = normalOf.find(origin);
+        if (normal != normalOf.end()) chosen.emplace(value, normal->second);
+    }
+    return chosen;
+}
+
+}  // namespace blc::analysis
