@@ -1473,6 +1473,85 @@ vec2 blc_square_of_fract_moments(float m, float v, float a, float b) {
     return vec2(t.x, max(t.y - t.x * t.x, 0.0));
 }
 
+// E[x 1{tau in [lo, hi)}] and P(tau in [lo, hi)) for tau ~ N(mu, s^2), x = a tau + b.
+vec2 blc_affine_partial(float mu, float s, float a, float b, float lo, float hi) {
+    float alpha = clamp((lo - mu) / s, -40.0, 40.0);
+    float beta = clamp((hi - mu) / s, -40.0, 40.0);
+    float mass = blc_normal_mass(alpha, beta);
+    return vec2((a * mu + b) * mass + a * s * (blc_normal_pdf(alpha) - blc_normal_pdf(beta)), mass);
+}
+
+// The integral of (p tau + r) e^(-i w tau) over [lo, hi), as vec2(re, im): the antiderivative
+// e^(-i w tau) (p / w^2 + i (p tau + r) / w) at the two ends.
+vec2 blc_linear_harmonic(float p, float r, float w, float lo, float hi) {
+    float c1 = cos(w * lo);
+    float s1 = sin(w * lo);
+    float c2 = cos(w * hi);
+    float s2 = sin(w * hi);
+    float re = p / (w * w);
+    float im1 = (p * lo + r) / w;
+    float im2 = (p * hi + r) / w;
+    return vec2(c2 * re + s2 * im2 - c1 * re - s1 * im1, c2 * im2 - s2 * re - c1 * im1 + s1 * re);
+}
+
+// |x| for x = a fract(X) + b, X ~ N(m, v): |x| is a periodic piecewise-linear function of X (a
+// triangle wave for abs(mod(X, 2) - 1), a sawtooth where x keeps its sign), integrated against X's
+// Gaussian as blc_affine_fract_terms integrates x^2: within one period x is Gaussian (the folded
+// normal); for s < 0.3 over the pieces [0, c) and [c, 1) of each period within 8 s, c = -b / a
+// where x changes sign; wider, by the Fourier series of |x| on [0, 1), each harmonic k damped by
+// q^(k^2), q = exp(-2 pi^2 v) <= 0.17, negligible beyond k = 4. E[x^2] is
+// blc_affine_fract_terms'. The slope adds to a E[sign x] the jumps of |x| at the integers,
+// |b| - |a + b|, weighted by the density there. vec3(E|x|, Var|x|, slope).
+vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
+    float f = fract(m);
+    if (v == 0.0) return vec3(abs(a * f + b), 0.0, 0.0);
+    if (blc_within_one_interval(m, v))
+        return vec3(blc_abs_moments(a * f + b, a * a * v), a * blc_abs_slope(a * f + b, a * a * v));
+    float second = blc_affine_fract_terms(m, v, a, b).x;
+    float cut = a == 0.0 ? 0.0 : clamp(-b / a, 0.0, 1.0);
+    float low = sign(a * 0.5 * cut + b);  // x's sign on [0, cut) and on [cut, 1)
+    float high = sign(a * 0.5 * (1.0 + cut) + b);
+    float s = sqrt(v);
+    float mean = 0.0;
+    float slope = 0.0;
+    if (s >= 0.3) {
+        mean = low * (0.5 * a * cut * cut + b * cut) + high * (0.5 * a * (1.0 - cut * cut) + b * (1.0 - cut));
+        float q = exp(-2.0 * BLC_PI * BLC_PI * v);
+        float damping = q;
+        float step = q * q * q;  // q^(2k+1) for k = 1
+        for (int k = 1; k <= 4; ++k) {
+            float w = 2.0 * BLC_PI * float(k);
+            vec2 c = blc_linear_harmonic(low * a, low * b, w, 0.0, cut) +
+                     blc_linear_harmonic(high * a, high * b, w, cut, 1.0);
+            vec2 phase = vec2(cos(w * f), sin(w * f));
+            mean += 2.0 * damping * (c.x * phase.x - c.y * phase.y);
+            slope -= 2.0 * damping * w * (c.x * phase.y + c.y * phase.x);
+            damping *= step;
+            step *= q * q;
+        }
+    } else {
+        float first = floor(f - 8.0 * s);
+        float last = floor(f + 8.0 * s);
+        float signs = 0.0;
+        float comb = 0.0;
+        for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 periods
+            float k = first + float(i);
+            if (k > last) continue;
+            vec2 below = blc_affine_partial(f - k, s, a, b, 0.0, cut);
+            vec2 above = blc_affine_partial(f - k, s, a, b, cut, 1.0);
+            mean += low * below.x + high * above.x;
+            signs += low * below.y + high * above.y;
+            comb += blc_normal_pdf((k - f) / s) / s;
+        }
+        slope = a * signs + (abs(b) - abs(a + b)) * comb;
+    }
+    mean = max(mean, 0.0);
+    return vec3(mean, max(second - mean * mean, 0.0), slope);
+}
+vec2 blc_abs_of_fract_moments(float m, float v, float a, float b) {
+    return blc_abs_of_fract_linear(m, v, a, b).xy;
+}
+
 // ---- moments and slope in one call, where they share their work ------------------------------
 // blc_<f>_linear returns vec3(E[f(X)], Var[f(X)], beta): where it exists the transform calls it
 // instead of blc_<f>_moments and a separate blc_<f>_slope, which these functions therefore lack

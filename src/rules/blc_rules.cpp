@@ -69,17 +69,27 @@ Moments product(Emitter& e, Id meanProduct, const Moments& a, const Moments& b) 
     return {e.add(meanProduct, c), var, combine(e, b.mean, a.linear, a.mean, b.linear)};
 }
 
-// x = a fract(t) + b for a scalar x, through affine instructions with deterministic
-// coefficients (a and b emitted from the entry's own deterministic values); t is the original
-// id of fract's argument, or of a vector whose `component` fract takes.
+// x = a fract(t s) + b for a scalar x, through affine instructions with deterministic
+// coefficients (a, b and s emitted from the entry's own deterministic values); t is the original
+// id of fract's argument (of mod's first operand: mod(t, c) = c fract(t / c)), or of a vector
+// whose `component` fract takes.
 constexpr unsigned kWhole = ~0U;  // a scalar itself, not a component of a vector
 
 struct AffineOfFract {
     Id t = 0;
     unsigned component = kWhole;
     Id a = 0;
-    Id b = 0;  // 0: exactly zero
+    Id b = 0;      // 0: exactly zero
+    Id scale = 0;  // s; 0: 1
 };
+
+// The same fract with other coefficients.
+AffineOfFract withCoefficients(const AffineOfFract& x, Id a, Id b) {
+    AffineOfFract r = x;
+    r.a = a;
+    r.b = b;
+    return r;
+}
 
 // Of x itself, or of its `component` where x is a float vector: through vector arithmetic,
 // composites and extracts too (length(fract(p) - 0.5) builds its vector so).
@@ -106,8 +116,27 @@ std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id 
         }
         return std::nullopt;
     }
+    if (def->opcode == Op::OpCompositeInsert && !whole && def->operands.size() == 3) {
+        const Id object = def->operandWord(0);
+        if (def->operandWord(2) != component) return inner(def->operandWord(1), component);
+        return e.components(e.typeOf(object)) == 1 ? inner(object, kWhole) : std::nullopt;
+    }
+    if (def->opcode == Op::OpVectorShuffle && !whole) {
+        const Id v = def->operandWord(0);
+        const unsigned n = e.components(e.typeOf(v));
+        const unsigned index = def->operandWord(2 + component);
+        const Id from = index < n ? v : def->operandWord(1);
+        const unsigned at = index < n ? index : index - n;
+        return inner(from, e.components(e.typeOf(from)) == 1 ? kWhole : at);
+    }
     if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fract)
         return AffineOfFract{argument(*def, 0), component, e.constant(e.floatType(), 1.0F), 0};
+    if (def->opcode == Op::OpFMod && !varying(def->operandWord(1)) &&
+        varying(def->operandWord(0))) {
+        const Id c = part(def->operandWord(1));
+        return AffineOfFract{def->operandWord(0), component, c, 0,
+                             e.op(Op::OpFDiv, e.floatType(), {e.constant(e.floatType(), 1.0F), c})};
+    }
     if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fma) {
         const Id p = argument(*def, 0);
         const Id q = argument(*def, 1);
@@ -115,20 +144,18 @@ std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id 
         if (varying(c) || varying(p) == varying(q)) return std::nullopt;
         const Id factor = part(varying(p) ? q : p);
         if ((r = inner(varying(p) ? p : q, component)))
-            return AffineOfFract{r->t, r->component, e.mul(r->a, factor),
-                                 e.add(e.mul(r->b, factor), part(c))};
+            return withCoefficients(*r, e.mul(r->a, factor), e.add(e.mul(r->b, factor), part(c)));
         return std::nullopt;
     }
     if (def->opcode == Op::OpFNegate) {
         if ((r = inner(def->operandWord(0), component)))
-            return AffineOfFract{r->t, r->component, e.op(Op::OpFNegate, e.floatType(), {r->a}),
-                                 e.sub(0, r->b)};
+            return withCoefficients(*r, e.op(Op::OpFNegate, e.floatType(), {r->a}), e.sub(0, r->b));
         return std::nullopt;
     }
     if (def->opcode == Op::OpVectorTimesScalar) {  // v s: s scales every component
         const Id s = def->operandWord(1);
         if (varying(s) || !(r = inner(def->operandWord(0), component))) return std::nullopt;
-        return AffineOfFract{r->t, r->component, e.mul(r->a, s), e.mul(r->b, s)};
+        return withCoefficients(*r, e.mul(r->a, s), e.mul(r->b, s));
     }
     const bool binary =
         def->opcode == Op::OpFAdd || def->opcode == Op::OpFSub || def->opcode == Op::OpFMul;
@@ -140,12 +167,11 @@ std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id 
     const Id c = part(first ? q : p);
     if (!(r = inner(first ? p : q, component))) return std::nullopt;
     switch (def->opcode) {
-        case Op::OpFAdd: return AffineOfFract{r->t, r->component, r->a, e.add(r->b, c)};
-        case Op::OpFMul: return AffineOfFract{r->t, r->component, e.mul(r->a, c), e.mul(r->b, c)};
+        case Op::OpFAdd: return withCoefficients(*r, r->a, e.add(r->b, c));
+        case Op::OpFMul: return withCoefficients(*r, e.mul(r->a, c), e.mul(r->b, c));
         default:  // OpFSub: x - c, or c - x
-            if (first) return AffineOfFract{r->t, r->component, r->a, e.sub(r->b, c)};
-            return AffineOfFract{r->t, r->component, e.op(Op::OpFNegate, e.floatType(), {r->a}),
-                                 e.sub(c, r->b)};
+            if (first) return withCoefficients(*r, r->a, e.sub(r->b, c));
+            return withCoefficients(*r, e.op(Op::OpFNegate, e.floatType(), {r->a}), e.sub(c, r->b));
     }
 }
 
@@ -177,16 +203,26 @@ Moments componentOf(Emitter& e, const Moments& x, unsigned component) {
             eachCoefficient(x.linear, [&](Id g) { return e.extract(g, component); })};
 }
 
+// The moments of f(a fract(t s) + b) by the runtime's `function`(m, v, a, b) of the moments of
+// t s, through its slope in t s.
+Moments ofFract(Emitter& e, const Values& values, const AffineOfFract& affine, bool correlated,
+                const char* function) {
+    Moments t = componentOf(e, values.moments(affine.t), affine.component);
+    if (!correlated) t.linear.clear();
+    if (affine.scale != 0)
+        t = {e.mul(t.mean, affine.scale), e.mul(t.var, e.square(affine.scale)),
+             scaled(e, t.linear, affine.scale)};
+    const std::vector<Id> args = {t.mean, e.materialize(t.var, e.floatType()), affine.a,
+                                  e.materialize(affine.b, e.floatType())};
+    return momentsWithSlope(e, function, e.floatType(), args, t);
+}
+
 // (a fract(t) + b)^2 integrated exactly against t's Gaussian over the periods
 // (blc_square_of_fract_moments), where the product rule would take the operand for a Gaussian,
 // which a fract that wraps is far from (the circles' grid lines).
 Moments squareOfFractMoments(Emitter& e, const Values& values, const AffineOfFract& affine,
                              bool correlated) {
-    Moments t = componentOf(e, values.moments(affine.t), affine.component);
-    if (!correlated) t.linear.clear();
-    const std::vector<Id> args = {t.mean, e.materialize(t.var, e.floatType()), affine.a,
-                                  e.materialize(affine.b, e.floatType())};
-    return momentsWithSlope(e, "blc_square_of_fract_moments", e.floatType(), args, t);
+    return ofFract(e, values, affine, correlated, "blc_square_of_fract_moments");
 }
 
 // x * x + addend for x = a fract(t) + b, by squareOfFractMoments; `original` at zero variance.
@@ -1203,6 +1239,53 @@ std::optional<Moments> powerOfMax(Emitter& e, const ir::Instruction& inst, Id q,
     return std::nullopt;
 }
 
+// |x| under blc: each component that is an affine function of fract (a triangle wave
+// abs(mod(t, 2) - 1) of repeated boxes, abs(fract(t) - 0.5)) integrated against t's Gaussian
+// over the periods (blc_abs_of_fract_moments), where the folded normal would take a value that
+// wraps within the pixel, near both -1 and 1, for one near 0; the other components by the
+// folded normal. Elsewhere the folded normal.
+Result absolute(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                RuleContext& context) {
+    const unsigned n = e.components(inst.type);
+    std::vector<std::optional<AffineOfFract>> affine(n);
+    bool any = false;
+    const ir::Instruction* source =
+        isBlcSet(inst, context) ? context.values->definition(inst.result) : nullptr;
+    if (source != nullptr)
+        for (unsigned i = 0; i < n; ++i)
+            any = (affine[i] = squarableFract(e, *context.values, argument(*source, 0),
+                                              n == 1 ? kWhole : i))
+                      .has_value() ||
+                  any;
+    if (!any) return unary<kAbs>(e, inst, ops, context);
+    e.keep(inst);
+    const Id f = e.floatType();
+    std::vector<Moments> parts;
+    std::size_t k = 0;
+    for (unsigned i = 0; i < n; ++i) {
+        const Moments c = componentOf(e, ops[0], n == 1 ? kWhole : i);
+        parts.push_back(affine[i]
+                            ? ofFract(e, *context.values, *affine[i], context.correlated,
+                                      "blc_abs_of_fract_moments")
+                            : momentsWithSlope(e, kAbs, f, {c.mean, e.materialize(c.var, f)}, c));
+        k = std::max(k, parts.back().linear.size());
+    }
+    const auto joined = [&](const std::function<Id(const Moments&)>& of) {
+        std::vector<Id> components;
+        for (const Moments& m : parts) components.push_back(e.materialize(of(m), f));
+        return n == 1 ? components[0] : e.construct(inst.type, components);
+    };
+    Moments rule{joined([](const Moments& m) { return m.mean; }),
+                 joined([](const Moments& m) { return m.var; })};
+    for (std::size_t j = 0; j < k; ++j) {
+        bool present = false;
+        for (const Moments& m : parts) present = present || coefficient(m.linear, j) != 0;
+        rule.linear.push_back(
+            present ? joined([&](const Moments& m) { return coefficient(m.linear, j); }) : 0);
+    }
+    return exactAtZero(e, inst.result, rule, {ops[0].var});
+}
+
 Result squareRoot(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                   RuleContext& context) {
     if (auto r = powerOfMax(e, inst, e.constant(e.floatType(), 0.5F), context)) return r;
@@ -1294,7 +1377,9 @@ const RuleTables& blcRules() {
             {GLSLstd450Exp,
              {"log-normal, exp(k x^2) exactly, or the truncated Gaussian on a bounded range", false,
               150, exponential}},
-            {GLSLstd450FAbs, {"folded normal", true, 25, unary<kAbs>}},
+            {GLSLstd450FAbs,
+             {"folded normal, or over the periods of an affine function of fract", true, 25,
+              absolute}},
             {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
             {GLSLstd450Fract,
              {"erf sum or Fourier series, or the renormalised box on a bounded range", false, 150,

@@ -308,6 +308,61 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
     for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
 
+TEST_CASE("abs of an affine function of fract is exact, and so is its slope", "[lavapipe]") {
+    // |a fract(t) + b| integrated over t's periods: the triangle wave of repeated boxes
+    // (abs(mod(t, 2) - 1), through mod and a vector's components written one by one), a
+    // sawtooth with a kink (abs(fract(x) - 0.3)) and one of one sign; exact as the square of
+    // fract is, up to the rounding of terms the size of the second moment. The slope through
+    // E[x f] = m E[f] + beta v against quadrature, within the same rounding of x f's terms.
+    // (The reference takes a jump's side one ulp inside it, which an addition after the scaling
+    // can round away: the vector case is a triangle wave, continuous, for that reason.)
+    struct Case {
+        const char* glsl;
+        std::function<double(double)> f;
+        Breaks breaks;
+    };
+    auto fract = [](double x) { return x - std::floor(x); };
+    const std::vector<Case> cases = {
+        {"return abs(mod(x + 1.0, 2.0) - 1.0);",
+         [&](double x) { return std::abs(2.0 * fract(0.5 * (x + 1.0)) - 1.0); }, integers},
+        {"vec3 r = vec3(x, 0.5, 3.0 * x); r.xz = mod(r.xz + 1.0, 2.0) - 1.0;"
+         " vec3 d = abs(r - vec3(0.0, 0.2, 0.0)); return d.x + d.y;",
+         [&](double x) { return std::abs(2.0 * fract(0.5 * (x + 1.0)) - 1.0) + 0.3; }, integers},
+        {"return abs(fract(x) - 0.3);", [&](double x) { return std::abs(fract(x) - 0.3); },
+         [](double lo, double hi) {
+             std::vector<double> points = scaledIntegers(lo, hi, 1.0, 0.0);
+             for (const double q : scaledIntegers(lo, hi, 1.0, 0.3)) points.push_back(q);
+             return points;
+         }},
+        {"return abs(-2.0 * fract(0.5 * x + 0.1) - 0.25);",
+         [&](double x) { return 2.0 * fract(0.5 * x + 0.1) + 0.25; },
+         [](double lo, double hi) { return scaledIntegers(lo, hi, 2.0, -0.2); }},
+    };
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
+        for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
+            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    for (const Case& c : cases) {
+        checkExactly(c.glsl, c.f, c.breaks, points);
+        std::string body = c.glsl;
+        const std::size_t last = body.rfind("return ");
+        body = body.substr(0, last) + "float f = " + body.substr(last + 7) + " return x * f;";
+        INFO(body);
+        const auto product = moments(body, "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [m, v] = points[i];
+            const double s = std::sqrt(v);
+            const double expected =
+                quadrature([&](double x) { return x * c.f(x); }, m, s, c.breaks).first;
+            const auto [fm, fv] = quadrature(c.f, m, s, c.breaks);
+            INFO("m = " << m << ", v = " << v << ": E[x f] " << product[i].first << " vs "
+                        << expected);
+            CHECK(std::abs(product[i].first - expected) <=
+                  4e-5 * (1.0 + std::sqrt(fv + fm * fm)) * (std::abs(m) + s + 1.0));
+        }
+    }
+}
+
 TEST_CASE("a squared length counts its components' covariances", "[lavapipe]") {
     // x . x of a Gaussian x of covariance S: E = |m|^2 + tr S and Var = 4 m . S m + 2 tr(S^2),
     // exactly. Components correlated through their linear parts: q = (x + y, x - 2y) and
