@@ -232,6 +232,24 @@ std::vector<double> cosineCrossings(double lo, double hi) {
     return points;
 }
 
+// A function of x through fract: its body in GLSL, the same in double, where it jumps or kinks.
+struct FractCase {
+    const char* glsl;
+    std::function<double(double)> f;
+    Breaks breaks;
+};
+double fractOf(double x) { return x - std::floor(x); }
+
+// Means on both sides of the integers and near one, variances from well within one period to
+// many.
+std::vector<std::pair<double, double>> fractPoints() {
+    std::vector<std::pair<double, double>> points;
+    for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
+        for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
+            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
+    return points;
+}
+
 // blc's moments of `glsl` (of float shade(float x)) at the points against quadrature of f, within
 // the float rounding of terms the size of f's second moment (as bandlimit_test's checkExact).
 void checkExactly(const char* glsl, const std::function<double(double)>& f, const Breaks& breaks,
@@ -280,13 +298,8 @@ TEST_CASE("a step of a periodic function is exactly the probability of its inter
 TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
     // x * x and fma(x, x, c) for x = a fract(t) + b, integrated over t's periods: exact up to the
     // rounding of terms the size of x^4 (the circles' squared distances, cut at the cell's edge).
-    struct Case {
-        const char* glsl;
-        std::function<double(double)> f;
-        Breaks breaks;
-    };
-    auto fract = [](double x) { return x - std::floor(x); };
-    const std::vector<Case> cases = {
+    const auto fract = fractOf;
+    const std::vector<FractCase> cases = {
         {"float d = fract(x) * 20.0 - 10.0; return d * d;",
          [&](double x) { return std::pow(fract(x) * 20.0 - 10.0, 2); }, integers},
         {"float d = 3.0 - 2.0 * fract(x); return fma(d, d, 0.5);",
@@ -301,11 +314,7 @@ TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
         {"vec2 c = fract(vec2(x, 0.25)) - 0.5; return dot(c, c);",
          [&](double x) { return std::pow(fract(x) - 0.5, 2) + 0.0625; }, integers},
     };
-    std::vector<std::pair<double, double>> points;
-    for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
-        for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
-            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
-    for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
+    for (const FractCase& c : cases) checkExactly(c.glsl, c.f, c.breaks, fractPoints());
 }
 
 TEST_CASE("abs of an affine function of fract is exact, and so is its slope", "[lavapipe]") {
@@ -316,13 +325,8 @@ TEST_CASE("abs of an affine function of fract is exact, and so is its slope", "[
     // E[x f] = m E[f] + beta v against quadrature, within the same rounding of x f's terms.
     // (The reference takes a jump's side one ulp inside it, which an addition after the scaling
     // can round away: the vector case is a triangle wave, continuous, for that reason.)
-    struct Case {
-        const char* glsl;
-        std::function<double(double)> f;
-        Breaks breaks;
-    };
-    auto fract = [](double x) { return x - std::floor(x); };
-    const std::vector<Case> cases = {
+    const auto fract = fractOf;
+    const std::vector<FractCase> cases = {
         {"return abs(mod(x + 1.0, 2.0) - 1.0);",
          [&](double x) { return std::abs(2.0 * fract(0.5 * (x + 1.0)) - 1.0); }, integers},
         {"vec3 r = vec3(x, 0.5, 3.0 * x); r.xz = mod(r.xz + 1.0, 2.0) - 1.0;"
@@ -338,11 +342,8 @@ TEST_CASE("abs of an affine function of fract is exact, and so is its slope", "[
          [&](double x) { return 2.0 * fract(0.5 * x + 0.1) + 0.25; },
          [](double lo, double hi) { return scaledIntegers(lo, hi, 2.0, -0.2); }},
     };
-    std::vector<std::pair<double, double>> points;
-    for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
-        for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
-            points.emplace_back(static_cast<float>(m), static_cast<float>(v));
-    for (const Case& c : cases) {
+    const std::vector<std::pair<double, double>> points = fractPoints();
+    for (const FractCase& c : cases) {
         checkExactly(c.glsl, c.f, c.breaks, points);
         std::string body = c.glsl;
         const std::size_t last = body.rfind("return ");
