@@ -122,12 +122,11 @@ std::optional<AffineOfFract> affineOfFract(Emitter& e, const Values& values, Id 
         return e.components(e.typeOf(object)) == 1 ? inner(object, kWhole) : std::nullopt;
     }
     if (def->opcode == Op::OpVectorShuffle && !whole) {
-        const Id v = def->operandWord(0);
-        const unsigned n = e.components(e.typeOf(v));
+        const unsigned n = e.components(e.typeOf(def->operandWord(0)));
         const unsigned index = def->operandWord(2 + component);
-        const Id from = index < n ? v : def->operandWord(1);
-        const unsigned at = index < n ? index : index - n;
-        return inner(from, e.components(e.typeOf(from)) == 1 ? kWhole : at);
+        if (index == 0xFFFFFFFFU) return std::nullopt;  // an undefined component
+        return index < n ? inner(def->operandWord(0), index)
+                         : inner(def->operandWord(1), index - n);
     }
     if (def->opcode == Op::OpExtInst && def->operandWord(1) == GLSLstd450Fract)
         return AffineOfFract{argument(*def, 0), component, e.constant(e.floatType(), 1.0F), 0};
@@ -186,13 +185,15 @@ bool fractOnRange(const analysis::Interval& range) {
     return !std::isfinite(width) || width <= 16.0;
 }
 
-// The square of a fract integrated against its argument's Gaussian, where the fract of that
-// argument takes the box on its range instead, would contradict the fract's own moments (the
-// iterates of q = fract(1.7 q + 0.13) are uniform, not Gaussian).
-std::optional<AffineOfFract> squarableFract(Emitter& e, const Values& values, Id x,
-                                            unsigned component = kWhole) {
+// An affine function of fract whose square or absolute value may be integrated against the
+// argument's Gaussian: not where blc's fract of that argument takes the box on its range, which
+// the integral would contradict (the iterates of q = fract(1.7 q + 0.13) are uniform, not
+// Gaussian).
+std::optional<AffineOfFract> integrableFract(Emitter& e, const Values& values, Id x,
+                                             unsigned component = kWhole) {
     std::optional<AffineOfFract> affine = affineOfFract(e, values, x, component);
-    if (affine && fractOnRange(values.range(affine->t))) return std::nullopt;
+    // (mod's rule takes fract's on the whole line, whatever the range)
+    if (affine && affine->scale == 0 && fractOnRange(values.range(affine->t))) return std::nullopt;
     return affine;
 }
 
@@ -232,7 +233,7 @@ std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id
     if (!isBlcSet(inst, context)) return std::nullopt;
     const ir::Instruction* source = context.values->definition(inst.result);
     if (source == nullptr) return std::nullopt;
-    const std::optional<AffineOfFract> affine = squarableFract(
+    const std::optional<AffineOfFract> affine = integrableFract(
         e, *context.values,
         inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0));
     if (!affine) return std::nullopt;
@@ -341,7 +342,7 @@ std::optional<Moments> squaredLengthOfFract(Emitter& e, const ir::Instruction& i
     std::vector<std::optional<AffineOfFract>> affine(n);
     bool any = false;
     for (unsigned i = 0; i < n; ++i)
-        any = (affine[i] = squarableFract(e, *context.values, x, i)).has_value() || any;
+        any = (affine[i] = integrableFract(e, *context.values, x, i)).has_value() || any;
     if (!any) return std::nullopt;
     Id mean = 0;
     Id residuals = 0;
@@ -1253,8 +1254,8 @@ Result absolute(Emitter& e, const ir::Instruction& inst, const Operands& ops,
         isBlcSet(inst, context) ? context.values->definition(inst.result) : nullptr;
     if (source != nullptr)
         for (unsigned i = 0; i < n; ++i)
-            any = (affine[i] = squarableFract(e, *context.values, argument(*source, 0),
-                                              n == 1 ? kWhole : i))
+            any = (affine[i] = integrableFract(e, *context.values, argument(*source, 0),
+                                               n == 1 ? kWhole : i))
                       .has_value() ||
                   any;
     if (!any) return unary<kAbs>(e, inst, ops, context);

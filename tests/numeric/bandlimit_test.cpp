@@ -607,6 +607,12 @@ void checkExtremes(const char* rules) {
         {"return 1.0 / (x * x + 0.1) + (x * x + 0.3) / (x * x + 0.1);", -3.4e38, 3.4e38, 3.4e38,
          0.0, 13.0},
         {"return (sin(x) + 2.0) / (sin(x) + 3.0);", -3.4e38, 3.4e38, 3.4e38, 0.25, 1.5},
+        // Absolute values of affine functions of fract and mod, a vector's among them (means
+        // within 1e6: at 1e30 the original's mod of a vector by 2 is the compiler's rounding,
+        // 1 on lavapipe where the scalar's is 0).
+        {"vec2 r = abs(mod(vec2(x, 2.0 * x), 2.0) - 1.0); return r.x + r.y"
+         " + abs(fract(x) - 0.3);",
+         -1e6, 3.4e38, 1e6, 0.0, 2.7},
         {"return mod(floor(x), 2.0);", -3.4e38, 3.4e38},
         {"return float(int(floor(x)) % 3);", -1e6, 3.4e38, 1e6},
         // The rest of the table, so that every rule of every set is swept (checked below).
