@@ -296,14 +296,18 @@ TEST_CASE("a step of a periodic function is exactly the probability of its inter
 }
 
 TEST_CASE("the square of an affine function of fract is exact", "[lavapipe]") {
-    // x * x and fma(x, x, c) for x = a fract(t) + b, integrated over t's periods: exact up to the
-    // rounding of terms the size of x^4 (the circles' squared distances, cut at the cell's edge).
+    // x * x and fma(x, x, c) for x = a fract(t) + b (or a mod(t, c) + b), integrated over t's
+    // periods: exact up to the rounding of terms the size of x^4 (the circles' squared distances,
+    // cut at the cell's edge).
     const auto fract = fractOf;
     const std::vector<FractCase> cases = {
         {"float d = fract(x) * 20.0 - 10.0; return d * d;",
          [&](double x) { return std::pow(fract(x) * 20.0 - 10.0, 2); }, integers},
         {"float d = 3.0 - 2.0 * fract(x); return fma(d, d, 0.5);",
          [&](double x) { return std::pow(3.0 - 2.0 * fract(x), 2) + 0.5; }, integers},
+        {"float d = mod(x + 0.5, 2.0) - 1.0; return d * d;",
+         [&](double x) { return std::pow(2.0 * fract(0.5 * (x + 0.5)) - 1.0, 2); },
+         [](double lo, double hi) { return scaledIntegers(lo, hi, 2.0, -0.5); }},
         {"float d = -(fract(x * 0.5 + 0.1) + 0.25); return d * d;",
          [&](double x) { return std::pow(fract(x * 0.5 + 0.1) + 0.25, 2); },
          [](double lo, double hi) { return scaledIntegers(lo, hi, 2.0, -0.2); }},
