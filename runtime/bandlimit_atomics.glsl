@@ -974,7 +974,7 @@ vec2 blc_gamma_reciprocal_moments(float a, float theta, float k) {
 // 1 / x for a divisor bounded below by a > 0. Where a is within 8 standard deviations of the
 // mean m and the spread is not small against m, the divisor is taken as a + Y for a law of Y on
 // [0, inf) of its mean d = m - a and variance v: with k = d^2 / v, Rule #1's truncated Gaussian
-// on [a, inf) where k >= 1.02 (one fits there but close to k = 1), else a Gamma law (exact for a
+// on [a, inf) where k >= 1.02 (near k = 1 none fits), else a Gamma law (exact for a
 // sum of squares of centred normals of equal variances: x * x + c, dot(q, q) + c). The box of
 // blc_power_moments has to stay clear of the pole at 0 and so loses the variance of a divisor
 // piled up against a; it is taken elsewhere. Under each law the slope is
@@ -1495,7 +1495,7 @@ vec2 blc_linear_harmonic(float p, float r, float w, float lo, float hi) {
 }
 
 // |x| for x = a fract(X) + b, X ~ N(m, v): |x| is a periodic piecewise-linear function of X (a
-// triangle wave for abs(mod(X, 2) - 1), a sawtooth where x keeps its sign), integrated against X's
+// triangle wave for abs(2 fract(X) - 1), a sawtooth where x keeps its sign), integrated against X's
 // Gaussian as blc_affine_fract_terms integrates x^2: within one period x is Gaussian (the folded
 // normal); for s < 0.3 over the pieces [0, c) and [c, 1) of each period within 8 s, c = -b / a
 // where x changes sign; wider, by the Fourier series of |x| on [0, 1), each harmonic k damped by
