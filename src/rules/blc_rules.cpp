@@ -1127,6 +1127,59 @@ Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     return exactAtZero(e, inst.result, rule, {i.var, n.var});
 }
 
+// refract(i, n, eta) = eta i - (eta d + sqrt(k)) n for k = 1 - eta^2 (1 - d^2) >= 0, d = n . i,
+// and 0 where k < 0 (total internal reflection), for a deterministic eta: d by the dot product,
+// k through d's square (Isserlis), sqrt(max(k, 0)) by the max's point mass
+// (blc_power_of_max_linear), the vector by the products and differences with their
+// covariances, and the mask [k >= 0] by k's normal probability as a factor of it. Approximate:
+// k is a quadratic of d, not a normal, and the mask is independent of the vector but for their
+// linear parts.
+Result refraction(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                  RuleContext& context) {
+    if (ops[2].varying()) {
+        context.why = "refract() with a varying eta (write it with dot, sqrt and a select)";
+        return std::nullopt;
+    }
+    e.keep(inst);
+    const Moments& i = ops[0];
+    const Moments& n = ops[1];
+    const Id f = e.floatType();
+    const Id eta = ops[2].mean;
+    const Id eta2 = e.mul(eta, eta);
+    const auto timesConstant = [&](const Moments& x, Id c) {
+        const Id type = e.typeOf(x.mean);
+        const auto times = scalingOf(e, type);
+        return Moments{times(x.mean, c), x.var == 0 ? 0 : times(x.var, e.mul(c, c)),
+                       eachCoefficient(x.linear, [&](Id g) { return times(g, c); })};
+    };
+    const Moments d = dotProduct(e, dotOf(e, n.mean, i.mean), n, i);
+    const Moments d2 = square(e, e.mul(d.mean, d.mean), d);
+    Moments k = timesConstant(d2, eta2);
+    k.mean = e.add(e.sub(e.constant(f, 1.0F), eta2), k.mean);
+    k.var = heldToFloats(e, k.var);  // eta^2 times a square's variance near the largest float
+    const std::vector<Id> root =
+        e.callParts("blc_power_of_max_linear", f,
+                    {k.mean, e.materialize(k.var, f), e.constant(f, 0.0F), e.constant(f, 0.5F)}, 3);
+    Moments s{root[0], root[1]};
+    s.linear = throughSlopeValue(e, root[2], k, s, f);
+    const Moments t = difference(e, timesConstant(d, eta), timesConstant(s, e.constant(f, -1.0F)));
+    const auto times = scalingOf(e, inst.type);
+    const Moments r = difference(e, timesConstant(i, eta),
+                                 vectorScalarProduct(e, times(n.mean, t.mean), n, t, times));
+    const std::vector<Id> args = {k.mean, e.ext(GLSLstd450Sqrt, f, {e.materialize(k.var, f)})};
+    Moments c = e.callPerComponent("blc_step_moments", f, args);
+    c.linear = throughSlope(e, "blc_step_moments", args, k, c, f);
+    Moments rule = vectorScalarProduct(e, times(r.mean, c.mean), r, c, times);
+    // Where the products of spreads leave the floats (blc:linear's spreads near the largest
+    // float), the value at the means, as the original computes it.
+    const Id boolType = e.asBool(inst.type);
+    const Id beyond =
+        e.op(Op::OpLogicalOr, boolType,
+             {e.op(Op::OpIsNan, boolType, {rule.mean}), e.op(Op::OpIsInf, boolType, {rule.mean})});
+    rule.mean = e.op(Op::OpSelect, inst.type, {beyond, inst.result, rule.mean});
+    return exactAtZero(e, inst.result, rule, {i.var, n.var});
+}
+
 // faceforward(n, i, nref) = dot(nref, i) < 0 ? n : -n = (1 - 2c) n for c = [dot(nref, i) >= 0]:
 // step's normal probability of the dot product and its product with n, with the covariance of
 // their linear parts. Given P(c) that is the mixture of n and -n exactly where c and n are
@@ -1417,6 +1470,9 @@ const RuleTables& blcRules() {
             {GLSLstd450Cross, {"products and their difference", false, 30, cross}},
             {GLSLstd450Reflect, {"dot product, product and difference", false, 30, reflect}},
             {GLSLstd450FaceForward, {"probability and product", false, 40, faceForward}},
+            {GLSLstd450Refract,
+             {"dot product, square root of a max, products and a probability", false, 90,
+              refraction}},
             {GLSLstd450Normalize, {"box kernel on the squared length", false, 40, normalize}},
             {GLSLstd450Atan2,
              {"second-order Taylor, wrapped as atan2 wraps but where read periodically", false, 24,

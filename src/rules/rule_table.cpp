@@ -127,7 +127,6 @@ const char* deterministicOnly(const ir::Instruction& inst) {
     static const char* const kTrig =
         "trigonometric and hyperbolic functions besides sin, cos, atan";
     static const char* const kParts = "splitting a float into parts";
-    static const char* const kGeometry = "refraction (write it with dot, a select and sqrt)";
     static const char* const kPacking = "packing, integer and interpolation functions";
     static const std::map<std::uint32_t, const char*> glsl = {
         {GLSLstd450Trunc, "truncation (write floor() or ceil() for a known sign)"},
@@ -145,7 +144,6 @@ const char* deterministicOnly(const ir::Instruction& inst) {
         {GLSLstd450Frexp, kParts},
         {GLSLstd450FrexpStruct, kParts},
         {GLSLstd450Ldexp, kParts},
-        {GLSLstd450Refract, kGeometry},
         {GLSLstd450Determinant, kMatrix},
         {GLSLstd450MatrixInverse, kMatrix},
         {GLSLstd450IMix, kPacking},

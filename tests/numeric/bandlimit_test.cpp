@@ -649,6 +649,8 @@ void checkExtremes(const char* rules) {
          3.4e38},
         {"return dot(reflect(vec3(x, 1.0, 0.5), vec3(0.6, 0.0, 0.8) * sin(x)), vec3(1.0));",
          -3.4e38, 3.4e38},
+        {"return dot(refract(vec3(x, 1.0, 0.5), vec3(0.6, 0.0, 0.8) * sin(x), 1.3), vec3(1.0));",
+         -3.4e38, 3.4e38},
         {"return dot(faceforward(vec3(x, 1.0, 0.5), vec3(0.5, x, -1.0), vec3(0.2, 0.3, x)),"
          " vec3(1.0, 2.0, 0.25));",
          -3.4e38, 3.4e38},

@@ -498,6 +498,53 @@ TEST_CASE("cross, reflect and faceforward are exact where one vector is determin
     }
 }
 
+TEST_CASE("refract is 0 past the critical angle and nearer quadrature than the original",
+          "[lavapipe]") {
+    // w . refract(i, n, 1.3) for i = (x, 0.3, -1) and n = (0.6, 0, 0.8): d = n . i = 0.6 x - 0.8,
+    // totally reflected (0) for |d| < 0.639, x in (0.268, 2.398). Past the critical angle, 0
+    // within 0.01; away from it, within 0.03 of quadrature, the error of taking k, a quadratic of
+    // d, for a normal at these spreads; across it, where the pixel holds both, within a fifth of
+    // the unfiltered shader's error (which is 0.5 to 2.6 there).
+    const double eta = 1.3;
+    const std::array<double, 3> w = {1.0, 2.0, 0.5};
+    const auto refracted = [&](double x) {
+        const std::array<double, 3> i = {x, 0.3, -1.0};
+        const std::array<double, 3> n = {0.6, 0.0, 0.8};
+        const double d = n[0] * i[0] + n[2] * i[2];
+        const double k = 1.0 - eta * eta * (1.0 - d * d);
+        if (k < 0.0) return 0.0;
+        double sum = 0.0;
+        for (int c = 0; c < 3; ++c) sum += w[c] * (eta * i[c] - (eta * d + std::sqrt(k)) * n[c]);
+        return sum;
+    };
+    const double edge = std::sqrt(1.0 - 1.0 / (eta * eta));
+    const Breaks critical = at({(0.8 - edge) / 0.6, (0.8 + edge) / 0.6});
+    struct Case {
+        double m, v;
+        enum { Reflected, Away, Across } where;
+    };
+    const std::vector<Case> cases = {{1.0, 0.01, Case::Reflected}, {1.3, 0.05, Case::Reflected},
+                                     {-1.0, 0.01, Case::Away},     {-0.5, 0.1, Case::Away},
+                                     {3.5, 0.05, Case::Away},      {0.27, 0.01, Case::Across},
+                                     {2.4, 0.05, Case::Across},    {0.1, 0.04, Case::Across}};
+    std::vector<std::pair<double, double>> points;
+    for (const Case& c : cases) points.emplace_back(c.m, c.v);
+    const auto got = moments(
+        "return dot(refract(vec3(x, 0.3, -1.0), vec3(0.6, 0.0, 0.8), 1.3), vec3(1.0, 2.0, 0.5));",
+        "blc", points);
+    for (std::size_t j = 0; j < cases.size(); ++j) {
+        const Case& c = cases[j];
+        const double mean = quadrature(refracted, c.m, std::sqrt(c.v), critical).first;
+        INFO("m = " << c.m << ", v = " << c.v << ": " << got[j].first << " vs " << mean
+                    << ", the original " << refracted(c.m));
+        if (c.where == Case::Reflected) CHECK(std::abs(got[j].first) <= 0.01);
+        if (c.where == Case::Away) CHECK(std::abs(got[j].first - mean) <= 0.03);
+        if (c.where == Case::Across)
+            CHECK(std::abs(got[j].first - mean) <= 0.2 * std::abs(refracted(c.m) - mean));
+        CHECK(got[j].second >= 0.0F);
+    }
+}
+
 TEST_CASE("x^q of a max is its point mass and the normal above the cut", "[lavapipe]") {
     // max(u, c) holds u's mass below c at c; x^q over the rest of the normal is
     // blc_power_cov's Gauss-Legendre panels (6 nodes each), whose error at x^q's singularity at
