@@ -45,14 +45,20 @@ add_executable(blc_numeric_tests
 target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static)
 target_include_directories(blc_numeric_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(blc_numeric_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(blc_numeric_tests TEST_SPEC "~[large]" PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")
+catch_discover_tests(blc_numeric_tests TEST_SPEC "~[large]~[unoptimized]"
+                     PROPERTIES ENVIRONMENT "BLC_VALIDATION=1")
 # The corpus's two largest variants take LLVM's optimizer in lavapipe minutes (four for one of
 # them); their zero-variance tests compare the original with the variant compiled alike, so they
 # run without it (GALLIVM_PERF=nopt: 40 s instead of 245), as does the styles corpus's (a third of
-# the time).
+# the time), and so do the zero-variance sweeps of the corpus under each set ([unoptimized]:
+# blc's 25 s instead of 57 with an empty shader cache). Their arithmetic is exact (NoContraction
+# on both sides), which the optimizer does not change.
 catch_discover_tests(blc_numeric_tests TEST_SPEC "[large]"
                      PROPERTIES ENVIRONMENT "BLC_VALIDATION=1"
                                 ENVIRONMENT_MODIFICATION "GALLIVM_PERF=set:nopt" COST 50)
+catch_discover_tests(blc_numeric_tests TEST_SPEC "[unoptimized]"
+                     PROPERTIES ENVIRONMENT "BLC_VALIDATION=1"
+                                ENVIRONMENT_MODIFICATION "GALLIVM_PERF=set:nopt")
 
 # Fuzz targets (tests/fuzz.sh runs them under libFuzzer). Here each replays the inputs that a
 # fuzzing run found, kept in tests/fuzz/findings/TARGET/, as a regression test.

@@ -230,7 +230,9 @@ void checkLargeProgram(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("zero variance gives the original shader", "[lavapipe]") { checkZeroVariance("blc"); }
+TEST_CASE("zero variance gives the original shader", "[lavapipe][unoptimized]") {
+    checkZeroVariance("blc");
+}
 TEST_CASE("zero variance gives the original shader: 13_loop_16_octaves_fbm", "[lavapipe][large]") {
     checkLargeProgram("13_loop_16_octaves_fbm.glsl");
 }
@@ -246,35 +248,35 @@ TEST_CASE("zero variance gives the original shader: the styles corpus", "[lavapi
         if (variant.spirv.size() <= kLargeKernelWords) checkZeroVarianceOf(file, variant);
     }
 }
-TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under yb18", "[lavapipe][unoptimized]") {
     checkZeroVariance("yb18");
 }
-TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under dorn", "[lavapipe][unoptimized]") {
     checkZeroVariance("dorn");
 }
 // One test per li20 kernel, so that ctest runs them side by side.
-TEST_CASE("zero variance gives the original shader under li20", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under li20", "[lavapipe][unoptimized]") {
     checkZeroVariance("li20");
 }
-TEST_CASE("zero variance gives the original shader under li20:box", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under li20:box", "[lavapipe][unoptimized]") {
     checkZeroVariance("li20:box");
 }
-TEST_CASE("zero variance gives the original shader under li20:tent", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under li20:tent", "[lavapipe][unoptimized]") {
     checkZeroVariance("li20:tent");
 }
-TEST_CASE("zero variance gives the original shader under li20:mode", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under li20:mode", "[lavapipe][unoptimized]") {
     checkZeroVariance("li20:mode");
 }
-TEST_CASE("zero variance gives the original shader under li20:taylor", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under li20:taylor", "[lavapipe][unoptimized]") {
     checkZeroVariance("li20:taylor");
 }
-TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe][unoptimized]") {
     checkZeroVariance("mc:2");
 }
 // blc:linear keeps each instruction for its mean and scales the variance by a slope held finite,
 // so v = 0 gives 0 by construction; its rules are checked at v = 0 by the extremes sweep and the
 // first-order test (the corpus sweep under it takes minutes).
-TEST_CASE("zero variance gives the original shader under mean", "[lavapipe]") {
+TEST_CASE("zero variance gives the original shader under mean", "[lavapipe][unoptimized]") {
     checkZeroVariance("mean");
 }
 
