@@ -970,18 +970,20 @@ std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, con
     return exactAtZero(e, inst.result, rule, {y.var});
 }
 
-// P(x - edge >= 0); the linear part through the density of x - edge at 0.
+// P(D >= 0) for a normal D of `type` (step's Bernoulli value); the linear part through the
+// density of D at 0.
+Moments nonNegativeProbability(Emitter& e, const Moments& d, Id type) {
+    const std::vector<Id> args = {d.mean,
+                                  e.ext(GLSLstd450Sqrt, type, {e.materialize(d.var, type)})};
+    Moments p = e.callPerComponent("blc_step_moments", type, args);
+    p.linear = throughSlope(e, "blc_step_moments", args, d, p, type);
+    return p;
+}
+
+// P(x - edge >= 0).
 Result step(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
     if (Result periodic = periodicStep(e, inst, ops, context)) return periodic;
-    const Moments& edge = ops[0];
-    const Moments& x = ops[1];
-    const Id var = differenceVariance(e, x, edge);
-    const Id s = e.ext(GLSLstd450Sqrt, inst.type, {var});
-    const Id d = e.sub(x.mean, edge.mean);
-    Moments r = e.callPerComponent("blc_step_moments", inst.type, {d, s});
-    r.linear = throughSlope(e, "blc_step_moments", {d, s},
-                            Moments{d, var, minus(e, x.linear, edge.linear)}, r, inst.type);
-    return r;
+    return nonNegativeProbability(e, difference(e, ops[1], ops[0]), inst.type);
 }
 
 // Clark's maximum, with the operands' covariance where they have linear parts; the result's
@@ -1166,9 +1168,7 @@ Result refraction(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const auto times = scalingOf(e, inst.type);
     const Moments r = difference(e, timesConstant(i, eta),
                                  vectorScalarProduct(e, times(n.mean, t.mean), n, t, times));
-    const std::vector<Id> args = {k.mean, e.ext(GLSLstd450Sqrt, f, {e.materialize(k.var, f)})};
-    Moments c = e.callPerComponent("blc_step_moments", f, args);
-    c.linear = throughSlope(e, "blc_step_moments", args, k, c, f);
+    const Moments c = nonNegativeProbability(e, k, f);
     Moments rule = vectorScalarProduct(e, times(r.mean, c.mean), r, c, times);
     // Where the products of spreads leave the floats (blc:linear's spreads near the largest
     // float), the value at the means, as the original computes it.
@@ -1189,9 +1189,7 @@ Result faceForward(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Moments& n = ops[0];
     const Moments d = dotProduct(e, dotOf(e, ops[2].mean, ops[1].mean), ops[2], ops[1]);
     const Id f = e.floatType();
-    const std::vector<Id> args = {d.mean, e.ext(GLSLstd450Sqrt, f, {e.materialize(d.var, f)})};
-    Moments c = e.callPerComponent("blc_step_moments", f, args);
-    c.linear = throughSlope(e, "blc_step_moments", args, d, c, f);
+    const Moments c = nonNegativeProbability(e, d, f);
     const Moments w{e.sub(e.constant(f, 1.0F), e.scale(c.mean, 2.0F)), e.scale(c.var, 4.0F),
                     eachCoefficient(c.linear, [&](Id g) { return e.scale(g, -2.0F); })};
     const auto times = scalingOf(e, inst.type);
