@@ -980,17 +980,21 @@ vec2 blc_gamma_reciprocal_moments(float a, float theta, float k) {
 // piled up against a; it is taken elsewhere. Under each law the slope is
 // Cov(1 / X, X) / v = (1 - m E[1 / X]) / v, whatever the law, so that E[X / X] = 1.
 float blc_power_slope(float m, float v, float q);
+vec3 blc_reciprocal_box_linear(float m, float v) {
+    return vec3(blc_power_moments(m, v, -1.0), blc_power_slope(m, v, -1.0));
+}
 vec3 blc_bounded_reciprocal_linear(float m, float v, float a) {
     float s = sqrt(v);
-    vec3 box = vec3(blc_power_moments(m, v, -1.0), blc_power_slope(m, v, -1.0));
-    if (v == 0.0 || !(a > 0.0) || !(m - a <= 8.0 * s) || s < 0.05 * m) return box;
+    if (v == 0.0 || !(a > 0.0) || !(m - a <= 8.0 * s) || s < 0.05 * m)
+        return blc_reciprocal_box_linear(m, v);
+    float box_m = m;  // the box takes the mean as it is
     m = max(m, a);
     float d = m - a;
     float k = d * d / v;
     vec2 r;  // E[1 / X], E[1 / X^2]
     if (k >= 1.02) {
         vec3 fit = blc_truncated_gaussian_fit(m, v, a, 3.4e38);
-        if (fit.z == 0.0) return box;
+        if (fit.z == 0.0) return blc_reciprocal_box_linear(box_m, v);
         r = blc_power_cov(fit.x, fit.y, -1.0, a, 3.4e38);
     } else if (d > 0.0) {
         r = blc_gamma_reciprocal_moments(a, v / d, k);
