@@ -40,6 +40,7 @@ add_executable(blc_numeric_tests
   numeric/clamped_domain_test.cpp
   numeric/correlation_test.cpp
   numeric/integer_test.cpp
+  numeric/select_test.cpp
   numeric/tune_test.cpp
   numeric/first_order_test.cpp)
 target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static)

@@ -2,6 +2,8 @@
 
 #include <spirv/unified1/GLSL.std.450.h>
 
+#include <algorithm>
+#include <functional>
 #include <vector>
 
 namespace blc::analysis {
@@ -22,37 +24,150 @@ unsigned floatComponents(const ir::Module& module, Id type) {
     return 0;
 }
 
-// The GLSL.std.450 instruction `inst` applies to a float or vec2 that is not `integral`
-// already, or 0. Up to 2 components: a cell's law is enumerated over 3 integers per component.
+// The GLSL.std.450 instruction `inst` applies to a float or vector of floats that is not
+// `integral` already, or 0.
 std::uint32_t onFractionalValue(const ir::Module& module, const ir::Instruction& inst,
                                 const std::unordered_set<Id>& integral) {
     if (inst.opcode != Op::OpExtInst || inst.operands.size() != 3) return 0;
-    const unsigned n = floatComponents(module, inst.type);
-    if (n < 1 || n > 2 || integral.count(inst.operandWord(2)) != 0) return 0;
+    if (floatComponents(module, inst.type) == 0 || integral.count(inst.operandWord(2)) != 0)
+        return 0;
     return inst.operandWord(1);
 }
 
-bool isCell(const ir::Module& module, const ir::Instruction& inst,
-            const std::unordered_set<Id>& integral) {
-    const std::uint32_t op = onFractionalValue(module, inst, integral);
+bool rounds(std::uint32_t op) {
     return op == GLSLstd450Floor || op == GLSLstd450Ceil || op == GLSLstd450Round ||
            op == GLSLstd450RoundEven;
 }
 
-// Instructions whose copies at each integer compute the same as the original: no memory, no
-// calls, no control flow.
-bool copyable(Op op) {
-    switch (op) {
-        case Op::OpLoad:
-        case Op::OpStore:
-        case Op::OpAccessChain:
-        case Op::OpInBoundsAccessChain:
-        case Op::OpVariable:
-        case Op::OpFunctionCall:
-        case Op::OpPhi:
-        case Op::OpCopyMemory: return false;
-        default: return true;
+// What one component of a value is computed from: nothing varying (cell 0), components
+// `read` (bit i: component i) of one cell, or varying values other than one cell's (kOther).
+struct Part {
+    Id cell = 0;
+    std::uint32_t read = 0;
+};
+constexpr Id kOther = ~Id{0};
+using Parts = std::unordered_map<Id, std::vector<Part>>;
+
+Part join(Part a, Part b) {
+    if (a.cell == 0) return b;
+    if (b.cell == 0 || a.cell == b.cell) return {a.cell, a.read | b.read};
+    return {kOther, 0};
+}
+
+// Componentwise instructions: component i of the result reads component i of each vector
+// operand of the result's width, and all of a scalar one.
+bool componentwise(const ir::Instruction& inst) {
+    switch (inst.opcode) {
+        case Op::OpExtInst: {
+            const std::uint32_t op = inst.operandWord(1);
+            return op != GLSLstd450Cross && op != GLSLstd450Normalize &&
+                   op != GLSLstd450FaceForward && op != GLSLstd450Reflect &&
+                   op != GLSLstd450Refract;
+        }
+        case Op::OpFAdd:
+        case Op::OpFSub:
+        case Op::OpFMul:
+        case Op::OpFDiv:
+        case Op::OpFMod:
+        case Op::OpFRem:
+        case Op::OpFNegate:
+        case Op::OpIAdd:
+        case Op::OpISub:
+        case Op::OpIMul:
+        case Op::OpSDiv:
+        case Op::OpUDiv:
+        case Op::OpSMod:
+        case Op::OpUMod:
+        case Op::OpSRem:
+        case Op::OpSNegate:
+        case Op::OpConvertFToS:
+        case Op::OpConvertFToU:
+        case Op::OpConvertSToF:
+        case Op::OpConvertUToF:
+        case Op::OpBitcast:
+        case Op::OpBitwiseAnd:
+        case Op::OpBitwiseOr:
+        case Op::OpBitwiseXor:
+        case Op::OpNot:
+        case Op::OpShiftLeftLogical:
+        case Op::OpShiftRightLogical:
+        case Op::OpShiftRightArithmetic:
+        case Op::OpSelect:
+        case Op::OpVectorTimesScalar:
+        case Op::OpCopyObject:
+        case Op::OpLogicalAnd:
+        case Op::OpLogicalOr:
+        case Op::OpLogicalNot:
+        case Op::OpLogicalEqual:
+        case Op::OpLogicalNotEqual:
+        case Op::OpFOrdEqual:
+        case Op::OpFOrdNotEqual:
+        case Op::OpFOrdLessThan:
+        case Op::OpFOrdGreaterThan:
+        case Op::OpFOrdLessThanEqual:
+        case Op::OpFOrdGreaterThanEqual:
+        case Op::OpFUnordEqual:
+        case Op::OpFUnordNotEqual:
+        case Op::OpFUnordLessThan:
+        case Op::OpFUnordGreaterThan:
+        case Op::OpFUnordLessThanEqual:
+        case Op::OpFUnordGreaterThanEqual:
+        case Op::OpIEqual:
+        case Op::OpINotEqual:
+        case Op::OpSLessThan:
+        case Op::OpSGreaterThan:
+        case Op::OpSLessThanEqual:
+        case Op::OpSGreaterThanEqual:
+        case Op::OpULessThan:
+        case Op::OpUGreaterThan:
+        case Op::OpULessThanEqual:
+        case Op::OpUGreaterThanEqual: return true;
+        default: return false;
     }
+}
+
+// What each component of `inst`'s result (`n` of them) is computed from, by its operands'
+// (`of`): composites pick components, componentwise instructions keep them apart, and any other
+// instruction joins everything its operands are computed from.
+std::vector<Part> partsOf(const ir::Instruction& inst, unsigned n,
+                          const std::function<std::vector<Part>(Id)>& of) {
+    std::vector<Part> out(n);
+    std::vector<Part> all;  // the operands' components one after the other
+    switch (inst.opcode) {
+        case Op::OpCompositeExtract:
+            all = of(inst.operandWord(0));
+            if (inst.operands.size() == 2 && n == 1 && inst.operandWord(1) < all.size())
+                return {all[inst.operandWord(1)]};
+            break;
+        case Op::OpVectorShuffle:
+            all = of(inst.operandWord(0));
+            for (const Part p : of(inst.operandWord(1))) all.push_back(p);
+            for (unsigned c = 0; c < n && c + 2 < inst.operands.size(); ++c)
+                if (inst.operandWord(c + 2) < all.size()) out[c] = all[inst.operandWord(c + 2)];
+            return out;
+        case Op::OpCompositeConstruct:
+            for (const ir::Word& part : inst.operands)
+                for (const Part p : of(part.value)) all.push_back(p);
+            if (all.size() == n) return all;
+            break;
+        default: {
+            bool apart = componentwise(inst);
+            inst.forEachIdOperand([&](Id operand) {
+                const std::vector<Part> parts = of(operand);
+                for (const Part p : parts) all.push_back(p);
+                if (parts.size() == n || parts.size() == 1)
+                    for (unsigned c = 0; c < n; ++c)
+                        out[c] = join(out[c], parts[parts.size() == n ? c : 0]);
+                else if (std::any_of(parts.begin(), parts.end(),
+                                     [](Part p) { return p.cell != 0; }))
+                    apart = false;
+            });
+            if (apart) return out;
+        }
+    }
+    Part every;
+    for (const Part p : all) every = join(every, p);
+    return std::vector<Part>(n, every);
 }
 
 // Conversions and components of the cell carry its moments as they are, exact already.
@@ -106,46 +221,77 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
         const auto [edge, first] = cells.edgeOffset.emplace(x, offset);
         if (!first && edge->second != offset) unevenEdges.insert(x);
     };
+    // The components of each value; of a type: a vector's count, else 1.
+    std::unordered_map<Id, unsigned> widthOfType;
+    std::unordered_map<Id, unsigned> width;
+    for (const ir::Instruction& t : module.section(ir::Section::Global)) {
+        if (t.opcode == Op::OpTypeVector) widthOfType[t.result] = t.operandWord(1);
+        if (t.type != 0) width[t.result] = widthOfType.count(t.type) ? widthOfType[t.type] : 1;
+    }
+    auto widthOf = [&](Id value) {
+        const auto w = width.find(value);
+        return w == width.end() ? 1U : w->second;
+    };
+    Parts parts;
+    auto partsOfValue = [&](Id value) {
+        const auto p = parts.find(value);
+        if (p != parts.end()) return p->second;
+        return std::vector<Part>(widthOf(value), {varying.count(value) ? kOther : 0, 0});
+    };
     for (const ir::Block& block : function.blocks)
         for (const ir::Instruction& inst : block.body) {
             definitions[inst.result] = &inst;
+            if (inst.type != 0)
+                width[inst.result] = widthOfType.count(inst.type) ? widthOfType[inst.type] : 1;
             if (inst.result == 0 || varying.count(inst.result) == 0) continue;
             // A rounding or fract of a value of x's cells alone is one too; of a value on x's
-            // fraction it has jumps within the pieces, and is no piece.
-            const bool rounds = isCell(module, inst, integral);
-            const bool fraction = onFractionalValue(module, inst, integral) == GLSLstd450Fract;
-            const auto onPiece = cells.pieceOf.find(rounds || fraction ? inst.operandWord(2) : 0);
+            // fraction it has jumps within the pieces, and is no piece. Pieces are of a float
+            // or vec2: 6 nodes per component.
+            const std::uint32_t op = onFractionalValue(module, inst, integral);
+            const bool cellular = rounds(op);
+            const bool narrow = floatComponents(module, inst.type) <= 2;
+            const bool fraction = narrow && op == GLSLstd450Fract;
+            const auto onPiece =
+                cells.pieceOf.find(narrow && (cellular || fraction) ? inst.operandWord(2) : 0);
             if (onPiece != cells.pieceOf.end()) {
                 if (!onPiece->second.onFraction) cells.pieceOf[inst.result] = onPiece->second;
-            } else if (rounds) {
+            } else if (cellular && narrow) {
                 // floor and ceil jump at the integers, round and roundEven half-way between.
                 const std::uint32_t op = inst.operandWord(1);
                 edgeAt(inst.operandWord(2),
                        op == GLSLstd450Floor || op == GLSLstd450Ceil ? 0.0F : 0.5F);
                 cells.pieceOf[inst.result] = {inst.operandWord(2), true, false};
-            } else if (fraction) {
+            } else if (fraction && cells.cellOf.count(inst.operandWord(2)) == 0) {
                 edgeAt(inst.operandWord(2), 0.0F);
                 cells.pieceOf[inst.result] = {inst.operandWord(2), false, true};
                 continue;
             }
-            if (rounds) {
+            if (cellular) {
                 cells.cellOf[inst.result] = inst.result;
+                for (unsigned c = 0; c < widthOf(inst.result); ++c)
+                    parts[inst.result].push_back({inst.result, 1U << c});
+                cells.cellComponents[inst.result] = (1U << widthOf(inst.result)) - 1;
                 continue;
             }
-            if (!copyable(inst.opcode)) continue;
+            if (!ir::computesOnly(inst.opcode)) continue;
             if (!fraction) onPieces(cells.pieceOf, inst, varying);
-            Id cell = 0;
-            bool one = true;
-            inst.forEachIdOperand([&](const Id& operand) {
-                if (varying.count(operand) == 0) return;
-                const auto c = cells.cellOf.find(operand);
-                if (c == cells.cellOf.end() || (cell != 0 && cell != c->second)) {
-                    one = false;
-                    return;
-                }
-                cell = c->second;
-            });
-            if (one && cell != 0) cells.cellOf[inst.result] = cell;
+            const std::vector<Part>& computed = parts[inst.result] =
+                partsOf(inst, widthOf(inst.result), partsOfValue);
+            // Of one cell if every varying component is of it; partly if some are.
+            Part whole;
+            bool other = false;
+            std::unordered_set<Id> some;
+            for (const Part p : computed) {
+                whole = join(whole, p);
+                other = other || p.cell == kOther;
+                if (p.cell != 0 && p.cell != kOther) some.insert(p.cell);
+            }
+            if (whole.cell != 0 && whole.cell != kOther) {
+                cells.cellOf[inst.result] = whole.cell;
+                cells.cellComponents[inst.result] = whole.read;
+            } else if (other && !some.empty()) {
+                cells.partlyOf[inst.result] = {some.begin(), some.end()};
+            }
         }
     // Cells of one x with edges at both the integers and the halves: not pieces of one kind.
     std::erase_if(cells.pieceOf,

@@ -9,12 +9,19 @@
 
 #include <unordered_map>
 #include <unordered_set>
+#include <vector>
 
 namespace blc::analysis {
 
 struct IntegerCells {
     // A value computed from one cell alone -> the cell (the floor); a cell maps to itself.
     std::unordered_map<ir::Id, ir::Id> cellOf;
+    // The components of its cell that such a value reads (bit i: component i): its law is
+    // enumerated over those alone, 3 integers each (c.zw of a vec4 cell takes 9 points, not 81).
+    std::unordered_map<ir::Id, std::uint32_t> cellComponents;
+    // A composite some of whose components are of cells and others not -> those cells: copied
+    // with a cell's values, as a value of the cell reads the cell's components from it.
+    std::unordered_map<ir::Id, std::vector<ir::Id>> partlyOf;
     // The values of cells read by an instruction that depends on more than the cell (or
     // written out): where the band-limited code takes their law from the cell's. Cells
     // themselves are not among them (their rules are exact).
@@ -37,7 +44,7 @@ struct IntegerCells {
 };
 
 // The cells of `function` among its `varying` values: floor, ceil, round and roundEven of a
-// float or vec2 that is not `integral` already.
+// float or vector that is not `integral` already (pieces: of a float or vec2).
 IntegerCells integerCells(const ir::Module& module, const ir::Function& function,
                           const std::unordered_set<ir::Id>& varying,
                           const std::unordered_set<ir::Id>& integral);

@@ -12,6 +12,7 @@
 #include "analysis/shared_residuals.hpp"
 #include "codegen/inline_calls.hpp"
 #include "codegen/kernel_layout.hpp"
+#include "codegen/sink_selects.hpp"
 #include "frontend/normalize/step.hpp"
 #include "ir/binary.hpp"
 #include "ir/builder.hpp"
@@ -50,6 +51,9 @@ using spv::Op;
 // At most this many residuals get a normal of their own: each adds a coefficient to every
 // value downstream of it.
 constexpr unsigned kOwnNormals = 4;
+// The copies made for the selects of one condition: enough for a shape's edge and colour after
+// a choice of cell, not for the rest of a long loop after each of its exits.
+constexpr std::size_t kSunkPerCondition = 64;
 
 std::string instructionName(const ir::Instruction& inst) {
     if (inst.opcode == Op::OpExtInst) {
@@ -207,6 +211,7 @@ public:
         : module_(module),
           entry_(entry),
           fallbackToMean_(options.fallbackToMean),
+          exact_(options.exactArithmetic),
           rules_(options.rules),
           ruleAt_(options.ruleAt),
           maxInstructions_(options.maxBandlimitedInstructions),
@@ -236,8 +241,18 @@ public:
                 smoothed.insert(v);
                 varianceDelta_[v] = layout.variances[k] - layout.means[entry_.smoothed[k]];
             }
-        const std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
+        std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
         ir::Block& block = main->blocks[0];
+        // Under blc a select on a varying condition is carried as its two arms through the code
+        // that reads it (codegen/sink_selects.hpp); not under --exact, whose arithmetic is the
+        // source's: a driver rounds mix(a, b, t) of constant a and b otherwise than of a select.
+        auto sinkable = [&](const ir::Instruction& select) {
+            return !exact_ && varying.count(select.operandWord(0)) != 0 &&
+                   !e.isBoolType(select.type) && !e.isIntType(select.type) &&
+                   setFor(select).kind == RuleSet::Kind::Blc;
+        };
+        if (sinkSelects(module_, block, sinkable, kSunkPerCondition, block.body.size()) != 0)
+            varying = analysis::varyingValues(*main, smoothed);
         for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
         // Under blc an angle read only periodically is carried unwrapped, beyond atan2's range.
         for (const Id angle : analysis::periodicAngles(module_, *main))
@@ -649,6 +664,7 @@ private:
     ir::Module& module_;
     const EntrySignature& entry_;
     const bool fallbackToMean_;
+    const bool exact_;  // --exact
     const RuleSet rules_;
     const std::vector<RuleAt>& ruleAt_;
     const std::size_t maxInstructions_;

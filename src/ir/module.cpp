@@ -100,6 +100,36 @@ Section sectionOf(spv::Op opcode) {
     }
 }
 
+bool computesOnly(spv::Op opcode) {
+    using spv::Op;
+    switch (opcode) {
+        case Op::OpLoad:
+        case Op::OpStore:
+        case Op::OpAccessChain:
+        case Op::OpInBoundsAccessChain:
+        case Op::OpVariable:
+        case Op::OpFunctionCall:
+        case Op::OpPhi:
+        case Op::OpCopyMemory: return false;
+        default: return !isBlockTerminator(opcode);
+    }
+}
+
+void DecorationCopier::copy(Id original, Id copy) {
+    std::vector<Instruction>& annotations = module_.section(Section::Annotation);
+    if (!read_) {
+        for (const Instruction& a : annotations)
+            if (a.opcode == spv::Op::OpDecorate) byTarget_.emplace(a.operandWord(0), a);
+        read_ = true;
+    }
+    const auto [first, last] = byTarget_.equal_range(original);
+    for (auto d = first; d != last; ++d) {
+        Instruction decoration = d->second;
+        decoration.operands[0].value = copy;
+        annotations.push_back(std::move(decoration));
+    }
+}
+
 bool isBlockTerminator(spv::Op opcode) {
     using spv::Op;
     switch (opcode) {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace blc::ir {
@@ -118,5 +119,22 @@ std::string decodeString(const std::vector<Word>& words, std::size_t first = 0);
 Section sectionOf(spv::Op opcode);
 
 bool isBlockTerminator(spv::Op opcode);
+
+// Whether a copy of an instruction with this opcode computes what the original does, anywhere
+// in a straight-line block: no memory, no calls, no control flow.
+bool computesOnly(spv::Op opcode);
+
+// The decorations of an id (NoContraction under --exact) given to another, a copy of its
+// instruction; the module's decorations are read on the first copy.
+class DecorationCopier {
+public:
+    explicit DecorationCopier(Module& module) : module_(module) {}
+    void copy(Id original, Id copy);
+
+private:
+    Module& module_;
+    std::unordered_multimap<Id, Instruction> byTarget_;
+    bool read_ = false;
+};
 
 }  // namespace blc::ir

@@ -640,12 +640,21 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
         {c.mean, a.mean, e.materialize(a.var, inst.type), b.mean, e.materialize(b.var, inst.type)});
     if (c.linear.empty() && k == 0) return r;
     // b + c (a - b) with c's linear part: E gains Cov(c, a - b), and
-    // g = p ga + (1 - p) gb + (ma - mb) gc.
+    // g = p ga + (1 - p) gb + (ma - mb) gc. The variance gains, to first order in the
+    // covariances, 2 (ma - mb) Cov(c, (1 - p) a + p b) - Cov(c, a - b)^2 (docs/correlation.md,
+    // "Selects"): exact for the sum of a step and its own argument.
     const Linear difference = minus(e, a.linear, b.linear);
-    r.mean = e.add(r.mean, covariance(e, c, Moments{0, 0, difference}));
+    const Id shift = covariance(e, c, Moments{0, 0, difference});
+    r.mean = e.add(r.mean, shift);
     const Id rest = e.sub(e.constant(inst.type, 1.0F), c.mean);
-    r.linear = plus(e, combine(e, c.mean, a.linear, rest, b.linear),
-                    scaled(e, c.linear, e.sub(a.mean, b.mean)));
+    const Id gap = e.sub(a.mean, b.mean);
+    const Id between =
+        covariance(e, c, Moments{0, 0, combine(e, rest, a.linear, c.mean, b.linear)});
+    if (between != 0) {
+        const Id gained = e.add(r.var, e.mul(e.scale(gap, 2.0F), between));
+        r.var = nonNegative(e, shift == 0 ? gained : e.sub(gained, e.square(shift)));
+    }
+    r.linear = plus(e, combine(e, c.mean, a.linear, rest, b.linear), scaled(e, c.linear, gap));
     return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <spirv/unified1/GLSL.std.450.h>
 
+#include <algorithm>
 #include <array>
 
 namespace blc::rules {
@@ -21,8 +22,9 @@ std::pair<Id, Id> componentMoments(Emitter& e, const Moments& m, unsigned c, uns
 
 }  // namespace
 
-const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& values, Id cell) {
-    if (const auto known = laws_.find(cell); known != laws_.end()) return known->second;
+const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& values, Id cell,
+                                                 std::uint32_t read) {
+    if (const auto known = laws_.find({cell, read}); known != laws_.end()) return known->second;
     const Moments m = values.moments(cell);
     const Id type = e.typeOf(m.mean);
     const unsigned n = e.components(type);
@@ -35,10 +37,14 @@ const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& value
     // variance; a law on two integers (d, v = d(1 - d)) comes out exactly.
     std::vector<std::array<Id, 3>> integers(n);
     std::vector<std::array<Id, 3>> probabilities(n);
+    std::vector<unsigned> enumerated;  // the components read
     Law law;
     for (unsigned c = 0; c < n; ++c) {
         const auto [mean, var] = componentMoments(e, m, c, n);
         const Id k = e.ext(GLSLstd450RoundEven, scalar, {mean});
+        integers[c] = {k, k, k};
+        if ((read >> c & 1U) == 0) continue;
+        enumerated.push_back(c);
         const Id d = e.sub(mean, k);
         const Id s = e.add(var, e.square(d));
         integers[c] = {e.sub(k, one), k, e.add(k, one)};
@@ -47,22 +53,28 @@ const CellEnumeration::Law& CellEnumeration::law(Emitter& e, const Values& value
         const Id middle = e.ext(GLSLstd450FMax, scalar, {zero, e.sub(one, s)});
         probabilities[c] = {below, middle, above};
         const Id fits = e.op(Op::OpFOrdLessThanEqual, e.asBool(scalar), {s, one});
-        law.onThreeIntegers =
-            c == 0 ? fits : e.op(Op::OpLogicalAnd, e.asBool(scalar), {law.onThreeIntegers, fits});
+        law.onThreeIntegers = law.onThreeIntegers == 0 ? fits
+                                                       : e.op(Op::OpLogicalAnd, e.asBool(scalar),
+                                                              {law.onThreeIntegers, fits});
     }
-    const std::size_t points = n == 1 ? 3 : 9;
+    std::size_t points = 1;
+    for (std::size_t c = 0; c < enumerated.size(); ++c) points *= 3;
     for (std::size_t j = 0; j < points; ++j) {
         std::vector<Id> parts;
+        for (unsigned c = 0; c < n; ++c) parts.push_back(integers[c][1]);
         Id weight = 0;
-        for (unsigned c = 0, rest = static_cast<unsigned>(j); c < n; ++c, rest /= 3) {
-            parts.push_back(integers[c][rest % 3]);
+        std::size_t rest = j;
+        for (const unsigned c : enumerated) {
+            parts[c] = integers[c][rest % 3];
             weight = weight == 0 ? probabilities[c][rest % 3]
                                  : e.mul(weight, probabilities[c][rest % 3]);
+            rest /= 3;
         }
         law.points.push_back(e.construct(type, parts));
-        law.weights.push_back(weight);
+        law.weights.push_back(weight == 0 ? one : weight);
     }
-    return laws_.emplace(cell, std::move(law)).first->second;
+    if (law.onThreeIntegers == 0) law.onThreeIntegers = e.constantBool(true);
+    return laws_.emplace(std::make_pair(cell, read), std::move(law)).first->second;
 }
 
 Id CellEnumeration::copy(Emitter& e, const Values& values, Id value,
@@ -71,21 +83,26 @@ Id CellEnumeration::copy(Emitter& e, const Values& values, Id value,
     for (ir::Word& w : copy.operands)
         if (w.isId) w.value = operandAt(w.value);
     copy.result = e.builder().freshId();
-    decorateLike(e, copy.result, value);
+    if (!decorations_) decorations_.emplace(e.module());
+    decorations_->copy(value, copy.result);
     e.keep(copy);
     return copy.result;
 }
 
 // A copy of `value`'s original instruction at the law's point `point`, its operands of the same
 // cell copied likewise.
-Id CellEnumeration::at(Emitter& e, const Values& values, Id value, Id cell, std::size_t point) {
-    if (value == cell) return law(e, values, cell).points[point];
+Id CellEnumeration::at(Emitter& e, const Values& values, Id value, Id cell, Id point) {
+    if (value == cell) return point;
     if (const auto copied = copies_.find({value, point}); copied != copies_.end())
         return copied->second;
     const Id result = copy(e, values, value, [&](Id operand) {
         const auto c = cells_.cellOf.find(operand);
-        return c != cells_.cellOf.end() && c->second == cell ? at(e, values, operand, cell, point)
-                                                             : values.moments(operand).mean;
+        const auto partly = cells_.partlyOf.find(operand);
+        const bool ofCell =
+            (c != cells_.cellOf.end() && c->second == cell) ||
+            (partly != cells_.partlyOf.end() &&
+             std::find(partly->second.begin(), partly->second.end(), cell) != partly->second.end());
+        return ofCell ? at(e, values, operand, cell, point) : values.moments(operand).mean;
     });
     copies_[{value, point}] = result;
     return result;
@@ -166,21 +183,6 @@ Id CellEnumeration::atNode(Emitter& e, const Values& values, Id value, Id source
     return result;
 }
 
-void CellEnumeration::decorateLike(Emitter& e, Id copy, Id original) {
-    std::vector<ir::Instruction>& annotations = e.module().section(ir::Section::Annotation);
-    if (!decorationsRead_) {
-        for (const ir::Instruction& a : annotations)
-            if (a.opcode == Op::OpDecorate) decorations_.emplace(a.operandWord(0), a);
-        decorationsRead_ = true;
-    }
-    const auto [first, last] = decorations_.equal_range(original);
-    for (auto d = first; d != last; ++d) {
-        ir::Instruction decoration = d->second;
-        decoration.operands[0].value = copy;
-        annotations.push_back(std::move(decoration));
-    }
-}
-
 Moments CellEnumeration::weighted(Emitter& e, Id type, const std::vector<Id>& weights,
                                   std::size_t middle,
                                   const std::function<Id(std::size_t)>& valueAt) {
@@ -237,7 +239,7 @@ Moments chosen(Emitter& e, Id narrow, const Moments& exact, const Moments& gauss
 
 Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id cell,
                                  const Moments& gaussian, bool alone) {
-    const Law& l = law(e, values, cell);
+    const Law& l = law(e, values, cell, cells_.cellComponents.at(value));
     // Past three integers (s > 1) the probabilities sum to s: renormalised, for the law alone.
     std::vector<Id> weights = l.weights;
     if (alone) {
@@ -245,8 +247,9 @@ Moments CellEnumeration::moments(Emitter& e, const Values& values, Id value, Id 
         for (const Id w : l.weights) total = e.add(total, w);
         for (Id& w : weights) w = e.op(Op::OpFDiv, e.floatType(), {w, total});
     }
-    const Moments exact = weighted(e, values.definition(value)->type, weights, l.points.size() / 2,
-                                   [&](std::size_t j) { return at(e, values, value, cell, j); });
+    const Moments exact =
+        weighted(e, values.definition(value)->type, weights, l.points.size() / 2,
+                 [&](std::size_t j) { return at(e, values, value, cell, l.points[j]); });
     return alone ? exact : chosen(e, l.onThreeIntegers, exact, gaussian);
 }
 

@@ -2,7 +2,8 @@
 // evaluating the value's original code at each integer the cell can take: a cell c = floor(x)
 // of moments (m, v) per component takes k - 1, k, k + 1 (k the integer nearest m) with the
 // probabilities that match m and v, which is exact where the cell takes at most two integers
-// (x within a unit of its mean), the usual case at pixel scale. Gaussian rules cannot carry a
+// (x within a unit of its mean), the usual case at pixel scale. Only the components the value
+// reads are enumerated; the others are held at k. Gaussian rules cannot carry a
 // hash of the cell: its tiny variance near a cell edge, times a hash's gain, became a uniform law
 // several pixels into the cell (docs/rules.md, "Functions of an integer cell").
 //
@@ -18,6 +19,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <unordered_map>
 
 namespace blc::rules {
@@ -41,12 +43,14 @@ public:
 
 private:
     struct Law {
-        std::vector<ir::Id> points;   // the cell's value at each point (float or vec2)
+        std::vector<ir::Id> points;   // the cell's value at each point (float or vector)
         std::vector<ir::Id> weights;  // each point's probability (float)
         ir::Id onThreeIntegers = 0;   // bool: every component's law fits k - 1, k, k + 1
     };
-    const Law& law(Emitter& e, const Values& values, ir::Id cell);
-    ir::Id at(Emitter& e, const Values& values, ir::Id value, ir::Id cell, std::size_t point);
+    // The law of the components `read` of `cell` (bit i: component i).
+    const Law& law(Emitter& e, const Values& values, ir::Id cell, std::uint32_t read);
+    // A copy of `value`'s original instruction where its cell takes the value `point`.
+    ir::Id at(Emitter& e, const Values& values, ir::Id value, ir::Id cell, ir::Id point);
 
     struct Pieces {
         std::vector<ir::Id> points;   // the source's value at each node (float or vec2)
@@ -68,14 +72,10 @@ private:
     ir::Id copy(Emitter& e, const Values& values, ir::Id value,
                 const std::function<ir::Id(ir::Id)>& operandAt);
 
-    // The decorations of the original values (NoContraction under --exact), for their copies.
-    void decorateLike(Emitter& e, ir::Id copy, ir::Id original);
-
     const analysis::IntegerCells& cells_;
-    std::multimap<ir::Id, ir::Instruction> decorations_;  // by target, read on first use
-    bool decorationsRead_ = false;
-    std::map<ir::Id, Law> laws_;
-    std::map<std::pair<ir::Id, std::size_t>, ir::Id> copies_;  // (value, point) -> its copy
+    std::optional<ir::DecorationCopier> decorations_;       // for the copies, made on the first
+    std::map<std::pair<ir::Id, std::uint32_t>, Law> laws_;  // by (cell, components read)
+    std::map<std::pair<ir::Id, ir::Id>, ir::Id> copies_;    // (value, point) -> its copy
     std::map<ir::Id, Pieces> pieces_;
     std::map<std::pair<ir::Id, std::size_t>, ir::Id> nodeCopies_;  // (value, node) -> its copy
 };
