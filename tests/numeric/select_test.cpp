@@ -111,10 +111,9 @@ TEST_CASE("an edge of one of two shapes is each shape's edge, weighed", "[lavapi
         const double s = std::sqrt(v);
         const double pa = below(my, vy);
         const auto alone = mixture(pa, a[i], b[i]);
-        const auto exact =
-            mixture(pa, test::quadrature(step, mx, s, test::at({0.0, 0.5})),
-                    test::quadrature([&](double x) { return step(3.0 - x); }, mx, s,
-                                     test::at({2.5, 3.0})));
+        const auto exact = mixture(
+            pa, test::quadrature(step, mx, s, test::at({0.0, 0.5})),
+            test::quadrature([&](double x) { return step(3.0 - x); }, mx, s, test::at({2.5, 3.0})));
         INFO("(" << mx << ", " << my << "), v = " << v << ": " << got[i].first << ", "
                  << got[i].second << " vs the arms alone " << alone.first << ", " << alone.second
                  << " and quadrature " << exact.first << ", " << exact.second);
