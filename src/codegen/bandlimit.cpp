@@ -244,15 +244,22 @@ public:
         std::unordered_set<Id> varying = analysis::varyingValues(*main, smoothed);
         ir::Block& block = main->blocks[0];
         // Under blc a select on a varying condition is carried as its two arms through the code
-        // that reads it (codegen/sink_selects.hpp); not under --exact, whose arithmetic is the
-        // source's: a driver rounds mix(a, b, t) of constant a and b otherwise than of a select.
+        // that reads it alone (codegen/sink_selects.hpp). Not a select that is a value of a cell,
+        // or of a cell and its fraction: those are evaluated at points where the condition is
+        // decided already. Not under --exact, whose arithmetic is the source's: a driver rounds
+        // mix(a, b, t) of constant a and b otherwise than of a select.
+        const analysis::IntegerCells unsunk = analysis::integerCells(
+            module_, *main, varying, analysis::integerValues(module_, *main));
         auto sinkable = [&](const ir::Instruction& select) {
+            const auto piece = unsunk.pieceOf.find(select.result);
             return !exact_ && varying.count(select.operandWord(0)) != 0 &&
                    !e.isBoolType(select.type) && !e.isIntType(select.type) &&
+                   unsunk.cellOf.count(select.result) == 0 &&
+                   (piece == unsunk.pieceOf.end() || !piece->second.onCell) &&
                    setFor(select).kind == RuleSet::Kind::Blc;
         };
-        if (sinkSelects(module_, block, sinkable, kSunkPerCondition, block.body.size()) != 0)
-            varying = analysis::varyingValues(*main, smoothed);
+        sinkSelects(module_, block, varying, sinkable, kSunkPerCondition, block.body.size());
+        varying = analysis::varyingValues(*main, smoothed);
         for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
         // Under blc an angle read only periodically is carried unwrapped, beyond atan2's range.
         for (const Id angle : analysis::periodicAngles(module_, *main))

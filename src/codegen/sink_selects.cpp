@@ -25,7 +25,8 @@ public:
             if (t.opcode == Op::OpTypeVector) width_[t.result] = t.operandWord(1);
     }
 
-    std::size_t run(ir::Block& block, const std::function<bool(const ir::Instruction&)>& sinkable) {
+    std::size_t run(ir::Block& block, const std::unordered_set<Id>& varying,
+                    const std::function<bool(const ir::Instruction&)>& sinkable) {
         const Id boolType = builder_.typeBool();
         for (const ir::Instruction& inst : block.body) {
             definitions_[inst.result] = &inst;
@@ -51,7 +52,17 @@ public:
                                       arm(inst.operandWord(2), own, false), &inst};
                 continue;
             }
-            if (condition != 0 && inst.result != 0 && ir::computesOnly(inst.opcode) &&
+            // Copied only where the select's arms are all that varies: another varying operand
+            // would be taken at its unconditional law on each arm, though it may depend on the
+            // condition (a material chosen by the nearer surface, times that surface's light).
+            bool alone = true;
+            inst.forEachIdOperand([&](Id operand) {
+                const auto s = sunk_.find(operand);
+                if (varying.count(operand) != 0 &&
+                    (s == sunk_.end() || s->second.condition != condition))
+                    alone = false;
+            });
+            if (condition != 0 && alone && inst.result != 0 && ir::computesOnly(inst.opcode) &&
                 copies_[condition] + 2 <= perCondition_ && made_ + 2 <= total_) {
                 const Id a = copy(body, inst, condition, true);
                 const Id b = copy(body, inst, condition, false);
@@ -109,6 +120,12 @@ private:
         const auto s = sunk_.find(value);
         if (s == sunk_.end()) return;
         const ir::Instruction& original = *s->second.original;
+        if (original.opcode == Op::OpSelect && s->second.a == original.operandWord(1) &&
+            s->second.b == original.operandWord(2)) {  // nothing was copied: as it was
+            body.push_back(original);
+            sunk_.erase(s);
+            return;
+        }
         Id condition = s->second.condition;
         if (const auto n = width_.find(original.type); n != width_.end()) {
             const auto key = std::make_pair(condition, n->second);
@@ -161,9 +178,10 @@ private:
 }  // namespace
 
 std::size_t sinkSelects(ir::Module& module, ir::Block& block,
+                        const std::unordered_set<ir::Id>& varying,
                         const std::function<bool(const ir::Instruction&)>& sinkable,
                         std::size_t perCondition, std::size_t total) {
-    return SelectSinker(module, perCondition, total).run(block, sinkable);
+    return SelectSinker(module, perCondition, total).run(block, varying, sinkable);
 }
 
 }  // namespace blc::codegen
