@@ -257,7 +257,6 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
                 if (!onPiece->second.onFraction) cells.pieceOf[inst.result] = onPiece->second;
             } else if (cellular && narrow) {
                 // floor and ceil jump at the integers, round and roundEven half-way between.
-                const std::uint32_t op = inst.operandWord(1);
                 edgeAt(inst.operandWord(2),
                        op == GLSLstd450Floor || op == GLSLstd450Ceil ? 0.0F : 0.5F);
                 cells.pieceOf[inst.result] = {inst.operandWord(2), true, false};

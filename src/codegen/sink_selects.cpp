@@ -21,8 +21,12 @@ public:
           decorations_(module),
           perCondition_(perCondition),
           total_(total) {
-        for (const ir::Instruction& t : module.section(ir::Section::Global))
+        for (const ir::Instruction& t : module.section(ir::Section::Global)) {
             if (t.opcode == Op::OpTypeVector) width_[t.result] = t.operandWord(1);
+            if (t.opcode == Op::OpTypeVector || t.opcode == Op::OpTypeFloat ||
+                t.opcode == Op::OpTypeInt || t.opcode == Op::OpTypeBool)
+                selectable_.insert(t.result);
+        }
     }
 
     std::size_t run(ir::Block& block, const std::unordered_set<Id>& varying,
@@ -62,8 +66,9 @@ public:
                     (s == sunk_.end() || s->second.condition != condition))
                     alone = false;
             });
-            if (condition != 0 && alone && inst.result != 0 && ir::computesOnly(inst.opcode) &&
-                copies_[condition] + 2 <= perCondition_ && made_ + 2 <= total_) {
+            if (condition != 0 && alone && selectable_.count(inst.type) != 0 &&
+                ir::computesOnly(inst.opcode) && copies_[condition] + 2 <= perCondition_ &&
+                made_ + 2 <= total_) {
                 const Id a = copy(body, inst, condition, true);
                 const Id b = copy(body, inst, condition, false);
                 sunk_[inst.result] = {condition, a, b, &inst};
@@ -167,6 +172,7 @@ private:
     std::size_t total_;
     std::size_t made_ = 0;
     std::unordered_map<Id, unsigned> width_;  // vector type -> components
+    std::unordered_set<Id> selectable_;       // scalar and vector types: what a select can be
     std::unordered_map<Id, const ir::Instruction*> definitions_;
     std::unordered_set<Id> scalarBools_;
     std::unordered_map<Id, Arms> sunk_;
