@@ -52,8 +52,9 @@ vec2 blc_mixture(float p, float ma, float va, float mb, float vb) {
     if (p >= 1.0) return vec2(ma, va);
     if (p <= 0.0) return vec2(mb, vb);
     float mean = p * ma + (1.0 - p) * mb;
-    float second = p * (va + ma * ma) + (1.0 - p) * (vb + mb * mb);
-    return vec2(mean, max(second - mean * mean, 0.0));
+    // The second moment less the mean's square, without their cancellation at a large mean.
+    float gap = ma - mb;
+    return vec2(mean, p * va + (1.0 - p) * vb + p * (1.0 - p) * gap * gap);
 }
 
 // Moments from a mean and a second moment: the variance never negative, 0 when v is 0.
