@@ -246,8 +246,9 @@ public:
         // Under blc a select on a varying condition is carried as its two arms through the code
         // that reads it alone (codegen/sink_selects.hpp). Not a select that is a value of a cell,
         // or of a cell and its fraction: those are evaluated at points where the condition is
-        // decided already. Not under --exact, whose arithmetic is the source's: a driver rounds
-        // mix(a, b, t) of constant a and b otherwise than of a select.
+        // decided already. Not under blc:linear, the cheap set. Not under --exact, whose
+        // arithmetic is the source's: a driver rounds mix(a, b, t) of constant a and b otherwise
+        // than of a select.
         const analysis::IntegerCells unsunk = analysis::integerCells(
             module_, *main, varying, analysis::integerValues(module_, *main));
         auto sinkable = [&](const ir::Instruction& select) {
@@ -256,7 +257,7 @@ public:
                    !e.isBoolType(select.type) && !e.isIntType(select.type) &&
                    unsunk.cellOf.count(select.result) == 0 &&
                    (piece == unsunk.pieceOf.end() || !piece->second.onCell) &&
-                   setFor(select).kind == RuleSet::Kind::Blc;
+                   setFor(select).kind == RuleSet::Kind::Blc && !setFor(select).firstOrder;
         };
         sinkSelects(module_, block, varying, sinkable, kSunkPerCondition, block.body.size());
         varying = analysis::varyingValues(*main, smoothed);
