@@ -249,7 +249,7 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
             // or vec2: 6 nodes per component.
             const std::uint32_t op = onFractionalValue(module, inst, integral);
             const bool cellular = rounds(op);
-            const bool narrow = floatComponents(module, inst.type) <= 2;
+            const bool narrow = op != 0 && floatComponents(module, inst.type) <= 2;
             const bool fraction = narrow && op == GLSLstd450Fract;
             const auto onPiece =
                 cells.pieceOf.find(narrow && (cellular || fraction) ? inst.operandWord(2) : 0);

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -249,15 +250,19 @@ public:
         // decided already. Not under blc:linear, the cheap set. Not under --exact, whose
         // arithmetic is the source's: a driver rounds mix(a, b, t) of constant a and b otherwise
         // than of a select.
-        const analysis::IntegerCells unsunk = analysis::integerCells(
-            module_, *main, varying, analysis::integerValues(module_, *main));
+        // The cells before sinking, found at the first select that could be sunk.
+        std::optional<analysis::IntegerCells> unsunk;
         auto sinkable = [&](const ir::Instruction& select) {
-            const auto piece = unsunk.pieceOf.find(select.result);
-            return !exact_ && varying.count(select.operandWord(0)) != 0 &&
-                   !e.isBoolType(select.type) && !e.isIntType(select.type) &&
-                   unsunk.cellOf.count(select.result) == 0 &&
-                   (piece == unsunk.pieceOf.end() || !piece->second.onCell) &&
-                   setFor(select).kind == RuleSet::Kind::Blc && !setFor(select).firstOrder;
+            if (exact_ || varying.count(select.operandWord(0)) == 0 || e.isBoolType(select.type) ||
+                e.isIntType(select.type) || setFor(select).kind != RuleSet::Kind::Blc ||
+                setFor(select).firstOrder)
+                return false;
+            if (!unsunk)
+                unsunk = analysis::integerCells(module_, *main, varying,
+                                                analysis::integerValues(module_, *main));
+            const auto piece = unsunk->pieceOf.find(select.result);
+            return unsunk->cellOf.count(select.result) == 0 &&
+                   (piece == unsunk->pieceOf.end() || !piece->second.onCell);
         };
         sinkSelects(module_, block, varying, sinkable, kSunkPerCondition, block.body.size());
         varying = analysis::varyingValues(*main, smoothed);

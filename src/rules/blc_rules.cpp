@@ -642,7 +642,7 @@ Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     // b + c (a - b) with c's linear part: E gains Cov(c, a - b), and
     // g = p ga + (1 - p) gb + (ma - mb) gc. The variance gains, to first order in the
     // covariances, 2 (ma - mb) Cov(c, (1 - p) a + p b) - Cov(c, a - b)^2 (docs/correlation.md,
-    // "Selects"): exact for the sum of a step and its own argument.
+    // "Two-operand rules with the covariance"): exact for select(x < 0.7, 2 + 2x, -1 + 2x).
     const Linear difference = minus(e, a.linear, b.linear);
     const Id shift = covariance(e, c, Moments{0, 0, difference});
     r.mean = e.add(r.mean, shift);
