@@ -39,6 +39,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(glm CONFIG REQUIRED)
 
+# Where the image module installs (src/CMakeLists.txt).
+set(BLC_IMAGE_IO_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/blc)
 add_subdirectory(src)
 add_subdirectory(tools/compile_runtime)
 add_subdirectory(tools/blc)
@@ -52,6 +54,7 @@ set(BLC_INSTALL_RUNTIME ${CMAKE_INSTALL_DATADIR}/blc/bandlimit_atomics.glsl)
 install(TARGETS blc blc_codegen blc_rules blc_analysis blc_frontend blc_eval blc_ir blc_numeric
         EXPORT blcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS blc_cli EXPORT blcTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS blc_image_io LIBRARY DESTINATION ${BLC_IMAGE_IO_INSTALL_DIR})
 install(DIRECTORY include/blc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES runtime/bandlimit_atomics.glsl DESTINATION ${CMAKE_INSTALL_DATADIR}/blc)
 install(EXPORT blcTargets NAMESPACE blc:: DESTINATION ${BLC_INSTALL_CMAKEDIR})

@@ -109,8 +109,20 @@ blc_layer(blc FOLDERS api bench tune image eval codegen rules analysis frontend 
     image/image_file.cpp
     image/image_difference.cpp
   BELOW blc_codegen blc_eval
-  LINKS PkgConfig::OpenImageIO nlohmann_json::nlohmann_json Vulkan::Vulkan)
+  LINKS nlohmann_json::nlohmann_json Vulkan::Vulkan ${CMAKE_DL_LIBS})
 target_compile_definitions(blc PRIVATE BLC_VERSION="${PROJECT_VERSION}")
+
+# Image files through OpenImageIO, a module that the library loads on the first image it reads or
+# writes (image/image_file.cpp): linked, OpenImageIO's libraries took 0.35 s of every start-up.
+add_library(blc_image_io MODULE image/image_io_module.cpp)
+target_include_directories(blc_image_io PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(blc_image_io PRIVATE PkgConfig::OpenImageIO)
+add_dependencies(blc blc_image_io)
+target_compile_definitions(blc PRIVATE
+  BLC_IMAGE_IO_NAME="$<TARGET_FILE_NAME:blc_image_io>"
+  BLC_IMAGE_IO_BUILD_PATH="$<TARGET_FILE:blc_image_io>"
+  BLC_IMAGE_IO_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}"
+  BLC_IMAGE_IO_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/${BLC_IMAGE_IO_INSTALL_DIR}/$<TARGET_FILE_NAME:blc_image_io>")
 add_library(blc::blc ALIAS blc)
 
 # GLSL.std.450 instruction names, from SPIRV-Headers' grammar (for statistics and reports).
