@@ -91,7 +91,10 @@ std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
     std::unordered_map<Id, unsigned> originIndex;  // a nonlinear value -> its origin's
     for (const ir::Block& block : function.blocks)
         for (const ir::Instruction& inst : block.body) {
-            if (inst.result == 0 || varying.count(inst.result) == 0) continue;
+            // A load reads a smoothed input: its value is affine in the inputs' normals, with
+            // no residual.
+            if (inst.result == 0 || varying.count(inst.result) == 0 || inst.opcode == Op::OpLoad)
+                continue;
             std::vector<const Carried*> operands;
             for (const ir::Word& w : inst.operands) {
                 const auto c = carried.find(w.value);

@@ -50,8 +50,8 @@ using ir::Id;
 using spv::Op;
 
 // At most this many residuals get a normal of their own: each adds a coefficient to every
-// value downstream of it.
-constexpr unsigned kOwnNormals = 4;
+// value downstream of it. An 8-step sphere tracer shares two per step (docs/correlation.md).
+constexpr unsigned kOwnNormals = 16;
 // The copies made for the selects of one condition: enough for a shape's edge and colour after
 // a choice of cell, not for the rest of a long loop after each of its exits.
 constexpr std::size_t kSunkPerCondition = 64;

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -656,6 +657,77 @@ TEST_CASE("a divisor piled against its lower bound, and a quotient sharing its r
         checkExact(plane[i], quadrature2(f, equal[i], [](double, double, double) {
                        return std::vector<double>{};
                    }));
+    }
+}
+
+TEST_CASE("a sphere tracer whose rays all stop at one step counts that step", "[lavapipe]") {
+    // A ray per point p towards a sphere blended into a floor by a smooth minimum, traced until
+    // it is within 0.002 of the surface; it returns the steps and the distance. At these points
+    // every ray within 5 standard deviations takes the same number of steps (checked here in
+    // double on an 11 x 11 grid), so the mean count is that number to within 12 P(|z| > 5) <
+    // 1e-5, and the distance is smooth (2-D quadrature). Each step's distance has a residual
+    // (the smooth minimum's clamp and its h (1 - h)) that the next step's select reads in both
+    // arms. With normals of their own for 16 of the trace's 21 such residuals the count is exact
+    // to float rounding; with 4 (the cap before) it was 7.007 at the second point, the later
+    // distances wide enough to go on past the surface (docs/correlation.md, "Shared residuals").
+    const auto trace = [](double px, double py) {
+        const double n = std::sqrt(px * px + py * py + 1.0);
+        const std::array<double, 3> rd = {px / n, py / n, 1.0 / n};
+        double t = 0.0;
+        int steps = 0;
+        for (; steps < 12; ++steps) {
+            const double x = rd[0] * t, y = rd[1] * t, z = rd[2] * t - 3.0;
+            const double sphere = std::sqrt(x * x + y * y + z * z) - 1.0;
+            const double floor = y + 1.0;
+            const double h = std::clamp(0.5 + 0.5 * (floor - sphere) / 0.5, 0.0, 1.0);
+            const double d = floor + (sphere - floor) * h - 0.5 * h * (1.0 - h);
+            if (d < 0.002) break;
+            t += d;
+        }
+        return std::pair{steps, t};
+    };
+    const std::string source = R"(
+        float smin(float a, float b, float k) {
+            float h = clamp(0.5 + 0.5 * (b - a) / k, 0.0, 1.0);
+            return mix(b, a, h) - k * h * (1.0 - h);
+        }
+        vec2 shade(vec2 p) {
+            vec3 rd = normalize(vec3(p, 1.0));
+            float t = 0.0;
+            float steps = 0.0;
+            for (int i = 0; i < 12; ++i) {
+                vec3 q = rd * t;
+                float d = smin(length(q - vec3(0.0, 0.0, 3.0)) - 1.0, q.y + 1.0, 0.5);
+                if (d < 0.002) break;
+                t += d;
+                steps += 1.0;
+            }
+            return vec2(steps, t);
+        })";
+    const std::vector<Point> points = {
+        {0.1, -0.15, 1.6e-5, 1.6e-5}, {0.0, -0.25, 4e-6, 4e-6}, {-0.1, -0.2, 4e-6, 4e-6}};
+    const std::array<int, 3> expected = {5, 7, 6};
+    std::vector<float> inputs;
+    for (const Point& p : points)
+        for (const double x : {p.mx, p.my, p.vx, p.vy}) inputs.push_back(static_cast<float>(x));
+    const std::vector<float> values =
+        evaluateOrFail(compileSourceOrFail(source, bandlimited()), inputs);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const Point& p = points[i];
+        for (int a = -5; a <= 5; ++a)
+            for (int b = -5; b <= 5; ++b)
+                REQUIRE(trace(p.mx + a * std::sqrt(p.vx), p.my + b * std::sqrt(p.vy)).first ==
+                        expected[i]);
+        const float* v = &values[4 * i];  // the means of steps and t, then their variances
+        const auto [t, tVariance] =
+            quadrature2([&](double x, double y) { return trace(x, y).second; }, p,
+                        [](double, double, double) { return std::vector<double>{}; });
+        INFO("at " << p.mx << ", " << p.my << ": " << v[0] << " steps, variance " << v[2]
+                   << ", against " << expected[i] << "; t " << v[1] << " against " << t);
+        CHECK(std::abs(v[0] - expected[i]) <= 1e-3);
+        CHECK(v[2] <= 1e-3);
+        // t's float rounding over 7 steps of terms near 1.
+        CHECK(std::abs(v[1] - t) <= 1e-5 * t);
     }
 }
 
