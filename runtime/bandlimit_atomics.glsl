@@ -145,12 +145,38 @@ vec2 blc_inside_moments(float m, float s, float c, bool strict) {
         blc_normal_mass(clamp((-c - m) / s, -40.0, 40.0), clamp((c - m) / s, -40.0, 40.0)));
 }
 
+// erfc(x) for x >= 0 to a relative error below 1.2e-7 for every x, where A & S's absolute
+// 1.5e-7 is up to 4% of a far tail: t exp(-x^2 + P(t)) with t = 1 / (1 + x / 2) and P the
+// Chebyshev fit of Press et al., Numerical Recipes, 6.2 (erfcc). Twice the cost, so only where
+// a tail's mass is amplified: the truncated moments of blc_polynomial_integral.
+float blc_erfc_relative(float x) {
+    float t = 1.0 / (1.0 + 0.5 * x);
+    float p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 +
+              t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 +
+              t * (-0.82215223 + t * 0.17087277))))))));
+    return t * exp(p - x * x);
+}
+
+// Phi(beta) - Phi(alpha) to the relative precision of blc_erfc_relative, from the side of the
+// tails (each end's tail once: the function is inlined at every call).
+float blc_normal_mass_relative(float alpha, float beta) {
+    float a = blc_erfc_relative(abs(alpha) * BLC_SQRT_HALF);
+    float b = blc_erfc_relative(abs(beta) * BLC_SQRT_HALF);
+    if (alpha > 0.0) return 0.5 * (a - b);
+    if (beta < 0.0) return 0.5 * (b - a);
+    return 1.0 - 0.5 * (a + b);
+}
+
 // The integral over [a, b) of p(x) times the N(m, s^2) density, for the polynomial
 // p(x) = c0 + c1 x + ... + c6 x^6. Over an interval narrower than s the integrand is smooth
-// and 5-point Gauss-Legendre is exact to float precision. Otherwise, with x = m + s z, it is
-// the sum of p's coefficients in z times the truncated moments I_n = int z^n phi(z) over
-// [alpha, beta], by I_n = (n - 1) I_{n-2} + alpha^{n-1} phi(alpha) - beta^{n-1} phi(beta) (a
-// recursion that would cancel on narrow intervals). Infinite ends are allowed.
+// and 5-point Gauss-Legendre is exact to float precision. Otherwise p is expanded about c, the
+// point of [a, b] nearest m, as x = c + s w with w = z - z_c: the sum of its coefficients in w
+// times the truncated moments K_n = int w^n phi(z) over [alpha, beta], by the recursion
+// K_n = (n - 1) K_{n-2} - z_c K_{n-1} + (alpha - z_c)^{n-1} phi(alpha) - (beta - z_c)^{n-1} phi(beta)
+// (one that would cancel on narrow intervals). About c, not m, the coefficients stay of the
+// size of p on [a, b] where m lies far outside it; the recursion still amplifies K_0's error
+// about |z_c|^n, hence its relative precision (docs/rules.md, "clamp and smoothstep"). Infinite
+// ends are allowed.
 float blc_polynomial_integral(float c[7], float m, float s, float a, float b) {
     if (s <= 0.0) {
         float p = c[6];
@@ -177,28 +203,32 @@ float blc_polynomial_integral(float c[7], float m, float s, float a, float b) {
     }
     float pa = blc_normal_pdf(alpha);
     float pb = blc_normal_pdf(beta);
-    // Coefficients of p(m + s z) in z: d_n = s^n sum_i c_i binom(i, n) m^(i-n).
+    float zc = clamp(0.0, alpha, beta);
+    float xc = m + s * zc;
+    // Coefficients of p(xc + s w) in w: d_n = s^n sum_i c_i binom(i, n) xc^(i-n).
     float d[7];
     for (int n = 0; n < 7; ++n) {
         float sum = 0.0;
         float binomial = 1.0;  // binom(i, n), starting at i = n
-        float power = 1.0;     // m^(i - n)
+        float power = 1.0;     // xc^(i - n)
         for (int i = n; i < 7; ++i) {
             sum += c[i] * binomial * power;
             binomial = binomial * float(i + 1) / float(i + 1 - n);
-            power *= m;
+            power *= xc;
         }
         d[n] = sum * pow(s, float(n));
     }
-    float previous = blc_normal_mass(alpha, beta);  // I_0
-    float current = pa - pb;                        // I_1
+    float wa = alpha - zc;
+    float wb = beta - zc;
+    float previous = blc_normal_mass_relative(alpha, beta);  // K_0
+    float current = pa - pb - zc * previous;        // K_1
     float total = d[0] * previous + d[1] * current;
-    float alphaPower = 1.0;  // alpha^(n-1), starting at n = 2
-    float betaPower = 1.0;
+    float aPower = 1.0;  // wa^(n-1), starting at n = 2
+    float bPower = 1.0;
     for (int n = 2; n < 7; ++n) {
-        alphaPower *= alpha;
-        betaPower *= beta;
-        float next = float(n - 1) * previous + alphaPower * pa - betaPower * pb;
+        aPower *= wa;
+        bPower *= wb;
+        float next = float(n - 1) * previous - zc * current + aPower * pa - bPower * pb;
         total += d[n] * next;
         previous = current;
         current = next;

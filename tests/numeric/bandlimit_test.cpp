@@ -116,6 +116,38 @@ void checkExactRules(const char* rules, const std::vector<std::string>& replaced
 
 TEST_CASE("the exact rules agree with quadrature", "[lavapipe]") { checkExactRules("blc", {}); }
 
+TEST_CASE("smoothstep and clamp keep their small variances far past an end", "[lavapipe]") {
+    // With the mean 2.5 to 5 standard deviations past an end, the variance is 1e-9 to 1e-4 of
+    // the result's size, below checkExact's bound. It comes from truncated moments of the
+    // Gaussian over the interval, by a recursion that amplifies its inputs' errors by about
+    // |z|^6 (z the interval's near end in standard deviations): the tail's mass is taken to a
+    // relative 1.2e-7 and the recursion about that end (docs/rules.md, "clamp and smoothstep"),
+    // and lavapipe's exp, within 4e-7 (measured), leaves up to 3% of the variance at z = 3.2,
+    // hence 5%. Before, the variance was 4.5 times the true one at m = 1.5, v = 0.1.
+    const auto step = [](double x) {
+        const double t = std::clamp(x / 0.5, 0.0, 1.0);
+        return t * t * (3.0 - 2.0 * t);
+    };
+    const std::vector<std::pair<double, double>> points = {
+        {1.5, 0.1}, {-1.0, 0.1}, {0.9, 0.02}, {-0.3, 0.01}, {1.2, 0.05}};
+    const auto smooth = moments("return smoothstep(0.0, 0.5, x);", "blc", points);
+    const auto clamped = moments("return clamp(x, 0.0, 0.5);", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto [m, v] = points[i];
+        const double s = std::sqrt(v);
+        const auto exactSmooth = quadrature(step, m, s, at({0.0, 0.5}));
+        const auto exactClamp =
+            quadrature([](double x) { return std::clamp(x, 0.0, 0.5); }, m, s, at({0.0, 0.5}));
+        INFO("m = " << m << ", v = " << v << ": smoothstep " << smooth[i].second << " vs "
+                    << exactSmooth.second << ", clamp " << clamped[i].second << " vs "
+                    << exactClamp.second);
+        CHECK(std::abs(smooth[i].first - exactSmooth.first) <= 1.1e-6);
+        CHECK(std::abs(smooth[i].second - exactSmooth.second) <= 0.05 * exactSmooth.second);
+        CHECK(std::abs(clamped[i].first - exactClamp.first) <= 1.1e-6);
+        CHECK(std::abs(clamped[i].second - exactClamp.second) <= 0.05 * exactClamp.second);
+    }
+}
+
 // yb18 shares blc's closed forms except where it has rules of its own (fract, floor, clamp,
 // smoothstep, select) or none (ceil, round).
 TEST_CASE("yb18's exact rules agree with quadrature", "[lavapipe]") {

@@ -82,10 +82,10 @@ TEST_CASE("an edge of one of two shapes is each shape's edge, weighed", "[lavapi
     // smoothstep(0, 0.5, d) of d = x where y < 0 and 3 - x elsewhere: E = P(y < 0) E[s(X)] +
     // P(y >= 0) E[s(3 - X)], each arm by smoothstep's own rule on x alone (exact on a Gaussian,
     // bandlimit_test.cpp) and by quadrature in double. Against the arms alone: 1e-6, the float
-    // arithmetic of the mixture. Against quadrature: 1e-5, and 2e-4 for the variance, which
-    // smoothstep's rule takes as E[s^2] - E[s]^2 of polynomial moments that cancel in float where
-    // the mean lies several standard deviations past an end. Through the select's mixture, one
-    // Gaussian of two modes, the edge was wrong by up to 0.2 at y's mean 0.
+    // arithmetic of the mixture. Against quadrature: 1e-5 (the variance's was 2e-4 until
+    // smoothstep's moments far past an end were taken about that end, bandlimit_test.cpp).
+    // Through the select's mixture, one Gaussian of two modes, the edge was wrong by up to 0.2 at
+    // y's mean 0.
     const std::string body =
         "float d = p.y < 0.0 ? p.x : 3.0 - p.x; return smoothstep(0.0, 0.5, d);";
     auto step = [](double d) {
@@ -120,6 +120,6 @@ TEST_CASE("an edge of one of two shapes is each shape's edge, weighed", "[lavapi
         CHECK(std::abs(got[i].first - alone.first) <= 1e-6);
         CHECK(std::abs(got[i].second - alone.second) <= 1e-6);
         CHECK(std::abs(got[i].first - exact.first) <= 1e-5);
-        CHECK(std::abs(got[i].second - exact.second) <= 2e-4);
+        CHECK(std::abs(got[i].second - exact.second) <= 1e-5);
     }
 }
