@@ -51,6 +51,15 @@ bool affine(const ir::Instruction& inst, const std::unordered_set<Id>& varying) 
     }
 }
 
+// Whether reading one value twice here needs no normal for it: x x, fma(x, x, c) and dot(v, v)
+// are squares, exact with the residual in the variance; a vector of one value (vec3(w), a
+// colour's grey) is read componentwise, mostly, and would take a normal for nothing.
+bool readsTwiceAsOne(const ir::Instruction& inst) {
+    return inst.opcode == Op::OpFMul || inst.opcode == Op::OpDot ||
+           inst.opcode == Op::OpCompositeConstruct ||
+           (inst.opcode == Op::OpExtInst && inst.operandWord(1) == GLSLstd450Fma);
+}
+
 Carried merged(const Carried& a, const Carried& b) {
     Carried out;
     std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -96,14 +105,16 @@ std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
             if (inst.result == 0 || varying.count(inst.result) == 0 || inst.opcode == Op::OpLoad)
                 continue;
             std::vector<const Carried*> operands;
+            std::set<unsigned> sharedHere;
             for (const ir::Word& w : inst.operands) {
                 const auto c = carried.find(w.value);
                 if (!w.isId || c == carried.end() || c->second.empty()) continue;
                 if (std::find(operands.begin(), operands.end(), &c->second) == operands.end())
                     operands.push_back(&c->second);
+                else if (!readsTwiceAsOne(inst))  // one value read twice: min(b, b), b / b
+                    sharedHere.insert(c->second.begin(), c->second.end());
             }
             Carried all;
-            std::set<unsigned> sharedHere;
             for (std::size_t i = 0; i < operands.size(); ++i) {
                 for (std::size_t j = i + 1; j < operands.size(); ++j)
                     std::set_intersection(operands[i]->begin(), operands[i]->end(),

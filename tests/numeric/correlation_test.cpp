@@ -731,6 +731,33 @@ TEST_CASE("a sphere tracer whose rays all stop at one step counts that step", "[
     }
 }
 
+TEST_CASE("one value read twice is one value", "[lavapipe]") {
+    // b = sin(x) + 2 has a residual (sin is not affine), so the linear parts alone give the two
+    // operands of min(b, b) and b / b a covariance short of their variances. Read twice by one
+    // instruction, b gets a normal of its own (analysis/shared_residuals.hpp): min(b, b) is b by
+    // quadrature (Clark's minimum of operands of correlation 1), max(b, b) - b is 0, and b / b =
+    // b (1 / b) has the mean mu E[1/b] + Cov(b, 1/b), which the reciprocal's slope makes 1
+    // (docs/correlation.md, "Shared residuals"), to float rounding. Before, min(b, b) was 1.99
+    // against 2.31 at the first point and b / b 1.07.
+    const auto b = [](double x, double) { return std::sin(x) + 2.0; };
+    const std::vector<Point> points = {
+        {1.0, 2.0, 2.0, 2.0}, {0.3, 0.7, 0.5, 0.5}, {4.0, 0.0, 0.1, 0.1}};
+    const auto minimum = moments2("float b = sin(p.x) + 2.0; return min(b, b);", "blc", points);
+    const auto excess = moments2("float b = sin(p.x) + 2.0; return max(b, b) - b;", "blc", points);
+    const auto ratio = moments2("float b = sin(p.x) + 2.0; return b / b;", "blc", points);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto exact =
+            quadrature2(b, points[i], [](double, double, double) { return std::vector<double>{}; });
+        INFO("point " << i << ": min " << minimum[i].first << ", " << minimum[i].second << " vs "
+                      << exact.first << ", " << exact.second << "; max - b " << excess[i].first
+                      << "; b / b " << ratio[i].first);
+        checkClose(minimum[i], exact);
+        CHECK(std::abs(excess[i].first) <= 1e-6);
+        CHECK(excess[i].second <= 1e-6);
+        CHECK(std::abs(ratio[i].first - 1.0) <= 1e-6);
+    }
+}
+
 TEST_CASE("atan2 wraps at its cut and is uniform about the origin", "[lavapipe]") {
     // The angle of q = p - c about a mean at c with equal variances is uniform on (-pi, pi]:
     // mean 0 and variance pi^2 / 3 exactly.
