@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -67,6 +68,79 @@ Carried merged(const Carried& a, const Carried& b) {
     return out;
 }
 
+// Whether `inst` is smooth in its varying operands, so that its rule's slopes pass their
+// residuals on to its result as they pass their inputs' normals: products and quotients, and
+// the functions without kinks or jumps. Through abs, min, max, floor, step and the like the
+// slope is a poor account of the dependence, and a residual is taken no further.
+bool smooth(const ir::Instruction& inst) {
+    switch (inst.opcode) {
+        case Op::OpFMul:
+        case Op::OpFDiv:
+        case Op::OpDot:
+        case Op::OpVectorTimesScalar:
+        case Op::OpMatrixTimesScalar:
+        case Op::OpMatrixTimesVector:
+        case Op::OpVectorTimesMatrix: return true;
+        case Op::OpExtInst:
+            switch (inst.operandWord(1)) {
+                case GLSLstd450Sin:
+                case GLSLstd450Cos:
+                case GLSLstd450Tan:
+                case GLSLstd450Exp:
+                case GLSLstd450Exp2:
+                case GLSLstd450Log:
+                case GLSLstd450Log2:
+                case GLSLstd450Sqrt:
+                case GLSLstd450InverseSqrt:
+                case GLSLstd450Pow:
+                case GLSLstd450Length:
+                case GLSLstd450Distance:
+                case GLSLstd450Normalize:
+                case GLSLstd450Cross:
+                case GLSLstd450Reflect:
+                case GLSLstd450FMix:
+                case GLSLstd450Fma: return true;
+                default: return false;
+            }
+        default: return false;
+    }
+}
+
+// The residuals each value carries, and how often each is shared, along one kind of path: through
+// affine instructions only, or through smooth ones too.
+struct Paths {
+    bool throughSmooth;
+    std::unordered_map<Id, Carried> carried;
+    std::map<unsigned, unsigned> shares;  // an origin's index -> instructions shared at
+};
+
+// Counts where `inst`'s operands share a residual along `paths`, and what its result carries;
+// `origin` is the residual it adds itself, if any.
+void follow(Paths& paths, const ir::Instruction& inst, bool isAffine,
+            std::optional<unsigned> origin) {
+    std::vector<const Carried*> operands;
+    std::set<unsigned> sharedHere;
+    for (const ir::Word& w : inst.operands) {
+        const auto c = paths.carried.find(w.value);
+        if (!w.isId || c == paths.carried.end() || c->second.empty()) continue;
+        if (std::find(operands.begin(), operands.end(), &c->second) == operands.end())
+            operands.push_back(&c->second);
+        else if (!readsTwiceAsOne(inst))  // one value read twice: min(b, b), b / b
+            sharedHere.insert(c->second.begin(), c->second.end());
+    }
+    Carried all;
+    for (std::size_t i = 0; i < operands.size(); ++i) {
+        for (std::size_t j = i + 1; j < operands.size(); ++j)
+            std::set_intersection(operands[i]->begin(), operands[i]->end(), operands[j]->begin(),
+                                  operands[j]->end(), std::inserter(sharedHere, sharedHere.end()));
+        all = merged(all, *operands[i]);
+    }
+    for (const unsigned s : sharedHere) ++paths.shares[s];
+    const bool passesOn = isAffine || (paths.throughSmooth && smooth(inst));
+    if (origin) all = passesOn ? merged(all, {*origin}) : Carried{*origin};
+    if (passesOn || origin) paths.carried[inst.result] = std::move(all);
+}
+
 // The residual a nonlinear instruction adds, named so that two instructions that add the same
 // one share its name: x y and fma(x, y, c) for a deterministic c (spirv-opt fuses x * x + c
 // into an fma, one per c) are the product of x and y; any other is its own.
@@ -94,47 +168,39 @@ std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
     std::unordered_set<Id> scalarFloats;
     for (const ir::Instruction& g : module.section(ir::Section::Global))
         if (g.opcode == Op::OpTypeFloat && g.operandWord(0) == 32) scalarFloats.insert(g.result);
-    std::unordered_map<Id, Carried> carried;
     std::map<Origin, unsigned> origins;            // -> its index, in the order of the body
-    std::map<unsigned, unsigned> shares;           // an origin's index -> instructions shared at
     std::unordered_map<Id, unsigned> originIndex;  // a nonlinear value -> its origin's
+    Paths affinePaths{false, {}, {}};
+    Paths smoothPaths{true, {}, {}};
     for (const ir::Block& block : function.blocks)
         for (const ir::Instruction& inst : block.body) {
             // A load reads a smoothed input: its value is affine in the inputs' normals, with
             // no residual.
             if (inst.result == 0 || varying.count(inst.result) == 0 || inst.opcode == Op::OpLoad)
                 continue;
-            std::vector<const Carried*> operands;
-            std::set<unsigned> sharedHere;
-            for (const ir::Word& w : inst.operands) {
-                const auto c = carried.find(w.value);
-                if (!w.isId || c == carried.end() || c->second.empty()) continue;
-                if (std::find(operands.begin(), operands.end(), &c->second) == operands.end())
-                    operands.push_back(&c->second);
-                else if (!readsTwiceAsOne(inst))  // one value read twice: min(b, b), b / b
-                    sharedHere.insert(c->second.begin(), c->second.end());
+            const bool isAffine = affine(inst, varying);
+            std::optional<unsigned> origin;
+            if (!isAffine && scalarFloats.count(inst.type) != 0) {
+                origin =
+                    origins.emplace(originOf(inst, varying), static_cast<unsigned>(origins.size()))
+                        .first->second;
+                originIndex[inst.result] = *origin;
             }
-            Carried all;
-            for (std::size_t i = 0; i < operands.size(); ++i) {
-                for (std::size_t j = i + 1; j < operands.size(); ++j)
-                    std::set_intersection(operands[i]->begin(), operands[i]->end(),
-                                          operands[j]->begin(), operands[j]->end(),
-                                          std::inserter(sharedHere, sharedHere.end()));
-                all = merged(all, *operands[i]);
-            }
-            for (const unsigned s : sharedHere) ++shares[s];
-            if (affine(inst, varying)) {
-                carried[inst.result] = std::move(all);
-            } else if (scalarFloats.count(inst.type) != 0) {
-                const auto origin =
-                    origins.emplace(originOf(inst, varying), static_cast<unsigned>(origins.size()));
-                originIndex[inst.result] = origin.first->second;
-                carried[inst.result] = {origin.first->second};
-            }
+            follow(affinePaths, inst, isAffine, origin);
+            follow(smoothPaths, inst, isAffine, origin);
         }
-    std::vector<std::pair<unsigned, unsigned>> ranked(shares.begin(), shares.end());
+    // Those shared along affine paths first, by how often; then those shared only through smooth
+    // instructions (docs/correlation.md, "Shared residuals").
+    std::vector<std::pair<unsigned, unsigned>> ranked(affinePaths.shares.begin(),
+                                                      affinePaths.shares.end());
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::vector<std::pair<unsigned, unsigned>> smoothOnly;
+    for (const auto& share : smoothPaths.shares)
+        if (affinePaths.shares.count(share.first) == 0) smoothOnly.push_back(share);
+    std::stable_sort(smoothOnly.begin(), smoothOnly.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    ranked.insert(ranked.end(), smoothOnly.begin(), smoothOnly.end());
     if (ranked.size() > most) ranked.resize(most);
     std::sort(ranked.begin(), ranked.end());
     std::map<unsigned, unsigned> normalOf;  // a chosen origin -> its normal, 0 to most - 1

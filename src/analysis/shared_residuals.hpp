@@ -15,12 +15,14 @@
 
 namespace blc::analysis {
 
-// The scalar float results of nonlinear instructions whose residual reaches, through affine
-// instructions only, two different operands of one instruction (or one operand read twice, but
-// by a square or a vector's constructor), each to the number of its residual's normal: the
-// `most` residuals that do so at the most instructions (earlier ones first where they tie),
-// numbered in the order of the body. Values that add the same residual (x y and fma(x, y, c) for
-// a deterministic c) share one normal.
+// The scalar float results of nonlinear instructions whose residual reaches two different
+// operands of one instruction (or one operand read twice, but by a square or a vector's
+// constructor), each to the number of its residual's normal: first those that reach them through
+// affine instructions only, then those that reach them through smooth ones too (sin, sqrt,
+// products, normalize: not abs, min, floor or step), each kind by the instructions they are
+// shared at (earlier ones first where they tie), the `most` of them numbered in the order of the
+// body. Values that add the same residual (x y and fma(x, y, c) for a deterministic c) share one
+// normal.
 std::unordered_map<ir::Id, unsigned> sharedResiduals(const ir::Module& module,
                                                      const ir::Function& function,
                                                      const std::unordered_set<ir::Id>& varying,
