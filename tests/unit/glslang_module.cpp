@@ -2,6 +2,10 @@
 
 #include "frontend/front_end.hpp"
 #include "frontend/source_file.hpp"
+#include "ir/binary.hpp"
+#include "ir/text.hpp"
+
+#include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -40,6 +44,16 @@ std::vector<std::uint32_t> glslangModule(const std::string& path) {
     if (!text || frontend::compileGlsl(*text, path, {}, &sources, &out, sink) != Status::Ok)
         throw std::runtime_error(failure);
     return out.spirv;
+}
+
+ir::Module assembledModule(const std::string& text) {
+    std::string error;
+    const auto words = ir::assemble(text, &error);
+    INFO(error);
+    REQUIRE(words.has_value());
+    ir::ReadResult read = ir::readModule(*words);
+    REQUIRE(read.module.has_value());
+    return std::move(*read.module);
 }
 
 }  // namespace blc::test

@@ -1,5 +1,8 @@
-// Test helpers: glslang's own module for a shader file, before any normalization.
+// Test helpers: glslang's own module for a shader file, before any normalization, and a module
+// from SPIR-V assembly.
 #pragma once
+
+#include "ir/module.hpp"
 
 #include <cstdint>
 #include <string>
@@ -13,5 +16,7 @@ std::vector<std::string> corpusFiles();  // tests/corpus/normalize/*.glsl and sh
 // zero-variance tested under blc (not under every set, for the suite's time), and benchmarked.
 std::vector<std::string> styleFiles();
 std::vector<std::uint32_t> glslangModule(const std::string& path);
+// The module of SPIR-V assembly `text`; the test fails where it does not assemble or read.
+ir::Module assembledModule(const std::string& text);
 
 }  // namespace blc::test

@@ -3,6 +3,7 @@
 // a variable stored once, a callee with a selection, a phi naming the callee's entry block and a
 // local variable, and a caller block split at the call whose successor's phi names it.
 #include "codegen/inline_calls.hpp"
+#include "glslang_module.hpp"
 #include "ir/binary.hpp"
 #include "ir/text.hpp"
 
@@ -64,13 +65,7 @@ constexpr const char* kCaller = R"(
 }  // namespace
 
 TEST_CASE("the inliner copies each callee into the caller in one valid function", "[codegen]") {
-    std::string error;
-    const auto words = ir::assemble(kCaller, &error);
-    INFO(error);
-    REQUIRE(words.has_value());
-    ir::ReadResult read = ir::readModule(*words);
-    REQUIRE(read.module.has_value());
-    ir::Module& module = *read.module;
+    ir::Module module = test::assembledModule(kCaller);
     const ir::Id main = module.functions.front().id();
     codegen::inlineCalls(module, main);
 

@@ -36,14 +36,7 @@ const char* kSmallModule = R"(
                OpFunctionEnd
 )";
 
-ir::Module readSmall() {
-    std::string error;
-    const auto words = ir::assemble(kSmallModule, &error);
-    REQUIRE(words.has_value());
-    ir::ReadResult read = ir::readModule(*words);
-    REQUIRE(read.module.has_value());
-    return std::move(*read.module);
-}
+ir::Module readSmall() { return test::assembledModule(kSmallModule); }
 
 // `words` without the OpLines that another OpLine or OpNoLine follows at once: they locate no
 // instruction, so the IR does not keep them.

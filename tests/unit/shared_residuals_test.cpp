@@ -7,8 +7,7 @@
 // - M = cos(x + 1) is read twice by min(M, M), and X = x * x by dot(X, X)'s square: only M is
 //   shared.
 #include "analysis/shared_residuals.hpp"
-#include "ir/binary.hpp"
-#include "ir/text.hpp"
+#include "glslang_module.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -68,13 +67,7 @@ struct Analysed {
 };
 
 Analysed analysed() {
-    std::string error;
-    const auto words = ir::assemble(kFunction, &error);
-    INFO(error);
-    REQUIRE(words.has_value());
-    ir::ReadResult read = ir::readModule(*words);
-    REQUIRE(read.module.has_value());
-    Analysed a{std::move(*read.module), {}};
+    Analysed a{test::assembledModule(kFunction), {}};
     for (const ir::Instruction& inst : a.module.functions.front().blocks.front().body)
         if (inst.opcode != spv::Op::OpAccessChain && inst.result != 0)
             a.varying.insert(inst.result);
