@@ -145,17 +145,19 @@ vec2 blc_inside_moments(float m, float s, float c, bool strict) {
         blc_normal_mass(clamp((-c - m) / s, -40.0, 40.0), clamp((c - m) / s, -40.0, 40.0)));
 }
 
-// erfc(x) for x >= 0 to a relative error below 1.2e-7 for every x, where A & S's absolute
-// 1.5e-7 is up to 4% of a far tail: t exp(-x^2 + P(t)) with t = 1 / (1 + x / 2) and P the
+// e^(x^2) erfc(x) for x >= 0 to a relative error below 1.2e-7 for every x, where A & S's
+// absolute 1.5e-7 is up to 4% of a far tail: t exp(P(t)) with t = 1 / (1 + x / 2) and P the
 // Chebyshev fit of Press et al., Numerical Recipes, 6.2 (erfcc). Twice the cost, so only where
-// a tail's mass is amplified: the truncated moments of blc_polynomial_integral.
-float blc_erfc_relative(float x) {
+// a tail's mass is amplified: the truncated moments of blc_polynomial_integral and the
+// truncated means of blc_truncated_normal_mean.
+float blc_scaled_erfc(float x) {
     float t = 1.0 / (1.0 + 0.5 * x);
     float p = -1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 +
               t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 +
               t * (-0.82215223 + t * 0.17087277))))))));
-    return t * exp(p - x * x);
+    return t * exp(p);
 }
+float blc_erfc_relative(float x) { return blc_scaled_erfc(x) * exp(-x * x); }
 
 // Phi(beta) - Phi(alpha) to the relative precision of blc_erfc_relative, from the side of the
 // tails (each end's tail once: the function is inlined at every call).
@@ -662,6 +664,33 @@ vec4 blc_truncated_central_moments(float m, float v, float a, float b) {
     return vec4(partial.y / partial.x, partial.z / partial.x, v * s * i3, v * v * i4);
 }
 
+// E[Z | alpha <= Z <= beta] for a standard normal Z, also deep in a tail and on a short
+// interval. Mirrored so that beta >= -alpha; then g = (beta^2 - alpha^2) / 2 is how far the
+// log-density falls across the interval.
+// - Short and nearly flat (g < 0.01, width < 0.1): the density to first order in its slope,
+//   mean c (1 - w^2 / 12) for the midpoint c and width w (the next terms are below 1e-4 w).
+// - alpha <= 0: (phi(alpha) - phi(beta)) / (Phi(beta) - Phi(alpha)).
+// - alpha > 0: the densities and the tail masses Q(z) = e^(-z^2 / 2) erfcx(z / sqrt 2) / 2 taken
+//   relative to e^(-alpha^2 / 2), where they would underflow or cancel.
+float blc_truncated_normal_mean(float alpha, float beta) {
+    float sign = 1.0;
+    if (alpha + beta < 0.0) {
+        float lower = -beta;
+        beta = -alpha;
+        alpha = lower;
+        sign = -1.0;
+    }
+    float width = beta - alpha;
+    float centre = alpha + 0.5 * width;
+    float fall = centre * width;
+    if (!(fall >= 1e-2) && width < 0.1) return sign * centre * (1.0 - width * width / 12.0);
+    if (alpha <= 0.0)
+        return sign * (blc_normal_pdf(alpha) - blc_normal_pdf(beta)) / blc_normal_mass(alpha, beta);
+    float drop = exp(-fall);
+    float tails = blc_scaled_erfc(alpha * BLC_SQRT_HALF) - blc_scaled_erfc(beta * BLC_SQRT_HALF) * drop;
+    return sign * 2.0 * BLC_INV_SQRT_2PI * (1.0 - drop) / tails;
+}
+
 // A two-point Gauss rule for X ~ N(m, v) on one piece [lo, hi) of a cell's edges (docs/rules.md,
 // "Values of a cell and its fraction"): vec4(P(lo <= X < hi), x0, x1, w0), where
 // w0 f(x0) + (1 - w0) f(x1) is E[f(X) | lo <= X < hi], exactly for a polynomial of degree 3. The
@@ -788,140 +817,187 @@ vec3 blc_truncated_gaussian_fit(float m, float v, float a, float b) {
     return vec3(mu, sqrt(s2), matched ? 1.0 : 0.0);
 }
 
-// _cov and _cov2 of exp: vec2(int_a^b e^x G, int_a^b e^2x G) / M0 for G = N(mu, s^2), that is
-// the moments of e^X under the truncated Gaussian, from
-// int_a^b e^(k x) G dx = e^(k mu + k^2 s^2 / 2) (Phi(beta - k s) - Phi(alpha - k s)), in logs so
-// that neither the exponential nor a tail's mass overflows or underflows. Saturates at the
-// largest float.
-vec2 blc_exp_cov(float mu, float s, float a, float b) {
-    float alpha = clamp((a - mu) / s, -40.0, 40.0);
-    float beta = clamp((b - mu) / s, -40.0, 40.0);
-    float logMass = blc_log_normal_mass(alpha, beta);
-    float first = mu + 0.5 * s * s + blc_log_normal_mass(alpha - s, beta - s) - logMass;
-    float second =
-        2.0 * mu + 2.0 * s * s + blc_log_normal_mass(alpha - 2.0 * s, beta - 2.0 * s) - logMass;
-    return vec2(exp(min(first, 88.0)), exp(min(second, 88.0)));
+// The truncated Gaussian's mean m + s E[Z | alpha <= Z <= beta], the centre its covariances
+// are taken about (docs/correlation.md, "Slopes in the clamped domain").
+float blc_truncated_mean(float mu, float s, float a, float b) {
+    return mu + s * blc_truncated_normal_mean(clamp((a - mu) / s, -40.0, 40.0),
+                                              clamp((b - mu) / s, -40.0, 40.0));
 }
 
-// _cov and _cov2 of sin: vec2(E[sin X], E[sin^2 X]) under N(mu, s^2) truncated to [a, b], by
-// Gauss-Legendre quadrature over the part within 8 standard deviations, in panels of at most 2
-// radians of 2X (6 nodes each, at most 24 panels: up to 144 evaluations). There is no closed
-// form over a finite interval short of the error function of a complex argument.
-void blc_sin_node(float z, float weight, float mu, float s, inout vec3 sums) {
+// _cov and _cov2 of exp: vec3(int_a^b e^x G, int_a^b e^2x G) / M0 for G = N(mu, s^2), that is
+// the moments of e^X under the truncated Gaussian, from
+// int_a^b e^(k x) G dx = e^(k mu + k^2 s^2 / 2) (Phi(beta - k s) - Phi(alpha - k s)), in logs so
+// that neither the exponential nor a tail's mass overflows or underflows; and Cov(e^X, X). Since
+// e^x G is G moved to mu + s^2 times a constant, Cov(e^X, X) = E[e^X] (m' - m) for the means m
+// and m' of the truncations of G and of the moved Gaussian. Saturates at the largest float.
+// The moved bounds: the lower one beyond 40 standard deviations is as good as infinite however
+// far it moves down, the upper one may come within reach of the moved law, so only an infinite
+// one is held (at 1e4, beyond any move that leaves e^X finite).
+vec3 blc_exp_cov(float mu, float s, float a, float b) {
+    float alpha = clamp((a - mu) / s, -40.0, 40.0);
+    float beta = (b - mu) / s;
+    float top = min(beta, 1e4);
+    float logMass = blc_log_normal_mass(alpha, clamp(beta, -40.0, 40.0));
+    float first = mu + 0.5 * s * s + blc_log_normal_mass(alpha - s, top - s) - logMass;
+    float second =
+        2.0 * mu + 2.0 * s * s + blc_log_normal_mass(alpha - 2.0 * s, top - 2.0 * s) - logMass;
+    float mean = exp(min(first, 88.0));
+    float moved = s * s + s * (blc_truncated_normal_mean(alpha - s, top - s) -
+                               blc_truncated_normal_mean(alpha, clamp(beta, -40.0, 40.0)));
+    return vec3(mean, exp(min(second, 88.0)), min(mean * moved, 3.4e38));
+}
+
+// _cov and _cov2 of sin: vec3(E[sin X], E[sin^2 X], Cov(sin X, X)) under N(mu, s^2) truncated to
+// [a, b], by Gauss-Legendre quadrature over the part within 8 standard deviations, in panels of
+// at most 2 radians of 2X (6 nodes each, at most 24 panels: up to 144 evaluations). There is no
+// closed form over a finite interval short of the error function of a complex argument. The
+// covariance is taken about the truncation's mean c, s (E[sin(X) u] - E[u] E[sin X]) with
+// u = Z - (c - mu) / s, whose mean under the quadrature is near 0: nothing cancels.
+void blc_sin_node(float z, float weight, float mu, float s, float zc, inout vec3 sums,
+                  inout vec2 offsets) {
     float w = weight * blc_normal_pdf(z);
     float x = mu + s * z;
-    sums += w * vec3(1.0, sin(x), cos(2.0 * x));
+    float y = sin(x);
+    sums += w * vec3(1.0, y, cos(2.0 * x));
+    offsets += w * (z - zc) * vec2(1.0, y);
 }
-vec2 blc_sin_cov(float mu, float s, float a, float b) {
+vec3 blc_sin_cov(float mu, float s, float a, float b) {
     float lo = clamp((a - mu) / s, -8.0, 8.0);
     float hi = clamp((b - mu) / s, -8.0, 8.0);
     if (hi <= lo) {
         float x = clamp(mu, a, b);
-        return vec2(sin(x), sin(x) * sin(x));
+        return vec3(sin(x), sin(x) * sin(x), 0.0);
     }
+    float zc = (blc_truncated_mean(mu, s, a, b) - mu) / s;
     int panels = clamp(int(ceil((hi - lo) * s)), 1, 24);
     float width = (hi - lo) / float(panels);
     float half_width = 0.5 * width;
     vec3 sums = vec3(0.0);  // mass, sin, cos 2x
+    vec2 offsets = vec2(0.0);  // u, u sin
     // 6-point Gauss-Legendre, its nodes in symmetric pairs (constant arrays are slow on lavapipe)
     for (int p = 0; p < panels; ++p) {
-        float centre = lo + (float(p) + 0.5) * width;
-        blc_sin_node(centre - half_width * 0.932469514, 0.171324492, mu, s, sums);
-        blc_sin_node(centre + half_width * 0.932469514, 0.171324492, mu, s, sums);
-        blc_sin_node(centre - half_width * 0.661209386, 0.360761573, mu, s, sums);
-        blc_sin_node(centre + half_width * 0.661209386, 0.360761573, mu, s, sums);
-        blc_sin_node(centre - half_width * 0.238619186, 0.467913935, mu, s, sums);
-        blc_sin_node(centre + half_width * 0.238619186, 0.467913935, mu, s, sums);
+        float c = lo + (float(p) + 0.5) * width;
+        blc_sin_node(c - half_width * 0.932469514, 0.171324492, mu, s, zc, sums, offsets);
+        blc_sin_node(c + half_width * 0.932469514, 0.171324492, mu, s, zc, sums, offsets);
+        blc_sin_node(c - half_width * 0.661209386, 0.360761573, mu, s, zc, sums, offsets);
+        blc_sin_node(c + half_width * 0.661209386, 0.360761573, mu, s, zc, sums, offsets);
+        blc_sin_node(c - half_width * 0.238619186, 0.467913935, mu, s, zc, sums, offsets);
+        blc_sin_node(c + half_width * 0.238619186, 0.467913935, mu, s, zc, sums, offsets);
     }
-    return vec2(sums.y / sums.x, 0.5 - 0.5 * sums.z / sums.x);
+    float mean = sums.y / sums.x;
+    return vec3(mean, 0.5 - 0.5 * sums.z / sums.x, s * (offsets.y - offsets.x * mean) / sums.x);
 }
 
-// exp X and sin X under Rule #1's Gaussian kernel; where no truncated Gaussian matches, the
-// renormalised box of the same moments (docs/rules.md §5).
-vec2 blc_box_exp_moments(float m, float v, float a, float b);
-vec2 blc_box_sin_moments(float m, float v, float a, float b);
-vec2 blc_gaussian_exp_moments(float m, float v, float a, float b) {
-    if (v == 0.0 || blc_exp_bounds_far(m, v, a, b) || m < -3.4e38) return blc_exp_moments(m, v);
+// exp X and sin X under Rule #1's Gaussian kernel, as vec3(mean, variance, slope); where no
+// truncated Gaussian matches, the renormalised box of the same moments (docs/rules.md §5). The
+// slope is the truncation's Cov(f(X), X) / v, under the box E[f'(X)] (docs/correlation.md).
+float blc_exp_slope(float m, float v);
+float blc_sin_slope(float m, float v);
+vec3 blc_box_exp_linear(float m, float v, float a, float b);
+vec3 blc_box_sin_linear(float m, float v, float a, float b);
+vec3 blc_gaussian_exp_linear(float m, float v, float a, float b) {
+    if (v == 0.0 || blc_exp_bounds_far(m, v, a, b) || m < -3.4e38)
+        return vec3(blc_exp_moments(m, v), blc_exp_slope(m, v));
     m = clamp(m, a, b);
     vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
-    if (fit.z == 0.0) return blc_box_exp_moments(m, v, a, b);
-    vec2 c = blc_exp_cov(fit.x, fit.y, a, b);
-    return blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v);
+    if (fit.z == 0.0) return blc_box_exp_linear(m, v, a, b);
+    vec3 c = blc_exp_cov(fit.x, fit.y, a, b);
+    return vec3(blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v), c.z / v);
+}
+vec3 blc_gaussian_sin_linear(float m, float v, float a, float b) {
+    if (v == 0.0 || blc_bounds_far(m, v, a, b)) return vec3(blc_sin_moments(m, v), blc_sin_slope(m, v));
+    m = clamp(m, a, b);
+    vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
+    if (fit.z == 0.0) return blc_box_sin_linear(m, v, a, b);
+    vec3 c = blc_sin_cov(fit.x, fit.y, a, b);
+    return vec3(blc_from_second_moment(c.x, c.y, v), c.z / v);
+}
+vec2 blc_gaussian_exp_moments(float m, float v, float a, float b) {
+    return blc_gaussian_exp_linear(m, v, a, b).xy;
 }
 vec2 blc_gaussian_sin_moments(float m, float v, float a, float b) {
-    if (v == 0.0 || blc_bounds_far(m, v, a, b)) return blc_sin_moments(m, v);
-    m = clamp(m, a, b);
-    vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
-    if (fit.z == 0.0) return blc_box_sin_moments(m, v, a, b);
-    vec2 c = blc_sin_cov(fit.x, fit.y, a, b);
-    return blc_from_second_moment(c.x, c.y, v);
+    return blc_gaussian_sin_linear(m, v, a, b).xy;
 }
 
-// _cov and _cov2 of x^q for 0 <= a, q > 0: vec2(E[X^q], E[X^2q]) under N(mu, s^2) truncated
-// to [a, b]. The mass is the normal's; the integrals by Gauss-Legendre quadrature over the part
-// within 8 standard deviations and above hi e^(-16 / q), below which x^q is under e^-16 of its
-// largest value, in panels over which neither q log x nor the density changes much (6 nodes
-// each, at most 24 panels).
-void blc_power_node(float x, float weight, float mu, float s, float q, inout vec2 sums) {
+// _cov and _cov2 of x^q for 0 <= a: vec3(E[X^q], E[X^2q], Cov(X^q, X)) under N(mu, s^2)
+// truncated to [a, b]. The mass is the normal's; the integrals by Gauss-Legendre quadrature over
+// the part within 8 standard deviations and, for q > 0, above hi e^(-16 / q), below which x^q is
+// under e^-16 of its largest value, in panels over which neither q log x nor the density changes
+// much (6 nodes each, at most 24 panels). The covariance is E[X^q (X - c)] about the
+// truncation's mean c, so the part left out holds none of it either.
+void blc_power_node(float x, float weight, float mu, float s, float q, float c, inout vec3 sums) {
     float w = weight * blc_normal_pdf((x - mu) / s);
     float y = pow(x, q);
-    sums += w * vec2(y, y * y);
+    sums += w * y * vec3(1.0, y, x - c);
 }
-vec2 blc_power_cov(float mu, float s, float q, float a, float b) {
+vec3 blc_power_cov(float mu, float s, float q, float a, float b) {
     float hi = min(b, mu + 8.0 * s);
     float lo = max(a, mu - 8.0 * s);
     if (q > 0.0) lo = max(lo, hi * exp(-16.0 / q));  // x^q is negligible below
     float mass = blc_normal_mass(clamp((a - mu) / s, -40.0, 40.0), clamp((b - mu) / s, -40.0, 40.0));
     if (!(hi > lo) || !(mass > 1e-30)) {
         float x = clamp(mu, a, b);
-        return vec2(pow(x, q), pow(x, 2.0 * q));
+        return vec3(pow(x, q), pow(x, 2.0 * q), 0.0);
     }
+    float c = blc_truncated_mean(mu, s, a, b);
     // Panels as short as x^q's relative change demands at the end where it is steepest.
     float steps = max(0.5 * abs(q) * (hi - lo) / (q > 0.0 ? hi : lo), 0.5 * (hi - lo) / s);
     int panels = clamp(int(ceil(steps)), 1, 24);
     float width = (hi - lo) / float(panels);
     float half_width = 0.5 * width;
-    vec2 sums = vec2(0.0);
+    vec3 sums = vec3(0.0);
     // 6-point Gauss-Legendre, its nodes in symmetric pairs (constant arrays are slow on lavapipe)
     for (int p = 0; p < panels; ++p) {
         float centre = lo + (float(p) + 0.5) * width;
-        blc_power_node(centre - half_width * 0.932469514, 0.171324492, mu, s, q, sums);
-        blc_power_node(centre + half_width * 0.932469514, 0.171324492, mu, s, q, sums);
-        blc_power_node(centre - half_width * 0.661209386, 0.360761573, mu, s, q, sums);
-        blc_power_node(centre + half_width * 0.661209386, 0.360761573, mu, s, q, sums);
-        blc_power_node(centre - half_width * 0.238619186, 0.467913935, mu, s, q, sums);
-        blc_power_node(centre + half_width * 0.238619186, 0.467913935, mu, s, q, sums);
+        blc_power_node(centre - half_width * 0.932469514, 0.171324492, mu, s, q, c, sums);
+        blc_power_node(centre + half_width * 0.932469514, 0.171324492, mu, s, q, c, sums);
+        blc_power_node(centre - half_width * 0.661209386, 0.360761573, mu, s, q, c, sums);
+        blc_power_node(centre + half_width * 0.661209386, 0.360761573, mu, s, q, c, sums);
+        blc_power_node(centre - half_width * 0.238619186, 0.467913935, mu, s, q, c, sums);
+        blc_power_node(centre + half_width * 0.238619186, 0.467913935, mu, s, q, c, sums);
     }
     return sums * (half_width / (s * mass));  // the nodes' weights over [-1, 1], the density's 1 / s
 }
 
 // x^q, q > 0, for a base in [a, b], 0 <= a, through the renormalised box: its average of x^q
-// from the antiderivative x^(q+1) / (q+1). Where the upper bound is beyond 8 standard
-// deviations, the box kernel of blc_power_moments.
+// from the antiderivative x^(q+1) / (q+1), and the slope E[q X^(q-1)] from x^q's differences.
+// Where the upper bound is beyond 8 standard deviations, the box kernel of blc_power_moments.
 vec2 blc_kernel_extent(float m, float v, float a, float b, float c);
 float blc_box_mix(float left, float right, vec2 y);
 float blc_power_side(float lo, float hi, float q);
-vec2 blc_box_bounded_power_moments(float m, float v, float q, float a, float b) {
-    if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) return blc_power_moments(m, v, q);
+float blc_power_slope(float m, float v, float q);
+vec3 blc_box_bounded_power_linear(float m, float v, float q, float a, float b) {
+    if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v)))
+        return vec3(blc_power_moments(m, v, q), blc_power_slope(m, v, q));
     m = clamp(m, a, b);
     vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
-    if (y.x == 0.0 || y.y == 0.0) return vec2(pow(m, q), 0.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec3(pow(m, q), 0.0, 0.0);
     float lo = m - y.x;
     float hi = m + y.y;
     float mean = blc_box_mix(blc_power_side(lo, m, q), blc_power_side(m, hi, q), y);
     float second = blc_box_mix(blc_power_side(lo, m, 2.0 * q), blc_power_side(m, hi, 2.0 * q), y);
-    return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
+    float slope = q * blc_box_mix(blc_power_side(lo, m, q - 1.0), blc_power_side(m, hi, q - 1.0), y);
+    return vec3(blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v),
+                min(slope, 3.4e38));
+}
+vec2 blc_box_bounded_power_moments(float m, float v, float q, float a, float b) {
+    return blc_box_bounded_power_linear(m, v, q, a, b).xy;
 }
 
-// The same with Rule #1's truncated Gaussian (where none matches, the box above). The Gaussian
-// on the whole line would put mass above b, which a large q turns into most of the mean.
-vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
-    if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) return blc_power_moments(m, v, q);
+// The same with Rule #1's truncated Gaussian (where none matches, the box above), its slope
+// the truncation's Cov(X^q, X) / v. The Gaussian on the whole line would put mass above b,
+// which a large q turns into most of the mean.
+vec3 blc_bounded_power_linear(float m, float v, float q, float a, float b) {
+    if (v == 0.0 || !(q > 0.0) || !(b - m <= 8.0 * sqrt(v)))
+        return vec3(blc_power_moments(m, v, q), blc_power_slope(m, v, q));
     m = clamp(m, a, b);
     vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
-    if (fit.z == 0.0) return blc_box_bounded_power_moments(m, v, q, a, b);
-    vec2 c = blc_power_cov(fit.x, fit.y, q, a, b);
-    return blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v);
+    if (fit.z == 0.0) return blc_box_bounded_power_linear(m, v, q, a, b);
+    vec3 c = blc_power_cov(fit.x, fit.y, q, a, b);
+    return vec3(blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v), c.z / v);
+}
+vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
+    return blc_bounded_power_linear(m, v, q, a, b).xy;
 }
 
 // e^x E1(x) for x > 0, E1 the exponential integral: Abramowitz & Stegun 5.1.53 below 1
@@ -1026,7 +1102,7 @@ vec3 blc_bounded_reciprocal_linear(float m, float v, float a) {
     if (k >= 1.02) {
         vec3 fit = blc_truncated_gaussian_fit(m, v, a, 3.4e38);
         if (fit.z == 0.0) return blc_reciprocal_box_linear(box_m, v);
-        r = blc_power_cov(fit.x, fit.y, -1.0, a, 3.4e38);
+        r = blc_power_cov(fit.x, fit.y, -1.0, a, 3.4e38).xy;
     } else if (d > 0.0) {
         r = blc_gamma_reciprocal_moments(a, v / d, k);
     } else {
@@ -1088,30 +1164,40 @@ float blc_power_side(float lo, float hi, float q) {
     return (pow(hi, q + 1.0) - pow(lo, q + 1.0)) / ((q + 1.0) * w);
 }
 
-// exp X through the renormalised box. Saturates at the largest float.
-vec2 blc_box_exp_moments(float m, float v, float a, float b) {
-    if (v == 0.0) return vec2(exp(m), 0.0);
+// exp X through the renormalised box. Saturates at the largest float. Since exp' = exp, the
+// slope E[exp'(X)] under the box is the mean.
+vec3 blc_box_exp_linear(float m, float v, float a, float b) {
+    if (v == 0.0) return vec3(exp(m), 0.0, 0.0);
     m = clamp(m, a, b);  // the value never leaves its range
     vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
-    if (y.x == 0.0 || y.y == 0.0) return vec2(exp(m), 0.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec3(exp(m), 0.0, 0.0);
     float mean = blc_box_mix(exp(m) * blc_exp_side(y.x), exp(m + y.y) * blc_exp_side(y.y), y);
     float second = blc_box_mix(exp(2.0 * m) * blc_exp_side(2.0 * y.x),
                                exp(2.0 * (m + y.y)) * blc_exp_side(2.0 * y.y), y);
-    return blc_from_second_moment(min(mean, 3.4e38), min(second, 3.4e38), v);
+    mean = min(mean, 3.4e38);
+    return vec3(blc_from_second_moment(mean, min(second, 3.4e38), v), mean);
+}
+vec2 blc_box_exp_moments(float m, float v, float a, float b) {
+    return blc_box_exp_linear(m, v, a, b).xy;
 }
 
-// sin X through the renormalised box.
-vec2 blc_box_sin_moments(float m, float v, float a, float b) {
-    if (v == 0.0) return vec2(sin(m), 0.0);
+// sin X through the renormalised box; the slope E[cos X] under it.
+vec3 blc_box_sin_linear(float m, float v, float a, float b) {
+    if (v == 0.0) return vec3(sin(m), 0.0, 0.0);
     m = clamp(m, a, b);
     vec2 y = blc_kernel_extent(m, v, a, b, 3.0);
-    if (y.x == 0.0 || y.y == 0.0) return vec2(sin(m), 0.0);
+    if (y.x == 0.0 || y.y == 0.0) return vec3(sin(m), 0.0, 0.0);
     float mean = blc_box_mix(sin(m - 0.5 * y.x) * blc_sinc(0.5 * y.x),
                              sin(m + 0.5 * y.y) * blc_sinc(0.5 * y.y), y);
     // sin^2 t = (1 - cos 2t) / 2, and cos 2t averages cos(2m -+ w) sinc(w) over a side.
     float second = 0.5 - 0.5 * blc_box_mix(cos(2.0 * m - y.x) * blc_sinc(y.x),
                                            cos(2.0 * m + y.y) * blc_sinc(y.y), y);
-    return blc_from_second_moment(mean, second, v);
+    float slope = blc_box_mix(cos(m - 0.5 * y.x) * blc_sinc(0.5 * y.x),
+                              cos(m + 0.5 * y.y) * blc_sinc(0.5 * y.y), y);
+    return vec3(blc_from_second_moment(mean, second, v), slope);
+}
+vec2 blc_box_sin_moments(float m, float v, float a, float b) {
+    return blc_box_sin_linear(m, v, a, b).xy;
 }
 
 // The tent: left piece 2 y.y / (y.x^2 (y.x + y.y)) (t - m + y.x), right piece
@@ -1319,19 +1405,6 @@ float blc_atan_slope(float m, float v) {
     if (v == 0.0) return 0.0;
     float d = 1.0 / (1.0 + m * m);
     return d + (v * d) * (3.0 * m * m - 1.0) * d * d;
-}
-
-// The clamped-domain kernels: the whole line's slope where the range's bounds are far (the
-// moments are the whole line's there too); nearer, the truncated kernel's slope is not derived
-// and the value is carried as independent of the inputs (slope 0), as without correlation.
-float blc_gaussian_sin_slope(float m, float v, float a, float b) {
-    return blc_bounds_far(m, v, a, b) ? blc_sin_slope(m, v) : 0.0;
-}
-float blc_gaussian_exp_slope(float m, float v, float a, float b) {
-    return blc_exp_bounds_far(m, v, a, b) ? blc_exp_slope(m, v) : 0.0;
-}
-float blc_bounded_power_slope(float m, float v, float q, float a, float b) {
-    return (!(q > 0.0) || !(b - m <= 8.0 * sqrt(v))) ? blc_power_slope(m, v, q) : 0.0;
 }
 
 // The density of D ~ N(d, s^2) at 0: the slope of P(D > 0) in d.
@@ -1723,7 +1796,7 @@ vec2 blc_atan2_gradient(float my, float mx) {
 // x^q over the rest of u's normal by blc_power_cov's quadrature. A max that cuts u holds that
 // point mass, which x^q's rules on the max's own moments spread into a continuum
 // (sqrt(max(x - 0.5, 0)) at x ~ N(0.5, 0.01) had come out 0.192 for 0.130). The slope is
-// Cov(f, u) / v from E[f u], whose part above c is the same quadrature of x^(q + 1) and whose
+// Cov(f, u) / v from E[f u], whose part above c comes from the same quadrature and whose
 // point's part c^q E[u; u < c] has the partial moment m P - s phi (it loses digits where m / s is
 // large, for a cut within 8 standard deviations). Where c lies 8 standard deviations
 // below m, the max is u itself: blc_power_moments' box, as for x^q of u.
@@ -1736,8 +1809,9 @@ vec3 blc_power_of_max_linear(float m, float v, float c, float q) {
     float below = blc_normal_cdf(alpha);
     float above = blc_normal_cdf(-alpha);  // not 1 - below, which loses the tail
     float point = pow(c, q);
-    vec2 f = blc_power_cov(m, s, q, c, 3.4e38);  // E[u^q | u > c], E[u^2q | u > c]
-    float fu = blc_power_cov(m, s, q + 1.0, c, 3.4e38).x;
+    // E[u^q | u > c], E[u^2q | u > c] and E[u^(q+1) | u > c] from Cov(u^q, u | u > c)
+    vec3 f = blc_power_cov(m, s, q, c, 3.4e38);
+    float fu = f.z + blc_truncated_mean(m, s, c, 3.4e38) * f.x;
     // Saturated at the largest float, as blc_bounded_power_moments is.
     float mean = min(below * point + above * f.x, 3.4e38);
     float second = min(below * point * point + above * f.y, 3.4e38);

@@ -584,3 +584,61 @@ TEST_CASE("Li et al.'s kernels stay within the range where the room to a bound i
         }
     }
 }
+
+TEST_CASE("the clamped-domain rules carry their truncated law's slope", "[lavapipe]") {
+    // b = sin(x) lives on [-1, 1]. exp(b), sin(3 b) and (0.5 + 0.5 b)^20 take Rule #1's truncated
+    // Gaussian of their argument's moments on its range where a bound is near, and their slope
+    // is that law's Cov(f(B), B) / Var B (docs/correlation.md, "Slopes in the clamped domain").
+    // The product b f(b) reads it: b's whole variance is shared (its residual, read by both
+    // factors, has a normal of its own), so Cov(b, f(b)) = slope Var b. The reference fits the
+    // truncated Gaussian in double and integrates by the midpoint rule; its premise, that a
+    // truncated Gaussian has b's moments, is checked first.
+    struct Case {
+        const char* f;  // GLSL of b
+        double scale,
+            offset;  // the argument u = offset + scale b on [offset - scale, offset + scale]
+        std::function<double(double)> ofArgument;
+    };
+    const std::vector<Case> cases = {
+        {"exp(b)", 1.0, 0.0, [](double u) { return std::exp(u); }},
+        {"sin(3.0 * b)", 3.0, 0.0, [](double u) { return std::sin(u); }},
+        {"pow(0.5 + 0.5 * b, 20.0)", 0.5, 0.5, [](double u) { return std::pow(u, 20.0); }},
+    };
+    const std::vector<std::pair<double, double>> points = {
+        {0.8, 0.05}, {1.0, 0.02}, {1.3, 0.02}, {-1.2, 0.05}, {0.3, 0.1}};
+    for (const Case& c : cases) {
+        INFO(c.f);
+        const std::string f = c.f;
+        const auto product =
+            blc::test::moments("float b = sin(x); return b * " + f + ";", "blc", points);
+        const auto alone = blc::test::moments("float b = sin(x); return " + f + ";", "blc", points);
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            const auto [bm, bv] = halfSineMoments(points[i].first, points[i].second);
+            const double m = 2.0 * bm - 1.0;  // b's moments from those of 0.5 + 0.5 b
+            const double v = 4.0 * bv;
+            const double um = c.offset + c.scale * m;
+            const double uv = c.scale * c.scale * v;
+            const TruncatedGaussian law =
+                truncatedFit(um, uv, c.offset - c.scale, c.offset + c.scale);
+            const double lawMean = law.expect([](double t) { return t; });
+            const double lawVariance =
+                law.expect([&](double t) { return (t - lawMean) * (t - lawMean); });
+            INFO("x = " << points[i].first << ", v = " << points[i].second << ": u's moments " << um
+                        << ", " << uv << ", the law's " << lawMean << ", " << lawVariance);
+            REQUIRE(std::abs(lawMean - um) <= 1e-4 * std::sqrt(uv));
+            REQUIRE(std::abs(lawVariance - uv) <= 1e-4 * uv);
+            const double mean = law.expect(c.ofArgument);
+            const double spread = std::sqrt(law.expect([&](double t) {
+                const double d = c.ofArgument(t) - mean;
+                return d * d;
+            }));
+            // Cov(u, f) over the scale of u
+            const double covariance =
+                law.expect([&](double t) { return (t - lawMean) * c.ofArgument(t); }) / c.scale;
+            const double got = product[i].first - m * alone[i].first;
+            INFO("f's mean " << alone[i].first << " vs " << mean << "; Cov(b, f) " << got << " vs "
+                             << covariance << " (sd f " << spread << ")");
+            CHECK(std::abs(got - covariance) <= 1e-2 * std::sqrt(v) * spread);
+        }
+    }
+}
