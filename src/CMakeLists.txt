@@ -19,7 +19,7 @@ function(blc_layer name)
   target_link_libraries(${name} PUBLIC ${layer_BELOW} PRIVATE ${layer_LINKS})
 endfunction()
 
-blc_layer(blc_numeric FOLDERS numeric SOURCES numeric/gaussian_samples.cpp)
+blc_layer(blc_numeric FOLDERS numeric SOURCES numeric/gaussian_samples.cpp numeric/gauss_hermite.cpp)
 
 blc_layer(blc_ir FOLDERS ir
   SOURCES ir/module.cpp ir/reader.cpp ir/writer.cpp ir/builder.cpp ir/def_use.cpp ir/text.cpp
@@ -79,6 +79,7 @@ blc_layer(blc_rules FOLDERS rules analysis ir numeric
     rules/li20_rules.cpp
     rules/taylor_rule.cpp
     rules/monte_carlo_rules.cpp
+    rules/directional_quadrature_rules.cpp
   BELOW blc_analysis blc_numeric)
 
 blc_layer(blc_codegen FOLDERS codegen rules analysis frontend ir numeric

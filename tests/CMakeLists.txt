@@ -19,6 +19,7 @@ add_executable(blc_unit_tests
   unit/inline_calls_test.cpp
   unit/shared_residuals_test.cpp
   unit/source_index_test.cpp
+  unit/gauss_hermite_test.cpp
   unit/glslang_module.cpp)
 target_link_libraries(blc_unit_tests PRIVATE blc::blc Catch2::Catch2 SPIRV-Tools-static)
 target_include_directories(blc_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -43,7 +44,8 @@ add_executable(blc_numeric_tests
   numeric/integer_test.cpp
   numeric/select_test.cpp
   numeric/tune_test.cpp
-  numeric/first_order_test.cpp)
+  numeric/first_order_test.cpp
+  numeric/directional_quadrature_test.cpp)
 target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static)
 target_include_directories(blc_numeric_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(blc_numeric_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

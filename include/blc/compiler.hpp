@@ -58,6 +58,8 @@ struct RuleSet {
         Yb18,        // Yang & Barnes 2018's adaptive Gaussian
         Li20,        // Li et al. 2020's clamped domain
         MonteCarlo,  // each instruction averaged over `samples` draws of its operands
+        Quadrature,  // each instruction's code from the input integrated at `samples`
+                     // Gauss-Hermite points along the direction its operands vary in
         Mean,        // each instruction at its operands' means, with no variance: the cheapest
                      // choice, for a line whose variance does not matter (blc tune)
     };
@@ -70,7 +72,7 @@ struct RuleSet {
         Taylor,    // Rule #3, a Taylor expansion of the whole expression, else #1: "li20:taylor"
     };
     Kind kind = Kind::Blc;
-    unsigned samples = 0;  // MonteCarlo only
+    unsigned samples = 0;  // MonteCarlo and Quadrature only
     Clamped clamped = Clamped::Gaussian;
     // Blc only: each varying value carries its linear dependence on the smoothed inputs, so that
     // the rules see the covariance of their operands ("blc"); off, the operands are taken as
@@ -79,17 +81,21 @@ struct RuleSet {
     // Blc only: smooth functions to first order at the mean, f(m) + f'(m) (X - m), instead of
     // their exact or kernel rules ("blc:linear"; docs/rules.md).
     bool firstOrder = false;
-    bool tracksCorrelation() const { return kind == Kind::Blc && correlated; }
+    bool operator==(const RuleSet&) const = default;
+    bool tracksCorrelation() const {
+        return (kind == Kind::Blc && correlated) || kind == Kind::Quadrature;
+    }
 };
 
 // "blc", "blc:independent", "blc:linear", "dorn", "yb18", "li20", "li20:box", "li20:tent",
-// "li20:mode", "li20:taylor", "mc:N" (N from 1 to 1024) or "mean"; nothing for any other name.
+// "li20:mode", "li20:taylor", "mc:N" (N from 1 to 1024), "gh:K" (K from 2 to 32) or "mean";
+// nothing for any other name.
 std::optional<RuleSet> ruleSetFromName(std::string_view name);
 std::string ruleSetName(const RuleSet& rules);
 // The names ruleSetFromName takes, as a message lists them.
 constexpr std::string_view kRuleSetNames =
     "blc, blc:independent, blc:linear, dorn, yb18, li20, li20:box, li20:tent, li20:mode, "
-    "li20:taylor, mc:N (N from 1 to 1024) or mean";
+    "li20:taylor, mc:N (N from 1 to 1024), gh:K (K from 2 to 32) or mean";
 
 // A rule set for the varying instructions of one source line (--rule-at FILE:LINE=SET).
 struct RuleAt {

@@ -266,7 +266,11 @@ public:
         };
         sinkSelects(module_, block, varying, sinkable, kSunkPerCondition, block.body.size());
         varying = analysis::varyingValues(*main, smoothed);
-        for (const ir::Instruction& inst : block.body) definitions_[inst.result] = &inst;
+        for (const ir::Instruction& inst : block.body) {
+            definitions_[inst.result] = &inst;
+            for (const ir::Word& w : inst.operands)
+                if (w.isId) readers_[w.value].push_back(&inst);
+        }
         // Under blc an angle read only periodically is carried unwrapped, beyond atan2's range.
         for (const Id angle : analysis::periodicAngles(module_, *main))
             if (varying.count(angle) != 0 &&
@@ -400,6 +404,17 @@ public:
         return m != moments_.end() ? m->second : Moments{value, 0};
     }
     bool readPeriodically(Id angle) const override { return periodicAngles_.count(angle) != 0; }
+    unsigned inputComponents() const override { return inputComponents_; }
+    bool leavesItsSet(Id value) const override {
+        const auto def = definitions_.find(value);
+        const auto readers = readers_.find(value);
+        if (def == definitions_.end() || readers == readers_.end()) return true;
+        const RuleSet set = setFor(*def->second);
+        return std::any_of(readers->second.begin(), readers->second.end(),
+                           [&](const ir::Instruction* r) {
+                               return r->opcode == Op::OpStore || !(setFor(*r) == set);
+                           });
+    }
     analysis::Interval range(Id value) const override {
         const auto r = ranges_.find(value);
         return r == ranges_.end() ? analysis::Interval{} : analysis::hull(r->second);
@@ -695,7 +710,8 @@ private:
     std::map<Id, unsigned> varianceDelta_;  // BlcSmoothedK -> floats from mean to variance
     std::map<Id, Moments> moments_;
     std::map<Id, const ir::Instruction*> chains_;
-    std::unordered_map<Id, const ir::Instruction*> definitions_;  // of the original entry
+    std::unordered_map<Id, const ir::Instruction*> definitions_;           // of the original entry
+    std::unordered_map<Id, std::vector<const ir::Instruction*>> readers_;  // of its values
     std::map<Id, Id> variancePointers_;
     unsigned inputComponents_ = 0;                // k, the smoothed components main reads
     std::unordered_map<Id, unsigned> ownNormal_;  // a value -> its residual's normal after the k

@@ -17,14 +17,20 @@ std::optional<RuleSet> ruleSetFromName(std::string_view name) {
     if (name == "li20:tent") return RuleSet{Kind::Li20, 0, Clamped::Tent};
     if (name == "li20:mode") return RuleSet{Kind::Li20, 0, Clamped::Mode};
     if (name == "li20:taylor") return RuleSet{Kind::Li20, 0, Clamped::Taylor};
-    if (!name.starts_with("mc:") || name.size() == 3 || name.size() > 7) return std::nullopt;
+    const bool sampled = name.starts_with("mc:");
+    if ((!sampled && !name.starts_with("gh:")) || name.size() == 3 || name.size() > 7)
+        return std::nullopt;
     unsigned samples = 0;
     for (const char c : name.substr(3)) {
         if (c < '0' || c > '9') return std::nullopt;
         samples = samples * 10 + static_cast<unsigned>(c - '0');
     }
-    if (samples < 1 || samples > 1024) return std::nullopt;
-    return RuleSet{Kind::MonteCarlo, samples};
+    if (sampled) {
+        if (samples < 1 || samples > 1024) return std::nullopt;
+        return RuleSet{Kind::MonteCarlo, samples};
+    }
+    if (samples < 2 || samples > 32) return std::nullopt;
+    return RuleSet{Kind::Quadrature, samples};
 }
 
 std::string ruleSetName(const RuleSet& rules) {
@@ -44,6 +50,7 @@ std::string ruleSetName(const RuleSet& rules) {
             }
             return "li20";
         case RuleSet::Kind::MonteCarlo: return "mc:" + std::to_string(rules.samples);
+        case RuleSet::Kind::Quadrature: return "gh:" + std::to_string(rules.samples);
         case RuleSet::Kind::Mean: return "mean";
     }
     return "blc";

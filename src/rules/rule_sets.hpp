@@ -30,5 +30,6 @@ const RuleTables& yb18Rules();
 const RuleTables& dornRules();
 const RuleTables& li20Rules(RuleSet::Clamped rule);
 const RuleTables& monteCarloRules();
+const RuleTables& directionalQuadratureRules();
 
 }  // namespace blc::rules

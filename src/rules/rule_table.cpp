@@ -58,6 +58,7 @@ const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
         case RuleSet::Kind::Yb18: return yb18Rules().find(inst);
         case RuleSet::Kind::Li20: return li20Rules(set.clamped).find(inst);
         case RuleSet::Kind::MonteCarlo: return monteCarloRules().find(inst);
+        case RuleSet::Kind::Quadrature: return directionalQuadratureRules().find(inst);
         case RuleSet::Kind::Mean: return &kAtTheMean;
     }
     return nullptr;

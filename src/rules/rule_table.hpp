@@ -28,6 +28,11 @@ public:
     // An atan2 read only through functions of period 2 pi (analysis/periodic_angles.hpp).
     virtual bool readPeriodically(ir::Id angle) const = 0;
     virtual RuleSet setFor(const ir::Instruction& inst) const = 0;
+    // k, the smoothed inputs' components: the first k coefficients of a linear part.
+    virtual unsigned inputComponents() const = 0;
+    // Whether `value` is read by an instruction under another rule set than its own, or is a
+    // result of the entry: where the code under one set ends.
+    virtual bool leavesItsSet(ir::Id value) const = 0;
 };
 
 struct RuleContext {

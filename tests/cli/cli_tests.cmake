@@ -116,7 +116,7 @@ blc_cli_test(emit_fragment_output_variance EXIT 1 ARGS compile ${demo} --emit fr
 blc_cli_test(emit_glsl_sampled EXIT 1 ARGS compile ${demo} --emit glsl --mode supersample -o - LINES 1
   STDERR "options '--emit glsl' and '--emit fragment' need --mode bandlimited or original")
 blc_cli_test(rules_unknown EXIT 1 ARGS compile ${demo} --rules mc:0 LINES 1
-  STDERR "option '--rules' takes blc, blc:independent, blc:linear, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor, mc:N \\(N from 1 to 1024\\) or mean, not 'mc:0'")
+  STDERR "option '--rules' takes blc, blc:independent, blc:linear, dorn, yb18, li20, li20:box, li20:tent, li20:mode, li20:taylor, mc:N \\(N from 1 to 1024\\), gh:K \\(K from 2 to 32\\) or mean, not 'mc:0'")
 blc_cli_test(rules_need_bandlimited EXIT 1 ARGS render ${demo} --mode original --rules yb18 -o ${cli_out}/r.png
   LINES 1 STDERR "options '--rules', '--rule-at' and '--variant' need --mode bandlimited")
 blc_cli_test(rules_missing_rule EXIT 3 ARGS compile tests/corpus/bandlimit/log_of_input.glsl --rules yb18

@@ -305,6 +305,9 @@ TEST_CASE("zero variance gives the original shader under li20:taylor", "[lavapip
 TEST_CASE("zero variance gives the original shader under mc:2", "[lavapipe][unoptimized]") {
     checkZeroVariance("mc:2");
 }
+TEST_CASE("zero variance gives the original shader under gh:2", "[lavapipe][unoptimized]") {
+    checkZeroVariance("gh:2");
+}
 // blc:linear keeps each instruction for its mean and scales the variance by a slope held finite,
 // so v = 0 gives 0 by construction; its rules are checked at v = 0 by the extremes sweep and the
 // first-order test (the corpus sweep under it takes minutes).
@@ -784,8 +787,8 @@ void checkExtremes(const char* rules) {
 TEST_CASE("extreme inputs give no NaN, no infinity, no negative variance", "[lavapipe]") {
     checkExtremes("blc");
 }
-TEST_CASE("extreme inputs under yb18, dorn, li20 and mc:8", "[lavapipe]") {
-    for (const char* rules : {"yb18", "dorn", "li20", "mc:8"}) checkExtremes(rules);
+TEST_CASE("extreme inputs under yb18, dorn, li20, mc:8 and gh:4", "[lavapipe]") {
+    for (const char* rules : {"yb18", "dorn", "li20", "mc:8", "gh:4"}) checkExtremes(rules);
 }
 TEST_CASE("extreme inputs under blc:linear and mean", "[lavapipe]") {
     for (const char* rules : {"blc:linear", "mean"}) checkExtremes(rules);

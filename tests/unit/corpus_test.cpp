@@ -125,7 +125,7 @@ TEST_CASE("a normalized shader band-limits to the module compileFile makes", "[b
         const CompileResult plain = compileQuietly(file, options);
         REQUIRE(!plain.rules.empty());
         const RuleChoice& line = plain.rules.back();
-        for (const char* set : {"blc", "yb18", "li20:box", "blc:linear", "mean", "mc:4"}) {
+        for (const char* set : {"blc", "yb18", "li20:box", "blc:linear", "mean", "mc:4", "gh:4"}) {
             INFO(set);
             CompileOptions o = options;
             o.rules = *ruleSetFromName(set);

@@ -205,7 +205,9 @@ void ruleOptions(CLI::App* app, Invocation& inv) {
         "and li20:tent (Rule #1's renormalised box and tent), li20:mode (Rule #2,\n"
         "mode matching), li20:taylor (Rule #3, the Taylor expansion of the\n"
         "expression), mc:N (each instruction averaged over N samples of its\n"
-        "operands, N from 1 to 1024), or mean (each instruction at its operands'\n"
+        "operands, N from 1 to 1024), gh:K (the code up to each instruction\n"
+        "integrated at K Gauss-Hermite points along the direction in which its\n"
+        "operands vary, K from 2 to 32), or mean (each instruction at its operands'\n"
         "means, no variance: the original's values)");
 }
 
