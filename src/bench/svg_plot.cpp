@@ -25,7 +25,7 @@ std::string number(double v) { return svgNumber(v, 5); }
 
 // The rule sets that ship with blc and the benchmark's named variants, each pinned to its own
 // palette entry so that the published plots never share a colour among them; the ten that
-// bench/run.sh measures take the ten most distinct.
+// bench/run.sh measured first take the ten most distinct.
 constexpr std::pair<std::string_view, std::size_t> kPinned[] = {{"blc", 0},
                                                                 {"yb18", 1},
                                                                 {"li20", 2},
@@ -37,7 +37,8 @@ constexpr std::pair<std::string_view, std::size_t> kPinned[] = {{"blc", 0},
                                                                 {"blc:independent", 8},
                                                                 {"tuned_ss16", 9},
                                                                 {"li20:tent", 10},
-                                                                {"blc:linear", 11}};
+                                                                {"blc:linear", 11},
+                                                                {"specular_gh", 12}};
 
 // The end of a point's opening tag, outlined where it is on the Pareto front, and its tooltip.
 std::string frontAndTitle(const MethodResult& m) {

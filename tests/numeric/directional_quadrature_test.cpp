@@ -124,9 +124,9 @@ TEST_CASE("gh:K follows a highlight whose law no Gaussian has", "[lavapipe]") {
     // 2 pi, so cos(u)'s law piles up at 1 and -1 and the mean is decided by the time u spends
     // near the peaks. blc takes cos(u) as a Gaussian of its moments and misses by a tenth and
     // more; 32 nodes along the input are within 1e-3 of quadrature at these spreads (u's
-    // standard deviation up to 0.52, where the nodes near the middle are 0.2 apart in u, as
-    // wide as a peak: at twice the spread they miss it, docs/rules.md). The variance's
-    // integrand, the square, has peaks half as wide: within 1e-2.
+    // standard deviation up to 0.52, where the nodes near the middle are 0.29 apart in u and a
+    // peak is 0.47 wide at half height: at twice the spread they miss it, docs/rules.md). The
+    // variance's integrand, the square, has narrower peaks: within 1e-2.
     const auto f = [](double x) { return std::pow(std::max(std::cos(3.0 * x), 0.0), 25.0); };
     const auto breaks = [](double lo, double hi) {
         std::vector<double> b;  // where cos(3x) = 0

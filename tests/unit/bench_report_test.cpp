@@ -16,9 +16,9 @@ TEST_CASE("a method's colour depends on its name alone", "[bench]") {
     CHECK(methodColour("original") == supersampling);
     std::set<std::string> colours;
     for (const char* name : {"blc", "blc:independent", "yb18", "li20", "li20:box", "dorn", "mc:16",
-                             "specular_taylor", "tuned", "tuned_ss16", "li20:tent"})
+                             "specular_taylor", "tuned", "tuned_ss16", "li20:tent", "specular_gh"})
         colours.insert(methodColour(name));
-    CHECK(colours.size() == 11);
+    CHECK(colours.size() == 12);
     CHECK(colours.count(supersampling) == 0);
     // Any other name: the same colour each time, and never a rule set's or supersampling's.
     for (const char* name : {"my_filter", "checkerboard_filtered", "ssx", "ss", "blc2"}) {
