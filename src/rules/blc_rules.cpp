@@ -442,19 +442,15 @@ Moments vectorScalarProduct(Emitter& e, Id meanProduct, const Moments& v, const 
     return Moments{e.add(meanProduct, c), var, linear};
 }
 
-// A float-scaling of values of `type`: OpVectorTimesScalar, or OpFMul for a float.
-std::function<Id(Id, Id)> scalingOf(Emitter& e, Id type) {
-    return [&e, type](Id vector, Id scalar) {
-        if (vector == 0 || scalar == 0) return Id{0};
-        return e.components(type) == 1 ? e.mul(vector, scalar)
-                                       : e.op(Op::OpVectorTimesScalar, type, {vector, scalar});
-    };
+// A float-scaling of floats or vectors: OpFMul or OpVectorTimesScalar.
+std::function<Id(Id, Id)> scalingOf(Emitter& e) {
+    return [&e](Id vector, Id scalar) { return timesScalar(e, vector, scalar); };
 }
 
 Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                          RuleContext&) {
     e.keep(inst);
-    return vectorScalarProduct(e, inst.result, ops[0], ops[1], scalingOf(e, inst.type));
+    return vectorScalarProduct(e, inst.result, ops[0], ops[1], scalingOf(e));
 }
 
 // M x and x M for a deterministic matrix: the variance goes through M with squared entries.
@@ -1064,7 +1060,7 @@ Moments lengthOf(Emitter& e, const ir::Instruction& inst, const Moments& x, Rule
     for (unsigned i = 0; i < n; ++i)
         c = e.ext(GLSLstd450FMax, f, {c, n == 1 ? sizes : e.extract(sizes, i)});
     const Id inverse = e.op(Op::OpFDiv, f, {e.constant(f, 1.0F), c});
-    const auto times = scalingOf(e, type);
+    const auto times = scalingOf(e);
     const Moments unit{times(x.mean, inverse), times(times(x.var, inverse), inverse),
                        eachCoefficient(x.linear, [&](Id g) { return times(g, inverse); })};
     const Moments r = squareRootOf(e, inst, squaredLength(e, unit, dotOf(e, unit.mean, unit.mean)));
@@ -1130,7 +1126,7 @@ Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     const Moments d = dotProduct(e, dotOf(e, n.mean, i.mean), n, i);
     const Moments twice{e.scale(d.mean, 2.0F), e.scale(d.var, 4.0F),
                         eachCoefficient(d.linear, [&](Id g) { return e.scale(g, 2.0F); })};
-    const auto times = scalingOf(e, inst.type);
+    const auto times = scalingOf(e);
     const Moments t = vectorScalarProduct(e, times(n.mean, twice.mean), n, twice, times);
     Moments rule = difference(e, i, t);
     if (const Id r = residual(e, i); r != 0)
@@ -1158,8 +1154,7 @@ Result refraction(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Id eta = ops[2].mean;
     const Id eta2 = e.mul(eta, eta);
     const auto timesConstant = [&](const Moments& x, Id c) {
-        const Id type = e.typeOf(x.mean);
-        const auto times = scalingOf(e, type);
+        const auto times = scalingOf(e);
         return Moments{times(x.mean, c), x.var == 0 ? 0 : times(x.var, e.mul(c, c)),
                        eachCoefficient(x.linear, [&](Id g) { return times(g, c); })};
     };
@@ -1174,7 +1169,7 @@ Result refraction(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     Moments s{root[0], root[1]};
     s.linear = throughSlopeValue(e, root[2], k, s, f);
     const Moments t = difference(e, timesConstant(d, eta), timesConstant(s, e.constant(f, -1.0F)));
-    const auto times = scalingOf(e, inst.type);
+    const auto times = scalingOf(e);
     const Moments r = difference(e, timesConstant(i, eta),
                                  vectorScalarProduct(e, times(n.mean, t.mean), n, t, times));
     const Moments c = nonNegativeProbability(e, k, f);
@@ -1201,7 +1196,7 @@ Result faceForward(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Moments c = nonNegativeProbability(e, d, f);
     const Moments w{e.sub(e.constant(f, 1.0F), e.scale(c.mean, 2.0F)), e.scale(c.var, 4.0F),
                     eachCoefficient(c.linear, [&](Id g) { return e.scale(g, -2.0F); })};
-    const auto times = scalingOf(e, inst.type);
+    const auto times = scalingOf(e);
     const Moments rule = vectorScalarProduct(e, times(n.mean, w.mean), n, w, times);
     return exactAtZero(e, inst.result, rule, {n.var, ops[1].var, ops[2].var});
 }
@@ -1217,7 +1212,7 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const std::vector<Id> args = {squared.mean, squared.var};
     Moments inverse = momentsWithSlope(e, kInverseSqrt, e.floatType(), args, squared);
     const Moments& x = ops[0];
-    const auto times = scalingOf(e, inst.type);
+    const auto times = scalingOf(e);
     const Moments p = vectorScalarProduct(e, times(x.mean, inverse.mean), x, inverse, times);
     const Id second = sumComponents(e, e.add(e.square(p.mean), p.var));
     const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});

@@ -22,13 +22,6 @@ using spv::Op;
 using Result = std::optional<Moments>;
 using Operands = std::vector<Moments>;
 
-// `g` times the float `s`, for a float or vector g (0 when either is 0).
-Id timesScalar(Emitter& e, Id g, Id s) {
-    if (g == 0 || s == 0) return 0;
-    const Id type = e.typeOf(g);
-    return e.components(type) == 1 ? e.mul(g, s) : e.op(Op::OpVectorTimesScalar, type, {g, s});
-}
-
 // The code that computes values of the original entry from the smoothed input, evaluated
 // again at the input mean + xi (xi per input component, in standard deviations): an input
 // component's load becomes its mean plus its linear part at xi, a deterministic value stays as
@@ -183,20 +176,13 @@ Result directionalQuadrature(Emitter& e, const ir::Instruction& inst, const Oper
     // not cancel; nodes where the value is not finite are left out and the weights renormalized
     // (the input reaches where the code divides by 0).
     const Id centre = values[values.size() / 2];
-    const Id boolType = e.asBool(type);
-    auto finite = [&](Id value) {
-        return e.op(
-            Op::OpLogicalNot, boolType,
-            {e.op(Op::OpLogicalOr, boolType,
-                  {e.op(Op::OpIsNan, boolType, {value}), e.op(Op::OpIsInf, boolType, {value})})});
-    };
-    const Id base = e.op(Op::OpSelect, type, {finite(centre), centre, zero});
+    const Id base = e.op(Op::OpSelect, type, {isFinite(e, centre), centre, zero});
     Id sum = 0;
     Id squares = 0;
     Id total = 0;
     Id along = 0;  // sum w t (f - base): the covariance with the input along the direction
     for (std::size_t i = 0; i < nodes.size(); ++i) {
-        const Id valid = finite(values[i]);
+        const Id valid = isFinite(e, values[i]);
         const Id weight =
             e.op(Op::OpSelect, type,
                  {valid, e.constant(type, static_cast<float>(nodes[i].weight)), zero});
@@ -208,19 +194,10 @@ Result directionalQuadrature(Emitter& e, const ir::Instruction& inst, const Oper
         if (nodes[i].point != 0.0)
             along = e.add(along, e.scale(weighted, static_cast<float>(nodes[i].point)));
     }
-    const Id mass = e.ext(GLSLstd450FMax, type, {total, e.constant(type, 1e-30F)});
-    const Id shift = e.op(Op::OpFDiv, type, {sum, mass});
-    const Id largest = e.constant(type, 3.4e38F);
-    const Id spread = e.sub(e.op(Op::OpFDiv, type, {squares, mass}), e.square(shift));
-    const Id held = e.op(Op::OpSelect, type,
-                         {e.op(Op::OpIsInf, boolType, {squares}), largest,
-                          e.ext(GLSLstd450NClamp, type, {spread, zero, largest})});
-    const Id mean =
-        e.ext(GLSLstd450NClamp, type, {e.add(base, shift), e.constant(type, -3.4e38F), largest});
-    const Id none = e.op(Op::OpFOrdEqual, boolType, {total, zero});
-    Moments rule{e.op(Op::OpSelect, type, {none, base, mean}), held};
+    Moments rule = fromSampleSums(e, type, base, base, sum, squares, total);
     if (c.correlated) {
         // Cov(f, xi_j) = E[f t] d_j: the value varies with the input along the direction only.
+        const Id mass = e.ext(GLSLstd450FMax, type, {total, e.constant(type, 1e-30F)});
         const Id slope = e.op(Op::OpFDiv, type, {e.materialize(along, type), mass});
         rule.linear.assign(k, 0);
         for (unsigned j = 0; j < k; ++j) rule.linear[j] = timesScalar(e, slope, direction[j]);

@@ -89,10 +89,6 @@ Result divide(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
     return Moments{inst.result, e.add(squaredNorm(e, linear), rest), linear};
 }
 
-Id timesScalar(Emitter& e, Id vector, Id scalar) {
-    return e.op(Op::OpVectorTimesScalar, e.typeOf(vector), {vector, scalar});
-}
-
 // |x| for a vector x: the gradient n = x / |x|, so the linear part n . g_i and the residuals'
 // variance (n*n) . r. A scalar's |x| keeps blc's folded normal.
 Result length(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {

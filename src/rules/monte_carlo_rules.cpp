@@ -100,14 +100,7 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
 
     // Samples where the instruction is not finite (outside its domain: the Gaussian reaches
     // where the operand never goes) are left out, and the rest renormalized.
-    const Id boolType = e.asBool(type);
-    auto finite = [&](Id value) {
-        return e.op(
-            Op::OpLogicalNot, boolType,
-            {e.op(Op::OpLogicalOr, boolType,
-                  {e.op(Op::OpIsNan, boolType, {value}), e.op(Op::OpIsInf, boolType, {value})})});
-    };
-    const Id base = e.op(Op::OpSelect, type, {finite(reference), reference, zero});
+    const Id base = e.op(Op::OpSelect, type, {isFinite(e, reference), reference, zero});
     Id sum = 0;
     Id squares = 0;
     Id count = 0;
@@ -139,25 +132,13 @@ Result monteCarlo(Emitter& e, const ir::Instruction& inst, const Operands& ops, 
             draws[d.moments->mean] = words[d.word].value;
         }
         const Id value = asNumber(e.op(inst.opcode, inst.type, words));
-        const Id valid = finite(value);
+        const Id valid = isFinite(e, value);
         const Id offset = e.op(Op::OpSelect, type, {valid, e.sub(value, base), zero});
         sum = e.add(sum, offset);
         squares = e.add(squares, e.square(offset));
         count = e.add(count, e.op(Op::OpSelect, type, {valid, one, zero}));
     }
-    const Id samples = e.ext(GLSLstd450FMax, type, {count, one});
-    const Id shift = e.op(Op::OpFDiv, type, {sum, samples});
-    const Id spread = e.sub(e.op(Op::OpFDiv, type, {squares, samples}), e.square(shift));
-    const Id none = e.op(Op::OpFOrdEqual, boolType, {count, zero});
-    // The variance held to [0, the largest float]: squares of samples 1e19 apart overflow (and
-    // inf - inf is NaN); the mean within the floats, where the sum of finite samples overflows.
-    const Id largest = e.constant(type, 3.4e38F);
-    const Id held = e.op(Op::OpSelect, type,
-                         {e.op(Op::OpIsInf, boolType, {squares}), largest,
-                          e.ext(GLSLstd450NClamp, type, {spread, zero, largest})});
-    const Id mean =
-        e.ext(GLSLstd450NClamp, type, {e.add(base, shift), e.constant(type, -3.4e38F), largest});
-    const Moments rule{e.op(Op::OpSelect, type, {none, reference, mean}), held};
+    const Moments rule = fromSampleSums(e, type, base, reference, sum, squares, count);
     std::vector<Id> vars;
     for (const Moments& m : ops) vars.push_back(m.var);
     return exactAtZero(e, reference, rule, vars);

@@ -20,6 +20,36 @@ Id dotOf(Emitter& e, Id a, Id b) {
     return e.components(e.typeOf(a)) == 1 ? e.mul(a, b) : e.op(Op::OpDot, e.floatType(), {a, b});
 }
 
+Id timesScalar(Emitter& e, Id value, Id scalar) {
+    if (value == 0 || scalar == 0) return 0;
+    const Id type = e.typeOf(value);
+    return e.components(type) == 1 ? e.mul(value, scalar)
+                                   : e.op(Op::OpVectorTimesScalar, type, {value, scalar});
+}
+
+Id isFinite(Emitter& e, Id value) {
+    const Id type = e.asBool(e.typeOf(value));
+    return e.op(Op::OpLogicalNot, type,
+                {e.op(Op::OpLogicalOr, type,
+                      {e.op(Op::OpIsNan, type, {value}), e.op(Op::OpIsInf, type, {value})})});
+}
+
+Moments fromSampleSums(Emitter& e, Id type, Id base, Id empty, Id sum, Id squares, Id total) {
+    const Id zero = e.constant(type, 0.0F);
+    const Id boolType = e.asBool(type);
+    const Id mass = e.ext(GLSLstd450FMax, type, {total, e.constant(type, 1e-30F)});
+    const Id shift = e.op(Op::OpFDiv, type, {sum, mass});
+    const Id spread = e.sub(e.op(Op::OpFDiv, type, {squares, mass}), e.square(shift));
+    const Id largest = e.constant(type, 3.4e38F);
+    const Id held = e.op(Op::OpSelect, type,
+                         {e.op(Op::OpIsInf, boolType, {squares}), largest,
+                          e.ext(GLSLstd450NClamp, type, {spread, zero, largest})});
+    const Id mean =
+        e.ext(GLSLstd450NClamp, type, {e.add(base, shift), e.constant(type, -3.4e38F), largest});
+    const Id none = e.op(Op::OpFOrdEqual, boolType, {total, zero});
+    return {e.op(Op::OpSelect, type, {none, empty, mean}), held};
+}
+
 Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars) {
     Id total = 0;
     for (const Id v : vars) total = e.add(total, sumComponents(e, v));

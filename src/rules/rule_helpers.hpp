@@ -22,6 +22,18 @@ Id sumComponents(Emitter& e, Id value);
 // a . b for floats or vectors of one type; 0 when either is 0.
 Id dotOf(Emitter& e, Id a, Id b);
 
+// A float or vector times a float; 0 when either is 0.
+Id timesScalar(Emitter& e, Id value, Id scalar);
+
+// Per component of a float or vector, whether it is neither NaN nor infinite.
+Id isFinite(Emitter& e, Id value);
+
+// The moments of samples from their weighted sums about `base`: sum w (f - base),
+// sum w (f - base)^2 and sum w, of `type`. The variance held to [0, the largest float] (the
+// squares of samples 1e19 apart overflow, and inf - inf is NaN), the mean within the floats;
+// where no sample has weight, the mean `empty` with no variance.
+Moments fromSampleSums(Emitter& e, Id type, Id base, Id empty, Id sum, Id squares, Id total);
+
 // Whether the instruction is under one of blc's own sets (blc, blc:independent, blc:linear),
 // whose composite rules li20, sharing their table, leaves out as published.
 bool isBlcSet(const ir::Instruction& inst, const RuleContext& context);
