@@ -3,7 +3,8 @@
 # protocol; bench/run.sh then measures each directory of them as one method.
 #   bench/tune.sh            the lowest error within 3x the original's time: bench/tuned/
 #   bench/tune.sh --ss16     the cheapest variant within 16 samples' error on the scene (read
-#                            from bench/report/results.csv): bench/tuned_ss16/
+#                            from bench/report/results.csv), with gh:8 among the choices
+#                            (docs/tune.md): bench/tuned_ss16/
 # Each SCENE.json comes with its front in SCENE.front.json and the tune's printout in SCENE.txt.
 # Ground truth comes from the benchmark's cache (bench/report/cache). Other options are passed
 # on to every tune (--budget 2x, --seconds 120, ...).
@@ -22,7 +23,8 @@ for pattern in checkerboard circles color_circles quadratic_sine zigzag; do
     scene="${pattern}_${parallax}"
     goal=()
     if [[ $ss16 == 1 ]]; then
-      goal=(--target-error "$(awk -F, -v s="$scene" '$1 == s && $2 == "ss16" { print $5 }' bench/report/results.csv)")
+      goal=(--target-error "$(awk -F, -v s="$scene" '$1 == s && $2 == "ss16" { print $5 }' bench/report/results.csv)"
+            --choices blc,gh:8,blc:independent,li20:box,blc:linear,yb18,mean)
     fi
     echo "== $scene ${goal[*]}"
     ./build/blc tune "shaders/$scene.glsl" --cache bench/report/cache -o "$dir/$scene.json" "${goal[@]}" "$@" \

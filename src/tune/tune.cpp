@@ -66,7 +66,7 @@ public:
         choices_ = tune.choices;
         if (choices_.empty())
             for (const char* name :
-                 {"blc", "gh:8", "blc:independent", "li20:box", "blc:linear", "yb18", "mean"})
+                 {"blc", "blc:independent", "li20:box", "blc:linear", "yb18", "mean"})
                 choices_.push_back(*ruleSetFromName(name));
     }
 

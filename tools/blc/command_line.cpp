@@ -418,7 +418,7 @@ void defineTune(CLI::App* app, Invocation& inv) {
                 inv.tune.choices.push_back(ruleSet("--choices", part));
         },
         "the rule sets a line may take, comma-separated, the first also the\n"
-        "default (default: blc,gh:8,blc:independent,li20:box,blc:linear,yb18,mean)");
+        "default (default: blc,blc:independent,li20:box,blc:linear,yb18,mean)");
     numberOption<unsigned>(app, "--gt-spp", "N", &inv.samples, 16, 1U << 20,
                            "ground truth's samples per pixel (default: 1000)");
     sizeOption(app, inv);
