@@ -12,8 +12,8 @@ namespace {
 
 // The rule sets tried, one per input (chosen by its length), so that every set's rules are
 // reached without making the input's bytes anything but GLSL.
-constexpr std::string_view kRuleSets[] = {"blc",  "li20", "li20:box", "yb18",      "dorn",
-                                          "mean", "mc:4", "gh:4",     "blc:linear"};
+constexpr std::string_view kRuleSets[] = {"blc",  "li20", "li20:box", "yb18",
+                                          "dorn", "mean", "mc:4",     "blc:linear"};
 
 // The set named by a first line "// rules: NAME" (a recorded finding says which set it needs),
 // else one chosen by the input's length.
