@@ -422,35 +422,31 @@ Result dot(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
 }
 
 // v s for a vector (or float) v and a float s, given the product of the means: per component
-// as product(), C_j = g_vj . g_s. `times` scales a value of v's type by a float (0 for a zero).
-Moments vectorScalarProduct(Emitter& e, Id meanProduct, const Moments& v, const Moments& s,
-                            const std::function<Id(Id, Id)>& times) {
-    Id var = e.add(e.add(times(e.square(v.mean), s.var), times(v.var, e.square(s.mean))),
-                   times(v.var, s.var));
+// as product(), C_j = g_vj . g_s.
+Moments vectorScalarProduct(Emitter& e, Id meanProduct, const Moments& v, const Moments& s) {
+    Id var = e.add(
+        e.add(timesScalar(e, e.square(v.mean), s.var), timesScalar(e, v.var, e.square(s.mean))),
+        timesScalar(e, v.var, s.var));
     Id c = 0;
     const std::size_t k = std::max(v.linear.size(), s.linear.size());
     Linear linear(k, 0);
     for (std::size_t i = 0; i < k; ++i) {
         const Id gv = coefficient(v.linear, i);
         const Id gs = coefficient(s.linear, i);
-        c = e.add(c, times(gv, gs));
-        linear[i] = e.add(times(gv, s.mean), times(v.mean, gs));
+        c = e.add(c, timesScalar(e, gv, gs));
+        linear[i] = e.add(timesScalar(e, gv, s.mean), timesScalar(e, v.mean, gs));
     }
     if (c != 0)
         var = nonNegative(
-            e, e.add(var, e.add(e.scale(times(e.mul(v.mean, c), s.mean), 2.0F), e.square(c))));
+            e, e.add(var,
+                     e.add(e.scale(timesScalar(e, e.mul(v.mean, c), s.mean), 2.0F), e.square(c))));
     return Moments{e.add(meanProduct, c), var, linear};
-}
-
-// A float-scaling of floats or vectors: OpFMul or OpVectorTimesScalar.
-std::function<Id(Id, Id)> scalingOf(Emitter& e) {
-    return [&e](Id vector, Id scalar) { return timesScalar(e, vector, scalar); };
 }
 
 Result vectorTimesScalar(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                          RuleContext&) {
     e.keep(inst);
-    return vectorScalarProduct(e, inst.result, ops[0], ops[1], scalingOf(e));
+    return vectorScalarProduct(e, inst.result, ops[0], ops[1]);
 }
 
 // M x and x M for a deterministic matrix: the variance goes through M with squared entries.
@@ -1060,9 +1056,9 @@ Moments lengthOf(Emitter& e, const ir::Instruction& inst, const Moments& x, Rule
     for (unsigned i = 0; i < n; ++i)
         c = e.ext(GLSLstd450FMax, f, {c, n == 1 ? sizes : e.extract(sizes, i)});
     const Id inverse = e.op(Op::OpFDiv, f, {e.constant(f, 1.0F), c});
-    const auto times = scalingOf(e);
-    const Moments unit{times(x.mean, inverse), times(times(x.var, inverse), inverse),
-                       eachCoefficient(x.linear, [&](Id g) { return times(g, inverse); })};
+    const Moments unit{timesScalar(e, x.mean, inverse),
+                       timesScalar(e, timesScalar(e, x.var, inverse), inverse),
+                       eachCoefficient(x.linear, [&](Id g) { return timesScalar(e, g, inverse); })};
     const Moments r = squareRootOf(e, inst, squaredLength(e, unit, dotOf(e, unit.mean, unit.mean)));
     return {e.mul(r.mean, c), e.mul(e.mul(r.var, c), c),
             eachCoefficient(r.linear, [&](Id g) { return e.mul(g, c); })};
@@ -1126,8 +1122,7 @@ Result reflect(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rul
     const Moments d = dotProduct(e, dotOf(e, n.mean, i.mean), n, i);
     const Moments twice{e.scale(d.mean, 2.0F), e.scale(d.var, 4.0F),
                         eachCoefficient(d.linear, [&](Id g) { return e.scale(g, 2.0F); })};
-    const auto times = scalingOf(e);
-    const Moments t = vectorScalarProduct(e, times(n.mean, twice.mean), n, twice, times);
+    const Moments t = vectorScalarProduct(e, timesScalar(e, n.mean, twice.mean), n, twice);
     Moments rule = difference(e, i, t);
     if (const Id r = residual(e, i); r != 0)
         rule.var = nonNegative(e, e.sub(rule.var, e.scale(e.mul(e.square(n.mean), r), 4.0F)));
@@ -1154,9 +1149,9 @@ Result refraction(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Id eta = ops[2].mean;
     const Id eta2 = e.mul(eta, eta);
     const auto timesConstant = [&](const Moments& x, Id c) {
-        const auto times = scalingOf(e);
-        return Moments{times(x.mean, c), x.var == 0 ? 0 : times(x.var, e.mul(c, c)),
-                       eachCoefficient(x.linear, [&](Id g) { return times(g, c); })};
+        return Moments{timesScalar(e, x.mean, c),
+                       x.var == 0 ? 0 : timesScalar(e, x.var, e.mul(c, c)),
+                       eachCoefficient(x.linear, [&](Id g) { return timesScalar(e, g, c); })};
     };
     const Moments d = dotProduct(e, dotOf(e, n.mean, i.mean), n, i);
     const Moments d2 = square(e, e.mul(d.mean, d.mean), d);
@@ -1169,11 +1164,10 @@ Result refraction(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     Moments s{root[0], root[1]};
     s.linear = throughSlopeValue(e, root[2], k, s, f);
     const Moments t = difference(e, timesConstant(d, eta), timesConstant(s, e.constant(f, -1.0F)));
-    const auto times = scalingOf(e);
     const Moments r = difference(e, timesConstant(i, eta),
-                                 vectorScalarProduct(e, times(n.mean, t.mean), n, t, times));
+                                 vectorScalarProduct(e, timesScalar(e, n.mean, t.mean), n, t));
     const Moments c = nonNegativeProbability(e, k, f);
-    Moments rule = vectorScalarProduct(e, times(r.mean, c.mean), r, c, times);
+    Moments rule = vectorScalarProduct(e, timesScalar(e, r.mean, c.mean), r, c);
     // Where the products of spreads leave the floats (blc:linear's spreads near the largest
     // float), the value at the means, as the original computes it.
     const Id boolType = e.asBool(inst.type);
@@ -1196,8 +1190,7 @@ Result faceForward(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const Moments c = nonNegativeProbability(e, d, f);
     const Moments w{e.sub(e.constant(f, 1.0F), e.scale(c.mean, 2.0F)), e.scale(c.var, 4.0F),
                     eachCoefficient(c.linear, [&](Id g) { return e.scale(g, -2.0F); })};
-    const auto times = scalingOf(e);
-    const Moments rule = vectorScalarProduct(e, times(n.mean, w.mean), n, w, times);
+    const Moments rule = vectorScalarProduct(e, timesScalar(e, n.mean, w.mean), n, w);
     return exactAtZero(e, inst.result, rule, {n.var, ops[1].var, ops[2].var});
 }
 
@@ -1212,8 +1205,7 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     const std::vector<Id> args = {squared.mean, squared.var};
     Moments inverse = momentsWithSlope(e, kInverseSqrt, e.floatType(), args, squared);
     const Moments& x = ops[0];
-    const auto times = scalingOf(e);
-    const Moments p = vectorScalarProduct(e, times(x.mean, inverse.mean), x, inverse, times);
+    const Moments p = vectorScalarProduct(e, timesScalar(e, x.mean, inverse.mean), x, inverse);
     const Id second = sumComponents(e, e.add(e.square(p.mean), p.var));
     const Id unit = e.ext(GLSLstd450InverseSqrt, e.floatType(), {second});
     // Where the squared lengths leave the floats (components or spreads beyond 1e19), the value
@@ -1233,8 +1225,9 @@ Result normalize(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     };
     const Id zero = e.constant(inst.type, 0.0F);
     const Moments rule{
-        within(times(p.mean, unit), inst.result), within(times(p.var, e.square(unit)), zero),
-        eachCoefficient(p.linear, [&](Id g) { return within(times(g, unit), zero); })};
+        within(timesScalar(e, p.mean, unit), inst.result),
+        within(timesScalar(e, p.var, e.square(unit)), zero),
+        eachCoefficient(p.linear, [&](Id g) { return within(timesScalar(e, g, unit), zero); })};
     return exactAtZero(e, inst.result, rule, {x.var});
 }
 
