@@ -923,14 +923,15 @@ vec2 blc_gaussian_sin_moments(float m, float v, float a, float b) {
 // truncated to [a, b]. The mass is the normal's; the integrals by Gauss-Legendre quadrature over
 // the part within 8 standard deviations and, for q > 0, above hi e^(-16 / q), below which x^q is
 // under e^-16 of its largest value, in panels over which neither q log x nor the density changes
-// much (6 nodes each, at most 24 panels). The covariance is E[X^q (X - c)] about the
-// truncation's mean c, so the part left out holds none of it either.
+// much (6 nodes each, at most 24 panels). The covariance is E[X^q (X - c)] about `c`, the
+// truncation's mean (blc_truncated_mean, which the caller has), so the part left out holds none
+// of it either; a caller that reads the moments alone passes any c.
 void blc_power_node(float x, float weight, float mu, float s, float q, float c, inout vec3 sums) {
     float w = weight * blc_normal_pdf((x - mu) / s);
     float y = pow(x, q);
     sums += w * y * vec3(1.0, y, x - c);
 }
-vec3 blc_power_cov(float mu, float s, float q, float a, float b) {
+vec3 blc_power_cov(float mu, float s, float q, float a, float b, float c) {
     float hi = min(b, mu + 8.0 * s);
     float lo = max(a, mu - 8.0 * s);
     if (q > 0.0) lo = max(lo, hi * exp(-16.0 / q));  // x^q is negligible below
@@ -939,7 +940,6 @@ vec3 blc_power_cov(float mu, float s, float q, float a, float b) {
         float x = clamp(mu, a, b);
         return vec3(pow(x, q), pow(x, 2.0 * q), 0.0);
     }
-    float c = blc_truncated_mean(mu, s, a, b);
     // Panels as short as x^q's relative change demands at the end where it is steepest.
     float steps = max(0.5 * abs(q) * (hi - lo) / (q > 0.0 ? hi : lo), 0.5 * (hi - lo) / s);
     int panels = clamp(int(ceil(steps)), 1, 24);
@@ -993,7 +993,7 @@ vec3 blc_bounded_power_linear(float m, float v, float q, float a, float b) {
     m = clamp(m, a, b);
     vec3 fit = blc_truncated_gaussian_fit(m, v, a, b);
     if (fit.z == 0.0) return blc_box_bounded_power_linear(m, v, q, a, b);
-    vec3 c = blc_power_cov(fit.x, fit.y, q, a, b);
+    vec3 c = blc_power_cov(fit.x, fit.y, q, a, b, blc_truncated_mean(fit.x, fit.y, a, b));
     return vec3(blc_from_second_moment(min(c.x, 3.4e38), min(c.y, 3.4e38), v), c.z / v);
 }
 vec2 blc_bounded_power_moments(float m, float v, float q, float a, float b) {
@@ -1102,7 +1102,7 @@ vec3 blc_bounded_reciprocal_linear(float m, float v, float a) {
     if (k >= 1.02) {
         vec3 fit = blc_truncated_gaussian_fit(m, v, a, 3.4e38);
         if (fit.z == 0.0) return blc_reciprocal_box_linear(box_m, v);
-        r = blc_power_cov(fit.x, fit.y, -1.0, a, 3.4e38).xy;
+        r = blc_power_cov(fit.x, fit.y, -1.0, a, 3.4e38, m).xy;
     } else if (d > 0.0) {
         r = blc_gamma_reciprocal_moments(a, v / d, k);
     } else {
@@ -1810,8 +1810,9 @@ vec3 blc_power_of_max_linear(float m, float v, float c, float q) {
     float above = blc_normal_cdf(-alpha);  // not 1 - below, which loses the tail
     float point = pow(c, q);
     // E[u^q | u > c], E[u^2q | u > c] and E[u^(q+1) | u > c] from Cov(u^q, u | u > c)
-    vec3 f = blc_power_cov(m, s, q, c, 3.4e38);
-    float fu = f.z + blc_truncated_mean(m, s, c, 3.4e38) * f.x;
+    float centre = blc_truncated_mean(m, s, c, 3.4e38);
+    vec3 f = blc_power_cov(m, s, q, c, 3.4e38, centre);
+    float fu = f.z + centre * f.x;
     // Saturated at the largest float, as blc_bounded_power_moments is.
     float mean = min(below * point + above * f.x, 3.4e38);
     float second = min(below * point * point + above * f.y, 3.4e38);
