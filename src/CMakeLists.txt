@@ -83,7 +83,7 @@ blc_layer(blc_rules FOLDERS rules analysis ir numeric
   BELOW blc_analysis blc_numeric)
 
 blc_layer(blc_codegen FOLDERS codegen rules analysis frontend ir numeric
-  SOURCES codegen/bandlimit.cpp codegen/inline_calls.cpp codegen/kernel_layout.cpp
+  SOURCES codegen/bandlimit.cpp codegen/dead_code.cpp codegen/inline_calls.cpp codegen/kernel_layout.cpp
           codegen/sink_selects.cpp codegen/export_function.cpp
     codegen/glsl_function.cpp codegen/spirv_cross_glsl.cpp
   BELOW blc_rules blc_frontend

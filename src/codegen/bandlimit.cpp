@@ -10,6 +10,7 @@
 #include "analysis/periodic_angles.hpp"
 #include "analysis/ranges.hpp"
 #include "analysis/shared_residuals.hpp"
+#include "codegen/dead_code.hpp"
 #include "codegen/inline_calls.hpp"
 #include "codegen/kernel_layout.hpp"
 #include "codegen/sink_selects.hpp"
@@ -739,6 +740,16 @@ private:
     std::vector<RuleChoice>* choices_;
 };
 
+// The values nothing reads removed (dead_code.hpp), before their calls are inlined.
+class RemoveDeadCodeStep : public frontend::Step {
+public:
+    std::string name() const override { return "remove-dead-code"; }
+    Status run(ir::Module& module, frontend::NormalizeContext&) override {
+        codegen::removeDeadCode(module, frontend::entryFunction(module)->id());
+        return Status::Ok;
+    }
+};
+
 // The runtime's calls replaced by their bodies (inline_calls.hpp).
 class InlineRuntimeStep : public frontend::Step {
 public:
@@ -760,6 +771,7 @@ Status bandlimit(ir::Module& module, const CompileOptions& options, const EntryS
                  const DiagnosticConsumer& sink, std::vector<RuleChoice>* choices) {
     std::vector<std::unique_ptr<frontend::Step>> steps;
     steps.push_back(std::make_unique<BandlimitStep>(entry, choices));
+    steps.push_back(std::make_unique<RemoveDeadCodeStep>());
     steps.push_back(std::make_unique<InlineRuntimeStep>());
     frontend::NormalizeContext context{options, sink, {}};
     return frontend::runSteps(steps, module, context);

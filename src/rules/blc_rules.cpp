@@ -964,7 +964,12 @@ std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, con
         lo = fromZero ? end : zero;
         hi = fromZero ? one : end;
     }
-    e.keep(inst);
+    // At zero variance the step of f at y's mean, not of f's moments: f's rule is then dead
+    // where nothing else reads it, and the driver drops it.
+    ir::Instruction atMean = inst;
+    atMean.operands.at(functionIsX ? 3 : 2).value =
+        e.ext(static_cast<GLSLstd450>(which), type, {y.mean});
+    e.keep(atMean);
     const char* function = "blc_periodic_step_moments";
     const std::vector<Id> args = {t.mean, e.materialize(t.var, type), lo, hi};
     Moments rule = momentsWithSlope(e, function, type, args, t);

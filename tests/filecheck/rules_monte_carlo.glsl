@@ -8,4 +8,4 @@ float shade(float x) { return sin(x); }
 // CHECK-NOT: OpFunctionCall
 // CHECK-COUNT-4: OpExtInst %float %{{[0-9]+}} Sin
 // CHECK-NOT: Sin
-// CHECK-LABEL: ; ---- after inline-runtime ----
+// CHECK-LABEL: ; ---- after remove-dead-code ----
