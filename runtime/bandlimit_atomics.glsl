@@ -9,18 +9,36 @@ const float BLC_SQRT_HALF = 0.707106781186548;
 const float BLC_INV_SQRT_2PI = 0.398942280401433;
 const float BLC_SQRT_2_OVER_PI = 0.797884560802865;
 
-// erfc(x) for x >= 0 (Abramowitz & Stegun 7.1.26: absolute error below 1.5e-7).
-float blc_erfc_nonnegative(float x) {
+// erfc(x) e^(x^2) for x >= 0: Abramowitz & Stegun 7.1.26's polynomial, whose erfc is within
+// 1.5e-7 absolutely.
+float blc_erfc_factor(float x) {
     float t = 1.0 / (1.0 + 0.3275911 * x);
-    float poly = t * (0.254829592 +
-                      t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
-    return poly * exp(-x * x);
+    return t * (0.254829592 +
+                t * (-0.284496736 + t * (1.421413741 + t * (-1.453152027 + t * 1.061405429))));
 }
+
+// erfc(x) for x >= 0.
+float blc_erfc_nonnegative(float x) { return blc_erfc_factor(x) * exp(-x * x); }
 
 // The standard normal distribution function, computed from the near tail for precision there.
 float blc_normal_cdf(float z) {
     float tail = 0.5 * blc_erfc_nonnegative(abs(z) * BLC_SQRT_HALF);
     return z < 0.0 ? tail : 1.0 - tail;
+}
+
+// vec2(the mass beyond |z|, the density at z) of the standard normal, one exp for both: the
+// ends of the periods that the periodic rules below sum over.
+vec2 blc_normal_tail_density(float z) {
+    float x = abs(z) * BLC_SQRT_HALF;
+    float e = exp(-x * x);
+    return vec2(0.5 * blc_erfc_factor(x) * e, BLC_INV_SQRT_2PI * e);
+}
+
+// Phi(beta) - Phi(alpha) from the masses beyond |alpha| and |beta|, from the near tails.
+float blc_mass_between(float alpha, float beta, float tailAlpha, float tailBeta) {
+    if (alpha > 0.0) return tailAlpha - tailBeta;
+    if (beta < 0.0) return tailBeta - tailAlpha;
+    return 1.0 - tailAlpha - tailBeta;
 }
 
 float blc_normal_pdf(float z) { return BLC_INV_SQRT_2PI * exp(-0.5 * z * z); }
@@ -269,43 +287,41 @@ vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
     return blc_from_second_moment(mean, second, v);
 }
 
+// The periodic rules below integrate over the periods near m where s < 1/8 of a period: those
+// within 6 s of m, at most 3 (the mass beyond is below 2e-9), each end's tail and density from
+// one exp, shared by the periods it separates. Wider, by Fourier series whose harmonic n is
+// damped by q^(n^2), q = exp(-2 pi^2 v) <= 0.74: below 3e-9 beyond n = 7.
+
 // E[fract X], E[fract(X)^2] and the comb sum_k G(k) of the density at the integers, exactly up
-// to float rounding and truncation. For small s, over the unit intervals [k, k + 1) within 8 s
-// of m, by the partial moments M0, M1, M2 of each; else by the Fourier series
+// to float rounding and truncation. For small s, over the unit intervals [k, k + 1) near m by
+// the partial moments M0, M1, M2 of each; else by the Fourier series
 // fract x = 1/2 - sum sin(2 pi k x) / (pi k), fract^2 x = 1/3 + sum cos(2 pi k x) / (pi k)^2 -
 // sin(2 pi k x) / (pi k), each harmonic damped by exp(-2 pi^2 k^2 v).
 vec3 blc_fract_terms(float m, float v) {
     float f = fract(m);  // fract(X) = fract(X - floor(m)): keeps the sums near 0
     float s = sqrt(v);
-    if (s < 0.3) {
+    if (s < 0.125) {
         float mean = 0.0;
         float second = 0.0;
         float comb = 0.0;
-        float first = floor(f - 8.0 * s);
-        float last = floor(f + 8.0 * s);
-        // The lower end of the current interval: z, its density, and its tail masses.
-        float z = (first - f) / s;
-        float density = blc_normal_pdf(z);
-        float below = blc_normal_cdf(z);
-        float above = blc_normal_cdf(-z);
-        for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 intervals
+        float first = floor(f - 6.0 * s);
+        float last = floor(f + 6.0 * s);
+        float z = (first - f) / s;  // the current interval's lower end
+        vec2 end = blc_normal_tail_density(z);
+        for (int i = 0; i < 3; ++i) {
             float k = first + float(i);
             if (k > last) continue;
             float zNext = (k + 1.0 - f) / s;
-            float densityNext = blc_normal_pdf(zNext);
-            float belowNext = blc_normal_cdf(zNext);
-            float aboveNext = blc_normal_cdf(-zNext);
-            float m0 = z > 0.0 ? above - aboveNext : belowNext - below;  // from the near tail
-            float m1 = s * (density - densityNext);
-            float m2 = v * (m0 + z * density - zNext * densityNext);
+            vec2 next = blc_normal_tail_density(zNext);
+            float m0 = blc_mass_between(z, zNext, end.x, next.x);
+            float m1 = s * (end.y - next.y);
+            float m2 = v * (m0 + z * end.y - zNext * next.y);
             float d = f - k;  // fract x - (x - m) = m - k on [k, k + 1)
             mean += d * m0 + m1;
             second += m2 + 2.0 * d * m1 + d * d * m0;
-            comb += density / s;
+            comb += end.y / s;
             z = zNext;
-            density = densityNext;
-            below = belowNext;
-            above = aboveNext;
+            end = next;
         }
         return vec3(mean, second, comb);
     }
@@ -322,7 +338,7 @@ vec3 blc_fract_terms(float m, float v) {
     float mean = 0.5;
     float second = 1.0 / 3.0;
     float comb = 1.0;
-    for (int k = 1; k <= 5; ++k) {  // q^(k^2) < 1e-12 beyond k = 4 when s >= 0.3
+    for (int k = 1; k <= 7; ++k) {
         float pk = BLC_PI * float(k);
         mean -= sinK * damping / pk;
         second += (cosK / (pk * pk) - sinK / pk) * damping;
@@ -1436,43 +1452,50 @@ float blc_max_cov_slope(float ma, float va, float mb, float vb, float c) {
 // ---- step of a periodic function: a square wave of a Gaussian (docs/correlation.md) ---------
 // vec2(P(fract(X) in [lo, hi)), its derivative in m) for X ~ N(m, v), 0 <= lo <= hi <= 1:
 // exactly the probability that a threshold of fract, sin or cos of X is passed, where composing
-// their rules would take fract(X) or sin(X) for a Gaussian. For small s over the periods within
-// 8 s of m, by normal masses, the derivative the densities at the ends; else by the Fourier
-// series 1[lo, hi)(t) = w + sum 2 sin(pi n w) cos(2 pi n (t - c)) / (pi n), w = hi - lo,
-// c = (lo + hi) / 2, each harmonic damped by exp(-2 pi^2 n^2 v).
+// their rules would take fract(X) or sin(X) for a Gaussian. For small s by the normal masses of
+// the periods near m, the derivative the densities at the ends; else by the Fourier series
+// 1[lo, hi)(t) = w + sum 2 sin(pi n w) cos(2 pi n (t - c)) / (pi n), w = hi - lo,
+// c = (lo + hi) / 2, each harmonic damped by exp(-2 pi^2 n^2 v), sin and cos of n times an angle
+// by the angle sum.
 vec2 blc_periodic_interval(float m, float v, float lo, float hi) {
     float f = fract(m);  // the probability depends on m modulo 1 only
     if (v == 0.0) return vec2(f >= lo && f < hi ? 1.0 : 0.0, 0.0);
     float s = sqrt(v);
-    if (s < 0.3) {
+    if (s < 0.125) {
         float p = 0.0;
         float slope = 0.0;
-        float first = floor(f - 8.0 * s);
-        float last = floor(f + 8.0 * s);
-        for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 periods
+        float first = floor(f - 6.0 * s);
+        float last = floor(f + 6.0 * s);
+        for (int i = 0; i < 3; ++i) {
             float k = first + float(i);
             if (k > last) continue;
-            float a = (k + lo - f) / s;
-            float b = (k + hi - f) / s;
-            p += blc_normal_mass(a, b);
-            slope += (blc_normal_pdf(a) - blc_normal_pdf(b)) / s;
+            float alpha = (k + lo - f) / s;
+            float beta = (k + hi - f) / s;
+            vec2 a = blc_normal_tail_density(alpha);
+            vec2 b = blc_normal_tail_density(beta);
+            p += blc_mass_between(alpha, beta, a.x, b.x);
+            slope += (a.y - b.y) / s;
         }
         return vec2(clamp(p, 0.0, 1.0), slope);
     }
-    float w = hi - lo;
     float q = exp(-2.0 * BLC_PI * BLC_PI * v);
-    float p = w;
+    float p = hi - lo;
     float slope = 0.0;
     float damping = q;
     float step = q * q * q;  // q^(2n+1) for n = 1
-    for (int n = 1; n <= 5; ++n) {  // q^(n^2) < 1e-12 beyond n = 4 when s >= 0.3
-        float pn = BLC_PI * float(n);
-        float phase = 2.0 * pn * (f - 0.5 * (lo + hi));
-        float amplitude = 2.0 * sin(pn * w) * damping;
-        p += amplitude * cos(phase) / pn;
-        slope -= 2.0 * amplitude * sin(phase);
+    float theta = 2.0 * BLC_PI * (f - 0.5 * (lo + hi));
+    vec2 phase1 = vec2(cos(theta), sin(theta));
+    vec2 width1 = vec2(cos(BLC_PI * (hi - lo)), sin(BLC_PI * (hi - lo)));
+    vec2 phase = phase1;  // cos and sin of n theta
+    vec2 width = width1;  // of pi n w
+    for (int n = 1; n <= 7; ++n) {
+        float amplitude = 2.0 * width.y * damping;
+        p += amplitude * phase.x / (BLC_PI * float(n));
+        slope -= 2.0 * amplitude * phase.y;
         damping *= step;
         step *= q * q;
+        phase = vec2(phase.x * phase1.x - phase.y * phase1.y, phase.x * phase1.y + phase.y * phase1.x);
+        width = vec2(width.x * width1.x - width.y * width1.y, width.x * width1.y + width.y * width1.x);
     }
     return vec2(clamp(p, 0.0, 1.0), slope);
 }
@@ -1483,22 +1506,19 @@ vec2 blc_periodic_step_moments(float m, float v, float lo, float hi) {
 
 // ---- the square of an affine function of fract: x = a fract(X) + b --------------------------
 // x^2 is a periodic piecewise quadratic of X; its moments are integrated over X's Gaussian in
-// three regimes: X within one period (fract is X - k there: x is Gaussian); s < 0.3, over the
-// periods within 8 s; wider, by the Fourier series of x^2 and x^4 (docs/correlation.md).
+// three regimes: X within one period (fract is X - k there: x is Gaussian); s < 1/8, over the
+// periods near m; wider, by the Fourier series of x^2 and x^4 (docs/correlation.md).
 
-// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2), s < 0.3: vec3(E[x 1],
+// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2), s < 1/8: vec3(E[x 1],
 // E[x^2 1], E[x^4 1]) with x = a tau + b = c + d z (c = a mu + b, d = a s), from the truncated
 // moments I_n of z over [alpha, beta], I_n = (n - 1) I_{n-2} + alpha^(n-1) phi(alpha) -
-// beta^(n-1) phi(beta). The interval is at least 1 / s > 3 standard deviations wide where it
-// is whole, so the recursion keeps its digits; |c| stays within |a| (1 + 8 s) + |b|.
-vec3 blc_affine_fract_piece(float mu, float s, float a, float b) {
-    float alpha = clamp(-mu / s, -40.0, 40.0);
-    float beta = clamp((1.0 - mu) / s, -40.0, 40.0);
-    float c = a * mu + b;
-    float d = a * s;
-    float pa = blc_normal_pdf(alpha);
-    float pb = blc_normal_pdf(beta);
-    float i0 = blc_normal_mass(alpha, beta);
+// beta^(n-1) phi(beta); `lower` and `upper` are blc_normal_tail_density at the ends. The
+// interval is at least 1 / s > 8 standard deviations wide where it is whole, so the recursion
+// keeps its digits; |c| stays within |a| (1 + 6 s) + |b|.
+vec3 blc_affine_fract_piece(float c, float d, float alpha, float beta, vec2 lower, vec2 upper) {
+    float pa = lower.y;
+    float pb = upper.y;
+    float i0 = blc_mass_between(alpha, beta, lower.x, upper.x);
     float i1 = pa - pb;
     float i2 = i0 + alpha * pa - beta * pb;
     float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
@@ -1510,9 +1530,9 @@ vec3 blc_affine_fract_piece(float mu, float s, float a, float b) {
                     d2 * d2 * i4);
 }
 
-// The Fourier series for s >= 0.3: tau^j has the coefficients c_k(j) = (i / w)(1 - j c_k(j-1))
+// The Fourier series for s >= 1/8: tau^j has the coefficients c_k(j) = (i / w)(1 - j c_k(j-1))
 // on [0, 1), w = 2 pi k, c_k(0) = 0, c_0(j) = 1 / (j + 1); x^2 and x^4 by the binomial sums of
-// a^j b^(n-j) tau^j; each harmonic damped by q^(k^2), q = exp(-2 pi^2 v), negligible beyond k = 5.
+// a^j b^(n-j) tau^j; each harmonic damped by q^(k^2), q = exp(-2 pi^2 v).
 // vec3(E[x^2], E[x^4], d E[x^2] / dm).
 vec3 blc_affine_fract_fourier(float f, float v, float a, float b) {
     float a2 = a * a;
@@ -1523,7 +1543,9 @@ vec3 blc_affine_fract_fourier(float f, float v, float a, float b) {
     float q = exp(-2.0 * BLC_PI * BLC_PI * v);
     float damping = q;
     float step = q * q * q;  // q^(2k+1) for k = 1
-    for (int k = 1; k <= 5; ++k) {
+    vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
+    vec2 phase = phase1;  // cos and sin of w f, by the angle sum
+    for (int k = 1; k <= 7; ++k) {
         float w = 2.0 * BLC_PI * float(k);
         // c_k(1) to c_k(4), and x^2's and x^4's sums of a^j b^(n-j) binom(n, j) c_k(j)
         vec2 t1 = vec2(0.0, 1.0) / w;
@@ -1535,12 +1557,12 @@ vec3 blc_affine_fract_fourier(float f, float v, float a, float b) {
         vec2 t4 = vec2(-r.y, r.x) / w;
         vec2 c2 = 2.0 * a * b * t1 + a2 * t2;
         vec2 c4 = 4.0 * a * b * b2 * t1 + 6.0 * a2 * b2 * t2 + 4.0 * a2 * a * b * t3 + a2 * a2 * t4;
-        vec2 phase = vec2(cos(w * f), sin(w * f));
         second += 2.0 * damping * (c2.x * phase.x - c2.y * phase.y);
         fourth += 2.0 * damping * (c4.x * phase.x - c4.y * phase.y);
         slope -= 2.0 * damping * w * (c2.x * phase.y + c2.y * phase.x);
         damping *= step;
         step *= q * q;
+        phase = vec2(phase.x * phase1.x - phase.y * phase1.y, phase.x * phase1.y + phase.y * phase1.x);
     }
     return vec3(second, fourth, slope);
 }
@@ -1554,18 +1576,24 @@ vec3 blc_affine_fract_terms(float m, float v, float a, float b) {
         return vec3(mx * mx + vx, mx * mx * mx * mx + 6.0 * mx * mx * vx + 3.0 * vx * vx, 2.0 * a * mx);
     }
     float s = sqrt(v);
-    if (s >= 0.3) return blc_affine_fract_fourier(f, v, a, b);
+    if (s >= 0.125) return blc_affine_fract_fourier(f, v, a, b);
     // d E[x^2] / dm = E[2 a x] plus the jumps of x^2 at the integers, b^2 - (a + b)^2, each
     // weighted by the density there.
-    float first = floor(f - 8.0 * s);
-    float last = floor(f + 8.0 * s);
+    float first = floor(f - 6.0 * s);
+    float last = floor(f + 6.0 * s);
     vec3 sums = vec3(0.0);
     float comb = 0.0;
-    for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 periods
+    float z = clamp((first - f) / s, -40.0, 40.0);  // the current period's lower end
+    vec2 end = blc_normal_tail_density(z);
+    for (int i = 0; i < 3; ++i) {
         float k = first + float(i);
         if (k > last) continue;
-        sums += blc_affine_fract_piece(f - k, s, a, b);
-        comb += blc_normal_pdf((k - f) / s) / s;
+        float zNext = clamp((k + 1.0 - f) / s, -40.0, 40.0);
+        vec2 next = blc_normal_tail_density(zNext);
+        sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, zNext, end, next);
+        comb += end.y / s;
+        z = zNext;
+        end = next;
     }
     return vec3(sums.y, sums.z, 2.0 * a * sums.x + (b * b - (a + b) * (a + b)) * comb);
 }
@@ -1581,12 +1609,11 @@ vec2 blc_square_of_fract_moments(float m, float v, float a, float b) {
     return vec2(t.x, max(t.y - t.x * t.x, 0.0));
 }
 
-// E[x 1{tau in [lo, hi)}] and P(tau in [lo, hi)) for tau ~ N(mu, s^2), x = a tau + b.
-vec2 blc_affine_partial(float mu, float s, float a, float b, float lo, float hi) {
-    float alpha = clamp((lo - mu) / s, -40.0, 40.0);
-    float beta = clamp((hi - mu) / s, -40.0, 40.0);
-    float mass = blc_normal_mass(alpha, beta);
-    return vec2((a * mu + b) * mass + a * s * (blc_normal_pdf(alpha) - blc_normal_pdf(beta)), mass);
+// E[x 1{z in [alpha, beta)}] and P(z in [alpha, beta)) for z ~ N(0, 1), x = c + d z; `lower`
+// and `upper` are blc_normal_tail_density at the ends.
+vec2 blc_affine_partial(float c, float d, float alpha, float beta, vec2 lower, vec2 upper) {
+    float mass = blc_mass_between(alpha, beta, lower.x, upper.x);
+    return vec2(c * mass + d * (lower.y - upper.y), mass);
 }
 
 // The integral of (p tau + r) e^(-i w tau) over [lo, hi), as vec2(re, im): the antiderivative
@@ -1605,9 +1632,9 @@ vec2 blc_linear_harmonic(float p, float r, float w, float lo, float hi) {
 // |x| for x = a fract(X) + b, X ~ N(m, v): |x| is a periodic piecewise-linear function of X (a
 // triangle wave for abs(2 fract(X) - 1), a sawtooth where x keeps its sign), integrated against X's
 // Gaussian as blc_affine_fract_terms integrates x^2: within one period x is Gaussian (the folded
-// normal); for s < 0.3 over the pieces [0, c) and [c, 1) of each period within 8 s, c = -b / a
+// normal); for s < 1/8 over the pieces [0, c) and [c, 1) of each period near m, c = -b / a
 // where x changes sign; wider, by the Fourier series of |x| on [0, 1), each harmonic k damped by
-// q^(k^2), q = exp(-2 pi^2 v) <= 0.17, negligible beyond k = 4. E[x^2] is
+// q^(k^2), q = exp(-2 pi^2 v). E[x^2] is
 // blc_affine_fract_terms'. The slope adds to a E[sign x] the jumps of |x| at the integers,
 // |b| - |a + b|, weighted by the density there. vec3(E|x|, Var|x|, slope).
 vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
@@ -1622,34 +1649,45 @@ vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
     float s = sqrt(v);
     float mean = 0.0;
     float slope = 0.0;
-    if (s >= 0.3) {
+    if (s >= 0.125) {
         mean = low * (0.5 * a * cut * cut + b * cut) + high * (0.5 * a * (1.0 - cut * cut) + b * (1.0 - cut));
         float q = exp(-2.0 * BLC_PI * BLC_PI * v);
         float damping = q;
         float step = q * q * q;  // q^(2k+1) for k = 1
-        for (int k = 1; k <= 4; ++k) {
+        vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
+        vec2 phase = phase1;  // cos and sin of w f, by the angle sum
+        for (int k = 1; k <= 7; ++k) {
             float w = 2.0 * BLC_PI * float(k);
             vec2 c = blc_linear_harmonic(low * a, low * b, w, 0.0, cut) +
                      blc_linear_harmonic(high * a, high * b, w, cut, 1.0);
-            vec2 phase = vec2(cos(w * f), sin(w * f));
             mean += 2.0 * damping * (c.x * phase.x - c.y * phase.y);
             slope -= 2.0 * damping * w * (c.x * phase.y + c.y * phase.x);
             damping *= step;
             step *= q * q;
+            phase = vec2(phase.x * phase1.x - phase.y * phase1.y, phase.x * phase1.y + phase.y * phase1.x);
         }
     } else {
-        float first = floor(f - 8.0 * s);
-        float last = floor(f + 8.0 * s);
+        float first = floor(f - 6.0 * s);
+        float last = floor(f + 6.0 * s);
         float signs = 0.0;
         float comb = 0.0;
-        for (int i = 0; i < 7; ++i) {  // 16 s < 4.8: at most 7 periods
+        float z = clamp((first - f) / s, -40.0, 40.0);  // the current period's lower end
+        vec2 end = blc_normal_tail_density(z);
+        for (int i = 0; i < 3; ++i) {
             float k = first + float(i);
             if (k > last) continue;
-            vec2 below = blc_affine_partial(f - k, s, a, b, 0.0, cut);
-            vec2 above = blc_affine_partial(f - k, s, a, b, cut, 1.0);
+            float zCut = clamp((k + cut - f) / s, -40.0, 40.0);
+            float zNext = clamp((k + 1.0 - f) / s, -40.0, 40.0);
+            vec2 atCut = blc_normal_tail_density(zCut);
+            vec2 next = blc_normal_tail_density(zNext);
+            float c = a * (f - k) + b;
+            vec2 below = blc_affine_partial(c, a * s, z, zCut, end, atCut);
+            vec2 above = blc_affine_partial(c, a * s, zCut, zNext, atCut, next);
             mean += low * below.x + high * above.x;
             signs += low * below.y + high * above.y;
-            comb += blc_normal_pdf((k - f) / s) / s;
+            comb += end.y / s;
+            z = zNext;
+            end = next;
         }
         slope = a * signs + (abs(b) - abs(a + b)) * comb;
     }

@@ -242,11 +242,12 @@ struct FractCase {
 double fractOf(double x) { return x - std::floor(x); }
 
 // Means on both sides of the integers and near one, variances from well within one period to
-// many.
+// many, and on both sides of 1/8 of a period, where the runtime turns from the periods' sums to
+// Fourier series.
 std::vector<std::pair<double, double>> fractPoints() {
     std::vector<std::pair<double, double>> points;
     for (const double m : {-2.7, -0.5, 0.0, 0.3, 0.98, 3.7})
-        for (const double v : {1e-6, 1e-3, 0.05, 0.3, 1.0, 4.0, 1e2})
+        for (const double v : {1e-6, 1e-3, 0.0144, 0.0169, 0.05, 0.3, 1.0, 4.0, 1e2})
             points.emplace_back(static_cast<float>(m), static_cast<float>(v));
     return points;
 }
@@ -291,7 +292,7 @@ TEST_CASE("a step of a periodic function is exactly the probability of its inter
     };
     std::vector<std::pair<double, double>> points;
     for (const double m : {-2.7, -0.5, 0.0, 0.3, 1.0, 3.7})
-        for (const double v : {1e-6, 1e-2, 0.05, 0.3, 1.0, 1e2})
+        for (const double v : {1e-6, 1e-2, 0.0144, 0.0169, 0.05, 0.3, 1.0, 1e2})
             points.emplace_back(static_cast<float>(m), static_cast<float>(v));
     for (const Case& c : cases) checkExactly(c.glsl, c.f, c.breaks, points);
 }
