@@ -226,21 +226,35 @@ Moments squareOfFractMoments(Emitter& e, const Values& values, const AffineOfFra
     return ofFract(e, values, affine, correlated, "blc_square_of_fract_moments");
 }
 
-// x * x + addend for x = a fract(t) + b, by squareOfFractMoments; `original` at zero variance.
-// blc only: li20 composes as published.
-std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id original,
-                                     Id addend, const RuleContext& context) {
+// `inst` (its operands the means) with x computed again from t's mean (recomputedFrom): its
+// value at zero variance, which reads neither x's moments nor fract's.
+Id atMeanOfFract(Emitter& e, const ir::Instruction& inst, Id x, const Values& values,
+                 const std::map<Id, Id>& seeds) {
+    ir::Instruction copy = inst;
+    const Id mean = values.moments(x).mean;
+    const Id again = recomputedFrom(e, values, x, seeds);
+    for (ir::Word& w : copy.operands)
+        if (w.isId && w.value == mean) w.value = again;
+    const Id result = e.op(copy.opcode, copy.type, copy.operands);
+    e.decorations().copy(inst.result, result);
+    return result;
+}
+
+// x * x (+ c for fma) for x = a fract(t) + b, by squareOfFractMoments. blc only: li20 composes
+// as published.
+std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id addend,
+                                     const RuleContext& context) {
     if (!isBlcSet(inst, context)) return std::nullopt;
     const ir::Instruction* source = context.values->definition(inst.result);
     if (source == nullptr) return std::nullopt;
-    const std::optional<AffineOfFract> affine = integrableFract(
-        e, *context.values,
-        inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0));
+    const Id x = inst.opcode == Op::OpExtInst ? argument(*source, 0) : source->operandWord(0);
+    const std::optional<AffineOfFract> affine = integrableFract(e, *context.values, x);
     if (!affine) return std::nullopt;
     Moments rule = squareOfFractMoments(e, *context.values, *affine, context.correlated);
     rule.mean = e.add(rule.mean, addend);
-    return exactAtZero(e, original, rule,
-                       {componentOf(e, context.values->moments(affine->t), affine->component).var});
+    const Moments t = context.values->moments(affine->t);
+    return exactAtZero(e, atMeanOfFract(e, inst, x, *context.values, {{affine->t, t.mean}}), rule,
+                       {componentOf(e, t, affine->component).var});
 }
 
 // X^2 (+ c, already in `original`): E = original + v, Var = 4 m^2 v + 2 v^2, g = 2 m g. At
@@ -257,7 +271,7 @@ Result multiply(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     e.keep(inst);
     const bool same = inst.operandWord(0) == inst.operandWord(1);
     if (same) {
-        if (Result square = squareOfFract(e, inst, inst.result, 0, context)) return square;
+        if (Result square = squareOfFract(e, inst, 0, context)) return square;
         return square(e, inst.result, ops[0]);
     }
     const Moments rule = product(e, inst.result, ops[0], ops[1]);
@@ -762,7 +776,7 @@ Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     e.keep(inst);
     const bool same = argument(inst, 0) == argument(inst, 1);
     std::optional<Moments> ofFract;
-    if (same) ofFract = squareOfFract(e, inst, inst.result, ops[2].mean, context);  // a a + c
+    if (same) ofFract = squareOfFract(e, inst, ops[2].mean, context);  // a a + c
     const Moments ab = ofFract ? *ofFract
                        : same  ? square(e, inst.result, ops[0])
                                : product(e, inst.result, ops[0], ops[1]);
@@ -964,11 +978,11 @@ std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, con
         lo = fromZero ? end : zero;
         hi = fromZero ? one : end;
     }
-    // At zero variance the step of f at y's mean, not of f's moments: f's rule is then dead
-    // where nothing else reads it, and the driver drops it.
+    // At zero variance the step of f at y's mean, not of f's moments, which then go where
+    // nothing else reads them.
     ir::Instruction atMean = inst;
-    atMean.operands.at(functionIsX ? 3 : 2).value =
-        e.ext(static_cast<GLSLstd450>(which), type, {y.mean});
+    atMean.operands.at(functionIsX ? 3 : 2).value = recomputedFrom(
+        e, *context.values, argument(*original, functionIsX ? 1 : 0), {{argument(*f, 0), y.mean}});
     e.keep(atMean);
     const char* function = "blc_periodic_step_moments";
     const std::vector<Id> args = {t.mean, e.materialize(t.var, type), lo, hi};
@@ -1312,7 +1326,10 @@ Result absolute(Emitter& e, const ir::Instruction& inst, const Operands& ops,
                       .has_value() ||
                   any;
     if (!any) return unary<kAbs>(e, inst, ops, context);
-    e.keep(inst);
+    std::map<Id, Id> seeds;
+    for (const std::optional<AffineOfFract>& a : affine)
+        if (a) seeds[a->t] = context.values->moments(a->t).mean;
+    const Id atMean = atMeanOfFract(e, inst, argument(*source, 0), *context.values, seeds);
     const Id f = e.floatType();
     std::vector<Moments> parts;
     std::size_t k = 0;
@@ -1337,7 +1354,7 @@ Result absolute(Emitter& e, const ir::Instruction& inst, const Operands& ops,
         rule.linear.push_back(
             present ? joined([&](const Moments& m) { return coefficient(m.linear, j); }) : 0);
     }
-    return exactAtZero(e, inst.result, rule, {ops[0].var});
+    return exactAtZero(e, atMean, rule, {ops[0].var});
 }
 
 Result squareRoot(Emitter& e, const ir::Instruction& inst, const Operands& ops,

@@ -28,8 +28,8 @@ using Operands = std::vector<Moments>;
 // it is, and every other varying value is its instruction again on the operands' new values.
 class Cone {
 public:
-    Cone(Emitter& e, const Values& values, ir::DecorationCopier& decorations, std::vector<Id> xi)
-        : e_(e), values_(values), decorations_(decorations), xi_(std::move(xi)) {}
+    Cone(Emitter& e, const Values& values, std::vector<Id> xi)
+        : e_(e), values_(values), xi_(std::move(xi)) {}
 
     // The value of `root`, itself evaluated again whatever its moments (they are being computed);
     // `asRoot` defines it with root's own id (a decoration may name it).
@@ -59,7 +59,7 @@ public:
                     e_.keep(copy);
                 } else {
                     copy.result = e_.op(copy.opcode, copy.type, copy.operands);
-                    decorations_.copy(value, copy.result);  // NoContraction under --exact
+                    e_.decorations().copy(value, copy.result);  // NoContraction under --exact
                 }
                 done_[value] = copy.result;
             }
@@ -86,7 +86,6 @@ private:
 
     Emitter& e_;
     const Values& values_;
-    ir::DecorationCopier& decorations_;
     std::vector<Id> xi_;
     std::map<Id, Id> done_;
 };
@@ -163,13 +162,12 @@ Result directionalQuadrature(Emitter& e, const ir::Instruction& inst, const Oper
 
     const std::vector<Id> direction = principalDirection(e, ops, k);
     const std::vector<numeric::QuadratureNode> nodes = numeric::gaussHermite(c.samples);
-    ir::DecorationCopier decorations(e.module());
     std::vector<Id> values;
     for (const numeric::QuadratureNode& node : nodes) {
         std::vector<Id> xi;
         for (const Id d : direction)
             xi.push_back(e.mul(e.constant(e.floatType(), static_cast<float>(node.point)), d));
-        Cone cone(e, *c.values, decorations, xi);
+        Cone cone(e, *c.values, xi);
         values.push_back(asNumber(cone.at(inst.result, values.size() == nodes.size() / 2)));
     }
     // Sums about the value at the middle node, so that a small spread about a large value does

@@ -9,7 +9,7 @@ using ir::Id;
 using spv::Op;
 
 Emitter::Emitter(ir::Module& module, RuntimeLinker& runtime)
-    : module_(module), builder_(module), runtime_(runtime) {
+    : module_(module), builder_(module), decorations_(module), runtime_(runtime) {
     for (const ir::Instruction& g : module.section(ir::Section::Global))
         if (g.result != 0 && g.type != 0) types_[g.result] = g.type;
     for (const ir::Instruction& import : module.section(ir::Section::ExtInstImport))

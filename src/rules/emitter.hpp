@@ -33,6 +33,8 @@ public:
 
     ir::Builder& builder() { return builder_; }
     ir::Module& module() { return module_; }
+    // Gives an original instruction's decorations (NoContraction under --exact) to a copy.
+    ir::DecorationCopier& decorations() { return decorations_; }
     std::vector<ir::Instruction>& body() { return body_; }
     std::vector<ir::Instruction>& variables() { return variables_; }
     // The body's instructions as they will be once the runtime's calls are inlined.
@@ -98,6 +100,7 @@ private:
 
     ir::Module& module_;
     ir::Builder builder_;
+    ir::DecorationCopier decorations_;
     RuntimeLinker& runtime_;
     std::map<ir::Id, ir::Id> types_;
     std::vector<ir::Instruction> body_;

@@ -66,6 +66,43 @@ Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vec
 
 namespace {
 
+// recomputedFrom's walk: the value's new id and whether it depends on a seed, by value.
+std::pair<Id, bool> recomputed(Emitter& e, const Values& values, Id value,
+                               const std::map<Id, Id>& seeds, unsigned depth,
+                               std::map<Id, std::pair<Id, bool>>& done) {
+    if (const auto s = seeds.find(value); s != seeds.end()) return {s->second, true};
+    if (const auto d = done.find(value); d != done.end()) return d->second;
+    const Moments m = values.moments(value);
+    const ir::Instruction* def = values.definition(value);
+    std::pair<Id, bool> result{m.mean, false};
+    if (m.varying() && def != nullptr && depth < 16) {
+        ir::Instruction copy = *def;
+        bool seeded = false;
+        for (std::size_t i = def->opcode == Op::OpExtInst ? 2 : 0; i < copy.operands.size(); ++i) {
+            if (!copy.operands[i].isId) continue;
+            const auto [id, fromSeed] =
+                recomputed(e, values, copy.operands[i].value, seeds, depth + 1, done);
+            copy.operands[i].value = id;
+            seeded = seeded || fromSeed;
+        }
+        if (seeded) {
+            result = {e.op(copy.opcode, copy.type, copy.operands), true};
+            e.decorations().copy(value, result.first);
+        }
+    }
+    done[value] = result;
+    return result;
+}
+
+}  // namespace
+
+Id recomputedFrom(Emitter& e, const Values& values, Id value, const std::map<Id, Id>& seeds) {
+    std::map<Id, std::pair<Id, bool>> done;
+    return recomputed(e, values, value, seeds, 0, done).first;
+}
+
+namespace {
+
 // `range`'s ends as floats no tighter than they are, per component of `type`.
 Id rangeEnd(Emitter& e, Id type, const analysis::Range& range, bool upper) {
     std::vector<float> ends;

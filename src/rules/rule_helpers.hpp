@@ -9,6 +9,7 @@
 #include "rules/rule_table.hpp"
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -40,6 +41,14 @@ bool isBlcSet(const ir::Instruction& inst, const RuleContext& context);
 
 // Where all of `vars` are zero, the original result and no variance; elsewhere the rule's.
 Moments exactAtZero(Emitter& e, Id original, const Moments& rule, const std::vector<Id>& vars);
+
+// `value` of the original entry computed again from `seeds` (values it is computed from, each
+// mapped to the id to read for it): the instructions between copied onto their operands' new
+// values, every other operand at its mean, at most 16 instructions deep. A rule that integrates
+// a composite from its argument (the step or square of a fract) takes this at zero variance,
+// with the argument's mean for the argument: there the same as the inner instructions' means,
+// bitwise, without reading their moments, which are then removed where nothing else reads them.
+Id recomputedFrom(Emitter& e, const Values& values, Id value, const std::map<Id, Id>& seeds);
 
 // The Bhatia–Davis bound: a value that lies in [lo, hi] with mean m has a variance of at most
 // (m - lo)(hi - m), whatever its distribution. `x` with its mean held within `range` (per
