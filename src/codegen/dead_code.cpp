@@ -16,12 +16,9 @@ bool isAtomic(Op opcode) {
            opcode == Op::OpAtomicFMaxEXT || opcode == Op::OpAtomicFAddEXT;
 }
 
-// Whether the instruction may go when nothing reads its result (a Function variable's store
-// goes with the variable instead).
-bool removable(const ir::Instruction& inst) {
-    return inst.result != 0 && inst.opcode != Op::OpLabel && inst.opcode != Op::OpVariable &&
-           !isAtomic(inst.opcode);
-}
+// Whether the instruction goes when nothing kept reads its result: a value, a call of the
+// runtime, a Function variable (whose stores go with it); not an atomic.
+bool removable(const ir::Instruction& inst) { return inst.result != 0 && !isAtomic(inst.opcode); }
 
 }  // namespace
 
@@ -51,7 +48,7 @@ std::size_t removeDeadCode(ir::Module& module, Id entry) {
         for (const ir::Instruction& inst : block.body) {
             const bool localStore =
                 inst.opcode == Op::OpStore && localVariables.contains(inst.operandWord(0));
-            if (!localStore && !removable(inst) && inst.opcode != Op::OpVariable) mark(&inst);
+            if (!localStore && !removable(inst)) mark(&inst);
         }
     while (!work.empty()) {
         const ir::Instruction* inst = work.back();
