@@ -17,6 +17,7 @@ add_executable(blc_unit_tests
   unit/rule_table_test.cpp
   unit/runtime_names_test.cpp
   unit/inline_calls_test.cpp
+  unit/dead_code_test.cpp
   unit/shared_residuals_test.cpp
   unit/source_index_test.cpp
   unit/gauss_hermite_test.cpp
