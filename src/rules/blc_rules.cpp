@@ -226,10 +226,11 @@ Moments squareOfFractMoments(Emitter& e, const Values& values, const AffineOfFra
     return ofFract(e, values, affine, correlated, "blc_square_of_fract_moments");
 }
 
-// `inst` (its operands the means) with x computed again from t's mean (recomputedFrom): its
-// value at zero variance, which reads neither x's moments nor fract's.
-Id atMeanOfFract(Emitter& e, const ir::Instruction& inst, Id x, const Values& values,
-                 const std::map<Id, Id>& seeds) {
+// `inst` (its operands the means) with its operand x computed again from `seeds`
+// (recomputedFrom): a composite's value at zero variance, which reads none of the moments of the
+// instructions between (x's, fract's).
+Id atArgumentMean(Emitter& e, const ir::Instruction& inst, Id x, const Values& values,
+                  const std::map<Id, Id>& seeds) {
     ir::Instruction copy = inst;
     const Id mean = values.moments(x).mean;
     const Id again = recomputedFrom(e, values, x, seeds);
@@ -253,7 +254,7 @@ std::optional<Moments> squareOfFract(Emitter& e, const ir::Instruction& inst, Id
     Moments rule = squareOfFractMoments(e, *context.values, *affine, context.correlated);
     rule.mean = e.add(rule.mean, addend);
     const Moments t = context.values->moments(affine->t);
-    return exactAtZero(e, atMeanOfFract(e, inst, x, *context.values, {{affine->t, t.mean}}), rule,
+    return exactAtZero(e, atArgumentMean(e, inst, x, *context.values, {{affine->t, t.mean}}), rule,
                        {componentOf(e, t, affine->component).var});
 }
 
@@ -980,14 +981,12 @@ std::optional<Moments> periodicStep(Emitter& e, const ir::Instruction& inst, con
     }
     // At zero variance the step of f at y's mean, not of f's moments, which then go where
     // nothing else reads them.
-    ir::Instruction atMean = inst;
-    atMean.operands.at(functionIsX ? 3 : 2).value = recomputedFrom(
-        e, *context.values, argument(*original, functionIsX ? 1 : 0), {{argument(*f, 0), y.mean}});
-    e.keep(atMean);
+    const Id atMean = atArgumentMean(e, inst, argument(*original, functionIsX ? 1 : 0),
+                                     *context.values, {{argument(*f, 0), y.mean}});
     const char* function = "blc_periodic_step_moments";
     const std::vector<Id> args = {t.mean, e.materialize(t.var, type), lo, hi};
     Moments rule = momentsWithSlope(e, function, type, args, t);
-    return exactAtZero(e, inst.result, rule, {y.var});
+    return exactAtZero(e, atMean, rule, {y.var});
 }
 
 // P(D >= 0) for a normal D of `type` (step's Bernoulli value); the linear part through the
@@ -1329,7 +1328,7 @@ Result absolute(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     std::map<Id, Id> seeds;
     for (const std::optional<AffineOfFract>& a : affine)
         if (a) seeds[a->t] = context.values->moments(a->t).mean;
-    const Id atMean = atMeanOfFract(e, inst, argument(*source, 0), *context.values, seeds);
+    const Id atMean = atArgumentMean(e, inst, argument(*source, 0), *context.values, seeds);
     const Id f = e.floatType();
     std::vector<Moments> parts;
     std::size_t k = 0;
