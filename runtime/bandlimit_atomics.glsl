@@ -292,6 +292,9 @@ vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
 // one exp, shared by the periods it separates. Wider, by Fourier series whose harmonic n is
 // damped by q^(n^2), q = exp(-2 pi^2 v) <= 0.74: below 3e-9 beyond n = 7.
 
+// (cos, sin) of the sum of two angles given as (cos, sin): the harmonics' phases by recurrence.
+vec2 blc_angle_sum(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
+
 // E[fract X], E[fract(X)^2] and the comb sum_k G(k) of the density at the integers, exactly up
 // to float rounding and truncation. For small s, over the unit intervals [k, k + 1) near m by
 // the partial moments M0, M1, M2 of each; else by the Fourier series
@@ -327,12 +330,9 @@ vec3 blc_fract_terms(float m, float v) {
     }
     // Harmonics by recurrence: sin and cos of k phase by the angle sum, the damping q^(k^2) by
     // q^((k+1)^2) = q^(k^2) q^(2k+1).
-    float phase = 2.0 * BLC_PI * f;
-    float sin1 = sin(phase);
-    float cos1 = cos(phase);
+    vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
+    vec2 phase = phase1;  // cos and sin of k times the first
     float q = exp(-2.0 * BLC_PI * BLC_PI * v);
-    float sinK = sin1;
-    float cosK = cos1;
     float damping = q;
     float step = q * q * q;  // q^(2k+1) for k = 1
     float mean = 0.5;
@@ -340,12 +340,10 @@ vec3 blc_fract_terms(float m, float v) {
     float comb = 1.0;
     for (int k = 1; k <= 7; ++k) {
         float pk = BLC_PI * float(k);
-        mean -= sinK * damping / pk;
-        second += (cosK / (pk * pk) - sinK / pk) * damping;
-        comb += 2.0 * cosK * damping;
-        float sinNext = sinK * cos1 + cosK * sin1;
-        cosK = cosK * cos1 - sinK * sin1;
-        sinK = sinNext;
+        mean -= phase.y * damping / pk;
+        second += (phase.x / (pk * pk) - phase.y / pk) * damping;
+        comb += 2.0 * phase.x * damping;
+        phase = blc_angle_sum(phase, phase1);
         damping *= step;
         step *= q * q;
     }
@@ -1494,8 +1492,8 @@ vec2 blc_periodic_interval(float m, float v, float lo, float hi) {
         slope -= 2.0 * amplitude * phase.y;
         damping *= step;
         step *= q * q;
-        phase = vec2(phase.x * phase1.x - phase.y * phase1.y, phase.x * phase1.y + phase.y * phase1.x);
-        width = vec2(width.x * width1.x - width.y * width1.y, width.x * width1.y + width.y * width1.x);
+        phase = blc_angle_sum(phase, phase1);
+        width = blc_angle_sum(width, width1);
     }
     return vec2(clamp(p, 0.0, 1.0), slope);
 }
@@ -1562,7 +1560,7 @@ vec3 blc_affine_fract_fourier(float f, float v, float a, float b) {
         slope -= 2.0 * damping * w * (c2.x * phase.y + c2.y * phase.x);
         damping *= step;
         step *= q * q;
-        phase = vec2(phase.x * phase1.x - phase.y * phase1.y, phase.x * phase1.y + phase.y * phase1.x);
+        phase = blc_angle_sum(phase, phase1);
     }
     return vec3(second, fourth, slope);
 }
@@ -1664,7 +1662,7 @@ vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
             slope -= 2.0 * damping * w * (c.x * phase.y + c.y * phase.x);
             damping *= step;
             step *= q * q;
-            phase = vec2(phase.x * phase1.x - phase.y * phase1.y, phase.x * phase1.y + phase.y * phase1.x);
+            phase = blc_angle_sum(phase, phase1);
         }
     } else {
         float first = floor(f - 6.0 * s);
