@@ -46,7 +46,8 @@ add_executable(blc_numeric_tests
   numeric/select_test.cpp
   numeric/tune_test.cpp
   numeric/first_order_test.cpp
-  numeric/directional_quadrature_test.cpp)
+  numeric/directional_quadrature_test.cpp
+  numeric/timing_test.cpp)
 target_link_libraries(blc_numeric_tests PRIVATE blc::blc Catch2::Catch2 glm::glm SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static)
 target_include_directories(blc_numeric_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_compile_definitions(blc_numeric_tests PRIVATE BLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

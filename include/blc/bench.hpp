@@ -112,7 +112,7 @@ std::string htmlReport(const std::vector<SceneResult>& scenes, const BenchSettin
 struct BenchStep {
     std::size_t scene = 0;  // index into BenchRun::shaders
     std::string sceneName;
-    std::string step;  // a method's name or "ground truth"
+    std::string step;  // a method's name, "timing" (all of them side by side) or "ground truth"
     // Ground truth's expected seconds, from the 64-sample supersampling's frame time measured
     // just before; 0 for other steps and where ground truth comes from the cache.
     double estimateSeconds = 0.0;
@@ -132,7 +132,7 @@ struct BenchRun {
     float sigma = 0.5F;
     unsigned groundTruthSamples = 1000;
     std::string cacheDir;  // where ground truth is cached; "" for reportDir/cache
-    // Told before each step of each scene: each method's name, then "ground truth".
+    // Told before each step of each scene: each method's name, "timing", then "ground truth".
     std::function<void(const BenchStep& step)> progress;
 };
 

@@ -54,6 +54,12 @@ struct Evaluation {
     bool fromCache = false;               // read from EvalOptions::cacheDir, not computed
 };
 
+// One kernel for Evaluator::timeSideBySide.
+struct TimedKernel {
+    const CompileResult* kernel = nullptr;
+    unsigned samples = 0;  // per point, for sampled kernels
+};
+
 class Evaluator {
 public:
     // Opens the device; returns nothing after one diagnostic that says what is missing.
@@ -72,6 +78,13 @@ public:
     // Runs a compiled kernel over `inputs`: inputStride(entry) floats per point.
     Evaluation evaluate(const CompileResult& kernel, std::span<const float> inputs,
                         const EvalOptions& options, const DiagnosticConsumer& diagnostics);
+
+    // Times kernels side by side over `inputs`: one untimed dispatch of each, then `rounds`
+    // rounds of one timed dispatch of each in turn, so that a change in the machine's speed
+    // while they run reaches them all alike. *medians: each kernel's median seconds.
+    Status timeSideBySide(std::span<const TimedKernel> kernels, std::span<const float> inputs,
+                          unsigned rounds, std::vector<double>* medians,
+                          const DiagnosticConsumer& diagnostics);
 
 private:
     struct Device;

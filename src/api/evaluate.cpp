@@ -80,6 +80,59 @@ std::vector<float> combinedPasses(const std::vector<float>& slices,
     return values;
 }
 
+// A kernel's dispatch over a set of points: the points padded to whole workgroups (which spares
+// the kernel a bounds check) and, for a sampled kernel, its sample offsets and passes. Ground
+// truth estimates its standard error from 16 independently randomized batches (more where a
+// batch would exceed a pass), one pass each; a sampled mean is one randomization.
+struct KernelDispatch {
+    KernelDispatch(const CompileResult& kernel, std::span<const float> inputs,
+                   const EvalOptions& options) {
+        const unsigned stride = inputStride(kernel.entry);
+        const std::size_t points = inputs.size() / stride;
+        padded = (points + eval::kWorkgroupSize - 1) / eval::kWorkgroupSize * eval::kWorkgroupSize;
+        paddedInputs.assign(padded * stride, 0.0F);
+        std::copy(inputs.begin(), inputs.end(), paddedInputs.begin());
+        if (!isSampled(kernel.kernel)) return;
+        withError = kernel.kernel == Kernel::SampleMeanAndError;
+        const unsigned minimumPasses = (options.samples + kSamplesPerPass - 1) / kSamplesPerPass;
+        const unsigned batches =
+            withError ? std::max(std::min(options.samples, 16U), minimumPasses) : 1;
+        starts = passStarts(options.samples, withError ? batches : minimumPasses);
+        offsets = numeric::gaussianOffsets(options.samples, smoothedComponents(kernel.entry),
+                                           options.seed, batches);
+    }
+
+    // The request, pointing into this object.
+    eval::DispatchRequest request(const CompileResult& kernel) const {
+        eval::DispatchRequest r;
+        r.spirv = kernel.spirv;
+        r.inputs = paddedInputs;
+        r.resultFloats = padded * resultStride(kernel.entry, kernel.kernel);
+        r.offsets = offsets;
+        if (!starts.empty()) {
+            const unsigned components = kernel.entry.resultComponents;
+            r.resultFloats = padded * components * (starts.size() - 1);
+            for (std::size_t b = 0; b + 1 < starts.size(); ++b)
+                r.passes.push_back({starts[b], starts[b + 1] - starts[b],
+                                    static_cast<std::uint32_t>(b * padded * components)});
+        }
+        r.workgroups = static_cast<std::uint32_t>(padded / eval::kWorkgroupSize);
+        return r;
+    }
+
+    std::size_t padded = 0;
+    std::vector<float> paddedInputs;
+    std::vector<float> offsets;
+    std::vector<unsigned> starts;  // of the passes, and the samples last; empty: not sampled
+    bool withError = false;
+};
+
+double median(std::vector<double> values) {
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 }  // namespace
 
 std::optional<Mode> modeFromName(std::string_view name) {
@@ -171,38 +224,8 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
             }
     }
 
-    // Padding the points to whole workgroups spares the kernel a bounds check.
-    const std::size_t padded =
-        (points + eval::kWorkgroupSize - 1) / eval::kWorkgroupSize * eval::kWorkgroupSize;
-    std::vector<float> paddedInputs(padded * stride, 0.0F);
-    std::copy(inputs.begin(), inputs.end(), paddedInputs.begin());
-    // Ground truth estimates its standard error from 16 independently randomized batches (more
-    // where a batch would exceed a pass), one pass each; a sampled mean is one randomization.
-    const bool withError = kernel.kernel == Kernel::SampleMeanAndError;
-    const unsigned minimumPasses = (options.samples + kSamplesPerPass - 1) / kSamplesPerPass;
-    const unsigned batches =
-        withError ? std::max(std::min(options.samples, 16U), minimumPasses) : 1;
-    const std::vector<unsigned> starts =
-        sampled ? passStarts(options.samples, withError ? batches : minimumPasses)
-                : std::vector<unsigned>{};
-    std::vector<float> offsets;
-    if (sampled)
-        offsets = numeric::gaussianOffsets(options.samples, smoothedComponents(kernel.entry),
-                                           options.seed, batches);
-
-    eval::DispatchRequest request;
-    request.spirv = kernel.spirv;
-    request.inputs = paddedInputs;
-    request.resultFloats = padded * resultFloats;
-    request.offsets = offsets;
-    if (sampled) {
-        const unsigned components = kernel.entry.resultComponents;
-        request.resultFloats = padded * components * (starts.size() - 1);
-        for (std::size_t b = 0; b + 1 < starts.size(); ++b)
-            request.passes.push_back({starts[b], starts[b + 1] - starts[b],
-                                      static_cast<std::uint32_t>(b * padded * components)});
-    }
-    request.workgroups = static_cast<std::uint32_t>(padded / eval::kWorkgroupSize);
+    const KernelDispatch work(kernel, inputs, options);
+    eval::DispatchRequest request = work.request(kernel);
     request.timedRuns = options.timedRuns;
     eval::DispatchResult run;
     std::string error;
@@ -216,24 +239,59 @@ Evaluation Evaluator::evaluate(const CompileResult& kernel, std::span<const floa
     }
 
     if (sampled)
-        result.values =
-            combinedPasses(run.results, starts, padded, kernel.entry.resultComponents, withError);
+        result.values = combinedPasses(run.results, work.starts, work.padded,
+                                       kernel.entry.resultComponents, work.withError);
     else
         result.values = std::move(run.results);
     result.values.resize(points * resultFloats);
     result.dispatchSeconds = run.seconds;
-    if (!run.seconds.empty()) {
-        std::vector<double> sorted = run.seconds;
-        std::sort(sorted.begin(), sorted.end());
-        const std::size_t n = sorted.size();
-        result.medianSeconds =
-            n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-    }
+    if (!run.seconds.empty()) result.medianSeconds = median(run.seconds);
     if (cached && !eval::storeCached(options.cacheDir, key, result.values))
         diagnostics({Severity::Warning, "", 0, 0,
                      "cannot store results in the cache directory '" + options.cacheDir + "'"});
     result.status = Status::Ok;
     return result;
+}
+
+Status Evaluator::timeSideBySide(std::span<const TimedKernel> kernels,
+                                 std::span<const float> inputs, unsigned rounds,
+                                 std::vector<double>* medians, const DiagnosticConsumer& consumer) {
+    const DiagnosticConsumer diagnostics = consumer ? consumer : [](const Diagnostic&) {};
+    auto fail = [&](Status status, const std::string& message) {
+        diagnostics({Severity::Error, "", 0, 0, message});
+        return status;
+    };
+    eval::VulkanDevice& device = *device_->vulkan;
+    std::vector<std::unique_ptr<eval::PreparedDispatch>> prepared;
+    std::string error;
+    for (const TimedKernel& k : kernels) {
+        if (k.kernel == nullptr || k.kernel->status != Status::Ok || k.kernel->spirv.empty() ||
+            inputs.size() % inputStride(k.kernel->entry) != 0 ||
+            (isSampled(k.kernel->kernel) && k.samples == 0))
+            return fail(Status::Internal,
+                        "timeSideBySide() needs successfully compiled kernels of these inputs, "
+                        "with samples for the sampled ones");
+        EvalOptions options;
+        options.samples = k.samples;
+        const KernelDispatch work(*k.kernel, inputs, options);
+        const eval::DispatchRequest request = work.request(*k.kernel);
+        if (!eval::fitsDevice(device, request, &error)) return fail(Status::UsageOrIo, error);
+        prepared.push_back(eval::PreparedDispatch::prepare(device, request, true, &error));
+        if (!prepared.back()) return fail(Status::Device, error);
+    }
+    // Round 0 is one untimed run of each: the driver may compile lazily.
+    std::vector<std::vector<double>> seconds(kernels.size());
+    for (unsigned round = 0; round <= rounds; ++round)
+        for (std::size_t k = 0; k < prepared.size(); ++k) {
+            double s = 0.0;
+            if (!prepared[k]->run(&s, &error)) return fail(Status::Device, error);
+            if (round > 0) seconds[k].push_back(s);
+        }
+    prepared.clear();
+    if (!reportValidation(device.takeValidationMessages(), diagnostics)) return Status::Internal;
+    medians->clear();
+    for (const std::vector<double>& s : seconds) medians->push_back(median(s));
+    return Status::Ok;
 }
 
 std::string cacheKey(const CompileResult& kernel, std::span<const float> inputs,

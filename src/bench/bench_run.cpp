@@ -14,7 +14,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr unsigned kTimedRuns = 7;
+// Rounds of the methods' side-by-side timing (Evaluator::timeSideBySide).
+constexpr unsigned kTimedRounds = 9;
 const unsigned kSupersampling[] = {2, 4, 8, 16, 32, 64};
 
 struct Method {
@@ -143,16 +144,28 @@ public:
             return Status::GlslError;
 
         std::vector<Image> images;
+        std::vector<CompileResult> kernels;
         for (const Method& method : methods_) {
             progress(method.name, 0.0, false);
             bench::MethodResult m;
             images.emplace_back();
-            if (const Status s =
-                    measureMethod(method, shader, name, inputs, truthKernel, &m, &images.back());
+            kernels.emplace_back();
+            if (const Status s = measureMethod(method, shader, name, inputs, truthKernel, &m,
+                                               &images.back(), &kernels.back());
                 s != Status::Ok)
                 return s;
             out->methods.push_back(m);
         }
+        progress("timing", 0.0, false);
+        std::vector<TimedKernel> timed;
+        for (std::size_t i = 0; i < kernels.size(); ++i)
+            timed.push_back({&kernels[i], out->methods[i].spp});
+        std::vector<double> seconds;
+        if (const Status s =
+                evaluator_.timeSideBySide(timed, inputs, kTimedRounds, &seconds, diagnostics_);
+            s != Status::Ok)
+            return s;
+        for (std::size_t i = 0; i < seconds.size(); ++i) out->methods[i].frameSeconds = seconds[i];
 
         EvalOptions truthOptions;
         truthOptions.samples = run_.groundTruthSamples;
@@ -204,10 +217,10 @@ public:
     }
 
 private:
-    // Compiles and runs one method on one scene: its image, frame time and compile time.
+    // Compiles and runs one method on one scene: its kernel, image and compile time.
     Status measureMethod(const Method& method, const std::string& shader, const std::string& name,
                          const std::vector<float>& inputs, const CompileResult& truthKernel,
-                         MethodResult* m, Image* image) {
+                         MethodResult* m, Image* image, CompileResult* compiled) {
         CompileOptions o = run_.options;
         o.kernel = method.kernel;
         Variant rules = method.rules;
@@ -228,7 +241,8 @@ private:
         o.rules = rules.rules;
         o.ruleAt = rules.at;
         const Clock::time_point start = Clock::now();
-        const CompileResult kernel = compileFile(source.empty() ? shader : source, o, diagnostics_);
+        *compiled = compileFile(source.empty() ? shader : source, o, diagnostics_);
+        const CompileResult& kernel = *compiled;
         const double compileSeconds = std::chrono::duration<double>(Clock::now() - start).count();
         if (kernel.status != Status::Ok) return kernel.status;
         if (!source.empty()) {
@@ -246,14 +260,12 @@ private:
         }
         EvalOptions e;
         e.samples = method.spp;
-        e.timedRuns = kTimedRuns;
         const Evaluation run = evaluator_.evaluate(kernel, inputs, e, diagnostics_);
         if (run.status != Status::Ok) return run.status;
         *image = resultImage(run.values, kernel, run_.width, run_.height);
         m->method = method.name;
         m->shader = source;
         m->spp = method.spp;
-        m->frameSeconds = run.medianSeconds;
         m->compileSeconds = compileSeconds;
         m->image = name + "/" + fileName(method.name) + ".png";
         m->heatmap = name + "/" + fileName(method.name) + "_error.png";

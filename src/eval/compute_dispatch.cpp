@@ -97,83 +97,101 @@ bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std:
     return true;
 }
 
-bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
-              std::string* error) {
+struct PreparedDispatch::State {
+    VulkanDevice* device = nullptr;
+    std::size_t resultFloats = 0;
+    bool timed = false;
+    std::vector<Buffer> buffers;
+    std::optional<Pipeline> pipeline;
+    std::optional<vk::raii::DescriptorPool> descriptorPool;
+    std::optional<vk::raii::DescriptorSets> sets;
+    std::optional<vk::raii::QueryPool> queries;
+    std::optional<vk::raii::CommandPool> commandPool;
+    std::optional<vk::raii::CommandBuffers> commandBuffers;
+    std::optional<vk::raii::Fence> fence;
+};
+
+PreparedDispatch::PreparedDispatch(std::unique_ptr<State> state) : state_(std::move(state)) {}
+PreparedDispatch::~PreparedDispatch() = default;
+
+std::unique_ptr<PreparedDispatch> PreparedDispatch::prepare(VulkanDevice& device,
+                                                            const DispatchRequest& request,
+                                                            bool timed, std::string* error) {
     const vk::raii::Device& d = device.device();
     const bool sampled = !request.offsets.empty();
-    std::vector<Buffer> buffers;
+    auto s = std::make_unique<State>();
+    s->device = &device;
+    s->resultFloats = request.resultFloats;
+    s->timed = timed;
+    std::vector<Buffer>& buffers = s->buffers;
     if (!attempt("allocating host-visible storage buffers", device, error, [&] {
             buffers.push_back(makeBuffer(device, request.inputs.size()));
             buffers.push_back(makeBuffer(device, request.resultFloats));
             if (sampled) buffers.push_back(makeBuffer(device, request.offsets.size()));
         }))
-        return false;
+        return nullptr;
     std::memcpy(buffers[0].mapped, request.inputs.data(), request.inputs.size_bytes());
     if (sampled)
         std::memcpy(buffers[2].mapped, request.offsets.data(), request.offsets.size_bytes());
 
     const auto pushBytes = static_cast<std::uint32_t>(
         request.passes.empty() ? 0 : request.passes[0].size() * sizeof(std::uint32_t));
-    std::optional<Pipeline> pipeline;
     if (!attempt("creating the compute pipeline", device, error, [&] {
-            pipeline.emplace(makePipeline(d, request.spirv, sampled ? 3 : 2, pushBytes));
+            s->pipeline.emplace(makePipeline(d, request.spirv, sampled ? 3 : 2, pushBytes));
         }))
-        return false;
+        return nullptr;
+    const Pipeline& pipeline = *s->pipeline;
 
-    std::optional<vk::raii::DescriptorPool> descriptorPool;
-    std::optional<vk::raii::DescriptorSets> sets;
     if (!attempt("binding the storage buffers", device, error, [&] {
             const auto count = static_cast<std::uint32_t>(buffers.size());
             const vk::DescriptorPoolSize poolSize(vk::DescriptorType::eStorageBuffer, count);
-            descriptorPool.emplace(
+            s->descriptorPool.emplace(
                 d, vk::DescriptorPoolCreateInfo(
                        vk::DescriptorPoolCreateFlagBits::eFreeDescriptorSet, 1, poolSize));
-            const vk::DescriptorSetLayout layouts[] = {*pipeline->setLayout};
-            sets.emplace(d, vk::DescriptorSetAllocateInfo(**descriptorPool, layouts));
+            const vk::DescriptorSetLayout layouts[] = {*pipeline.setLayout};
+            s->sets.emplace(d, vk::DescriptorSetAllocateInfo(**s->descriptorPool, layouts));
             std::vector<vk::DescriptorBufferInfo> infos;
             for (const Buffer& b : buffers) infos.emplace_back(*b.buffer, 0, VK_WHOLE_SIZE);
             std::vector<vk::WriteDescriptorSet> writes;
             for (std::uint32_t b = 0; b < count; ++b)
-                writes.emplace_back(*(*sets)[0], b, 0, 1, vk::DescriptorType::eStorageBuffer,
+                writes.emplace_back(*(*s->sets)[0], b, 0, 1, vk::DescriptorType::eStorageBuffer,
                                     nullptr, &infos[b]);
             d.updateDescriptorSets(writes, nullptr);
         }))
-        return false;
+        return nullptr;
 
-    const bool timed = request.timedRuns > 0;
     if (timed && !device.hasTimestamps()) {
         *error = "the Vulkan device '" + device.name() + "' has no timestamps to time with";
-        return false;
+        return nullptr;
     }
-    std::optional<vk::raii::QueryPool> queries;
     if (timed && !attempt("creating a timestamp query pool", device, error, [&] {
-            queries.emplace(d, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 2));
+            s->queries.emplace(d, vk::QueryPoolCreateInfo({}, vk::QueryType::eTimestamp, 2));
         }))
-        return false;
+        return nullptr;
 
-    std::optional<vk::raii::CommandPool> commandPool;
-    std::optional<vk::raii::CommandBuffers> commandBuffers;
     if (!attempt("recording the dispatch", device, error, [&] {
-            commandPool.emplace(d, vk::CommandPoolCreateInfo({}, device.queueFamily()));
-            commandBuffers.emplace(d, vk::CommandBufferAllocateInfo(
-                                          **commandPool, vk::CommandBufferLevel::ePrimary, 1));
-            const vk::raii::CommandBuffer& commands = (*commandBuffers)[0];
+            s->commandPool.emplace(d, vk::CommandPoolCreateInfo({}, device.queueFamily()));
+            s->commandBuffers.emplace(
+                d, vk::CommandBufferAllocateInfo(**s->commandPool, vk::CommandBufferLevel::ePrimary,
+                                                 1));
+            s->fence.emplace(d, vk::FenceCreateInfo());
+            const vk::raii::CommandBuffer& commands = (*s->commandBuffers)[0];
             commands.begin(vk::CommandBufferBeginInfo());
             if (timed) {
-                commands.resetQueryPool(**queries, 0, 2);
-                commands.writeTimestamp(vk::PipelineStageFlagBits::eTopOfPipe, **queries, 0);
+                commands.resetQueryPool(**s->queries, 0, 2);
+                commands.writeTimestamp(vk::PipelineStageFlagBits::eTopOfPipe, **s->queries, 0);
             }
-            commands.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline->pipeline);
-            commands.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline->layout, 0,
-                                        *(*sets)[0], nullptr);
+            commands.bindPipeline(vk::PipelineBindPoint::eCompute, *pipeline.pipeline);
+            commands.bindDescriptorSets(vk::PipelineBindPoint::eCompute, *pipeline.layout, 0,
+                                        *(*s->sets)[0], nullptr);
             for (const std::vector<std::uint32_t>& constants : request.passes) {
                 commands.pushConstants<std::uint32_t>(
-                    *pipeline->layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
+                    *pipeline.layout, vk::ShaderStageFlagBits::eCompute, 0, constants);
                 commands.dispatch(request.workgroups, 1, 1);
             }
             if (request.passes.empty()) commands.dispatch(request.workgroups, 1, 1);
             if (timed)
-                commands.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, **queries, 1);
+                commands.writeTimestamp(vk::PipelineStageFlagBits::eBottomOfPipe, **s->queries, 1);
             const vk::MemoryBarrier toHost(vk::AccessFlagBits::eShaderWrite,
                                            vk::AccessFlagBits::eHostRead);
             commands.pipelineBarrier(vk::PipelineStageFlagBits::eComputeShader,
@@ -181,32 +199,48 @@ bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResu
                                      nullptr);
             commands.end();
         }))
-        return false;
+        return nullptr;
+    return std::unique_ptr<PreparedDispatch>(new PreparedDispatch(std::move(s)));
+}
 
+bool PreparedDispatch::run(double* seconds, std::string* error) {
+    State& s = *state_;
+    return attempt("running the dispatch", *s.device, error, [&] {
+        const vk::raii::Device& d = s.device->device();
+        const vk::CommandBuffer commands[] = {*(*s.commandBuffers)[0]};
+        const vk::SubmitInfo submit({}, {}, commands);
+        s.device->queue().submit(submit, **s.fence);
+        if (d.waitForFences(**s.fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
+            throw std::runtime_error("wait");
+        d.resetFences(**s.fence);
+        if (!s.timed) return;
+        const auto [result, stamps] = s.queries->getResults<std::uint64_t>(
+            0, 2, 2 * sizeof(std::uint64_t), sizeof(std::uint64_t),
+            vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
+        if (result != vk::Result::eSuccess) throw std::runtime_error("timestamps");
+        *seconds =
+            static_cast<double>(stamps[1] - stamps[0]) * s.device->limits().timestampPeriod * 1e-9;
+    });
+}
+
+std::span<const float> PreparedDispatch::results() const {
+    return {static_cast<const float*>(state_->buffers[1].mapped), state_->resultFloats};
+}
+
+bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
+              std::string* error) {
+    const std::unique_ptr<PreparedDispatch> prepared =
+        PreparedDispatch::prepare(device, request, request.timedRuns > 0, error);
+    if (!prepared) return false;
     out->seconds.clear();
-    if (!attempt("running the dispatch", device, error, [&] {
-            const vk::raii::Fence fence(d, vk::FenceCreateInfo());
-            const vk::CommandBuffer commands[] = {*(*commandBuffers)[0]};
-            const vk::SubmitInfo submit({}, {}, commands);
-            // The first run warms the driver up and is not timed.
-            for (unsigned run = 0; run <= request.timedRuns; ++run) {
-                device.queue().submit(submit, *fence);
-                if (d.waitForFences(*fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
-                    throw std::runtime_error("wait");
-                d.resetFences(*fence);
-                if (timed && run > 0) {
-                    const auto [result, stamps] = queries->getResults<std::uint64_t>(
-                        0, 2, 2 * sizeof(std::uint64_t), sizeof(std::uint64_t),
-                        vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
-                    if (result != vk::Result::eSuccess) throw std::runtime_error("timestamps");
-                    out->seconds.push_back(static_cast<double>(stamps[1] - stamps[0]) *
-                                           device.limits().timestampPeriod * 1e-9);
-                }
-            }
-        }))
-        return false;
-    const auto* values = static_cast<const float*>(buffers[1].mapped);
-    out->results.assign(values, values + request.resultFloats);
+    // The first run warms the driver up and is not timed.
+    for (unsigned run = 0; run <= request.timedRuns; ++run) {
+        double seconds = 0.0;
+        if (!prepared->run(&seconds, error)) return false;
+        if (run > 0) out->seconds.push_back(seconds);
+    }
+    const std::span<const float> results = prepared->results();
+    out->results.assign(results.begin(), results.end());
     return true;
 }
 

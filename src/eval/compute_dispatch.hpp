@@ -1,11 +1,13 @@
 // One compute kernel run on a device: upload the storage buffers, run once to warm up (the
 // driver may compile lazily), then time further runs with timestamp queries. A run is one
-// dispatch per pass, each with its push constants.
+// dispatch per pass, each with its push constants. A prepared dispatch keeps all of it, so that
+// several kernels can be run in turn (timed side by side).
 #pragma once
 
 #include "eval/vulkan_device.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -34,8 +36,33 @@ struct DispatchResult {
 // which limit in *error.
 bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std::string* error);
 
-// Returns false after writing one sentence to *error. The caller keeps the request within the
-// device's limits (see fitsDevice).
+// A kernel ready to run on its device: buffers filled, pipeline created, dispatches recorded.
+class PreparedDispatch {
+public:
+    // Nothing after writing one sentence to *error. The request's spans are read here only; the
+    // device must outlive the result. The caller keeps the request within the device's limits
+    // (see fitsDevice).
+    static std::unique_ptr<PreparedDispatch> prepare(VulkanDevice& device,
+                                                     const DispatchRequest& request, bool timed,
+                                                     std::string* error);
+    ~PreparedDispatch();
+    PreparedDispatch(const PreparedDispatch&) = delete;
+    PreparedDispatch& operator=(const PreparedDispatch&) = delete;
+
+    // Runs every pass once and waits; prepared with `timed`, *seconds is the time between the
+    // timestamps around the passes. False after writing one sentence to *error.
+    bool run(double* seconds, std::string* error);
+    // The result buffer as the last run left it.
+    std::span<const float> results() const;
+
+private:
+    struct State;
+    explicit PreparedDispatch(std::unique_ptr<State> state);
+    std::unique_ptr<State> state_;
+};
+
+// Prepares, runs once to warm up, then request.timedRuns times, timed. Returns false after
+// writing one sentence to *error. The caller keeps the request within the device's limits.
 bool dispatch(VulkanDevice& device, const DispatchRequest& request, DispatchResult* out,
               std::string* error);
 

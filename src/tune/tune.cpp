@@ -26,7 +26,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Assignment = std::vector<std::size_t>;  // per line, an index into the choices
 
-constexpr unsigned kTimedRuns = 7;
+// Rounds of a variant's timing side by side with the original (Evaluator::timeSideBySide).
+constexpr unsigned kTimedRounds = 7;
 
 struct Line {
     std::string file;
@@ -154,15 +155,12 @@ private:
 
         say("the original");
         o.kernel = Kernel::Point;
-        const CompileResult original = compileFile(shader_, o, diagnostics_);
-        if (original.status != Status::Ok) return original.status;
-        originalCost_ = search::kernelCost(original.spirv);
-        EvalOptions timed;
-        timed.timedRuns = kTimedRuns;
-        const Evaluation run = evaluator_.evaluate(original, inputs_, timed, diagnostics_);
+        original_ = compileFile(shader_, o, diagnostics_);
+        if (original_.status != Status::Ok) return original_.status;
+        originalCost_ = search::kernelCost(original_.spirv);
+        const Evaluation run = evaluator_.evaluate(original_, inputs_, {}, diagnostics_);
         if (run.status != Status::Ok) return run.status;
-        originalSeconds_ = run.medianSeconds;
-        const std::optional<double> error = errorOf(run, original);
+        const std::optional<double> error = errorOf(run, original_);
         if (!error) return Status::Internal;
         result->originalError = *error;
         return Status::Ok;
@@ -220,9 +218,7 @@ private:
             trial.error = same->second;
             return &(trials_[a] = trial);
         }
-        EvalOptions e;
-        e.timedRuns = timed ? kTimedRuns : 0;
-        const Evaluation run = evaluator_.evaluate(kernel, inputs_, e, diagnostics_);
+        const Evaluation run = evaluator_.evaluate(kernel, inputs_, {}, diagnostics_);
         const std::optional<double> error =
             run.status == Status::Ok ? errorOf(run, kernel) : std::nullopt;
         if (!error) {
@@ -234,7 +230,15 @@ private:
         trial.compiled = !std::isnan(*error);
         nonFinite_ += trial.compiled ? 0 : 1;
         trial.error = *error;
-        if (timed) trial.time = run.medianSeconds / originalSeconds_;
+        if (timed) {
+            // Beside the original, so that the machine's speed at the time cancels.
+            const TimedKernel pair[] = {{&original_, 0}, {&kernel, 0}};
+            std::vector<double> seconds;
+            status_ =
+                evaluator_.timeSideBySide(pair, inputs_, kTimedRounds, &seconds, diagnostics_);
+            if (status_ != Status::Ok) return nullptr;
+            trial.time = seconds[1] / seconds[0];
+        }
         bySpirv_[kernel.spirv] = trial.error;
         return &(trials_[a] = trial);
     }
@@ -497,7 +501,7 @@ private:
     Image truth_;
     double tie_ = 0.0;
     double originalCost_ = 1.0;
-    double originalSeconds_ = 1.0;
+    CompileResult original_;
     double exponent_ = 1.0;  // the cost model: time = exp(intercept) cost^exponent
     double intercept_ = 0.0;
     Status status_ = Status::Ok;

@@ -18,8 +18,10 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "blc bench failed (${rc}):\n${err}")
 endif()
 # On a stderr that is no terminal, a plain line per step of each scene, in order, and nothing
-# else: the methods, then ground truth with its expected time (or the cache).
-set(steps original ss2 ss4 ss8 ss16 ss32 ss64 blc yb18 checkerboard_variant checkerboard_filtered)
+# else: the methods, their timing side by side, then ground truth with its expected time (or the
+# cache).
+set(steps original ss2 ss4 ss8 ss16 ss32 ss64 blc yb18 checkerboard_variant checkerboard_filtered
+    timing)
 string(REGEX REPLACE "\n$" "" lines "${err}")
 string(REPLACE "\n" ";" lines "${lines}")
 set(expected "")
