@@ -295,41 +295,52 @@ vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
 // (cos, sin) of the sum of two angles given as (cos, sin): the harmonics' phases by recurrence.
 vec2 blc_angle_sum(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
 
+// Over the stretch [z, zNext) (in standard deviations about m) of one period [k, k + 1), where
+// fract X = X - k = d + s z with d = m - k: vec2(E[fract X 1], E[fract(X)^2 1]) from the
+// partial moments of z; `end` and `next` are blc_normal_tail_density at the ends.
+vec2 blc_fract_piece(float d, float s, float z, float zNext, vec2 end, vec2 next) {
+    float m0 = blc_mass_between(z, zNext, end.x, next.x);
+    float m1 = s * (end.y - next.y);
+    float m2 = s * s * (m0 + z * end.y - zNext * next.y);
+    return vec2(d * m0 + m1, m2 + 2.0 * d * m1 + d * d * m0);
+}
+
 // E[fract X], E[fract(X)^2] and the comb sum_k G(k) of the density at the integers, exactly up
-// to float rounding and truncation. For small s, over the unit intervals [k, k + 1) near m by
-// the partial moments M0, M1, M2 of each; else by the Fourier series
+// to float rounding and truncation. For small s, over the unit intervals [k, k + 1) that m +- 6 s
+// reaches (at most three), by the partial moments M0, M1, M2 of each: the mass beyond 6 s (1e-9)
+// is left out, so the window's ends need no tail (-40 and 40 deviations stand for them) and only
+// the integers within it, at most two, take a blc_normal_tail_density each. Every loop of these
+// sums ends when no point needs another term: lavapipe runs each branch for all the points of a
+// SIMD group, a loop only while one of them is in it (docs/architecture.md, "Cost on lavapipe").
+// Else by the Fourier series
 // fract x = 1/2 - sum sin(2 pi k x) / (pi k), fract^2 x = 1/3 + sum cos(2 pi k x) / (pi k)^2 -
 // sin(2 pi k x) / (pi k), each harmonic damped by exp(-2 pi^2 k^2 v).
 vec3 blc_fract_terms(float m, float v) {
     float f = fract(m);  // fract(X) = fract(X - floor(m)): keeps the sums near 0
     float s = sqrt(v);
     if (s < 0.125) {
-        float mean = 0.0;
-        float second = 0.0;
-        float comb = 0.0;
         float first = floor(f - 6.0 * s);
         float last = floor(f + 6.0 * s);
-        float z = (first - f) / s;  // the current interval's lower end
-        vec2 end = blc_normal_tail_density(z);
-        for (int i = 0; i < 3; ++i) {
-            float k = first + float(i);
-            if (k > last) continue;
+        vec2 sums = vec2(0.0);
+        float comb = 0.0;
+        float k = first;
+        float z = -40.0;  // the current period's lower end, in standard deviations
+        vec2 end = vec2(0.0);
+        for (int i = 0; i < 2 && k < last; ++i) {
             float zNext = (k + 1.0 - f) / s;
             vec2 next = blc_normal_tail_density(zNext);
-            float m0 = blc_mass_between(z, zNext, end.x, next.x);
-            float m1 = s * (end.y - next.y);
-            float m2 = v * (m0 + z * end.y - zNext * next.y);
-            float d = f - k;  // fract x - (x - m) = m - k on [k, k + 1)
-            mean += d * m0 + m1;
-            second += m2 + 2.0 * d * m1 + d * d * m0;
-            comb += end.y / s;
+            sums += blc_fract_piece(f - k, s, z, zNext, end, next);
+            comb += next.y / s;
+            k += 1.0;
             z = zNext;
             end = next;
         }
-        return vec3(mean, second, comb);
+        sums += blc_fract_piece(f - k, s, z, 40.0, end, vec2(0.0));
+        return vec3(sums, comb);
     }
     // Harmonics by recurrence: sin and cos of k phase by the angle sum, the damping q^(k^2) by
-    // q^((k+1)^2) = q^(k^2) q^(2k+1).
+    // q^((k+1)^2) = q^(k^2) q^(2k+1); 7 of them, fewer once damped below 1e-9 (here and in the
+    // other Fourier sums: what is left adds nothing a float keeps).
     vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
     vec2 phase = phase1;  // cos and sin of k times the first
     float q = exp(-2.0 * BLC_PI * BLC_PI * v);
@@ -338,7 +349,7 @@ vec3 blc_fract_terms(float m, float v) {
     float mean = 0.5;
     float second = 1.0 / 3.0;
     float comb = 1.0;
-    for (int k = 1; k <= 7; ++k) {
+    for (int k = 1; k <= 7 && damping > 1e-9; ++k) {
         float pk = BLC_PI * float(k);
         mean -= phase.y * damping / pk;
         second += (phase.x / (pk * pk) - phase.y / pk) * damping;
@@ -1464,9 +1475,8 @@ vec2 blc_periodic_interval(float m, float v, float lo, float hi) {
         float slope = 0.0;
         float first = floor(f - 6.0 * s);
         float last = floor(f + 6.0 * s);
-        for (int i = 0; i < 3; ++i) {
+        for (int i = 0; i < 3 && first + float(i) <= last; ++i) {
             float k = first + float(i);
-            if (k > last) continue;
             float alpha = (k + lo - f) / s;
             float beta = (k + hi - f) / s;
             vec2 a = blc_normal_tail_density(alpha);
@@ -1486,7 +1496,7 @@ vec2 blc_periodic_interval(float m, float v, float lo, float hi) {
     vec2 width1 = vec2(cos(BLC_PI * (hi - lo)), sin(BLC_PI * (hi - lo)));
     vec2 phase = phase1;  // cos and sin of n theta
     vec2 width = width1;  // of pi n w
-    for (int n = 1; n <= 7; ++n) {
+    for (int n = 1; n <= 7 && damping > 1e-9; ++n) {
         float amplitude = 2.0 * width.y * damping;
         p += amplitude * phase.x / (BLC_PI * float(n));
         slope -= 2.0 * amplitude * phase.y;
@@ -1543,7 +1553,7 @@ vec3 blc_affine_fract_fourier(float f, float v, float a, float b) {
     float step = q * q * q;  // q^(2k+1) for k = 1
     vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
     vec2 phase = phase1;  // cos and sin of w f, by the angle sum
-    for (int k = 1; k <= 7; ++k) {
+    for (int k = 1; k <= 7 && damping > 1e-9; ++k) {
         float w = 2.0 * BLC_PI * float(k);
         // c_k(1) to c_k(4), and x^2's and x^4's sums of a^j b^(n-j) binom(n, j) c_k(j)
         vec2 t1 = vec2(0.0, 1.0) / w;
@@ -1576,23 +1586,24 @@ vec3 blc_affine_fract_terms(float m, float v, float a, float b) {
     float s = sqrt(v);
     if (s >= 0.125) return blc_affine_fract_fourier(f, v, a, b);
     // d E[x^2] / dm = E[2 a x] plus the jumps of x^2 at the integers, b^2 - (a + b)^2, each
-    // weighted by the density there.
+    // weighted by the density there; the window of periods as blc_fract_terms'.
     float first = floor(f - 6.0 * s);
     float last = floor(f + 6.0 * s);
     vec3 sums = vec3(0.0);
     float comb = 0.0;
-    float z = clamp((first - f) / s, -40.0, 40.0);  // the current period's lower end
-    vec2 end = blc_normal_tail_density(z);
-    for (int i = 0; i < 3; ++i) {
-        float k = first + float(i);
-        if (k > last) continue;
-        float zNext = clamp((k + 1.0 - f) / s, -40.0, 40.0);
+    float k = first;
+    float z = -40.0;  // the current period's lower end, in standard deviations
+    vec2 end = vec2(0.0);
+    for (int i = 0; i < 2 && k < last; ++i) {
+        float zNext = (k + 1.0 - f) / s;
         vec2 next = blc_normal_tail_density(zNext);
         sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, zNext, end, next);
-        comb += end.y / s;
+        comb += next.y / s;
+        k += 1.0;
         z = zNext;
         end = next;
     }
+    sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, 40.0, end, vec2(0.0));
     return vec3(sums.y, sums.z, 2.0 * a * sums.x + (b * b - (a + b) * (a + b)) * comb);
 }
 
@@ -1654,7 +1665,7 @@ vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
         float step = q * q * q;  // q^(2k+1) for k = 1
         vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
         vec2 phase = phase1;  // cos and sin of w f, by the angle sum
-        for (int k = 1; k <= 7; ++k) {
+        for (int k = 1; k <= 7 && damping > 1e-9; ++k) {
             float w = 2.0 * BLC_PI * float(k);
             vec2 c = blc_linear_harmonic(low * a, low * b, w, 0.0, cut) +
                      blc_linear_harmonic(high * a, high * b, w, cut, 1.0);
@@ -1669,11 +1680,10 @@ vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
         float last = floor(f + 6.0 * s);
         float signs = 0.0;
         float comb = 0.0;
-        float z = clamp((first - f) / s, -40.0, 40.0);  // the current period's lower end
-        vec2 end = blc_normal_tail_density(z);
-        for (int i = 0; i < 3; ++i) {
+        float z = -40.0;  // the current period's lower end (the window's: blc_fract_terms)
+        vec2 end = vec2(0.0);
+        for (int i = 0; i < 3 && first + float(i) <= last; ++i) {
             float k = first + float(i);
-            if (k > last) continue;
             float zCut = clamp((k + cut - f) / s, -40.0, 40.0);
             float zNext = clamp((k + 1.0 - f) / s, -40.0, 40.0);
             vec2 atCut = blc_normal_tail_density(zCut);
