@@ -102,6 +102,13 @@ struct RuleAt {
     std::string file;  // matches a source file whose path ends with it, at a '/' or whole
     unsigned line = 0;
     RuleSet rules;
+
+    bool names(std::string_view path, unsigned atLine) const {
+        const bool fileMatches =
+            path == file || (path.size() > file.size() && path.ends_with(file) &&
+                             path[path.size() - file.size() - 1] == '/');
+        return fileMatches && atLine == line;
+    }
 };
 
 struct CompileOptions {

@@ -28,6 +28,10 @@ struct TuneOptions {
     // The rule sets a line may take, the first also the variant's default for lines it does
     // not name; empty: blc, blc:independent, li20:box, blc:linear, yb18, mean.
     std::vector<RuleSet> choices;
+    // Where set, the search starts from this variant (a variant tuned before, say): it is
+    // measured first and the local search runs from it before the search from scratch. Each of
+    // its lines' rules must be among the choices.
+    std::optional<Variant> start;
     // Told what the search does, one short line at a time.
     std::function<void(const std::string&)> progress;
 };

@@ -426,13 +426,9 @@ public:
         if (!inst.loc.valid()) return rules_;
         const std::string& file = module_.stringOf(inst.loc.file);
         for (std::size_t i = 0; i < ruleAt_.size(); ++i) {
-            const RuleAt& at = ruleAt_[i];
-            const bool fileMatches =
-                file == at.file || (file.size() > at.file.size() && file.ends_with(at.file) &&
-                                    file[file.size() - at.file.size() - 1] == '/');
-            if (fileMatches && inst.loc.line == at.line) {
+            if (ruleAt_[i].names(file, inst.loc.line)) {
                 ruleAtUsed_.insert(i);
-                return at.rules;
+                return ruleAt_[i].rules;
             }
         }
         return rules_;

@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <utility>
@@ -84,6 +85,16 @@ public:
             if (!measure(Assignment(lines_.size(), c), true)) return failed(result);
         }
         calibrate(&result);
+        if (tune_.start) {
+            const std::optional<Assignment> start = assignmentOf(*tune_.start);
+            if (!start) {
+                result.status = Status::UsageOrIo;
+                return result;
+            }
+            say("the start");
+            if (!measure(*start, false)) return failed(result);
+            localSearch(*start, goal_, true);
+        }
         attribute();
         combine();
         descend();
@@ -171,6 +182,26 @@ private:
         const std::optional<ImageDifference> d = compareImages(image, truth_, diagnostics_);
         if (!d) return std::nullopt;
         return d->rms8Bit;
+    }
+
+    // The assignment of a variant: per line the choice its rules are, its default where it names
+    // none of the line; nothing after a diagnostic at a line whose rules are not a choice.
+    std::optional<Assignment> assignmentOf(const Variant& variant) const {
+        Assignment a(lines_.size(), 0);
+        for (std::size_t l = 0; l < lines_.size(); ++l) {
+            RuleSet rules = variant.rules;
+            for (const RuleAt& at : variant.at)
+                if (at.names(lines_[l].file, lines_[l].line)) rules = at.rules;
+            const auto c = std::find(choices_.begin(), choices_.end(), rules);
+            if (c == choices_.end()) {
+                diagnostics_({Severity::Error, lines_[l].file, lines_[l].line, 0,
+                              "--from: the variant takes " + ruleSetName(rules) +
+                                  " here, which is not among the choices (--choices)"});
+                return std::nullopt;
+            }
+            a[l] = static_cast<std::size_t>(c - choices_.begin());
+        }
+        return a;
     }
 
     // The variant file of an assignment: the first choice for the shader, the others by line.
@@ -419,14 +450,31 @@ private:
     }
 
     // One line at a time to another choice, from `current`, while that serves the goal better.
-    void localSearch(Assignment current, const Goal& goal) {
+    // From a start (`cheaperFirst`, before the attribution), the lines at the dearest choices
+    // first (the choices go from the dearest to the cheapest), each to its cheaper choices
+    // before its dearer ones, so that what saves most comes before the time runs out.
+    void localSearch(Assignment current, const Goal& goal, bool cheaperFirst = false) {
         bool improved = true;
         while (improved && timeLeft()) {
             improved = false;
-            for (std::size_t l = 0; l < lines_.size() && timeLeft(); ++l) {
-                if (deltas_.count(l) == 0) continue;  // a line whose choice changes nothing
-                for (std::size_t c = 0; c < choices_.size() && timeLeft(); ++c) {
-                    if (c == current[l]) continue;
+            std::vector<std::size_t> lines(lines_.size());
+            std::iota(lines.begin(), lines.end(), 0);
+            if (cheaperFirst)
+                std::stable_sort(lines.begin(), lines.end(), [&](std::size_t a, std::size_t b) {
+                    return current[a] < current[b];
+                });
+            for (const std::size_t l : lines) {
+                if (!timeLeft()) break;
+                // A line the attribution found no choice of to compile or matter.
+                if (!deltas_.empty() && deltas_.count(l) == 0) continue;
+                std::vector<std::size_t> others;
+                for (std::size_t c = 0; c < choices_.size(); ++c)
+                    if (c != current[l]) others.push_back(c);
+                if (cheaperFirst)
+                    std::stable_partition(others.begin(), others.end(),
+                                          [&](std::size_t c) { return c > current[l]; });
+                for (const std::size_t c : others) {
+                    if (!timeLeft()) break;
                     say("local search, line " + std::to_string(l + 1));
                     Assignment a = current;
                     a[l] = c;

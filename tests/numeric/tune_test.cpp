@@ -72,3 +72,34 @@ TEST_CASE("tune: with a target error, the cheapest variant within it") {
     const TuneResult again = tuned(options);
     CHECK(variantFileText(again.front[again.chosen].variant) == variantFileText(chosen.variant));
 }
+
+TEST_CASE("tune --from: the start is measured first and can be the chosen variant") {
+    TuneOptions options = small();
+    options.targetError = 0.1;
+    // With no time, only the fixed sets blc and mean are measured besides the start (no search):
+    // the start, stripes under yb18 and the factor at its mean, is the cheapest within 0.1.
+    options.seconds = 0.0;
+    options.start = Variant{*ruleSetFromName("blc"),
+                            {{"known_best.glsl", 5, *ruleSetFromName("yb18")},
+                             {"known_best.glsl", 6, *ruleSetFromName("mean")}}};
+    const TuneResult result = tuned(options);
+    const TunedVariant& chosen = result.front[result.chosen];
+    CHECK(result.tried == 3);
+    CHECK(setAt(chosen.variant, 5) == "yb18");
+    CHECK(setAt(chosen.variant, 6) == "mean");
+    CHECK(chosen.error <= 0.1);
+}
+
+TEST_CASE("tune --from: a start whose rules are not a choice is refused at its line") {
+    TuneOptions options = small();
+    options.choices = {*ruleSetFromName("blc"), *ruleSetFromName("mean")};
+    options.start =
+        Variant{*ruleSetFromName("blc"), {{"known_best.glsl", 5, *ruleSetFromName("yb18")}}};
+    std::vector<Diagnostic> messages;
+    const TuneResult result = tune(kShader, CompileOptions{}, options, test::lavapipe(),
+                                   [&](const Diagnostic& d) { messages.push_back(d); });
+    CHECK(result.status == Status::UsageOrIo);
+    REQUIRE(messages.size() == 1);
+    CHECK(messages[0].line == 5);
+    CHECK(messages[0].message.find("yb18") != std::string::npos);
+}

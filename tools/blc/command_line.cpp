@@ -419,6 +419,11 @@ void defineTune(CLI::App* app, Invocation& inv) {
         },
         "the rule sets a line may take, comma-separated, the first also the\n"
         "default (default: blc,blc:independent,li20:box,blc:linear,yb18,mean)");
+    option(
+        app, "--from", "VARIANT.json", [&inv](const std::string& v) { inv.from = v; },
+        "start the search from this variant (one tuned before): measured first,\n"
+        "the local search from it before the search from scratch; its rules must\n"
+        "be among the choices");
     numberOption<unsigned>(app, "--gt-spp", "N", &inv.samples, 16, 1U << 20,
                            "ground truth's samples per pixel (default: 1000)");
     sizeOption(app, inv);

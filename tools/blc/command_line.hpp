@@ -43,6 +43,7 @@ struct Invocation {
     bool rulesGiven = false;    // --rules was given (it then overrides a variant file's "rules")
     bool kernels = false;       // bench: the clamped-domain kernels' figure, not scenes
     std::string variant;        // a variant file, read when the command runs
+    std::string from;           // tune --from: the variant the search starts from
     CompileOptions options;
     // render and eval
     Mode mode = Mode::Original;

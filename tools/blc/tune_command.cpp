@@ -48,6 +48,11 @@ std::string frontFileText(const std::string& shader, const TuneResult& result) {
 }  // namespace
 
 Status runTune(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
+    std::optional<Variant> start;  // --from
+    if (!inv.from.empty()) {
+        start = readVariantFile(inv.from, diagnostics);
+        if (!start) return Status::UsageOrIo;
+    }
     EvaluatorOptions device;
     device.device = inv.device;
     std::unique_ptr<Evaluator> evaluator = Evaluator::open(device, diagnostics);
@@ -59,6 +64,7 @@ Status runTune(const Invocation& inv, const DiagnosticConsumer& diagnostics) {
     options.seed = inv.seed;
     options.cacheDir = inv.cacheDir;
     if (inv.samples != 0) options.truthSamples = inv.samples;
+    options.start = start;
     if (isatty(fileno(stderr)) != 0)
         options.progress = [](const std::string& what) {
             std::fprintf(stderr, "\r\033[Ktune: %s", what.c_str());
