@@ -456,7 +456,7 @@ private:
     void localSearch(Assignment current, const Goal& goal, bool cheaperFirst = false) {
         bool improved = true;
         while (improved && timeLeft()) {
-            improved = false;
+            improved = requadrature(&current, goal);
             std::vector<std::size_t> lines(lines_.size());
             std::iota(lines.begin(), lines.end(), 0);
             if (cheaperFirst)
@@ -487,6 +487,34 @@ private:
                 }
             }
         }
+    }
+
+    // Every line under one quadrature choice (gh:K) to another together, kept when that serves
+    // the goal better. Lines under one gh:K integrate as one stretch of code; one of them alone
+    // under another K splits it in two and costs more than both, so a move of one line at a
+    // time does not reach the fewer nodes that may suffice.
+    bool requadrature(Assignment* current, const Goal& goal) {
+        bool improved = false;
+        for (std::size_t from = 0; from < choices_.size(); ++from) {
+            if (choices_[from].kind != RuleSet::Kind::Quadrature ||
+                std::find(current->begin(), current->end(), from) == current->end())
+                continue;
+            for (std::size_t to = 0; to < choices_.size() && timeLeft(); ++to) {
+                if (to == from || choices_[to].kind != RuleSet::Kind::Quadrature) continue;
+                say("local search, " + ruleSetName(choices_[from]) + " to " +
+                    ruleSetName(choices_[to]));
+                Assignment a = *current;
+                std::replace(a.begin(), a.end(), from, to);
+                const Trial* t = measure(a, false);
+                if (t == nullptr) return false;
+                if (better(*t, trials_.at(*current), goal)) {
+                    *current = a;
+                    improved = true;
+                    break;  // `from` has no line left
+                }
+            }
+        }
+        return improved;
     }
 
     // The Pareto front of everything tried by the model's time and error, cheapest first.

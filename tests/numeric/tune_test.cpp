@@ -103,3 +103,13 @@ TEST_CASE("tune --from: a start whose rules are not a choice is refused at its l
     CHECK(messages[0].line == 5);
     CHECK(messages[0].message.find("yb18") != std::string::npos);
 }
+
+TEST_CASE("tune: lines under one quadrature go to fewer nodes together") {
+    TuneOptions options = small();
+    options.targetError = 1.0;  // every variant meets it: the cheapest wins
+    options.choices = {*ruleSetFromName("gh:8"), *ruleSetFromName("gh:2")};
+    options.start = Variant{*ruleSetFromName("gh:8"), {}};
+    const TuneResult result = tuned(options);
+    const TunedVariant& chosen = result.front[result.chosen];
+    for (const unsigned line : {5U, 6U, 7U}) CHECK(setAt(chosen.variant, line) == "gh:2");
+}
