@@ -33,13 +33,10 @@ for pattern in checkerboard circles color_circles quadratic_sine zigzag; do
       goal=(--target-error "$(awk -F, -v s="$scene" '$1 == s && $2 == "ss16" { print $5 }' bench/report/results.csv)"
             --choices blc,gh:8,gh:4,gh:2,blc:independent,li20:box,blc:linear,yb18,mean)
     fi
-    if [[ $refine == 1 && -f "$dir/$scene.json" ]]; then
-      cp "$dir/$scene.json" "$dir/$scene.start.json"
-      goal+=(--from "$dir/$scene.start.json")
-    fi
+    # blc reads the start before it writes the result over it.
+    if [[ $refine == 1 && -f "$dir/$scene.json" ]]; then goal+=(--from "$dir/$scene.json"); fi
     echo "== $scene ${goal[*]}"
     ./build/blc tune "shaders/$scene.glsl" --cache bench/report/cache -o "$dir/$scene.json" "${goal[@]}" "$@" \
       | tee "$dir/$scene.txt"
-    rm -f "$dir/$scene.start.json"
   done
 done
