@@ -288,59 +288,77 @@ vec2 blc_smoothstep_moments(float e0, float e1, float m, float v) {
 }
 
 // The periodic rules below integrate over the periods near m where s < 1/8 of a period: those
-// within 6 s of m, at most 3 (the mass beyond is below 2e-9), each end's tail and density from
-// one exp, shared by the periods it separates. Wider, by Fourier series whose harmonic n is
-// damped by q^(n^2), q = exp(-2 pi^2 v) <= 0.74: below 3e-9 beyond n = 7.
+// within 6 s of m, at most 3 (the mass beyond is below 2e-9 and left out: the window's own ends
+// take no tail, -40 and 40 deviations stand for them), each integer within taking its tail and
+// density from one exp, shared by the periods it separates. Wider, by Fourier series whose
+// harmonic n is damped by q^(n^2), q = exp(-2 pi^2 v) <= 0.74: below 3e-9 beyond n = 7, and
+// summed only while above 1e-9. Each such loop ends when no point of a SIMD group needs another
+// term: lavapipe runs every branch for all of them, a loop only while one is in it
+// (docs/architecture.md, "Cost on lavapipe").
 
 // (cos, sin) of the sum of two angles given as (cos, sin): the harmonics' phases by recurrence.
 vec2 blc_angle_sum(vec2 a, vec2 b) { return vec2(a.x * b.x - a.y * b.y, a.x * b.y + a.y * b.x); }
 
-// Over the stretch [z, zNext) (in standard deviations about m) of one period [k, k + 1), where
-// fract X = X - k = d + s z with d = m - k: vec2(E[fract X 1], E[fract(X)^2 1]) from the
-// partial moments of z; `end` and `next` are blc_normal_tail_density at the ends.
-vec2 blc_fract_piece(float d, float s, float z, float zNext, vec2 end, vec2 next) {
-    float m0 = blc_mass_between(z, zNext, end.x, next.x);
-    float m1 = s * (end.y - next.y);
-    float m2 = s * s * (m0 + z * end.y - zNext * next.y);
-    return vec2(d * m0 + m1, m2 + 2.0 * d * m1 + d * d * m0);
+// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2), s < 1/8: vec3(E[x 1],
+// E[x^2 1], E[x^4 1]) with x = a tau + b = c + d z (c = a mu + b, d = a s), from the truncated
+// moments I_n of z over [alpha, beta], I_n = (n - 1) I_{n-2} + alpha^(n-1) phi(alpha) -
+// beta^(n-1) phi(beta); `lower` and `upper` are blc_normal_tail_density at the ends. The
+// interval is at least 1 / s > 8 standard deviations wide where it is whole, so the recursion
+// keeps its digits; |c| stays within |a| (1 + 6 s) + |b|.
+vec3 blc_affine_fract_piece(float c, float d, float alpha, float beta, vec2 lower, vec2 upper) {
+    float pa = lower.y;
+    float pb = upper.y;
+    float i0 = blc_mass_between(alpha, beta, lower.x, upper.x);
+    float i1 = pa - pb;
+    float i2 = i0 + alpha * pa - beta * pb;
+    float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
+    float i4 = 3.0 * i2 + alpha * alpha * alpha * pa - beta * beta * beta * pb;
+    float c2 = c * c;
+    float d2 = d * d;
+    return vec3(c * i0 + d * i1, c2 * i0 + 2.0 * c * d * i1 + d2 * i2,
+                c2 * c2 * i0 + 4.0 * c2 * c * d * i1 + 6.0 * c2 * d2 * i2 + 4.0 * c * d2 * d * i3 +
+                    d2 * d2 * i4);
+}
+
+// vec4(E[x], E[x^2], E[x^4], the comb sum_k G(k) of the density at the integers) for
+// x = a fract(X) + b, X ~ N(m, s^2), s < 1/8, f = fract(m): over the periods [k, k + 1) that
+// m +- 6 s reaches, each by blc_affine_fract_piece, the integers within (at most two) where they
+// meet.
+vec4 blc_affine_fract_window(float f, float s, float a, float b) {
+    float first = floor(f - 6.0 * s);
+    float last = floor(f + 6.0 * s);
+    vec3 sums = vec3(0.0);
+    float comb = 0.0;
+    float k = first;
+    float z = -40.0;  // the current period's lower end, in standard deviations
+    vec2 end = vec2(0.0);
+    for (int i = 0; i < 2 && k < last; ++i) {
+        float zNext = (k + 1.0 - f) / s;
+        vec2 next = blc_normal_tail_density(zNext);
+        sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, zNext, end, next);
+        comb += next.y / s;
+        k += 1.0;
+        z = zNext;
+        end = next;
+    }
+    sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, 40.0, end, vec2(0.0));
+    return vec4(sums, comb);
 }
 
 // E[fract X], E[fract(X)^2] and the comb sum_k G(k) of the density at the integers, exactly up
-// to float rounding and truncation. For small s, over the unit intervals [k, k + 1) that m +- 6 s
-// reaches (at most three), by the partial moments M0, M1, M2 of each: the mass beyond 6 s (1e-9)
-// is left out, so the window's ends need no tail (-40 and 40 deviations stand for them) and only
-// the integers within it, at most two, take a blc_normal_tail_density each. Every loop of these
-// sums ends when no point needs another term: lavapipe runs each branch for all the points of a
-// SIMD group, a loop only while one of them is in it (docs/architecture.md, "Cost on lavapipe").
-// Else by the Fourier series
+// to float rounding and truncation. For small s, over the unit intervals near m
+// (blc_affine_fract_window with x = fract X). Else by the Fourier series
 // fract x = 1/2 - sum sin(2 pi k x) / (pi k), fract^2 x = 1/3 + sum cos(2 pi k x) / (pi k)^2 -
 // sin(2 pi k x) / (pi k), each harmonic damped by exp(-2 pi^2 k^2 v).
 vec3 blc_fract_terms(float m, float v) {
     float f = fract(m);  // fract(X) = fract(X - floor(m)): keeps the sums near 0
     float s = sqrt(v);
     if (s < 0.125) {
-        float first = floor(f - 6.0 * s);
-        float last = floor(f + 6.0 * s);
-        vec2 sums = vec2(0.0);
-        float comb = 0.0;
-        float k = first;
-        float z = -40.0;  // the current period's lower end, in standard deviations
-        vec2 end = vec2(0.0);
-        for (int i = 0; i < 2 && k < last; ++i) {
-            float zNext = (k + 1.0 - f) / s;
-            vec2 next = blc_normal_tail_density(zNext);
-            sums += blc_fract_piece(f - k, s, z, zNext, end, next);
-            comb += next.y / s;
-            k += 1.0;
-            z = zNext;
-            end = next;
-        }
-        sums += blc_fract_piece(f - k, s, z, 40.0, end, vec2(0.0));
-        return vec3(sums, comb);
+        vec4 w = blc_affine_fract_window(f, s, 1.0, 0.0);
+        return vec3(w.xy, w.w);
     }
     // Harmonics by recurrence: sin and cos of k phase by the angle sum, the damping q^(k^2) by
-    // q^((k+1)^2) = q^(k^2) q^(2k+1); 7 of them, fewer once damped below 1e-9 (here and in the
-    // other Fourier sums: what is left adds nothing a float keeps).
+    // q^((k+1)^2) = q^(k^2) q^(2k+1).
     vec2 phase1 = vec2(cos(2.0 * BLC_PI * f), sin(2.0 * BLC_PI * f));
     vec2 phase = phase1;  // cos and sin of k times the first
     float q = exp(-2.0 * BLC_PI * BLC_PI * v);
@@ -1517,27 +1535,6 @@ vec2 blc_periodic_step_moments(float m, float v, float lo, float hi) {
 // three regimes: X within one period (fract is X - k there: x is Gaussian); s < 1/8, over the
 // periods near m; wider, by the Fourier series of x^2 and x^4 (docs/correlation.md).
 
-// Over one period, tau = X - k in [0, 1) for tau ~ N(mu, s^2), s < 1/8: vec3(E[x 1],
-// E[x^2 1], E[x^4 1]) with x = a tau + b = c + d z (c = a mu + b, d = a s), from the truncated
-// moments I_n of z over [alpha, beta], I_n = (n - 1) I_{n-2} + alpha^(n-1) phi(alpha) -
-// beta^(n-1) phi(beta); `lower` and `upper` are blc_normal_tail_density at the ends. The
-// interval is at least 1 / s > 8 standard deviations wide where it is whole, so the recursion
-// keeps its digits; |c| stays within |a| (1 + 6 s) + |b|.
-vec3 blc_affine_fract_piece(float c, float d, float alpha, float beta, vec2 lower, vec2 upper) {
-    float pa = lower.y;
-    float pb = upper.y;
-    float i0 = blc_mass_between(alpha, beta, lower.x, upper.x);
-    float i1 = pa - pb;
-    float i2 = i0 + alpha * pa - beta * pb;
-    float i3 = 2.0 * i1 + alpha * alpha * pa - beta * beta * pb;
-    float i4 = 3.0 * i2 + alpha * alpha * alpha * pa - beta * beta * beta * pb;
-    float c2 = c * c;
-    float d2 = d * d;
-    return vec3(c * i0 + d * i1, c2 * i0 + 2.0 * c * d * i1 + d2 * i2,
-                c2 * c2 * i0 + 4.0 * c2 * c * d * i1 + 6.0 * c2 * d2 * i2 + 4.0 * c * d2 * d * i3 +
-                    d2 * d2 * i4);
-}
-
 // The Fourier series for s >= 1/8: tau^j has the coefficients c_k(j) = (i / w)(1 - j c_k(j-1))
 // on [0, 1), w = 2 pi k, c_k(0) = 0, c_0(j) = 1 / (j + 1); x^2 and x^4 by the binomial sums of
 // a^j b^(n-j) tau^j; each harmonic damped by q^(k^2), q = exp(-2 pi^2 v).
@@ -1586,25 +1583,9 @@ vec3 blc_affine_fract_terms(float m, float v, float a, float b) {
     float s = sqrt(v);
     if (s >= 0.125) return blc_affine_fract_fourier(f, v, a, b);
     // d E[x^2] / dm = E[2 a x] plus the jumps of x^2 at the integers, b^2 - (a + b)^2, each
-    // weighted by the density there; the window of periods as blc_fract_terms'.
-    float first = floor(f - 6.0 * s);
-    float last = floor(f + 6.0 * s);
-    vec3 sums = vec3(0.0);
-    float comb = 0.0;
-    float k = first;
-    float z = -40.0;  // the current period's lower end, in standard deviations
-    vec2 end = vec2(0.0);
-    for (int i = 0; i < 2 && k < last; ++i) {
-        float zNext = (k + 1.0 - f) / s;
-        vec2 next = blc_normal_tail_density(zNext);
-        sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, zNext, end, next);
-        comb += next.y / s;
-        k += 1.0;
-        z = zNext;
-        end = next;
-    }
-    sums += blc_affine_fract_piece(a * (f - k) + b, a * s, z, 40.0, end, vec2(0.0));
-    return vec3(sums.y, sums.z, 2.0 * a * sums.x + (b * b - (a + b) * (a + b)) * comb);
+    // weighted by the density there.
+    vec4 w = blc_affine_fract_window(f, s, a, b);
+    return vec3(w.y, w.z, 2.0 * a * w.x + (b * b - (a + b) * (a + b)) * w.w);
 }
 
 // x * x for x = a fract(X) + b: exactly, where the product rule would take x for a Gaussian
@@ -1680,7 +1661,7 @@ vec3 blc_abs_of_fract_linear(float m, float v, float a, float b) {
         float last = floor(f + 6.0 * s);
         float signs = 0.0;
         float comb = 0.0;
-        float z = -40.0;  // the current period's lower end (the window's: blc_fract_terms)
+        float z = -40.0;  // the current period's lower end, the window's own with no tail
         vec2 end = vec2(0.0);
         for (int i = 0; i < 3 && first + float(i) <= last; ++i) {
             float k = first + float(i);
