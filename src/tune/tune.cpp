@@ -465,7 +465,8 @@ private:
                 });
             for (const std::size_t l : lines) {
                 if (!timeLeft()) break;
-                // A line the attribution found no choice of to compile or matter.
+                // A line the attribution measured no other choice of (out of time, or none
+                // compiled).
                 if (!deltas_.empty() && deltas_.count(l) == 0) continue;
                 std::vector<std::size_t> others;
                 for (std::size_t c = 0; c < choices_.size(); ++c)
