@@ -103,6 +103,7 @@ struct RuleAt {
     unsigned line = 0;
     RuleSet rules;
 
+    // Whether this names line `atLine` of the source file at `path`.
     bool names(std::string_view path, unsigned atLine) const {
         const bool fileMatches =
             path == file || (path.size() > file.size() && path.ends_with(file) &&
