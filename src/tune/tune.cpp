@@ -76,6 +76,14 @@ public:
         TuneResult result;
         result.status = prepare(&result);
         if (result.status != Status::Ok) return result;
+        std::optional<Assignment> start;
+        if (tune_.start) {
+            start = assignmentOf(*tune_.start);
+            if (!start) {
+                result.status = Status::UsageOrIo;
+                return result;
+            }
+        }
         // Every line at one choice: the fixed sets, measured for the cost model's calibration
         // (past the time allowed, the first and the last alone: a program whose variants compile
         // slowly still has the most accurate and the cheapest, the original under "mean").
@@ -85,12 +93,7 @@ public:
             if (!measure(Assignment(lines_.size(), c), true)) return failed(result);
         }
         calibrate(&result);
-        if (tune_.start) {
-            const std::optional<Assignment> start = assignmentOf(*tune_.start);
-            if (!start) {
-                result.status = Status::UsageOrIo;
-                return result;
-            }
+        if (start) {
             say("the start");
             if (!measure(*start, false)) return failed(result);
             localSearch(*start, goal_, true);

@@ -475,6 +475,14 @@ blc_cli_test(tune_bad_choices EXIT 1 ARGS tune tests/tune/known_best.glsl --choi
   LINES 1 STDERR "^blc: error: option '--choices' takes blc, blc:independent, .* or mean, not 'nope'")
 blc_cli_test(tune_bad_budget EXIT 1 ARGS tune tests/tune/known_best.glsl --budget 0.5x -o ${cli_out}/never.json
   LINES 1 STDERR "^blc: error: option '--budget' needs a number from 1 to")
+# --from: a start that cannot be read, and one whose rules are not among the choices, at its line.
+blc_cli_test(tune_from_missing EXIT 1 ARGS tune tests/tune/known_best.glsl --from ${cli_out}/none.json
+  -o ${cli_out}/never.json LINES 2 STDERR "none.json: error: cannot read the variant file"
+  ABSENT ${cli_out}/never.json)
+blc_cli_test(tune_from_not_a_choice EXIT 1 ARGS tune tests/tune/known_best.glsl --size 64x16 --gt-spp 256
+  --from tests/tune/from_dorn.json -o ${cli_out}/never.json LINES 2
+  STDERR "known_best.glsl:5: error: --from: the variant takes dorn here, which is not among the choices"
+  ABSENT ${cli_out}/never.json)
 blc_cli_test(tune_known_best EXIT 0 ARGS tune tests/tune/known_best.glsl --size 64x16 --gt-spp 256
   --target-error 0.1 -o ${cli_out}/tune_known.json
   EXISTS ${cli_out}/tune_known.front.json EXISTS_MATCH "\"blc_front\": 1.*\"chosen\": true"
