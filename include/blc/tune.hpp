@@ -10,6 +10,7 @@
 #include "blc/evaluate.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 

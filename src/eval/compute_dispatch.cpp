@@ -100,12 +100,11 @@ bool fitsDevice(const VulkanDevice& device, const DispatchRequest& request, std:
 struct PreparedDispatch::State {
     VulkanDevice* device = nullptr;
     std::size_t resultFloats = 0;
-    bool timed = false;
     std::vector<Buffer> buffers;
     std::optional<Pipeline> pipeline;
     std::optional<vk::raii::DescriptorPool> descriptorPool;
     std::optional<vk::raii::DescriptorSets> sets;
-    std::optional<vk::raii::QueryPool> queries;
+    std::optional<vk::raii::QueryPool> queries;  // prepared to be timed
     std::optional<vk::raii::CommandPool> commandPool;
     std::optional<vk::raii::CommandBuffers> commandBuffers;
     std::optional<vk::raii::Fence> fence;
@@ -122,7 +121,6 @@ std::unique_ptr<PreparedDispatch> PreparedDispatch::prepare(VulkanDevice& device
     auto s = std::make_unique<State>();
     s->device = &device;
     s->resultFloats = request.resultFloats;
-    s->timed = timed;
     std::vector<Buffer>& buffers = s->buffers;
     if (!attempt("allocating host-visible storage buffers", device, error, [&] {
             buffers.push_back(makeBuffer(device, request.inputs.size()));
@@ -213,7 +211,7 @@ bool PreparedDispatch::run(double* seconds, std::string* error) {
         if (d.waitForFences(**s.fence, VK_TRUE, UINT64_MAX) != vk::Result::eSuccess)
             throw std::runtime_error("wait");
         d.resetFences(**s.fence);
-        if (!s.timed) return;
+        if (!s.queries) return;
         const auto [result, stamps] = s.queries->getResults<std::uint64_t>(
             0, 2, 2 * sizeof(std::uint64_t), sizeof(std::uint64_t),
             vk::QueryResultFlagBits::e64 | vk::QueryResultFlagBits::eWait);
