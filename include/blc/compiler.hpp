@@ -42,12 +42,19 @@ enum class Kernel {
                          // of the batches' means, then the standard error of each component
     Bandlimited,         // the band-limited variant: the mean of each result component, then its
                          // variance, for an input Gaussian around the mean with the given variance
+    BandlimitedMean,     // the same variant writing the mean alone, as a renderer calls it (the
+                         // exported function without outputVariance): what the bench times
 };
 
 // Whether the kernel draws samples (SampleMean, SampleMeanAndError): it loops over them and reads
 // their offsets from binding 2.
 constexpr bool isSampled(Kernel kernel) {
     return kernel == Kernel::SampleMean || kernel == Kernel::SampleMeanAndError;
+}
+
+// Whether the kernel is the band-limited variant (Bandlimited, BandlimitedMean).
+constexpr bool isBandlimited(Kernel kernel) {
+    return kernel == Kernel::Bandlimited || kernel == Kernel::BandlimitedMean;
 }
 
 // Which rules band-limiting applies (docs/rules.md): every set shares the exact plumbing of §1.
@@ -267,8 +274,9 @@ private:
     std::unique_ptr<State> state_;
 };
 
-// The file at `path` normalized as compileFile would for Kernel::Bandlimited (options.kernel is
-// ignored); nothing, with the status in *status, after a diagnostic.
+// The file at `path` normalized as compileFile would for Kernel::Bandlimited, or for
+// BandlimitedMean where options.kernel is that (any other kernel is taken as Bandlimited); nothing,
+// with the status in *status, after a diagnostic.
 std::unique_ptr<NormalizedShader> normalizeFile(const std::string& path,
                                                 const CompileOptions& options,
                                                 const DiagnosticConsumer& diagnostics,

@@ -99,21 +99,20 @@ CompileResult compileLocated(std::string_view source, const std::string& name,
 CompileResult frontEnd(std::string_view source, const std::string& name,
                        const CompileOptions& options, const DiagnosticConsumer& diagnostics,
                        frontend::SourceIndex* sources, std::optional<ir::Module>* module) {
-    if (options.glsl && !options.exportFunction) {
-        diagnostics({Severity::Error, "", 0, 0,
-                     "GLSL is written for an exported function: set exportFunction too"});
+    auto refuse = [&](const std::string& why) {
+        diagnostics({Severity::Error, "", 0, 0, why});
         CompileResult refused;
         refused.status = Status::UsageOrIo;
         return refused;
-    }
-    if (options.exportFunction && (isSampled(options.kernel) || !options.normalize)) {
-        diagnostics({Severity::Error, "", 0, 0,
-                     "only the original and the band-limited shader can be exported as a "
-                     "function; a sampled kernel is a compute shader only"});
-        CompileResult refused;
-        refused.status = Status::UsageOrIo;
-        return refused;
-    }
+    };
+    if (options.glsl && !options.exportFunction)
+        return refuse("GLSL is written for an exported function: set exportFunction too");
+    if (options.outputVariance && options.kernel == Kernel::BandlimitedMean)
+        return refuse("the band-limited kernel of the mean alone has no variance to write");
+    if (options.exportFunction && (isSampled(options.kernel) || !options.normalize))
+        return refuse(
+            "only the original and the band-limited shader can be exported as a function; a "
+            "sampled kernel is a compute shader only");
     if (isSampled(options.kernel)) {
         // Sampled kernels are not normalized, but the shader must pass normalization's checks
         // as for every other mode: compile the point kernel first.
@@ -153,8 +152,7 @@ CompileResult frontEnd(std::string_view source, const std::string& name,
     if (options.exactArithmetic) frontend::forbidContraction(*read.module);
     if (options.afterStep)
         options.afterStep("glslang", ir::disassemble(ir::writeModule(*read.module)));
-    if ((options.normalize && options.kernel == Kernel::Point) ||
-        options.kernel == Kernel::Bandlimited) {
+    if ((options.normalize && options.kernel == Kernel::Point) || isBandlimited(options.kernel)) {
         result.status = frontend::normalize(*read.module, options, diagnostics);
         if (result.status != Status::Ok) return result;
     }
@@ -164,7 +162,7 @@ CompileResult frontEnd(std::string_view source, const std::string& name,
 
 // What the GLSL function is, where it came from and how to call it.
 std::string glslHeader(const CompileResult& result, const CompileOptions& options) {
-    const bool bandlimited = options.kernel == Kernel::Bandlimited;
+    const bool bandlimited = isBandlimited(options.kernel);
     const EntrySignature& entry = result.entry;
     const std::string name = codegen::exportedName(entry, options.kernel);
     const std::string source = result.dependencies.empty() ? "" : " of " + result.dependencies[0];
@@ -198,7 +196,7 @@ std::string glslHeader(const CompileResult& result, const CompileOptions& option
 // completed with the module.
 CompileResult finish(ir::Module& module, CompileResult result, const CompileOptions& options,
                      const DiagnosticConsumer& diagnostics) {
-    if (options.kernel == Kernel::Bandlimited) {
+    if (isBandlimited(options.kernel)) {
         result.status =
             codegen::bandlimit(module, options, result.entry, diagnostics, &result.rules);
         if (result.status != Status::Ok) return result;
@@ -279,7 +277,7 @@ std::unique_ptr<NormalizedShader> normalizeFile(const std::string& path,
     }
     auto state = std::make_unique<NormalizedShader::State>();
     state->options = options;
-    state->options.kernel = Kernel::Bandlimited;
+    if (options.kernel != Kernel::BandlimitedMean) state->options.kernel = Kernel::Bandlimited;
     std::optional<ir::Module> module;
     state->result = frontEnd(*text, path, state->options, state->sources.locating(diagnostics),
                              &state->sources, &module);
@@ -315,7 +313,7 @@ CompileResult compileFile(const std::string& path, const CompileOptions& options
 }
 
 std::string fragmentShader(const CompileResult& result) {
-    return codegen::fragmentShader(result.glsl, result.entry, result.kernel == Kernel::Bandlimited);
+    return codegen::fragmentShader(result.glsl, result.entry, isBandlimited(result.kernel));
 }
 
 std::string disassemble(const std::vector<std::uint32_t>& spirv) { return ir::disassemble(spirv); }

@@ -38,11 +38,11 @@ std::optional<std::vector<Method>> methodsOf(const std::vector<std::string>& nam
         methods.push_back({"ss" + std::to_string(spp), Kernel::SampleMean, spp, {}, "", ""});
     for (const std::string& name : names) {
         if (const std::optional<RuleSet> rules = ruleSetFromName(name)) {
-            methods.push_back({name, Kernel::Bandlimited, 0, {*rules, {}}, "", ""});
+            methods.push_back({name, Kernel::BandlimitedMean, 0, {*rules, {}}, "", ""});
         } else if (name.ends_with('/')) {
             const std::filesystem::path dir(name);
             methods.push_back(
-                {dir.parent_path().filename().string(), Kernel::Bandlimited, 0, {}, name, ""});
+                {dir.parent_path().filename().string(), Kernel::BandlimitedMean, 0, {}, name, ""});
         } else if (name.ends_with(".glsl")) {
             // Missing, it would fail only after the original and supersampling were measured.
             if (!std::filesystem::is_regular_file(name)) {
@@ -55,8 +55,8 @@ std::optional<std::vector<Method>> methodsOf(const std::vector<std::string>& nam
         } else {
             const std::optional<Variant> variant = readVariantFile(name, diagnostics);
             if (!variant) return std::nullopt;
-            methods.push_back({std::filesystem::path(name).stem().string(), Kernel::Bandlimited, 0,
-                               *variant, "", ""});
+            methods.push_back({std::filesystem::path(name).stem().string(), Kernel::BandlimitedMean,
+                               0, *variant, "", ""});
         }
         const std::string& added = methods.back().name;
         const bool taken =

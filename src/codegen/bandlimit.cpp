@@ -214,6 +214,7 @@ public:
           entry_(entry),
           fallbackToMean_(options.fallbackToMean),
           exact_(options.exactArithmetic),
+          storesVariance_(options.kernel == Kernel::Bandlimited),
           rules_(options.rules),
           ruleAt_(options.ruleAt),
           maxInstructions_(options.maxBandlimitedInstructions),
@@ -481,12 +482,13 @@ private:
         return e.op(Op::OpAccessChain, chain.type, operands);
     }
 
-    // A result store, and the store of its variance beside it.
+    // A result store, and (Kernel::Bandlimited) the store of its variance beside it.
     void store(Emitter& e, const ir::Instruction& inst) {
         const Moments value = moments(inst.operandWord(1));
         ir::Instruction mean = inst;
         mean.operands[1].value = value.mean;
         e.keep(mean);
+        if (!storesVariance_) return;
         const auto chain = chains_.find(inst.operandWord(0));
         if (chain == chains_.end() || chain->second->operandWord(0) != results_) return;
         const Id pointer = offsetChain(e, *chain->second, entry_.resultComponents);
@@ -689,7 +691,8 @@ private:
     ir::Module& module_;
     const EntrySignature& entry_;
     const bool fallbackToMean_;
-    const bool exact_;  // --exact
+    const bool exact_;           // --exact
+    const bool storesVariance_;  // the result's variance beside its mean
     const RuleSet rules_;
     const std::vector<RuleAt>& ruleAt_;
     const std::size_t maxInstructions_;

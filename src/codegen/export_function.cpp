@@ -30,7 +30,7 @@ public:
             inputs_.insert(blockVariable(module_, ir::abi::smoothedBlock(k)));
         inputs_.erase(0);  // blocks that the shader does not read
         results_ = blockVariable(module_, ir::abi::kResultsBlock);
-        const bool bandlimited = options_.kernel == Kernel::Bandlimited;
+        const bool bandlimited = isBandlimited(options_.kernel);
 
         // The parameters: each entry parameter's mean, each smoothed one's variance after it,
         // and the variance's out pointer last.
@@ -213,7 +213,7 @@ private:
 }  // namespace
 
 std::string exportedName(const EntrySignature& entry, Kernel kernel) {
-    return entry.name + (kernel == Kernel::Bandlimited ? "_bl" : "");
+    return entry.name + (isBandlimited(kernel) ? "_bl" : "");
 }
 
 bool isSmoothed(const EntrySignature& entry, std::size_t p) {

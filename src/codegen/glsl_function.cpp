@@ -72,7 +72,7 @@ void storePhisInVariables(ir::Module& module, ir::Function& function) {
 std::vector<std::uint32_t> moduleAroundFunction(ir::Module module, const CompileOptions& options,
                                                 const EntrySignature& entry) {
     if (module.functions.size() != 1) throw std::logic_error("not one exported function");
-    const bool bandlimited = options.kernel == Kernel::Bandlimited;
+    const bool bandlimited = isBandlimited(options.kernel);
     std::erase_if(module.section(ir::Section::Capability), [](const ir::Instruction& i) {
         return i.operandWord(0) == static_cast<std::uint32_t>(spv::Capability::Linkage);
     });

@@ -94,7 +94,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     block("readonly", abi::kInputsBinding, abi::kInputsBlock, abi::kInputsArray);
     block("writeonly", abi::kResultsBinding, abi::kResultsBlock, abi::kResultsArray);
     const std::vector<std::size_t>& smoothed = entry.smoothed;
-    if (kernel == Kernel::Bandlimited)
+    if (isBandlimited(kernel))
         for (std::size_t k = 0; k < smoothed.size(); ++k)
             block("readonly", abi::kInputsBinding, abi::smoothedBlock(k),
                   abi::kSmoothedArray + std::to_string(k));
@@ -120,7 +120,7 @@ std::string computeWrapper(const EntrySignature& entry, Kernel kernel, bool sing
     };
     for (std::size_t p = 0; p < params.size(); ++p) {
         const int k = smoothedIndex(p);
-        const std::string buffer = k >= 0 && kernel == Kernel::Bandlimited
+        const std::string buffer = k >= 0 && isBandlimited(kernel)
                                        ? abi::kSmoothedArray + std::to_string(k)
                                        : std::string(abi::kInputsArray);
         w << "    " << glslType(params[p]) << " blc_arg" << p << " = "

@@ -132,7 +132,7 @@ private:
     Status prepare(TuneResult* result) {
         inputs_ = pixelInputs(tune_.width, tune_.height, tune_.sigma);
         CompileOptions o = options_;
-        o.kernel = Kernel::Bandlimited;
+        o.kernel = Kernel::BandlimitedMean;
         o.rules = choices_.front();
         o.ruleAt.clear();
         // The front end and normalization once; each variant is then band-limited only.

@@ -315,6 +315,60 @@ TEST_CASE("zero variance gives the original shader under mean", "[lavapipe][unop
     checkZeroVariance("mean");
 }
 
+// Kernel::BandlimitedMean is Kernel::Bandlimited without the variance store: the same means,
+// bitwise (exact arithmetic on both, so that removing the variance code cannot change how the
+// driver fuses the mean's), a result of the mean alone, and less code once nothing reads the
+// result's variance. Every small corpus program, at means and variances spread over decades.
+TEST_CASE("the band-limited kernel of the mean alone gives the same means", "[lavapipe]") {
+    CompileOptions options = exactVariant("blc");
+    CompileOptions meanOnly = options;
+    meanOnly.kernel = Kernel::BandlimitedMean;
+    std::size_t checked = 0;
+    for (const std::string& file : test::corpusFiles()) {
+        const CompileResult both = test::compileOrFail(file, options);
+        if (both.spirv.size() > kLargeKernelWords / 10) continue;
+        INFO(file);
+        const CompileResult mean = test::compileOrFail(file, meanOnly);
+        CHECK(mean.kernel == Kernel::BandlimitedMean);
+        CHECK(mean.spirv.size() < both.spirv.size());
+        const EntrySignature& entry = both.entry;
+        const unsigned m = entry.resultComponents;
+        REQUIRE(resultStride(entry, Kernel::BandlimitedMean) == m);
+        unsigned all = 0;
+        for (const unsigned n : entry.parameterComponents) all += n;
+        const unsigned smoothed = smoothedComponents(entry);
+        const std::vector<float> inputs = test::spreadInputs(smoothed, all - smoothed);
+        const std::vector<float> a = test::evaluateOrFail(both, inputs);
+        const std::vector<float> b = test::evaluateOrFail(mean, inputs);
+        REQUIRE(a.size() == 2 * b.size());
+        std::size_t differing = 0;
+        for (std::size_t point = 0; point < b.size() / m; ++point)
+            for (unsigned c = 0; c < m; ++c) {
+                const float x = a[point * 2 * m + c];
+                const float y = b[point * m + c];
+                differing += x == y || (std::isnan(x) && std::isnan(y)) ? 0 : 1;
+            }
+        CHECK(differing == 0);
+        ++checked;
+    }
+    CHECK(checked >= 10);
+}
+
+TEST_CASE("the band-limited kernel of the mean alone writes no variance", "[lavapipe]") {
+    CompileOptions options = bandlimited("blc");
+    options.kernel = Kernel::BandlimitedMean;
+    options.exportFunction = true;
+    options.outputVariance = true;
+    std::vector<Diagnostic> messages;
+    const CompileResult refused =
+        compileSource("float shade(float x) { return sin(x); }", "t.glsl", options,
+                      [&](const Diagnostic& d) { messages.push_back(d); });
+    CHECK(refused.status == Status::UsageOrIo);
+    CHECK(refused.spirv.empty());
+    REQUIRE(messages.size() == 1);
+    CHECK(messages[0].message.find("no variance") != std::string::npos);
+}
+
 namespace {
 
 // Float's unit roundoff, 2^-23 relative to the value, and the absolute 2^-21 that Vulkan allows
