@@ -29,6 +29,10 @@ using Assignment = std::vector<std::size_t>;  // per line, an index into the cho
 
 // Rounds of a variant's timing side by side with the original (Evaluator::timeSideBySide).
 constexpr unsigned kTimedRounds = 7;
+// Each round also runs the shader at this many samples, as the bench's rounds pass through
+// supersampling: the original timed beside the variant alone keeps its buffers in the cache and
+// runs faster than in the bench, by 10-20% of the ratio (docs/tune.md, "The objectives").
+constexpr unsigned kSamplesInTheRound = 16;
 
 struct Line {
     std::string file;
@@ -171,6 +175,9 @@ private:
         o.kernel = Kernel::Point;
         original_ = compileFile(shader_, o, diagnostics_);
         if (original_.status != Status::Ok) return original_.status;
+        o.kernel = Kernel::SampleMean;
+        supersampled_ = compileFile(shader_, o, diagnostics_);
+        if (supersampled_.status != Status::Ok) return supersampled_.status;
         originalCost_ = search::kernelCost(original_.spirv);
         const Evaluation run = evaluator_.evaluate(original_, inputs_, {}, diagnostics_);
         if (run.status != Status::Ok) return run.status;
@@ -266,12 +273,13 @@ private:
         trial.error = *error;
         if (timed) {
             // Beside the original, so that the machine's speed at the time cancels.
-            const TimedKernel pair[] = {{&original_, 0}, {&kernel, 0}};
+            const TimedKernel round[] = {
+                {&original_, 0}, {&supersampled_, kSamplesInTheRound}, {&kernel, 0}};
             std::vector<double> seconds;
             status_ =
-                evaluator_.timeSideBySide(pair, inputs_, kTimedRounds, &seconds, diagnostics_);
+                evaluator_.timeSideBySide(round, inputs_, kTimedRounds, &seconds, diagnostics_);
             if (status_ != Status::Ok) return nullptr;
-            trial.time = seconds[1] / seconds[0];
+            trial.time = seconds[2] / seconds[0];
         }
         bySpirv_[kernel.spirv] = trial.error;
         return &(trials_[a] = trial);
@@ -582,7 +590,8 @@ private:
     double tie_ = 0.0;
     double originalCost_ = 1.0;
     CompileResult original_;
-    double exponent_ = 1.0;  // the cost model: time = exp(intercept) cost^exponent
+    CompileResult supersampled_;  // timed in each round (kSamplesInTheRound)
+    double exponent_ = 1.0;       // the cost model: time = exp(intercept) cost^exponent
     double intercept_ = 0.0;
     Status status_ = Status::Ok;
     std::size_t nonFinite_ = 0;
