@@ -354,7 +354,7 @@ TEST_CASE("the band-limited kernel of the mean alone gives the same means", "[la
     CHECK(checked >= 10);
 }
 
-TEST_CASE("the band-limited kernel of the mean alone writes no variance", "[lavapipe]") {
+TEST_CASE("the band-limited kernel of the mean alone refuses to write a variance", "[lavapipe]") {
     CompileOptions options = bandlimited("blc");
     options.kernel = Kernel::BandlimitedMean;
     options.exportFunction = true;
