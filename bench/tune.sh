@@ -18,7 +18,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=bench/tuned
 report=bench/report
-goal_of=()  # the goal's sample count: a scene -> ss16 or ss8
+goal_of=()  # the supersampling whose error is the goal: (on a flat scene, on a parallax one)
 choices=()
 height=()
 if [[ "${1:-}" == "--ss16" ]]; then

@@ -221,8 +221,7 @@ void checkZeroVarianceOf(const std::string& file, const CompileResult& variant) 
             const float x = a[point * m + c];
             const float mean = b[point * 2 * m + c];
             const float var = b[point * 2 * m + m + c];
-            const bool same = x == mean || (std::isnan(x) && std::isnan(mean));
-            differing += same ? 0 : 1;
+            differing += test::sameResult(x, mean) ? 0 : 1;
             CHECK(var == 0.0F);
         }
     CHECK(differing == 0);
@@ -343,11 +342,8 @@ TEST_CASE("the band-limited kernel of the mean alone gives the same means", "[la
         REQUIRE(a.size() == 2 * b.size());
         std::size_t differing = 0;
         for (std::size_t point = 0; point < b.size() / m; ++point)
-            for (unsigned c = 0; c < m; ++c) {
-                const float x = a[point * 2 * m + c];
-                const float y = b[point * m + c];
-                differing += x == y || (std::isnan(x) && std::isnan(y)) ? 0 : 1;
-            }
+            for (unsigned c = 0; c < m; ++c)
+                differing += test::sameResult(a[point * 2 * m + c], b[point * m + c]) ? 0 : 1;
         CHECK(differing == 0);
         ++checked;
     }

@@ -59,6 +59,8 @@ std::vector<float> evaluateOrFail(const CompileResult& kernel, std::span<const f
     return std::move(run.values);
 }
 
+bool sameResult(float a, float b) { return a == b || (std::isnan(a) && std::isnan(b)); }
+
 std::vector<float> spreadInputs(unsigned smoothed, unsigned other) {
     std::vector<float> inputs;
     for (int i = 0; i < 64; ++i) {

@@ -16,6 +16,9 @@ Evaluator& lavapipe();
 CompileResult compileOrFail(const std::string& path, const CompileOptions& options);
 CompileResult compileSourceOrFail(const std::string& source, const CompileOptions& options);
 
+// Whether two results are the same value: equal, or both NaN (whose bits may differ).
+bool sameResult(float a, float b);
+
 // Options for a sampled kernel.
 EvalOptions sampling(unsigned samples, std::uint64_t seed);
 
