@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace blc::analysis {
@@ -34,9 +35,10 @@ std::uint32_t onFractionalValue(const ir::Module& module, const ir::Instruction&
     return inst.operandWord(1);
 }
 
-bool rounds(std::uint32_t op) {
-    return op == GLSLstd450Floor || op == GLSLstd450Ceil || op == GLSLstd450Round ||
-           op == GLSLstd450RoundEven;
+// Where a rounding (floor, ceil, round) jumps: at k + offset; none for any other function.
+std::optional<float> roundingEdges(FunctionFactsOf facts, std::uint32_t op) {
+    const FunctionFacts* f = op == 0 ? nullptr : facts(op);
+    return f == nullptr ? std::nullopt : f->stepsAt;
 }
 
 // What one component of a value is computed from: nothing varying (cell 0), components
@@ -56,13 +58,11 @@ Part join(Part a, Part b) {
 
 // Componentwise instructions: component i of the result reads component i of each vector
 // operand of the result's width, and all of a scalar one.
-bool componentwise(const ir::Instruction& inst) {
+bool componentwise(const ir::Instruction& inst, FunctionFactsOf facts) {
     switch (inst.opcode) {
         case Op::OpExtInst: {
-            const std::uint32_t op = inst.operandWord(1);
-            return op != GLSLstd450Cross && op != GLSLstd450Normalize &&
-                   op != GLSLstd450FaceForward && op != GLSLstd450Reflect &&
-                   op != GLSLstd450Refract;
+            const FunctionFacts* f = facts(inst.operandWord(1));
+            return f == nullptr || f->componentwise;
         }
         case Op::OpFAdd:
         case Op::OpFSub:
@@ -130,7 +130,7 @@ bool componentwise(const ir::Instruction& inst) {
 // (`of`): composites pick components, componentwise instructions keep them apart, and any other
 // instruction joins everything its operands are computed from.
 std::vector<Part> partsOf(const ir::Instruction& inst, unsigned n,
-                          const std::function<std::vector<Part>(Id)>& of) {
+                          const std::function<std::vector<Part>(Id)>& of, FunctionFactsOf facts) {
     std::vector<Part> out(n);
     std::vector<Part> all;  // the operands' components one after the other
     switch (inst.opcode) {
@@ -151,7 +151,7 @@ std::vector<Part> partsOf(const ir::Instruction& inst, unsigned n,
             if (all.size() == n) return all;
             break;
         default: {
-            bool apart = componentwise(inst);
+            bool apart = componentwise(inst, facts);
             inst.forEachIdOperand([&](Id operand) {
                 const std::vector<Part> parts = of(operand);
                 for (const Part p : parts) all.push_back(p);
@@ -213,7 +213,7 @@ void onPieces(std::unordered_map<Id, IntegerCells::Piecewise>& pieceOf, const ir
 
 IntegerCells integerCells(const ir::Module& module, const ir::Function& function,
                           const std::unordered_set<Id>& varying,
-                          const std::unordered_set<Id>& integral) {
+                          const std::unordered_set<Id>& integral, FunctionFactsOf facts) {
     IntegerCells cells;
     std::unordered_map<Id, const ir::Instruction*> definitions;
     std::unordered_set<Id> unevenEdges;
@@ -248,7 +248,8 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
             // fraction it has jumps within the pieces, and is no piece. Pieces are of a float
             // or vec2: 6 nodes per component.
             const std::uint32_t op = onFractionalValue(module, inst, integral);
-            const bool cellular = rounds(op);
+            const std::optional<float> edges = roundingEdges(facts, op);
+            const bool cellular = edges.has_value();
             const bool narrow = op != 0 && floatComponents(module, inst.type) <= 2;
             const bool fraction = narrow && op == GLSLstd450Fract;
             const auto onPiece =
@@ -256,9 +257,7 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
             if (onPiece != cells.pieceOf.end()) {
                 if (!onPiece->second.onFraction) cells.pieceOf[inst.result] = onPiece->second;
             } else if (cellular && narrow) {
-                // floor and ceil jump at the integers, round and roundEven half-way between.
-                edgeAt(inst.operandWord(2),
-                       op == GLSLstd450Floor || op == GLSLstd450Ceil ? 0.0F : 0.5F);
+                edgeAt(inst.operandWord(2), *edges);
                 cells.pieceOf[inst.result] = {inst.operandWord(2), true, false};
             } else if (fraction && cells.cellOf.count(inst.operandWord(2)) == 0) {
                 edgeAt(inst.operandWord(2), 0.0F);
@@ -275,7 +274,7 @@ IntegerCells integerCells(const ir::Module& module, const ir::Function& function
             if (!ir::computesOnly(inst.opcode)) continue;
             if (!fraction) onPieces(cells.pieceOf, inst, varying);
             const std::vector<Part>& computed = parts[inst.result] =
-                partsOf(inst, widthOf(inst.result), partsOfValue);
+                partsOf(inst, widthOf(inst.result), partsOfValue, facts);
             // Of one cell if every varying component is of it; partly if some are.
             Part whole;
             bool other = false;

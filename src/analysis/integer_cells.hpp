@@ -5,6 +5,7 @@
 // of an integer cell").
 #pragma once
 
+#include "analysis/function_facts.hpp"
 #include "ir/module.hpp"
 
 #include <unordered_map>
@@ -43,10 +44,11 @@ struct IntegerCells {
     std::unordered_set<ir::Id> pieceFrontier;
 };
 
-// The cells of `function` among its `varying` values: floor, ceil, round and roundEven of a
-// float or vector that is not `integral` already (pieces: of a float or vec2).
+// The cells of `function` among its `varying` values: the roundings (floor, ceil, round and
+// roundEven: the functions whose facts say where they jump) of a float or vector that is not
+// `integral` already (pieces: of a float or vec2).
 IntegerCells integerCells(const ir::Module& module, const ir::Function& function,
                           const std::unordered_set<ir::Id>& varying,
-                          const std::unordered_set<ir::Id>& integral);
+                          const std::unordered_set<ir::Id>& integral, FunctionFactsOf facts);
 
 }  // namespace blc::analysis

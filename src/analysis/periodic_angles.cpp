@@ -18,7 +18,8 @@ using spv::Op;
 
 class PeriodicUses {
 public:
-    PeriodicUses(const ir::Module& module, const ir::Function& function) {
+    PeriodicUses(const ir::Module& module, const ir::Function& function, FunctionFactsOf facts)
+        : facts_(facts) {
         std::unordered_set<Id> floats;  // a type is declared before the constants of it
         for (const ir::Instruction& g : module.section(ir::Section::Global))
             if (g.opcode == Op::OpTypeFloat && g.operandWord(0) == 32)
@@ -85,10 +86,9 @@ private:
                     const auto c = constant(use.operandWord(first ? 3 : 2));
                     return c && *c != 0.0 && periodic(use.result, period * std::abs(*c), depth + 1);
                 }
-                if (f == GLSLstd450Sin || f == GLSLstd450Cos)
-                    return wholeNumber(period / (2.0 * std::numbers::pi));
-                if (f == GLSLstd450Fract) return wholeNumber(period);
-                return false;
+                const FunctionFacts* facts = facts_(f);  // sin, cos, fract
+                return facts != nullptr && facts->period != 0.0 &&
+                       wholeNumber(period / facts->period);
             }
             default: return false;
         }
@@ -110,12 +110,14 @@ private:
     std::unordered_map<Id, float> constants_;
     std::unordered_map<Id, std::vector<const ir::Instruction*>> uses_;
     mutable std::map<std::pair<Id, double>, bool> known_;
+    FunctionFactsOf facts_;
 };
 
 }  // namespace
 
-std::unordered_set<ir::Id> periodicAngles(const ir::Module& module, const ir::Function& function) {
-    const PeriodicUses uses(module, function);
+std::unordered_set<ir::Id> periodicAngles(const ir::Module& module, const ir::Function& function,
+                                          FunctionFactsOf facts) {
+    const PeriodicUses uses(module, function, facts);
     std::unordered_set<ir::Id> angles;
     for (const ir::Block& b : function.blocks)
         for (const ir::Instruction& inst : b.body)

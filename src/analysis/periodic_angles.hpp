@@ -6,12 +6,15 @@
 // (docs/rules.md, "Angles").
 #pragma once
 
+#include "analysis/function_facts.hpp"
 #include "ir/module.hpp"
 
 #include <unordered_set>
 
 namespace blc::analysis {
 
-std::unordered_set<ir::Id> periodicAngles(const ir::Module& module, const ir::Function& function);
+// The functions' periods come from `facts`.
+std::unordered_set<ir::Id> periodicAngles(const ir::Module& module, const ir::Function& function,
+                                          FunctionFactsOf facts);
 
 }  // namespace blc::analysis

@@ -34,7 +34,6 @@ Interval rounded(Interval a) {
 double product(double a, double b) { return a == 0.0 || b == 0.0 ? 0.0 : a * b; }
 
 Interval add(Interval a, Interval b) { return {a.lo + b.lo, a.hi + b.hi}; }
-Interval negate(Interval a) { return {-a.hi, -a.lo}; }
 Interval multiply(Interval a, Interval b) {
     const double p[] = {product(a.lo, b.lo), product(a.lo, b.hi), product(a.hi, b.lo),
                         product(a.hi, b.hi)};
@@ -56,20 +55,10 @@ Interval reciprocal(Interval a) {
     if (a.lo > 0.0 || a.hi < 0.0) return {1.0 / a.hi, 1.0 / a.lo};
     return kAll;
 }
-Interval absolute(Interval a) {
-    if (a.lo >= 0.0) return a;
-    if (a.hi <= 0.0) return negate(a);
-    return {0.0, std::max(-a.lo, a.hi)};
-}
-// An increasing function applied to the ends.
-template <typename F>
-Interval increasing(Interval a, F f) {
-    return {f(a.lo), f(a.hi)};
-}
 
 class Analysis {
 public:
-    explicit Analysis(const ir::Module& module) {
+    Analysis(const ir::Module& module, FunctionFactsOf facts) : facts_(facts) {
         for (const ir::Instruction& g : module.section(ir::Section::Global)) {
             if (g.result == 0) continue;
             globals_[g.result] = &g;
@@ -432,25 +421,6 @@ private:
             return perComponent(n, [&](unsigned c) { return f(at(a, c)); });
         };
         switch (inst.operandWord(1)) {
-            case GLSLstd450Sin:
-            case GLSLstd450Cos: return Range(n, {-1.0, 1.0});
-            case GLSLstd450Exp:
-                return each(
-                    [](Interval a) { return increasing(a, [](double x) { return std::exp(x); }); });
-            case GLSLstd450Exp2:
-                return each([](Interval a) {
-                    return increasing(a, [](double x) { return std::exp2(x); });
-                });
-            case GLSLstd450Log:
-            case GLSLstd450Log2:
-                return each([](Interval a) {
-                    return a.lo > 0.0 ? increasing(a, [](double x) { return std::log(x); })
-                                      : Interval{-INFINITY, a.hi > 0.0 ? std::log(a.hi) : INFINITY};
-                });
-            case GLSLstd450Sqrt:
-                return each([](Interval a) {
-                    return Interval{std::sqrt(std::max(a.lo, 0.0)), std::sqrt(std::max(a.hi, 0.0))};
-                });
             case GLSLstd450Pow: {  // of a base in [0, inf): monotone in it for a fixed exponent
                 const Range a = argument(0);
                 const Range q = argument(1);
@@ -463,27 +433,6 @@ private:
                     return y.lo > 0.0 ? ends : Interval{ends.hi, ends.lo};
                 });
             }
-            case GLSLstd450InverseSqrt:
-                return each([](Interval a) {
-                    return a.lo > 0.0
-                               ? Interval{1.0 / std::sqrt(a.hi), 1.0 / std::sqrt(a.lo)}
-                               : Interval{a.hi > 0.0 ? 1.0 / std::sqrt(a.hi) : 0.0, INFINITY};
-                });
-            case GLSLstd450FAbs: return each(absolute);
-            case GLSLstd450FSign: return Range(n, {-1.0, 1.0});
-            case GLSLstd450Floor:
-                return each([](Interval a) {
-                    return increasing(a, [](double x) { return std::floor(x); });
-                });
-            case GLSLstd450Fract:
-                return each([](Interval a) {
-                    // Within one unit interval fract is x - k; else all of [0, 1] (1 by rounding).
-                    const double k = std::floor(a.lo);
-                    if (std::isfinite(k) && a.hi < k + 1.0) return Interval{a.lo - k, a.hi - k};
-                    return Interval{0.0, 1.0};
-                });
-            case GLSLstd450Step:
-            case GLSLstd450SmoothStep: return Range(n, {0.0, 1.0});
             case GLSLstd450FMin:
             case GLSLstd450FMax: {
                 const Range a = argument(0);
@@ -532,14 +481,11 @@ private:
                 });
             }
             case GLSLstd450Length: return {{0.0, norm(inst.operandWord(2)) * (1.0 + kRelative)}};
-            case GLSLstd450Normalize: return Range(n, {-1.0, 1.0});
-            case GLSLstd450Atan2: return Range(n, {-std::numbers::pi, std::numbers::pi});
-            case GLSLstd450Atan:
-                return each([](Interval a) {
-                    return increasing(a, [](double x) { return std::atan(x); });
-                });
-            default: return Range(n, kAll);
+            default: break;
         }
+        const FunctionFacts* f = facts_(inst.operandWord(1));
+        if (f == nullptr || f->range == nullptr) return Range(n, kAll);
+        return each(f->range);
     }
 
     std::unordered_map<Id, const ir::Instruction*> globals_;
@@ -547,20 +493,22 @@ private:
     std::unordered_map<Id, Range> ranges_;
     std::unordered_map<Id, double> norms_;  // of float vectors, an upper bound
     std::unordered_map<Id, const ir::Instruction*> definitions_;
+    FunctionFactsOf facts_;
 };
 
 }  // namespace
 
 std::unordered_map<ir::Id, Range> valueRanges(const ir::Module& module,
-                                              const ir::Function& function,
+                                              const ir::Function& function, FunctionFactsOf facts,
                                               const std::unordered_set<ir::Id>& unbounded) {
-    return Analysis(module).run(function, unbounded);
+    return Analysis(module, facts).run(function, unbounded);
 }
 
-std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Function& function) {
+std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Function& function,
+                                         FunctionFactsOf facts) {
     std::unordered_set<Id> integral;
     // Constants whose every component is an integer.
-    const std::unordered_map<Id, Range> constants = Analysis(module).run(ir::Function{});
+    const std::unordered_map<Id, Range> constants = Analysis(module, facts).run(ir::Function{});
     for (const auto& [id, range] : constants)
         if (!range.empty() && std::all_of(range.begin(), range.end(), [](const Interval& i) {
                 return i.lo == i.hi && std::isfinite(i.lo) && std::floor(i.lo) == i.lo;
@@ -595,21 +543,8 @@ std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Fun
                 case Op::OpSelect: is = all(inst, 1); break;
                 case Op::OpFMod: is = all(inst, 0); break;
                 case Op::OpExtInst:
-                    switch (inst.operandWord(1)) {
-                        case GLSLstd450Floor:
-                        case GLSLstd450Ceil:
-                        case GLSLstd450Round:
-                        case GLSLstd450RoundEven:
-                        case GLSLstd450Trunc: is = true; break;
-                        case GLSLstd450FAbs:
-                        case GLSLstd450FMin:
-                        case GLSLstd450FMax:
-                        case GLSLstd450NMin:
-                        case GLSLstd450NMax:
-                        case GLSLstd450FClamp:
-                        case GLSLstd450NClamp: is = all(inst, 2); break;
-                        default: break;
-                    }
+                    if (const FunctionFacts* f = facts(inst.operandWord(1)))
+                        is = f->integral || (f->integralOfIntegers && all(inst, 2));
                     break;
                 default: break;
             }
@@ -617,20 +552,6 @@ std::unordered_set<ir::Id> integerValues(const ir::Module& module, const ir::Fun
             if (is && inst.result != 0) integral.insert(inst.result);
         }
     return integral;
-}
-
-bool argumentDomain(const ir::Instruction& inst, Interval* domain) {
-    if (inst.opcode != spv::Op::OpExtInst) return false;
-    switch (inst.operandWord(1)) {
-        case GLSLstd450Sqrt:
-        case GLSLstd450InverseSqrt:
-        case GLSLstd450Log:
-        case GLSLstd450Log2:
-        case GLSLstd450Pow: *domain = {0.0, INFINITY}; return true;
-        case GLSLstd450Asin:
-        case GLSLstd450Acos: *domain = {-1.0, 1.0}; return true;
-        default: return false;
-    }
 }
 
 Interval hull(const Range& range) {

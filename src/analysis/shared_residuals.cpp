@@ -22,7 +22,8 @@ constexpr std::size_t kLongest = 64;
 // Whether `inst` is affine in its varying operands, so that it only scales and adds their
 // residuals: sums, negation, composites and swizzles, products and quotients by deterministic
 // values, a select on a deterministic condition.
-bool affine(const ir::Instruction& inst, const std::unordered_set<Id>& varying) {
+bool affine(const ir::Instruction& inst, const std::unordered_set<Id>& varying,
+            FunctionFactsOf facts) {
     const auto varies = [&](std::size_t i) { return varying.count(inst.operandWord(i)) != 0; };
     switch (inst.opcode) {
         case Op::OpFAdd:
@@ -41,13 +42,11 @@ bool affine(const ir::Instruction& inst, const std::unordered_set<Id>& varying) 
         case Op::OpDot: return !varies(0) || !varies(1);
         case Op::OpFDiv: return !varies(1);
         case Op::OpSelect: return !varies(0);
-        case Op::OpExtInst:
-            switch (inst.operandWord(1)) {
-                case GLSLstd450Radians:
-                case GLSLstd450Degrees: return true;
-                case GLSLstd450Fma: return !varies(2) || !varies(3);
-                default: return false;
-            }
+        case Op::OpExtInst: {
+            if (inst.operandWord(1) == GLSLstd450Fma) return !varies(2) || !varies(3);
+            const FunctionFacts* f = facts(inst.operandWord(1));
+            return f != nullptr && f->affine;
+        }
         default: return false;
     }
 }
@@ -72,7 +71,7 @@ Carried merged(const Carried& a, const Carried& b) {
 // residuals on to its result as they pass their inputs' normals: products and quotients, and
 // the functions without kinks or jumps. Through abs, min, max, floor, step and the like the
 // slope is a poor account of the dependence, and a residual is taken no further.
-bool smooth(const ir::Instruction& inst) {
+bool smooth(const ir::Instruction& inst, FunctionFactsOf facts) {
     switch (inst.opcode) {
         case Op::OpFMul:
         case Op::OpFDiv:
@@ -81,27 +80,10 @@ bool smooth(const ir::Instruction& inst) {
         case Op::OpMatrixTimesScalar:
         case Op::OpMatrixTimesVector:
         case Op::OpVectorTimesMatrix: return true;
-        case Op::OpExtInst:
-            switch (inst.operandWord(1)) {
-                case GLSLstd450Sin:
-                case GLSLstd450Cos:
-                case GLSLstd450Tan:
-                case GLSLstd450Exp:
-                case GLSLstd450Exp2:
-                case GLSLstd450Log:
-                case GLSLstd450Log2:
-                case GLSLstd450Sqrt:
-                case GLSLstd450InverseSqrt:
-                case GLSLstd450Pow:
-                case GLSLstd450Length:
-                case GLSLstd450Distance:
-                case GLSLstd450Normalize:
-                case GLSLstd450Cross:
-                case GLSLstd450Reflect:
-                case GLSLstd450FMix:
-                case GLSLstd450Fma: return true;
-                default: return false;
-            }
+        case Op::OpExtInst: {
+            const FunctionFacts* f = facts(inst.operandWord(1));
+            return f != nullptr && f->smooth;
+        }
         default: return false;
     }
 }
@@ -116,7 +98,7 @@ struct Paths {
 
 // Counts where `inst`'s operands share a residual along `paths`, and what its result carries;
 // `origin` is the residual it adds itself, if any.
-void follow(Paths& paths, const ir::Instruction& inst, bool isAffine,
+void follow(Paths& paths, const ir::Instruction& inst, bool isAffine, bool isSmooth,
             std::optional<unsigned> origin) {
     std::vector<const Carried*> operands;
     std::set<unsigned> sharedHere;
@@ -136,7 +118,7 @@ void follow(Paths& paths, const ir::Instruction& inst, bool isAffine,
         all = merged(all, *operands[i]);
     }
     for (const unsigned s : sharedHere) ++paths.shares[s];
-    const bool passesOn = isAffine || (paths.throughSmooth && smooth(inst));
+    const bool passesOn = isAffine || (paths.throughSmooth && isSmooth);
     if (origin) all = passesOn ? merged(all, {*origin}) : Carried{*origin};
     if (passesOn || origin) paths.carried[inst.result] = std::move(all);
 }
@@ -164,7 +146,7 @@ Origin originOf(const ir::Instruction& inst, const std::unordered_set<Id>& varyi
 std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
                                                  const ir::Function& function,
                                                  const std::unordered_set<Id>& varying,
-                                                 unsigned most) {
+                                                 unsigned most, FunctionFactsOf facts) {
     std::unordered_set<Id> scalarFloats;
     for (const ir::Instruction& g : module.section(ir::Section::Global))
         if (g.opcode == Op::OpTypeFloat && g.operandWord(0) == 32) scalarFloats.insert(g.result);
@@ -178,7 +160,8 @@ std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
             // no residual.
             if (inst.result == 0 || varying.count(inst.result) == 0 || inst.opcode == Op::OpLoad)
                 continue;
-            const bool isAffine = affine(inst, varying);
+            const bool isAffine = affine(inst, varying, facts);
+            const bool isSmooth = smooth(inst, facts);
             std::optional<unsigned> origin;
             if (!isAffine && scalarFloats.count(inst.type) != 0) {
                 origin =
@@ -186,8 +169,8 @@ std::unordered_map<Id, unsigned> sharedResiduals(const ir::Module& module,
                         .first->second;
                 originIndex[inst.result] = *origin;
             }
-            follow(affinePaths, inst, isAffine, origin);
-            follow(smoothPaths, inst, isAffine, origin);
+            follow(affinePaths, inst, isAffine, isSmooth, origin);
+            follow(smoothPaths, inst, isAffine, isSmooth, origin);
         }
     // Those shared along affine paths first, by how often; then those shared only through smooth
     // instructions (docs/correlation.md, "Shared residuals").

@@ -8,6 +8,7 @@
 // "Shared residuals").
 #pragma once
 
+#include "analysis/function_facts.hpp"
 #include "ir/module.hpp"
 
 #include <unordered_map>
@@ -22,10 +23,10 @@ namespace blc::analysis {
 // products, normalize: not abs, min, floor or step), each kind by the instructions they are
 // shared at (earlier ones first where they tie), the `most` of them numbered in the order of the
 // body. Values that add the same residual (x y and fma(x, y, c) for a deterministic c) share one
-// normal.
+// normal. Which GLSL.std.450 functions are affine or smooth, `facts` says.
 std::unordered_map<ir::Id, unsigned> sharedResiduals(const ir::Module& module,
                                                      const ir::Function& function,
                                                      const std::unordered_set<ir::Id>& varying,
-                                                     unsigned most);
+                                                     unsigned most, FunctionFactsOf facts);
 
 }  // namespace blc::analysis

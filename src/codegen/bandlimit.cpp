@@ -22,6 +22,7 @@
 #include "ir/text.hpp"
 #include "rules/cell_enumeration.hpp"
 #include "rules/emitter.hpp"
+#include "rules/glsl_functions.hpp"
 #include "rules/integer_rules.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_table.hpp"
@@ -260,8 +261,9 @@ public:
                 setFor(select).firstOrder)
                 return false;
             if (!unsunk)
-                unsunk = analysis::integerCells(module_, *main, varying,
-                                                analysis::integerValues(module_, *main));
+                unsunk = analysis::integerCells(
+                    module_, *main, varying,
+                    analysis::integerValues(module_, *main, rules::glslFacts), rules::glslFacts);
             const auto piece = unsunk->pieceOf.find(select.result);
             return unsunk->cellOf.count(select.result) == 0 &&
                    (piece == unsunk->pieceOf.end() || !piece->second.onCell);
@@ -274,18 +276,18 @@ public:
                 if (w.isId) readers_[w.value].push_back(&inst);
         }
         // Under blc an angle read only periodically is carried unwrapped, beyond atan2's range.
-        for (const Id angle : analysis::periodicAngles(module_, *main))
+        for (const Id angle : analysis::periodicAngles(module_, *main, rules::glslFacts))
             if (varying.count(angle) != 0 &&
                 setFor(*definitions_.at(angle)).kind == RuleSet::Kind::Blc)
                 periodicAngles_.insert(angle);
         // Under blc a residual that reaches two operands of one instruction gets a normal of its
         // own, numbered after the inputs' (numberInputComponents).
         for (const auto& [value, normal] :
-             analysis::sharedResiduals(module_, *main, varying, kOwnNormals))
+             analysis::sharedResiduals(module_, *main, varying, kOwnNormals, rules::glslFacts))
             if (setFor(*definitions_.at(value)).tracksCorrelation()) ownNormal_[value] = normal;
-        ranges_ = analysis::valueRanges(module_, *main, periodicAngles_);
-        integral_ = analysis::integerValues(module_, *main);
-        cells_ = analysis::integerCells(module_, *main, varying, integral_);
+        ranges_ = analysis::valueRanges(module_, *main, rules::glslFacts, periodicAngles_);
+        integral_ = analysis::integerValues(module_, *main, rules::glslFacts);
+        cells_ = analysis::integerCells(module_, *main, varying, integral_, rules::glslFacts);
 
         numberInputComponents(e, block, smoothed);
         SizeOfLines sizeOfLine;
@@ -640,8 +642,10 @@ private:
         if (!e.isBoolType(inst.type))  // a condition's value is its probability
             c.range =
                 analysis::describe(result == ranges_.end() ? analysis::Range{} : result->second);
-        analysis::Interval domain;
-        if (analysis::argumentDomain(inst, &domain)) {
+        const rules::GlslFunction* function =
+            inst.opcode == spv::Op::OpExtInst ? rules::glslFunction(inst) : nullptr;
+        if (function != nullptr && function->facts.domain) {
+            const analysis::Interval domain = *function->facts.domain;
             const auto argument = ranges_.find(inst.operandWord(2));
             analysis::Range within =
                 argument == ranges_.end() ? analysis::Range{domain} : argument->second;

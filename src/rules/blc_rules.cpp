@@ -6,9 +6,12 @@
 // twice (x * x) is recognised either way. Rules whose formula is not exactly the original at zero
 // variance select the original there, so a shader given zero variance computes what it computed
 // before.
+#include "rules/blc_function_rules.hpp"
+#include "rules/glsl_functions.hpp"
 #include "rules/integer_rules.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
+#include "rules/runtime_names.hpp"
 
 #include "ir/binary.hpp"
 #include "ir/glsl_std_450_names.hpp"
@@ -787,28 +790,6 @@ Result fma(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleCon
     return Moments{ab.mean, var, plus(e, ab.linear, ops[2].linear)};
 }
 
-constexpr char kSin[] = "blc_sin_moments";
-constexpr char kCos[] = "blc_cos_moments";
-constexpr char kExp[] = "blc_exp_moments";
-constexpr char kAbs[] = "blc_abs_moments";
-constexpr char kSign[] = "blc_sign_moments";
-constexpr char kFract[] = "blc_fract_moments";
-constexpr char kFloor[] = "blc_floor_moments";
-constexpr char kSqrt[] = "blc_sqrt_moments";
-constexpr char kInverseSqrt[] = "blc_inversesqrt_moments";
-constexpr char kLog[] = "blc_log_moments";
-constexpr char kClamp[] = "blc_clamp_moments";
-constexpr char kCeil[] = "blc_ceil_moments";
-constexpr char kRound[] = "blc_round_moments";
-constexpr char kRoundEven[] = "blc_roundeven_moments";
-constexpr char kExp2[] = "blc_exp2_moments";
-constexpr char kLog2[] = "blc_log2_moments";
-constexpr char kAtan[] = "blc_atan_moments";
-constexpr char kGaussianExp[] = "blc_gaussian_exp_moments";
-constexpr char kGaussianSin[] = "blc_gaussian_sin_moments";
-constexpr char kBoundedPower[] = "blc_bounded_power_moments";
-constexpr char kBoundedFract[] = "blc_bounded_fract_moments";
-
 // A value as deterministic factors times a core: through negation and products and quotients
 // by deterministic values (-x, c * x, x / c). The factors are the original's ids, emitted only
 // once a caller has matched the whole expression.
@@ -920,7 +901,8 @@ Result integerOrFract(Emitter& e, const ir::Instruction& inst, const Operands& o
 }
 
 // degrees and radians: a constant factor.
-Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+Result degreesOrRadians(Emitter& e, const ir::Instruction& inst, const Operands& ops,
+                        RuleContext&) {
     e.keep(inst);
     const double factor = inst.operandWord(1) == GLSLstd450Degrees ? 180.0 / 3.14159265358979
                                                                    : 3.14159265358979 / 180.0;
@@ -928,7 +910,6 @@ Result scaled(Emitter& e, const ir::Instruction& inst, const Operands& ops, Rule
                    eachCoefficient(ops[0].linear,
                                    [&](Id g) { return e.scale(g, static_cast<float>(factor)); })};
 }
-constexpr char kSmoothStep[] = "blc_smoothstep_moments";
 
 // step(c, f(y)) and step(f(y), c) for f = fract, sin or cos and a deterministic threshold c: the
 // probability that y lies where f passes c, a union of intervals of each period, of y itself
@@ -1374,127 +1355,101 @@ Result powerRule(Emitter& e, const ir::Instruction& inst, const Operands& ops,
 }  // namespace
 
 const RuleTables& blcRules() {
-    static const RuleTables tables = {
-        {
-            {Op::OpFNegate, {"negate", true, 0, negate}},
-            {Op::OpFAdd, {"sum", true, 1, addOrSubtract, true}},
-            {Op::OpFSub, {"sum", true, 1, addOrSubtract, true}},
-            {Op::OpFMul, {"product", true, 5, multiply, true}},
-            {Op::OpFDiv, {"quotient", false, 8, divide, true}},
-            {Op::OpFMod,
-             {"mod as fract (exact), or over the integers (approximate)", false, 60,
-              integerOrFract}},
-            {Op::OpDot, {"dot product", true, 6, dot, true}},
-            {Op::OpVectorTimesScalar, {"product", true, 5, vectorTimesScalar, true}},
-            {Op::OpMatrixTimesVector, {"linear map", true, 6, matrixVector}},
-            {Op::OpVectorTimesMatrix, {"linear map", true, 6, matrixVector}},
-            {Op::OpCompositeConstruct, {"per component", true, 1, composite}},
-            {Op::OpCompositeExtract, {"per component", true, 1, composite}},
-            {Op::OpCompositeInsert, {"per component", true, 1, composite}},
-            {Op::OpVectorShuffle, {"per component", true, 1, composite}},
-            {Op::OpCopyObject, {"per component", true, 1, composite}},
-            {Op::OpSelect, {"mixture", true, 8, select}},
-            {Op::OpFOrdLessThan, {"probability", true, 20, compare}},
-            {Op::OpFOrdGreaterThan, {"probability", true, 20, compare}},
-            {Op::OpFOrdLessThanEqual, {"probability", true, 20, compare}},
-            {Op::OpFOrdGreaterThanEqual, {"probability", true, 20, compare}},
-            {Op::OpFUnordLessThan, {"probability", true, 20, compare}},
-            {Op::OpFUnordGreaterThan, {"probability", true, 20, compare}},
-            {Op::OpFUnordLessThanEqual, {"probability", true, 20, compare}},
-            {Op::OpFUnordGreaterThanEqual, {"probability", true, 20, compare}},
-            {Op::OpIAdd, {"the float instruction", true, 1, integerArithmetic}},
-            {Op::OpISub, {"the float instruction", true, 1, integerArithmetic}},
-            {Op::OpIMul, {"the float instruction", true, 5, integerArithmetic}},
-            {Op::OpSNegate, {"the float instruction", true, 0, integerArithmetic}},
-            {Op::OpSMod, {"the float instruction", false, 60, integerArithmetic}},
-            {Op::OpUMod, {"the float instruction", false, 60, integerArithmetic}},
-            {Op::OpSLessThan, {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpSLessThanEqual,
-             {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpSGreaterThan,
-             {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpSGreaterThanEqual,
-             {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpULessThan, {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpULessThanEqual,
-             {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpUGreaterThan,
-             {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpUGreaterThanEqual,
-             {"probability, half an integer apart", true, 21, integerComparison}},
-            {Op::OpIEqual, {"probability of a difference of 0", true, 45, integerEquality}},
-            {Op::OpINotEqual, {"probability of a difference of 0", true, 45, integerEquality}},
-            {Op::OpConvertFToS, {"the integer-valued float itself", true, 0, toInteger}},
-            {Op::OpConvertFToU, {"the integer-valued float itself", true, 0, toInteger}},
-            {Op::OpConvertSToF, {"the integer's float moments", true, 0, toFloat}},
-            {Op::OpConvertUToF, {"the integer's float moments", true, 0, toFloat}},
-            {Op::OpLogicalAnd, {"independent conjunction", false, 3, logical}},
-            {Op::OpLogicalOr, {"independent disjunction", false, 4, logical}},
-            {Op::OpLogicalNot, {"complement", true, 2, logical}},
-            {Op::OpLogicalEqual, {"independent equality", false, 6, logical}},
-            {Op::OpLogicalNotEqual, {"independent equality", false, 6, logical}},
-            {Op::OpFOrdEqual, {"probability 0", true, 4, equality}},
-            {Op::OpFUnordEqual, {"probability 0", true, 4, equality}},
-            {Op::OpFOrdNotEqual, {"probability 1", true, 4, equality}},
-            {Op::OpFUnordNotEqual, {"probability 1", true, 4, equality}},
-        },
-        {
-            {GLSLstd450Fma, {"product and sum", true, 6, fma, true}},
-            {GLSLstd450Sin,
-             {"Gaussian closed form, or the truncated Gaussian on a bounded range", false, 150,
-              clampedDomain<kGaussianSin, kSin>}},
-            {GLSLstd450Cos, {"Gaussian closed form", true, 12, unary<kCos>}},
-            {GLSLstd450Exp,
-             {"log-normal, exp(k x^2) exactly, or the truncated Gaussian on a bounded range", false,
-              150, exponential}},
-            {GLSLstd450FAbs,
-             {"folded normal, or over the periods of an affine function of fract", true, 25,
-              absolute}},
-            {GLSLstd450FSign, {"normal probability", true, 20, unary<kSign>}},
-            {GLSLstd450Fract,
-             {"erf sum or Fourier series, or the renormalised box on a bounded range", false, 150,
-              fract}},
-            {GLSLstd450Floor, {"erf sum or Fourier series", true, 120, unary<kFloor>}},
-            {GLSLstd450Ceil, {"floor of the negation", true, 120, unary<kCeil>}},
-            {GLSLstd450Round, {"floor of x + 1/2", true, 120, unary<kRound>}},
-            {GLSLstd450RoundEven, {"floor of x + 1/2", true, 120, unary<kRoundEven>}},
-            {GLSLstd450Exp2, {"log-normal", true, 8, unary<kExp2>}},
-            {GLSLstd450Log2, {"box kernel", false, 20, unary<kLog2>}},
-            {GLSLstd450Degrees, {"constant factor", true, 2, scaled}},
-            {GLSLstd450Radians, {"constant factor", true, 2, scaled}},
-            {GLSLstd450Atan, {"second-order Taylor", false, 12, unary<kAtan>}},
-            {GLSLstd450Sqrt,
-             {"box kernel, or over the normal above a max's cut", false, 20, squareRoot}},
-            {GLSLstd450InverseSqrt, {"box kernel", false, 20, unary<kInverseSqrt>}},
-            {GLSLstd450Log, {"box kernel", false, 20, unary<kLog>}},
-            {GLSLstd450Pow,
-             {"box kernel, or the truncated Gaussian on a base bounded above, or over the normal "
-              "above a max's cut",
-              false, 150, powerRule}},
-            {GLSLstd450Step, {"normal probability", true, 20, step}},
-            {GLSLstd450FMax, {"Clark's maximum", true, 30, maximum}},
-            {GLSLstd450FMin, {"Clark's maximum", true, 30, maximum}},
-            {GLSLstd450NMax, {"Clark's maximum", true, 30, maximum}},
-            {GLSLstd450NMin, {"Clark's maximum", true, 30, maximum}},
-            {GLSLstd450NClamp, {"clamped moments", true, 60, clamp<kClamp>}},
-            {GLSLstd450FClamp, {"clamped moments", true, 60, clamp<kClamp>}},
-            {GLSLstd450SmoothStep,
-             {"clamped polynomial moments", true, 80, smoothstep<kSmoothStep>}},
-            {GLSLstd450FMix, {"linear, independent weight", false, 8, mix, true}},
-            {GLSLstd450Length, {"box kernel on the squared length", false, 30, length}},
-            {GLSLstd450Distance, {"box kernel on the squared difference", false, 32, distance}},
-            {GLSLstd450Cross, {"products and their difference", false, 30, cross}},
-            {GLSLstd450Reflect, {"dot product, product and difference", false, 30, reflect}},
-            {GLSLstd450FaceForward, {"probability and product", false, 40, faceForward}},
-            {GLSLstd450Refract,
-             {"dot product, square root of a max, products and a probability", false, 90,
-              refraction}},
-            {GLSLstd450Normalize, {"box kernel on the squared length", false, 40, normalize}},
-            {GLSLstd450Atan2,
-             {"second-order Taylor, wrapped as atan2 wraps but where read periodically", false, 24,
-              atan2}},
-        }};
+    static const RuleTables tables = [] {
+        RuleTables t{
+            {
+                {Op::OpFNegate, {"negate", true, 0, negate}},
+                {Op::OpFAdd, {"sum", true, 1, addOrSubtract, true}},
+                {Op::OpFSub, {"sum", true, 1, addOrSubtract, true}},
+                {Op::OpFMul, {"product", true, 5, multiply, true}},
+                {Op::OpFDiv, {"quotient", false, 8, divide, true}},
+                {Op::OpFMod,
+                 {"mod as fract (exact), or over the integers (approximate)", false, 60,
+                  integerOrFract}},
+                {Op::OpDot, {"dot product", true, 6, dot, true}},
+                {Op::OpVectorTimesScalar, {"product", true, 5, vectorTimesScalar, true}},
+                {Op::OpMatrixTimesVector, {"linear map", true, 6, matrixVector}},
+                {Op::OpVectorTimesMatrix, {"linear map", true, 6, matrixVector}},
+                {Op::OpCompositeConstruct, {"per component", true, 1, composite}},
+                {Op::OpCompositeExtract, {"per component", true, 1, composite}},
+                {Op::OpCompositeInsert, {"per component", true, 1, composite}},
+                {Op::OpVectorShuffle, {"per component", true, 1, composite}},
+                {Op::OpCopyObject, {"per component", true, 1, composite}},
+                {Op::OpSelect, {"mixture", true, 8, select}},
+                {Op::OpFOrdLessThan, {"probability", true, 20, compare}},
+                {Op::OpFOrdGreaterThan, {"probability", true, 20, compare}},
+                {Op::OpFOrdLessThanEqual, {"probability", true, 20, compare}},
+                {Op::OpFOrdGreaterThanEqual, {"probability", true, 20, compare}},
+                {Op::OpFUnordLessThan, {"probability", true, 20, compare}},
+                {Op::OpFUnordGreaterThan, {"probability", true, 20, compare}},
+                {Op::OpFUnordLessThanEqual, {"probability", true, 20, compare}},
+                {Op::OpFUnordGreaterThanEqual, {"probability", true, 20, compare}},
+                {Op::OpIAdd, {"the float instruction", true, 1, integerArithmetic}},
+                {Op::OpISub, {"the float instruction", true, 1, integerArithmetic}},
+                {Op::OpIMul, {"the float instruction", true, 5, integerArithmetic}},
+                {Op::OpSNegate, {"the float instruction", true, 0, integerArithmetic}},
+                {Op::OpSMod, {"the float instruction", false, 60, integerArithmetic}},
+                {Op::OpUMod, {"the float instruction", false, 60, integerArithmetic}},
+                {Op::OpSLessThan,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpSLessThanEqual,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpSGreaterThan,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpSGreaterThanEqual,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpULessThan,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpULessThanEqual,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpUGreaterThan,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpUGreaterThanEqual,
+                 {"probability, half an integer apart", true, 21, integerComparison}},
+                {Op::OpIEqual, {"probability of a difference of 0", true, 45, integerEquality}},
+                {Op::OpINotEqual, {"probability of a difference of 0", true, 45, integerEquality}},
+                {Op::OpConvertFToS, {"the integer-valued float itself", true, 0, toInteger}},
+                {Op::OpConvertFToU, {"the integer-valued float itself", true, 0, toInteger}},
+                {Op::OpConvertSToF, {"the integer's float moments", true, 0, toFloat}},
+                {Op::OpConvertUToF, {"the integer's float moments", true, 0, toFloat}},
+                {Op::OpLogicalAnd, {"independent conjunction", false, 3, logical}},
+                {Op::OpLogicalOr, {"independent disjunction", false, 4, logical}},
+                {Op::OpLogicalNot, {"complement", true, 2, logical}},
+                {Op::OpLogicalEqual, {"independent equality", false, 6, logical}},
+                {Op::OpLogicalNotEqual, {"independent equality", false, 6, logical}},
+                {Op::OpFOrdEqual, {"probability 0", true, 4, equality}},
+                {Op::OpFUnordEqual, {"probability 0", true, 4, equality}},
+                {Op::OpFOrdNotEqual, {"probability 1", true, 4, equality}},
+                {Op::OpFUnordNotEqual, {"probability 1", true, 4, equality}},
+            },
+            {}};
+        for (const auto& [function, record] : glslFunctions())
+            if (record.blc) t.glsl.emplace(function, *record.blc);
+        return t;
+    }();
     return tables;
 }
 
+namespace blc_rule {
+
+const Handler fma = rules::fma;
+const Handler exponential = rules::exponential;
+const Handler absolute = rules::absolute;
+const Handler fract = rules::fract;
+const Handler constantFactor = rules::degreesOrRadians;
+const Handler squareRoot = rules::squareRoot;
+const Handler power = rules::powerRule;
+const Handler step = rules::step;
+const Handler maximum = rules::maximum;
+const Handler mix = rules::mix;
+const Handler length = rules::length;
+const Handler distance = rules::distance;
+const Handler cross = rules::cross;
+const Handler reflect = rules::reflect;
+const Handler faceForward = rules::faceForward;
+const Handler refraction = rules::refraction;
+const Handler normalize = rules::normalize;
+const Handler atan2 = rules::atan2;
+
+}  // namespace blc_rule
 }  // namespace blc::rules

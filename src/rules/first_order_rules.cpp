@@ -4,13 +4,12 @@
 // and close where f is nearly linear across the input's spread (a camera's normalize, a
 // parallax's sqrt and sin of slowly varying values); wrong where it is not, which blc tune
 // measures. Non-smooth functions (step, fract, max, clamp, ...) and products keep blc's rules.
+#include "rules/glsl_functions.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
 
 #include <spirv/unified1/GLSL.std.450.h>
 
-#include <cmath>
-#include <numbers>
 
 namespace blc::rules {
 namespace {
@@ -37,39 +36,14 @@ Moments firstOrder(Emitter& e, Id value, Id slope, const Moments& x, Id type) {
     return {value, e.mul(e.square(s), x.var), scaled(e, x.linear, s)};
 }
 
-// f'(m) from m and f(m) for the functions of one argument.
-Id derivative(Emitter& e, std::uint32_t function, Id m, Id value, Id type) {
-    auto c = [&](double v) { return e.constant(type, static_cast<float>(v)); };
-    auto div = [&](Id a, Id b) { return e.op(Op::OpFDiv, type, {a, b}); };
-    switch (function) {
-        case GLSLstd450Sin: return e.ext(GLSLstd450Cos, type, {m});
-        case GLSLstd450Cos: return e.scale(e.ext(GLSLstd450Sin, type, {m}), -1.0F);
-        case GLSLstd450Exp: return value;
-        case GLSLstd450Exp2: return e.scale(value, static_cast<float>(std::numbers::ln2));
-        case GLSLstd450Log: return div(c(1.0), m);
-        case GLSLstd450Log2: return div(c(1.0 / std::numbers::ln2), m);
-        case GLSLstd450Sqrt: return div(c(0.5), value);
-        case GLSLstd450InverseSqrt: return div(e.scale(value, -0.5F), m);
-        case GLSLstd450Atan: return div(c(1.0), e.add(c(1.0), e.square(m)));
-        default: return 0;
-    }
-}
-
-template <std::uint32_t kFunction>
-Result smooth(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext&) {
+// f(X) for a function smooth in its first argument, by its record's derivative; pow(x, q) so
+// for a deterministic q only (a varying q keeps blc's rule, none).
+Result smooth(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
+    const bool exponent = ops.size() > 1;
+    if (exponent && ops[1].varying()) return blcRules().find(inst)->emit(e, inst, ops, context);
     e.keep(inst);
-    const Id m = ops[0].mean;
-    return firstOrder(e, inst.result, derivative(e, kFunction, m, inst.result, inst.type), ops[0],
-                      inst.type);
-}
-
-// pow(x, q) for a deterministic q: slope q x^(q - 1); a varying q keeps blc's rule (none).
-Result power(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& context) {
-    if (ops[1].varying()) return blcRules().glsl.at(GLSLstd450Pow).emit(e, inst, ops, context);
-    e.keep(inst);
-    const Id q = ops[1].mean;
-    const Id below = e.sub(q, e.constant(inst.type, 1.0F));
-    const Id slope = e.mul(q, e.ext(GLSLstd450Pow, inst.type, {ops[0].mean, below}));
+    const Id slope = glslFunction(inst)->derivatives.first(e, inst.type, ops[0].mean, inst.result,
+                                                           exponent ? ops[1].mean : 0);
     return firstOrder(e, inst.result, slope, ops[0], inst.type);
 }
 
@@ -135,19 +109,8 @@ const RuleTables& firstOrderRules() {
         RuleTables t = blcRules();
         const char* name = "first order at the mean";
         t.core[Op::OpFDiv] = {"first order at the mean (a varying divisor)", false, 10, divide};
-        for (const auto& [function, handler] :
-             std::initializer_list<std::pair<std::uint32_t, Handler>>{
-                 {GLSLstd450Sin, smooth<GLSLstd450Sin>},
-                 {GLSLstd450Cos, smooth<GLSLstd450Cos>},
-                 {GLSLstd450Exp, smooth<GLSLstd450Exp>},
-                 {GLSLstd450Exp2, smooth<GLSLstd450Exp2>},
-                 {GLSLstd450Log, smooth<GLSLstd450Log>},
-                 {GLSLstd450Log2, smooth<GLSLstd450Log2>},
-                 {GLSLstd450Sqrt, smooth<GLSLstd450Sqrt>},
-                 {GLSLstd450InverseSqrt, smooth<GLSLstd450InverseSqrt>},
-                 {GLSLstd450Atan, smooth<GLSLstd450Atan>},
-                 {GLSLstd450Pow, power}})
-            t.glsl[function] = {name, false, 6, handler};
+        for (const auto& [function, record] : glslFunctions())
+            if (record.derivatives) t.glsl[function] = {name, false, 6, smooth};
         t.glsl[GLSLstd450Length] = {name, false, 12, length};
         t.glsl[GLSLstd450Normalize] = {name, false, 20, normalize};
         return t;

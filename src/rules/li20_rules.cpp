@@ -10,6 +10,7 @@
 //   (src/rules/taylor_rule.cpp), where it is one of a single varying scalar; Rule #1 elsewhere.
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
+#include "rules/runtime_names.hpp"
 #include "rules/taylor_rule.hpp"
 
 namespace blc::rules {
@@ -17,8 +18,6 @@ namespace {
 
 using Clamped = RuleSet::Clamped;
 
-constexpr char kExp[] = "blc_exp_moments";
-constexpr char kSin[] = "blc_sin_moments";
 constexpr char kBoxExp[] = "blc_box_exp_moments";
 constexpr char kBoxSin[] = "blc_box_sin_moments";
 constexpr char kTentExp[] = "blc_tent_exp_moments";

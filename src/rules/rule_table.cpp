@@ -1,7 +1,6 @@
 // Finding the rule of a rule set for an instruction.
+#include "rules/glsl_functions.hpp"
 #include "rules/rule_sets.hpp"
-
-#include <spirv/unified1/GLSL.std.450.h>
 
 #include <map>
 
@@ -125,61 +124,9 @@ const char* deterministicOnly(const ir::Instruction& inst) {
         {Op::OpAny, "reducing a bool vector"},
         {Op::OpAll, "reducing a bool vector"},
     };
-    static const char* const kTrig =
-        "trigonometric and hyperbolic functions besides sin, cos, atan";
-    static const char* const kParts = "splitting a float into parts";
-    static const char* const kPacking = "packing, integer and interpolation functions";
-    static const std::map<std::uint32_t, const char*> glsl = {
-        {GLSLstd450Trunc, "truncation (write floor() or ceil() for a known sign)"},
-        {GLSLstd450Tan, kTrig},
-        {GLSLstd450Asin, kTrig},
-        {GLSLstd450Acos, kTrig},
-        {GLSLstd450Sinh, kTrig},
-        {GLSLstd450Cosh, kTrig},
-        {GLSLstd450Tanh, kTrig},
-        {GLSLstd450Asinh, kTrig},
-        {GLSLstd450Acosh, kTrig},
-        {GLSLstd450Atanh, kTrig},
-        {GLSLstd450Modf, kParts},
-        {GLSLstd450ModfStruct, kParts},
-        {GLSLstd450Frexp, kParts},
-        {GLSLstd450FrexpStruct, kParts},
-        {GLSLstd450Ldexp, kParts},
-        {GLSLstd450Determinant, kMatrix},
-        {GLSLstd450MatrixInverse, kMatrix},
-        {GLSLstd450IMix, kPacking},
-        {GLSLstd450SAbs, kPacking},
-        {GLSLstd450SSign, kPacking},
-        {GLSLstd450UMin, kPacking},
-        {GLSLstd450SMin, kPacking},
-        {GLSLstd450UMax, kPacking},
-        {GLSLstd450SMax, kPacking},
-        {GLSLstd450UClamp, kPacking},
-        {GLSLstd450SClamp, kPacking},
-        {GLSLstd450PackSnorm4x8, kPacking},
-        {GLSLstd450PackUnorm4x8, kPacking},
-        {GLSLstd450PackSnorm2x16, kPacking},
-        {GLSLstd450PackUnorm2x16, kPacking},
-        {GLSLstd450PackHalf2x16, kPacking},
-        {GLSLstd450PackDouble2x32, kPacking},
-        {GLSLstd450UnpackSnorm2x16, kPacking},
-        {GLSLstd450UnpackUnorm2x16, kPacking},
-        {GLSLstd450UnpackHalf2x16, kPacking},
-        {GLSLstd450UnpackSnorm4x8, kPacking},
-        {GLSLstd450UnpackUnorm4x8, kPacking},
-        {GLSLstd450UnpackDouble2x32, kPacking},
-        {GLSLstd450FindILsb, kPacking},
-        {GLSLstd450FindSMsb, kPacking},
-        {GLSLstd450FindUMsb, kPacking},
-        {GLSLstd450InterpolateAtCentroid, kPacking},
-        {GLSLstd450InterpolateAtSample, kPacking},
-        {GLSLstd450InterpolateAtOffset, kPacking},
-    };
     if (inst.opcode == Op::OpExtInst) {
-        // Listed one by one, so that a float function that loses its rule is caught by the
-        // completeness test instead of being called deterministic only.
-        const auto g = glsl.find(inst.operandWord(1));
-        return g == glsl.end() ? nullptr : g->second;
+        const GlslFunction* record = glslFunction(inst);
+        return record == nullptr ? nullptr : record->deterministicOnly;
     }
     const auto c = core.find(inst.opcode);
     return c == core.end() ? nullptr : c->second;

@@ -5,6 +5,7 @@
 // keeps the t^3 and t^4 terms of the square, which makes it exact for quadratics.
 #include "rules/taylor_rule.hpp"
 
+#include "rules/glsl_functions.hpp"
 #include "rules/rule_helpers.hpp"
 
 #include <spirv/unified1/GLSL.std.450.h>
@@ -12,7 +13,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <stdexcept>
 
 namespace blc::rules {
 namespace {
@@ -26,6 +26,8 @@ struct Jet {
     Id d2 = 0;
 };
 
+// Whether the Taylor rule differentiates through `inst`: arithmetic, fma, and the functions
+// whose record has derivatives.
 bool knownDerivatives(const ir::Instruction& inst) {
     switch (inst.opcode) {
         case Op::OpFAdd:
@@ -34,21 +36,10 @@ bool knownDerivatives(const ir::Instruction& inst) {
         case Op::OpFDiv:
         case Op::OpFNegate:
         case Op::OpCopyObject: return true;
-        case Op::OpExtInst: break;
-        default: return false;
-    }
-    switch (inst.operandWord(1)) {
-        case GLSLstd450Sin:
-        case GLSLstd450Cos:
-        case GLSLstd450Exp:
-        case GLSLstd450Exp2:
-        case GLSLstd450Log:
-        case GLSLstd450Log2:
-        case GLSLstd450Sqrt:
-        case GLSLstd450InverseSqrt:
-        case GLSLstd450Pow:
-        case GLSLstd450Atan:
-        case GLSLstd450Fma: return true;
+        case Op::OpExtInst: {
+            const GlslFunction* f = glslFunction(inst);
+            return inst.operandWord(1) == GLSLstd450Fma || (f != nullptr && f->derivatives);
+        }
         default: return false;
     }
 }
@@ -198,49 +189,14 @@ private:
             }
             default: break;
         }
-        const Id u = a.value;
-        const Id one = e.constant(f_, 1.0F);
-        const float ln2 = static_cast<float>(std::log(2.0));
-        switch (def.operandWord(1)) {
-            case GLSLstd450Sin: return chain(e, a, y, e.ext(GLSLstd450Cos, f_, {u}), e.sub(0, y));
-            case GLSLstd450Cos:
-                return chain(e, a, y, e.sub(0, e.ext(GLSLstd450Sin, f_, {u})), e.sub(0, y));
-            case GLSLstd450Exp: return chain(e, a, y, y, y);
-            case GLSLstd450Exp2: return chain(e, a, y, e.scale(y, ln2), e.scale(y, ln2 * ln2));
-            case GLSLstd450Log: {
-                const Id f1 = divide(one, u);
-                return chain(e, a, y, f1, e.sub(0, e.square(f1)));
-            }
-            case GLSLstd450Log2: {
-                const Id f1 = divide(one, e.scale(u, ln2));
-                return chain(e, a, y, f1, e.scale(e.square(f1), -ln2));
-            }
-            case GLSLstd450Sqrt: {
-                const Id f1 = divide(e.constant(f_, 0.5F), y);
-                return chain(e, a, y, f1, divide(f1, e.scale(u, -2.0F)));
-            }
-            case GLSLstd450InverseSqrt: {
-                const Id f1 = divide(e.scale(y, -0.5F), u);
-                return chain(e, a, y, f1, divide(e.scale(f1, -1.5F), u));
-            }
-            case GLSLstd450Pow: {  // c u^(c-1), c (c-1) u^(c-2)
-                const Id c = in[1].value;
-                const Id c1 = e.sub(c, one);
-                const Id f1 = e.mul(c, e.ext(GLSLstd450Pow, f_, {u, c1}));
-                const Id f2 = e.mul(e.mul(c, c1), e.ext(GLSLstd450Pow, f_, {u, e.sub(c1, one)}));
-                return chain(e, a, y, f1, f2);
-            }
-            case GLSLstd450Fma: {  // a b + c
-                const Jet ab = product(a, in[1], y);
-                return {y, e.add(ab.d1, in[2].d1), e.add(ab.d2, in[2].d2)};
-            }
-            case GLSLstd450Atan: {  // 1 / (1 + u^2), -2 u / (1 + u^2)^2
-                const Id f1 = divide(one, e.add(one, e.square(u)));
-                return chain(e, a, y, f1, e.mul(e.scale(u, -2.0F), e.square(f1)));
-            }
-            default: break;
+        if (def.operandWord(1) == GLSLstd450Fma) {  // a b + c
+            const Jet ab = product(a, in[1], y);
+            return {y, e.add(ab.d1, in[2].d1), e.add(ab.d2, in[2].d2)};
         }
-        throw std::logic_error("no derivatives for an instruction that has them");
+        const Derivatives& f = glslFunction(def)->derivatives;
+        const Id q = in.size() > 1 ? in[1].value : 0;  // pow's exponent
+        const Id f1 = f.first(e, f_, a.value, y, q);
+        return chain(e, a, y, f1, f.second(e, f_, a.value, y, q, f1));
     }
 
     Emitter& e_;
@@ -270,10 +226,9 @@ RuleTables withTaylorExpansion(RuleTables base) {
     const char* name = "Taylor expansion of the expression (Rule #3), else Rule #1";
     for (const Op op : {Op::OpFAdd, Op::OpFSub, Op::OpFMul, Op::OpFDiv, Op::OpFNegate})
         base.core[op] = {name, false, 40, taylorOrRuleOne};
-    for (const GLSLstd450 f : {GLSLstd450Sin, GLSLstd450Cos, GLSLstd450Exp, GLSLstd450Exp2,
-                               GLSLstd450Log, GLSLstd450Log2, GLSLstd450Sqrt, GLSLstd450InverseSqrt,
-                               GLSLstd450Pow, GLSLstd450Atan, GLSLstd450Fma})
-        base.glsl[f] = {name, false, 40, taylorOrRuleOne};
+    base.glsl[GLSLstd450Fma] = {name, false, 40, taylorOrRuleOne};
+    for (const auto& [f, record] : glslFunctions())
+        if (record.derivatives) base.glsl[f] = {name, false, 40, taylorOrRuleOne};
     return base;
 }
 

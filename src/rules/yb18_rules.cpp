@@ -11,6 +11,7 @@
 // Clark's sigma phi term, and the floor's second moment uses E[x^2] = m^2 + v.
 #include "rules/rule_helpers.hpp"
 #include "rules/rule_sets.hpp"
+#include "rules/runtime_names.hpp"
 
 namespace blc::rules {
 namespace {
@@ -19,12 +20,10 @@ using spv::Op;
 using Result = std::optional<Moments>;
 using Operands = std::vector<Moments>;
 
-constexpr char kFract[] = "blc_yb18_fract_moments";
-constexpr char kFloor[] = "blc_yb18_floor_moments";
-constexpr char kClamp[] = "blc_yb18_clamp_moments";
-constexpr char kSmoothStep[] = "blc_yb18_smoothstep_moments";
-constexpr char kExp[] = "blc_exp_moments";
-constexpr char kSin[] = "blc_sin_moments";
+constexpr char kTentFract[] = "blc_yb18_fract_moments";
+constexpr char kTentFloor[] = "blc_yb18_floor_moments";
+constexpr char kTwiceClamped[] = "blc_yb18_clamp_moments";
+constexpr char kCubicOfClamp[] = "blc_yb18_smoothstep_moments";
 
 // c a + (1 - c) b with the condition a value of its own, independent of a and b.
 Result select(Emitter& e, const ir::Instruction& inst, const Operands& ops, RuleContext& c) {
@@ -53,14 +52,14 @@ const RuleTables& yb18Rules() {
                      GLSLstd450InverseSqrt, GLSLstd450FMax, GLSLstd450FMin, GLSLstd450NMax,
                      GLSLstd450NMin, GLSLstd450FMix, GLSLstd450Fma, GLSLstd450Length,
                      GLSLstd450Normalize, GLSLstd450Step, GLSLstd450Degrees, GLSLstd450Radians});
-        t.core[Op::OpFMod] = {"tent kernel", false, 50, modulo<kFract>};
+        t.core[Op::OpFMod] = {"tent kernel", false, 50, modulo<kTentFract>};
         t.core[Op::OpSelect] = {"product rule", false, 10, select};
-        t.glsl[GLSLstd450Fract] = {"tent kernel", false, 40, unary<kFract>};
-        t.glsl[GLSLstd450Floor] = {"tent kernel", false, 40, unary<kFloor>};
-        t.glsl[GLSLstd450FClamp] = {"Clark's maximum twice", false, 60, clamp<kClamp>};
+        t.glsl[GLSLstd450Fract] = {"tent kernel", false, 40, unary<kTentFract>};
+        t.glsl[GLSLstd450Floor] = {"tent kernel", false, 40, unary<kTentFloor>};
+        t.glsl[GLSLstd450FClamp] = {"Clark's maximum twice", false, 60, clamp<kTwiceClamped>};
         t.glsl[GLSLstd450NClamp] = t.glsl[GLSLstd450FClamp];
         t.glsl[GLSLstd450SmoothStep] = {"Gaussian cubic of the clamp", false, 90,
-                                        smoothstep<kSmoothStep>};
+                                        smoothstep<kCubicOfClamp>};
         t.glsl[GLSLstd450Exp] = {"log-normal", true, 8, unary<kExp>};  // on the whole line
         t.glsl[GLSLstd450Sin] = {"Gaussian closed form", true, 12, unary<kSin>};
         t.glsl[GLSLstd450Pow] = {"box kernel", false, 20, power<nullptr>};

@@ -263,6 +263,54 @@ TEST_CASE("Rule #3 is the second-order expansion in the clamped domain", "[lavap
     }
 }
 
+TEST_CASE("Rule #3 through each smooth function uses its record's derivatives", "[lavapipe]") {
+    // f(X) on the whole line (or far inside its domain) to second order: the mean
+    // f(m) + f''(m) v / 2 and the variance f'(m)^2 v + f''(m)^2 v^2 / 2 (t^3 and t^4 of a
+    // Gaussian), with f' and f'' written out here by hand.
+    struct Case {
+        const char* body;
+        double m;
+        std::function<double(double)> f, f1, f2;
+    };
+    const double ln2 = std::numbers::ln2;
+    const std::vector<Case> cases = {
+        {"return sin(x);", 0.7, [](double x) { return std::sin(x); },
+         [](double x) { return std::cos(x); }, [](double x) { return -std::sin(x); }},
+        {"return cos(x);", 0.7, [](double x) { return std::cos(x); },
+         [](double x) { return -std::sin(x); }, [](double x) { return -std::cos(x); }},
+        {"return exp(x);", 0.3, [](double x) { return std::exp(x); },
+         [](double x) { return std::exp(x); }, [](double x) { return std::exp(x); }},
+        {"return exp2(x);", 0.3, [](double x) { return std::exp2(x); },
+         [&](double x) { return ln2 * std::exp2(x); },
+         [&](double x) { return ln2 * ln2 * std::exp2(x); }},
+        {"return log(x);", 2.0, [](double x) { return std::log(x); },
+         [](double x) { return 1 / x; }, [](double x) { return -1 / (x * x); }},
+        {"return log2(x);", 2.0, [](double x) { return std::log2(x); },
+         [&](double x) { return 1 / (x * ln2); }, [&](double x) { return -1 / (x * x * ln2); }},
+        {"return sqrt(x);", 2.0, [](double x) { return std::sqrt(x); },
+         [](double x) { return 0.5 / std::sqrt(x); },
+         [](double x) { return -0.25 / (x * std::sqrt(x)); }},
+        {"return inversesqrt(x);", 2.0, [](double x) { return 1 / std::sqrt(x); },
+         [](double x) { return -0.5 / (x * std::sqrt(x)); },
+         [](double x) { return 0.75 / (x * x * std::sqrt(x)); }},
+        {"return atan(x);", 0.6, [](double x) { return std::atan(x); },
+         [](double x) { return 1 / (1 + x * x); },
+         [](double x) { return -2 * x / ((1 + x * x) * (1 + x * x)); }},
+        {"return pow(x, 3.5);", 2.0, [](double x) { return std::pow(x, 3.5); },
+         [](double x) { return 3.5 * std::pow(x, 2.5); },
+         [](double x) { return 3.5 * 2.5 * std::pow(x, 1.5); }},
+    };
+    const double v = 0.01;  // 20 standard deviations from log's and sqrt's domain end at m = 2
+    for (const Case& c : cases) {
+        INFO(c.body);
+        const auto r = test::moments(c.body, "li20:taylor", {{c.m, v}});
+        const double d1 = c.f1(c.m);
+        const double d2 = c.f2(c.m);
+        CHECK(r[0].first == Approx(c.f(c.m) + 0.5 * d2 * v).epsilon(1e-5));
+        CHECK(r[0].second == Approx(d1 * d1 * v + 0.5 * d2 * d2 * v * v).epsilon(1e-4));
+    }
+}
+
 TEST_CASE("mod of a sum of floors goes over the integers", "[lavapipe]") {
     // K = floor(x) + floor(y) only takes integer values. The rule takes K as the normal of K's
     // mean and variance discretized (P(K = k) its mass within 1/2 of k), so the reference builds

@@ -9,6 +9,7 @@
 #include "ir/builder.hpp"
 #include "ir/text.hpp"
 #include "lavapipe.hpp"
+#include "rules/glsl_functions.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -36,7 +37,8 @@ CompileResult instrument(const CompileResult& kernel, std::vector<Probe>* probes
     ir::Function* main = frontend::entryFunction(module);
     REQUIRE(main != nullptr);
     REQUIRE(main->blocks.size() == 1);
-    const std::unordered_map<Id, analysis::Range> ranges = analysis::valueRanges(module, *main);
+    const std::unordered_map<Id, analysis::Range> ranges =
+        analysis::valueRanges(module, *main, rules::glslFacts);
     ir::Builder b(module);
     const Id floatType = b.typeFloat(32);
     const Id uintType = b.typeInt(32, false);

@@ -8,6 +8,7 @@
 //   shared.
 #include "analysis/shared_residuals.hpp"
 #include "glslang_module.hpp"
+#include "rules/glsl_functions.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -86,7 +87,7 @@ TEST_CASE("residuals shared along affine paths come before those shared through 
     const ir::Id aValue = valueAt(8);
     const ir::Id k = valueAt(12);
     const ir::Id m = valueAt(15);
-    const auto all = analysis::sharedResiduals(a.module, main, a.varying, 16);
+    const auto all = analysis::sharedResiduals(a.module, main, a.varying, 16, rules::glslFacts);
     CHECK(all.count(b) == 1);
     CHECK(all.count(aValue) == 1);
     CHECK(all.count(m) == 1);
@@ -98,7 +99,7 @@ TEST_CASE("residuals shared along affine paths come before those shared through 
     CHECK(all.at(aValue) < all.at(m));
     // With one normal: an affine path's A (or M) before B, though B is shared at more
     // instructions and earlier.
-    const auto one = analysis::sharedResiduals(a.module, main, a.varying, 1);
+    const auto one = analysis::sharedResiduals(a.module, main, a.varying, 1, rules::glslFacts);
     CHECK(one.size() == 1);
     CHECK(one.count(aValue) == 1);
 }
