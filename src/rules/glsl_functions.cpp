@@ -90,9 +90,16 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 Interval unit(Interval) { return {-1.0, 1.0}; }
 Interval probability(Interval) { return {0.0, 1.0}; }
-Interval logarithm(Interval a) {
-    return a.lo > 0.0 ? increasing(a, [](double x) { return std::log(x); })
-                      : Interval{-INFINITY, a.hi > 0.0 ? std::log(a.hi) : INFINITY};
+// log and log2: increasing on (0, inf), unbounded below at 0 (and undefined below it).
+template <typename F>
+Interval logarithm(Interval a, F log) {
+    return a.lo > 0.0 ? increasing(a, log) : Interval{-INFINITY, a.hi > 0.0 ? log(a.hi) : INFINITY};
+}
+Interval naturalLogarithm(Interval a) {
+    return logarithm(a, [](double x) { return std::log(x); });
+}
+Interval binaryLogarithm(Interval a) {
+    return logarithm(a, [](double x) { return std::log2(x); });
 }
 
 // Smooth in every argument, its range from the analysis's own reasoning.
@@ -154,9 +161,9 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
                    [](Interval a) { return increasing(a, [](double x) { return std::exp2(x); }); },
                .smooth = true},
               kExp2Derivatives)},
-        {GLSLstd450Log2,
-         rule({"box kernel", false, 20, unary<kLog2>},
-              {.range = logarithm, .domain = kNonNegative, .smooth = true}, kLog2Derivatives)},
+        {GLSLstd450Log2, rule({"box kernel", false, 20, unary<kLog2>},
+                              {.range = binaryLogarithm, .domain = kNonNegative, .smooth = true},
+                              kLog2Derivatives)},
         {GLSLstd450Degrees, rule({"constant factor", true, 2, constantFactor}, {.affine = true})},
         {GLSLstd450Radians, rule({"constant factor", true, 2, constantFactor}, {.affine = true})},
         {GLSLstd450Atan,
@@ -185,9 +192,9 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
                .domain = kNonNegative,
                .smooth = true},
               kInverseSqrtDerivatives)},
-        {GLSLstd450Log,
-         rule({"box kernel", false, 20, unary<kLog>},
-              {.range = logarithm, .domain = kNonNegative, .smooth = true}, kLogDerivatives)},
+        {GLSLstd450Log, rule({"box kernel", false, 20, unary<kLog>},
+                             {.range = naturalLogarithm, .domain = kNonNegative, .smooth = true},
+                             kLogDerivatives)},
         {GLSLstd450Pow,
          rule({"box kernel, or the truncated Gaussian on a base bounded above, or over the normal "
                "above a max's cut",

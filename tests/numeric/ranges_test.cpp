@@ -198,6 +198,9 @@ TEST_CASE("the range analysis gives the exact range where it is known", "[analys
         {"(3.0 * x) * x", "OpFMul", "[0, inf)"},
         {"min(sin(x), 0.5)", "FMin", "[-1, 0.5]"},
         {"atan(x)", "Atan", "[-1.5708, 1.5708]"},
+        {"log(clamp(x, 1.0, 2.0))", "Log", "[-1e-06, 0.693149]"},  // of [1 - 1e-6, 2 + 2e-6]
+        {"log2(clamp(x, 4.0, 8.0))", "Log2", "[2, 3]"},
+        {"sqrt(clamp(x, 4.0, 9.0))", "Sqrt", "[2, 3]"},
     };
     CompileOptions options;
     options.kernel = Kernel::Bandlimited;
