@@ -6,7 +6,8 @@
 //   Gaussian;
 // - exp always log-normal, sin always the Gaussian closed form and pow always the box kernel
 //   (blc takes the truncated Gaussian on a bounded range);
-// - no rule for log or atan2, which the paper cannot smooth.
+// - no rule for log or atan2, which the paper cannot smooth, nor for log2, atan, ceil, round,
+//   roundEven and the geometric functions (cross, distance, faceforward, reflect, refract).
 // Where the paper's reference code is wrong, the paper's intent is implemented: min and max keep
 // Clark's sigma phi term, and the floor's second moment uses E[x^2] = m^2 + v.
 #include "rules/rule_helpers.hpp"
@@ -41,7 +42,8 @@ const RuleTables& yb18Rules() {
     static const RuleTables tables = [] {
         // blc's rows where Yang & Barnes' closed forms are the same: sums, products and linear
         // maps of independent operands, comparisons, cos, exp2, abs, sign, sqrt, max and min,
-        // mix, length, step. Theirs has no rule for log, log2, atan, atan2, ceil or round.
+        // mix, length, step. Theirs has none for log, log2, atan, atan2, ceil, round, roundEven,
+        // cross, distance, faceforward, reflect or refract.
         RuleTables t =
             blcRows({Op::OpFAdd, Op::OpFSub, Op::OpFMul, Op::OpFDiv, Op::OpDot,
                      Op::OpVectorTimesScalar, Op::OpMatrixTimesVector, Op::OpVectorTimesMatrix,

@@ -67,6 +67,31 @@ std::set<std::string> sharedWithBlc(const char* set) {
     return shared;
 }
 
+// The instructions blc has a rule for and `set` has none for, by name.
+std::set<std::string> withoutRule(const char* set) {
+    const RuleSet derived = *ruleSetFromName(set);
+    std::set<std::string> missing;
+    for (const auto& [op, rule] : rules::blcRules().core) {
+        ir::Instruction inst;
+        inst.opcode = op;
+        if (rules::findRule(derived, inst) == nullptr)
+            missing.insert(std::string("Op") + spvOpcodeString(static_cast<unsigned>(op)));
+    }
+    for (const auto& [number, rule] : rules::blcRules().glsl) {
+        ir::Instruction inst;
+        inst.opcode = spv::Op::OpExtInst;
+        inst.operands = {ir::id(1), ir::literal(number)};
+        if (rules::findRule(derived, inst) == nullptr) missing.insert(ir::glslStd450Name(number));
+    }
+    return missing;
+}
+
+std::string joined(const std::set<std::string>& names) {
+    std::string all;
+    for (const std::string& n : names) all += n + " ";
+    return all;
+}
+
 }  // namespace
 
 TEST_CASE("dorn and yb18 take blc's rules only where they say so", "[rules]") {
@@ -80,11 +105,6 @@ TEST_CASE("dorn and yb18 take blc's rules only where they say so", "[rules]") {
         "OpSGreaterThan OpSGreaterThanEqual OpSLessThan OpSLessThanEqual OpSMod OpSNegate "
         "OpUGreaterThan OpUGreaterThanEqual OpULessThan OpULessThanEqual OpUMod "
         "OpVectorShuffle ";
-    auto joined = [](const std::set<std::string>& names) {
-        std::string all;
-        for (const std::string& n : names) all += n + " ";
-        return all;
-    };
     // Dorn's s(c a) = |c| sa is blc's scaling; everything else is Dorn's own.
     CHECK(joined(sharedWithBlc("dorn")) == "Degrees " + structural + "Radians ");
     // Yang & Barnes' closed forms that coincide with blc's (docs/rules.md §2).
@@ -110,4 +130,14 @@ TEST_CASE("dorn and yb18 take blc's rules only where they say so", "[rules]") {
         inst.operands = {ir::id(1), ir::literal(f)};
         CHECK(rules::findRule(*ruleSetFromName("dorn"), inst) != nullptr);
     }
+}
+
+TEST_CASE("the sets from the literature decide every instruction that blc smooths", "[rules]") {
+    // A row added to blc's table joins neither dorn nor yb18 unseen (the test above), and is
+    // not left out of them unseen either: each set has its own rule, blc's, or none, and the
+    // nones are these (docs/rules.md §2, §3): neither paper treats the geometric functions, and
+    // Yang & Barnes have no rule for log or atan2, nor for the roundings besides floor.
+    CHECK(joined(withoutRule("dorn")) == "Cross Distance FaceForward Reflect Refract ");
+    CHECK(joined(withoutRule("yb18")) ==
+          "Atan Atan2 Ceil Cross Distance FaceForward Log Log2 Reflect Refract Round RoundEven ");
 }
