@@ -89,6 +89,9 @@ constexpr Interval kNonNegative{0.0, INFINITY};
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 Interval unit(Interval) { return {-1.0, 1.0}; }
+// round and roundEven: a half rounds either way (GLSL leaves round's direction to the device);
+// + 0.0 makes an end of -0 a 0.
+Interval halfWay(Interval a) { return {std::ceil(a.lo - 0.5) + 0.0, std::floor(a.hi + 0.5)}; }
 Interval probability(Interval) { return {0.0, 1.0}; }
 // log and log2: increasing on (0, inf), unbounded below at 0 (and undefined below it).
 template <typename F>
@@ -149,12 +152,16 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
                    [](Interval a) { return increasing(a, [](double x) { return std::floor(x); }); },
                .integral = true,
                .stepsAt = 0.0F})},
-        {GLSLstd450Ceil, rule({"floor of the negation", true, 120, unary<kCeil>},
-                              {.integral = true, .stepsAt = 0.0F})},
-        {GLSLstd450Round,
-         rule({"floor of x + 1/2", true, 120, unary<kRound>}, {.integral = true, .stepsAt = 0.5F})},
+        {GLSLstd450Ceil,
+         rule({"floor of the negation", true, 120, unary<kCeil>},
+              {.range =
+                   [](Interval a) { return increasing(a, [](double x) { return std::ceil(x); }); },
+               .integral = true,
+               .stepsAt = 0.0F})},
+        {GLSLstd450Round, rule({"floor of x + 1/2", true, 120, unary<kRound>},
+                               {.range = halfWay, .integral = true, .stepsAt = 0.5F})},
         {GLSLstd450RoundEven, rule({"floor of x + 1/2", true, 120, unary<kRoundEven>},
-                                   {.integral = true, .stepsAt = 0.5F})},
+                                   {.range = halfWay, .integral = true, .stepsAt = 0.5F})},
         {GLSLstd450Exp2,
          rule({"log-normal", true, 8, unary<kExp2>},
               {.range =

@@ -151,6 +151,31 @@ TEST_CASE("every value lies in its interval", "[lavapipe]") {
     }
 }
 
+TEST_CASE("the roundings lie in their intervals at the halves", "[lavapipe]") {
+    // No corpus program rounds, and a half is where round's direction is the device's own.
+    for (const char* expression :
+         {"floor(clamp(x, 0.5, 2.5))", "ceil(clamp(x, 0.5, 2.5))", "round(clamp(x, 0.5, 2.5))",
+          "roundEven(clamp(x, -2.5, 1.5))", "round(x * 0.5)", "roundEven(x - 0.5)"}) {
+        INFO(expression);
+        const CompileResult kernel = test::compileSourceOrFail(
+            std::string("float shade(float x) { return ") + expression + "; }", CompileOptions{});
+        std::vector<Probe> probes;
+        const CompileResult probed = instrument(kernel, &probes);
+        std::vector<float> inputs;  // x, then its variance (0)
+        for (int i = -16; i <= 16; ++i) {
+            inputs.push_back(0.25F * static_cast<float>(i));
+            inputs.push_back(0.0F);
+        }
+        const std::vector<float> values = test::evaluateOrFail(probed, inputs);
+        for (std::size_t point = 0; point < inputs.size() / 2; ++point)
+            for (std::size_t j = 0; j < probes.size(); ++j) {
+                const float v = values[point * probes.size() + j];
+                INFO("x = " << inputs[2 * point] << ": %" << probes[j].value << " = " << v);
+                CHECK(probes[j].interval.contains(v));
+            }
+    }
+}
+
 TEST_CASE("products of a value with a function of it get its exact range", "[analysis]") {
     // Intervals taken as independent give (-x) x and x (c - x) the whole line; their exact ranges
     // are (-inf, 0] and (-inf, c^2 / 4] (widened by the analysis's relative 1e-6), and exp of the
@@ -201,6 +226,10 @@ TEST_CASE("the range analysis gives the exact range where it is known", "[analys
         {"log(clamp(x, 1.0, 2.0))", "Log", "[-1e-06, 0.693149]"},  // of [1 - 1e-6, 2 + 2e-6]
         {"log2(clamp(x, 4.0, 8.0))", "Log2", "[2, 3]"},
         {"sqrt(clamp(x, 4.0, 9.0))", "Sqrt", "[2, 3]"},
+        {"floor(clamp(x, 0.5, 2.5))", "Floor", "[0, 2]"},
+        {"ceil(clamp(x, 0.5, 2.5))", "Ceil", "[0.999999, 3]"},  // 1 widened as any end
+        {"round(clamp(x, 0.5, 2.4))", "Round", "[0, 2]"},
+        {"roundEven(clamp(x, 0.7, 2.5))", "RoundEven", "[0.999999, 3]"},
     };
     CompileOptions options;
     options.kernel = Kernel::Bandlimited;
