@@ -10,7 +10,6 @@
 
 #include <spirv/unified1/GLSL.std.450.h>
 
-
 namespace blc::rules {
 namespace {
 
