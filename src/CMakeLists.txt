@@ -68,6 +68,7 @@ blc_layer(blc_rules FOLDERS rules analysis ir numeric
     ${CMAKE_CURRENT_BINARY_DIR}/runtime_spirv.cpp
     rules/rule_set_names.cpp
     rules/rule_table.cpp
+    rules/core_instructions.cpp
     rules/glsl_functions.cpp
     rules/rule_helpers.cpp
     rules/linear_part.cpp

@@ -6,7 +6,8 @@
 // twice (x * x) is recognised either way. Rules whose formula is not exactly the original at zero
 // variance select the original there, so a shader given zero variance computes what it computed
 // before.
-#include "rules/blc_function_rules.hpp"
+#include "rules/blc_handlers.hpp"
+#include "rules/core_instructions.hpp"
 #include "rules/glsl_functions.hpp"
 #include "rules/integer_rules.hpp"
 #include "rules/rule_helpers.hpp"
@@ -1356,73 +1357,9 @@ Result powerRule(Emitter& e, const ir::Instruction& inst, const Operands& ops,
 
 const RuleTables& blcRules() {
     static const RuleTables tables = [] {
-        RuleTables t{
-            {
-                {Op::OpFNegate, {"negate", true, 0, negate}},
-                {Op::OpFAdd, {"sum", true, 1, addOrSubtract, true}},
-                {Op::OpFSub, {"sum", true, 1, addOrSubtract, true}},
-                {Op::OpFMul, {"product", true, 5, multiply, true}},
-                {Op::OpFDiv, {"quotient", false, 8, divide, true}},
-                {Op::OpFMod,
-                 {"mod as fract (exact), or over the integers (approximate)", false, 60,
-                  integerOrFract}},
-                {Op::OpDot, {"dot product", true, 6, dot, true}},
-                {Op::OpVectorTimesScalar, {"product", true, 5, vectorTimesScalar, true}},
-                {Op::OpMatrixTimesVector, {"linear map", true, 6, matrixVector}},
-                {Op::OpVectorTimesMatrix, {"linear map", true, 6, matrixVector}},
-                {Op::OpCompositeConstruct, {"per component", true, 1, composite}},
-                {Op::OpCompositeExtract, {"per component", true, 1, composite}},
-                {Op::OpCompositeInsert, {"per component", true, 1, composite}},
-                {Op::OpVectorShuffle, {"per component", true, 1, composite}},
-                {Op::OpCopyObject, {"per component", true, 1, composite}},
-                {Op::OpSelect, {"mixture", true, 8, select}},
-                {Op::OpFOrdLessThan, {"probability", true, 20, compare}},
-                {Op::OpFOrdGreaterThan, {"probability", true, 20, compare}},
-                {Op::OpFOrdLessThanEqual, {"probability", true, 20, compare}},
-                {Op::OpFOrdGreaterThanEqual, {"probability", true, 20, compare}},
-                {Op::OpFUnordLessThan, {"probability", true, 20, compare}},
-                {Op::OpFUnordGreaterThan, {"probability", true, 20, compare}},
-                {Op::OpFUnordLessThanEqual, {"probability", true, 20, compare}},
-                {Op::OpFUnordGreaterThanEqual, {"probability", true, 20, compare}},
-                {Op::OpIAdd, {"the float instruction", true, 1, integerArithmetic}},
-                {Op::OpISub, {"the float instruction", true, 1, integerArithmetic}},
-                {Op::OpIMul, {"the float instruction", true, 5, integerArithmetic}},
-                {Op::OpSNegate, {"the float instruction", true, 0, integerArithmetic}},
-                {Op::OpSMod, {"the float instruction", false, 60, integerArithmetic}},
-                {Op::OpUMod, {"the float instruction", false, 60, integerArithmetic}},
-                {Op::OpSLessThan,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpSLessThanEqual,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpSGreaterThan,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpSGreaterThanEqual,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpULessThan,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpULessThanEqual,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpUGreaterThan,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpUGreaterThanEqual,
-                 {"probability, half an integer apart", true, 21, integerComparison}},
-                {Op::OpIEqual, {"probability of a difference of 0", true, 45, integerEquality}},
-                {Op::OpINotEqual, {"probability of a difference of 0", true, 45, integerEquality}},
-                {Op::OpConvertFToS, {"the integer-valued float itself", true, 0, toInteger}},
-                {Op::OpConvertFToU, {"the integer-valued float itself", true, 0, toInteger}},
-                {Op::OpConvertSToF, {"the integer's float moments", true, 0, toFloat}},
-                {Op::OpConvertUToF, {"the integer's float moments", true, 0, toFloat}},
-                {Op::OpLogicalAnd, {"independent conjunction", false, 3, logical}},
-                {Op::OpLogicalOr, {"independent disjunction", false, 4, logical}},
-                {Op::OpLogicalNot, {"complement", true, 2, logical}},
-                {Op::OpLogicalEqual, {"independent equality", false, 6, logical}},
-                {Op::OpLogicalNotEqual, {"independent equality", false, 6, logical}},
-                {Op::OpFOrdEqual, {"probability 0", true, 4, equality}},
-                {Op::OpFUnordEqual, {"probability 0", true, 4, equality}},
-                {Op::OpFOrdNotEqual, {"probability 1", true, 4, equality}},
-                {Op::OpFUnordNotEqual, {"probability 1", true, 4, equality}},
-            },
-            {}};
+        RuleTables t;
+        for (const auto& [op, record] : coreInstructions())
+            if (record.blc) t.core.emplace(op, *record.blc);
         for (const auto& [function, record] : glslFunctions())
             if (record.blc) t.glsl.emplace(function, *record.blc);
         return t;
@@ -1432,6 +1369,19 @@ const RuleTables& blcRules() {
 
 namespace blc_rule {
 
+const Handler negate = rules::negate;
+const Handler sum = rules::addOrSubtract;
+const Handler product = rules::multiply;
+const Handler quotient = rules::divide;
+const Handler modulo = rules::integerOrFract;
+const Handler dotProduct = rules::dot;
+const Handler vectorTimesScalar = rules::vectorTimesScalar;
+const Handler linearMap = rules::matrixVector;
+const Handler perComponent = rules::composite;
+const Handler mixture = rules::select;
+const Handler probability = rules::compare;
+const Handler logical = rules::logical;
+const Handler equality = rules::equality;
 const Handler fma = rules::fma;
 const Handler exponential = rules::exponential;
 const Handler absolute = rules::absolute;

@@ -3,7 +3,7 @@
 // derivatives if it is smooth.
 #include "rules/glsl_functions.hpp"
 
-#include "rules/blc_function_rules.hpp"
+#include "rules/blc_handlers.hpp"
 #include "rules/rule_helpers.hpp"
 #include "rules/runtime_names.hpp"
 
@@ -88,11 +88,11 @@ constexpr char kPacking[] = "packing, integer and interpolation functions";
 constexpr Interval kNonNegative{0.0, INFINITY};
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-Interval unit(Interval) { return {-1.0, 1.0}; }
+Interval plusMinusOne(Interval) { return {-1.0, 1.0}; }
 // round and roundEven: a half rounds either way (GLSL leaves round's direction to the device);
 // + 0.0 makes an end of -0 a 0.
 Interval halfWay(Interval a) { return {std::ceil(a.lo - 0.5) + 0.0, std::floor(a.hi + 0.5)}; }
-Interval probability(Interval) { return {0.0, 1.0}; }
+Interval zeroToOne(Interval) { return {0.0, 1.0}; }
 // log and log2: increasing on (0, inf), unbounded below at 0 (and undefined below it).
 template <typename F>
 Interval logarithm(Interval a, F log) {
@@ -118,11 +118,13 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
     using namespace blc_rule;
     static const std::map<std::uint32_t, GlslFunction> records = {
         {GLSLstd450Fma, rule({"product and sum", true, 6, fma, true}, kSmooth)},
-        {GLSLstd450Sin, rule({"Gaussian closed form, or the truncated Gaussian on a bounded range",
-                              false, 150, clampedDomain<kGaussianSin, kSin>},
-                             {.range = unit, .period = kTwoPi, .smooth = true}, kSinDerivatives)},
-        {GLSLstd450Cos, rule({"Gaussian closed form", true, 12, unary<kCos>},
-                             {.range = unit, .period = kTwoPi, .smooth = true}, kCosDerivatives)},
+        {GLSLstd450Sin,
+         rule({"Gaussian closed form, or the truncated Gaussian on a bounded range", false, 150,
+               clampedDomain<kGaussianSin, kSin>},
+              {.range = plusMinusOne, .period = kTwoPi, .smooth = true}, kSinDerivatives)},
+        {GLSLstd450Cos,
+         rule({"Gaussian closed form", true, 12, unary<kCos>},
+              {.range = plusMinusOne, .period = kTwoPi, .smooth = true}, kCosDerivatives)},
         {GLSLstd450Exp,
          rule({"log-normal, exp(k x^2) exactly, or the truncated Gaussian on a bounded range",
                false, 150, exponential},
@@ -133,7 +135,8 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
         {GLSLstd450FAbs, rule({"folded normal, or over the periods of an affine function of fract",
                                true, 25, absolute},
                               {.range = analysis::absolute, .integralOfIntegers = true})},
-        {GLSLstd450FSign, rule({"normal probability", true, 20, unary<kSign>}, {.range = unit})},
+        {GLSLstd450FSign,
+         rule({"normal probability", true, 20, unary<kSign>}, {.range = plusMinusOne})},
         {GLSLstd450Fract,
          rule({"erf sum or Fourier series, or the renormalised box on a bounded range", false, 150,
                fract},
@@ -207,7 +210,7 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
                "above a max's cut",
                false, 150, blc_rule::power},
               {.domain = kNonNegative, .smooth = true}, kPowDerivatives)},
-        {GLSLstd450Step, rule({"normal probability", true, 20, step}, {.range = probability})},
+        {GLSLstd450Step, rule({"normal probability", true, 20, step}, {.range = zeroToOne})},
         {GLSLstd450FMax, rule({"Clark's maximum", true, 30, maximum}, kIntegralOfIntegers)},
         {GLSLstd450FMin, rule({"Clark's maximum", true, 30, maximum}, kIntegralOfIntegers)},
         {GLSLstd450NMax, rule({"Clark's maximum", true, 30, maximum}, kIntegralOfIntegers)},
@@ -216,7 +219,7 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
         {GLSLstd450FClamp, rule({"clamped moments", true, 60, clamp<kClamp>}, kIntegralOfIntegers)},
         {GLSLstd450SmoothStep,
          rule({"clamped polynomial moments", true, 80, smoothstep<kSmoothStep>},
-              {.range = probability})},
+              {.range = zeroToOne})},
         {GLSLstd450FMix, rule({"linear, independent weight", false, 8, mix, true}, kSmooth)},
         {GLSLstd450Length, rule({"box kernel on the squared length", false, 30, length}, kSmooth)},
         {GLSLstd450Distance,
@@ -230,8 +233,9 @@ const std::map<std::uint32_t, GlslFunction>& glslFunctions() {
         {GLSLstd450Refract, rule({"dot product, square root of a max, products and a probability",
                                   false, 90, refraction},
                                  kAcrossComponents)},
-        {GLSLstd450Normalize, rule({"box kernel on the squared length", false, 40, normalize},
-                                   {.range = unit, .smooth = true, .componentwise = false})},
+        {GLSLstd450Normalize,
+         rule({"box kernel on the squared length", false, 40, normalize},
+              {.range = plusMinusOne, .smooth = true, .componentwise = false})},
         {GLSLstd450Atan2,
          rule({"second-order Taylor, wrapped as atan2 wraps but where read periodically", false, 24,
                atan2},

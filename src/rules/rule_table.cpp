@@ -1,8 +1,7 @@
 // Finding the rule of a rule set for an instruction.
+#include "rules/core_instructions.hpp"
 #include "rules/glsl_functions.hpp"
 #include "rules/rule_sets.hpp"
-
-#include <map>
 
 namespace blc::rules {
 
@@ -64,72 +63,12 @@ const Rule* findRule(const RuleSet& set, const ir::Instruction& inst) {
 }
 
 const char* deterministicOnly(const ir::Instruction& inst) {
-    using spv::Op;
-    static const char* const kInteger = "integer and bit operations, conversions";
-    static const char* const kBits =
-        "bit operations (on floats, write mod(x, 2.0) for x & 1, floor(x / 2.0) for x >> 1, "
-        "x * 2.0 for x << 1)";
-    static const char* const kDivision =
-        "integer division (on floats, write floor(x / y) where x / y >= 0, ceil(x / y) where it is "
-        "negative)";
-    static const char* const kMatrix = "products of matrices";
-    static const char* const kClassify = "classifying a float (NaN, infinity)";
-    static const std::map<Op, const char*> core = {
-        {Op::OpUConvert, kInteger},
-        {Op::OpSConvert, kInteger},
-        {Op::OpFConvert, kInteger},
-        {Op::OpQuantizeToF16, kInteger},
-        {Op::OpBitcast, kInteger},
-        {Op::OpUDiv, kDivision},
-        {Op::OpSDiv, kDivision},
-        {Op::OpSRem, "the remainder of a truncated integer quotient (write mod(x, y) on floats)"},
-        {Op::OpShiftRightLogical, kBits},
-        {Op::OpShiftRightArithmetic, kBits},
-        {Op::OpShiftLeftLogical, kBits},
-        {Op::OpBitwiseOr, kBits},
-        {Op::OpBitwiseXor, kBits},
-        {Op::OpBitwiseAnd, kBits},
-        {Op::OpNot, kBits},
-        {Op::OpBitFieldInsert, kBits},
-        {Op::OpBitFieldSExtract, kBits},
-        {Op::OpBitFieldUExtract, kBits},
-        {Op::OpBitReverse, kBits},
-        {Op::OpBitCount, kBits},
-        {Op::OpFRem, "the remainder of a truncated quotient (write mod() for a periodic value)"},
-        {Op::OpTranspose, kMatrix},
-        {Op::OpMatrixTimesScalar, kMatrix},
-        {Op::OpMatrixTimesMatrix, kMatrix},
-        {Op::OpOuterProduct, kMatrix},
-        {Op::OpIsFinite, kClassify},
-        {Op::OpIsNormal, kClassify},
-        {Op::OpSignBitSet, kClassify},
-        {Op::OpLessOrGreater, kClassify},
-        {Op::OpOrdered, kClassify},
-        {Op::OpUnordered, kClassify},
-        {Op::OpVectorExtractDynamic, "indexing with a computed index"},
-        {Op::OpVectorInsertDynamic, "indexing with a computed index"},
-        {Op::OpConvertPtrToU, kInteger},
-        {Op::OpConvertUToPtr, kInteger},
-        {Op::OpSatConvertSToU, kInteger},
-        {Op::OpSatConvertUToS, kInteger},
-        {Op::OpPtrCastToGeneric, kInteger},
-        {Op::OpGenericCastToPtr, kInteger},
-        {Op::OpGenericCastToPtrExplicit, kInteger},
-        {Op::OpIAddCarry, kInteger},
-        {Op::OpISubBorrow, kInteger},
-        {Op::OpUMulExtended, kInteger},
-        {Op::OpSMulExtended, kInteger},
-        {Op::OpIsNan, kClassify},
-        {Op::OpIsInf, kClassify},
-        {Op::OpAny, "reducing a bool vector"},
-        {Op::OpAll, "reducing a bool vector"},
-    };
-    if (inst.opcode == Op::OpExtInst) {
+    if (inst.opcode == spv::Op::OpExtInst) {
         const GlslFunction* record = glslFunction(inst);
         return record == nullptr ? nullptr : record->deterministicOnly;
     }
-    const auto c = core.find(inst.opcode);
-    return c == core.end() ? nullptr : c->second;
+    const CoreInstruction* record = coreInstruction(inst.opcode);
+    return record == nullptr ? nullptr : record->deterministicOnly;
 }
 
 }  // namespace blc::rules
