@@ -1351,10 +1351,9 @@ Result powerRule(Emitter& e, const ir::Instruction& inst, const Operands& ops,
     return power<kBoundedPower>(e, inst, ops, context);
 }
 
-// ---- the table ------------------------------------------------------------------------------
-
 }  // namespace
 
+// The table, from the instructions' records (core_instructions.cpp, glsl_functions.cpp).
 const RuleTables& blcRules() {
     static const RuleTables tables = [] {
         RuleTables t;
