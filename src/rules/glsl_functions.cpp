@@ -1,6 +1,6 @@
 // The records of the GLSL.std.450 instructions. A new function gets a row here: its blc rule
-// (with the runtime functions it calls, runtime_names.hpp) or the reason it has none, and its
-// derivatives if it is smooth.
+// (with the runtime functions it calls, runtime_names.hpp) or the reason it has none, what the
+// analyses know of it, and its derivatives if it is smooth.
 #include "rules/glsl_functions.hpp"
 
 #include "rules/blc_handlers.hpp"
@@ -109,7 +109,7 @@ Interval binaryLogarithm(Interval a) {
 constexpr FunctionFacts kSmooth{.smooth = true};
 // An integer where its arguments are integers (min, max, clamp).
 constexpr FunctionFacts kIntegralOfIntegers{.integralOfIntegers = true};
-// Reads its vector arguments across components (cross, reflect).
+// Reads its vector arguments across components (faceforward, refract).
 constexpr FunctionFacts kAcrossComponents{.componentwise = false};
 
 }  // namespace
