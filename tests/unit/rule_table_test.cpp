@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <spirv-tools/libspirv.hpp>
 
+#include <functional>
 #include <set>
 #include <string>
 
@@ -43,47 +44,40 @@ TEST_CASE("every instruction has a blc rule or a deterministic-only mark", "[rul
 
 namespace {
 
-// The instructions for which `set` has blc's own rule (the same description, cost and
-// exactness), by name.
-std::set<std::string> sharedWithBlc(const char* set) {
+// The instructions of blc's rows, by name, for which `keep` holds of `set`'s rule (nullptr
+// where it has none) and blc's.
+std::set<std::string> blcRowsWhere(
+    const char* set, const std::function<bool(const rules::Rule*, const rules::Rule&)>& keep) {
     const RuleSet derived = *ruleSetFromName(set);
-    std::set<std::string> shared;
-    auto same = [](const rules::Rule* a, const rules::Rule* b) {
-        return a != nullptr && b != nullptr && std::string(a->name) == b->name &&
-               a->cost == b->cost && a->exact == b->exact;
-    };
+    std::set<std::string> names;
     for (const auto& [op, rule] : rules::blcRules().core) {
         ir::Instruction inst;
         inst.opcode = op;
-        if (same(rules::findRule(derived, inst), &rule))
-            shared.insert(std::string("Op") + spvOpcodeString(static_cast<unsigned>(op)));
+        if (keep(rules::findRule(derived, inst), rule))
+            names.insert(std::string("Op") + spvOpcodeString(static_cast<unsigned>(op)));
     }
     for (const auto& [number, rule] : rules::blcRules().glsl) {
         ir::Instruction inst;
         inst.opcode = spv::Op::OpExtInst;
         inst.operands = {ir::id(1), ir::literal(number)};
-        if (same(rules::findRule(derived, inst), &rule)) shared.insert(ir::glslStd450Name(number));
+        if (keep(rules::findRule(derived, inst), rule)) names.insert(ir::glslStd450Name(number));
     }
-    return shared;
+    return names;
 }
 
-// The instructions blc has a rule for and `set` has none for, by name.
+// The instructions for which `set` has blc's own rule (the same description, cost and
+// exactness).
+std::set<std::string> sharedWithBlc(const char* set) {
+    return blcRowsWhere(set, [](const rules::Rule* own, const rules::Rule& blc) {
+        return own != nullptr && std::string(own->name) == blc.name && own->cost == blc.cost &&
+               own->exact == blc.exact;
+    });
+}
+
+// The instructions blc has a rule for and `set` has none for.
 std::set<std::string> withoutRule(const char* set) {
-    const RuleSet derived = *ruleSetFromName(set);
-    std::set<std::string> missing;
-    for (const auto& [op, rule] : rules::blcRules().core) {
-        ir::Instruction inst;
-        inst.opcode = op;
-        if (rules::findRule(derived, inst) == nullptr)
-            missing.insert(std::string("Op") + spvOpcodeString(static_cast<unsigned>(op)));
-    }
-    for (const auto& [number, rule] : rules::blcRules().glsl) {
-        ir::Instruction inst;
-        inst.opcode = spv::Op::OpExtInst;
-        inst.operands = {ir::id(1), ir::literal(number)};
-        if (rules::findRule(derived, inst) == nullptr) missing.insert(ir::glslStd450Name(number));
-    }
-    return missing;
+    return blcRowsWhere(set,
+                        [](const rules::Rule* own, const rules::Rule&) { return own == nullptr; });
 }
 
 std::string joined(const std::set<std::string>& names) {
