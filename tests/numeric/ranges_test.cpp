@@ -118,14 +118,33 @@ CompileResult instrument(const CompileResult& kernel, std::vector<Probe>* probes
     return out;
 }
 
+// How many values of `kernel`'s entry, at the `points` points of `inputs`, lie outside their
+// intervals, the first five named; a NaN counts as outside only where `nanIsOutside`.
+std::size_t valuesOutside(const CompileResult& kernel, const std::vector<float>& inputs,
+                          std::size_t points, bool nanIsOutside) {
+    std::vector<Probe> probes;
+    const CompileResult probed = instrument(kernel, &probes);
+    const std::vector<float> values = test::evaluateOrFail(probed, inputs);
+    std::size_t outside = 0;
+    for (std::size_t point = 0; point < points; ++point)
+        for (std::size_t j = 0; j < probes.size(); ++j) {
+            const float v = values[point * probes.size() + j];
+            if ((std::isnan(v) && !nanIsOutside) || probes[j].interval.contains(v)) continue;
+            if (outside++ < 5)
+                UNSCOPED_INFO("point " << point << ": %" << probes[j].value << "["
+                                       << probes[j].component << "] = " << v << " outside ["
+                                       << probes[j].interval.lo << ", " << probes[j].interval.hi
+                                       << "]");
+        }
+    return outside;
+}
+
 }  // namespace
 
 TEST_CASE("every value lies in its interval", "[lavapipe]") {
     for (const std::string& file : test::corpusFiles()) {
         INFO(file);
         const CompileResult kernel = test::compileOrFail(file, CompileOptions{});
-        std::vector<Probe> probes;
-        const CompileResult probed = instrument(kernel, &probes);
         std::vector<float> inputs;
         const std::size_t points = 256;
         for (unsigned i = 0; i < points; ++i) {
@@ -136,18 +155,7 @@ TEST_CASE("every value lies in its interval", "[lavapipe]") {
                         (i % 7 == 0 ? 240.0 : 0.0)));
             for (unsigned c = 0; c < smoothedComponents(kernel.entry); ++c) inputs.push_back(0.0F);
         }
-        const std::vector<float> values = test::evaluateOrFail(probed, inputs);
-        std::size_t outside = 0;
-        for (std::size_t point = 0; point < points; ++point)
-            for (std::size_t j = 0; j < probes.size(); ++j) {
-                const float v = values[point * probes.size() + j];
-                if (std::isnan(v) || probes[j].interval.contains(v)) continue;
-                if (outside++ < 5)
-                    UNSCOPED_INFO("%" << probes[j].value << "[" << probes[j].component
-                                      << "] = " << v << " outside [" << probes[j].interval.lo
-                                      << ", " << probes[j].interval.hi << "]");
-            }
-        CHECK(outside == 0);
+        CHECK(valuesOutside(kernel, inputs, points, false) == 0);
     }
 }
 
@@ -159,20 +167,12 @@ TEST_CASE("the roundings lie in their intervals at the halves", "[lavapipe]") {
         INFO(expression);
         const CompileResult kernel = test::compileSourceOrFail(
             std::string("float shade(float x) { return ") + expression + "; }", CompileOptions{});
-        std::vector<Probe> probes;
-        const CompileResult probed = instrument(kernel, &probes);
         std::vector<float> inputs;  // x, then its variance (0)
         for (int i = -16; i <= 16; ++i) {
             inputs.push_back(0.25F * static_cast<float>(i));
             inputs.push_back(0.0F);
         }
-        const std::vector<float> values = test::evaluateOrFail(probed, inputs);
-        for (std::size_t point = 0; point < inputs.size() / 2; ++point)
-            for (std::size_t j = 0; j < probes.size(); ++j) {
-                const float v = values[point * probes.size() + j];
-                INFO("x = " << inputs[2 * point] << ": %" << probes[j].value << " = " << v);
-                CHECK(probes[j].interval.contains(v));
-            }
+        CHECK(valuesOutside(kernel, inputs, inputs.size() / 2, true) == 0);
     }
 }
 
